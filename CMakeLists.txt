@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(ogmp VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless told otherwise: users benchmark and train with this build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Eigen's float GEMM is ~3.5x faster with the host's vector units (DESIGN.md, performance model).
+option(OGMP_NATIVE "Compile with -march=native" ON)
+option(OGMP_BUILD_TESTS "Build the Catch2 tests" ON)
+option(OGMP_WITH_ENGINE "Build the Bullet engine and the tasks on it" ON)
+
+add_compile_options(-Wall -Wextra)
+if(OGMP_NATIVE)
+  add_compile_options(-march=native)
+  # GCC 12 reports false positives inside Eigen's AVX-512 kernels (intrinsics built on
+  # _mm512_undefined_ps, and 512-bit loads it cannot prove in bounds for tiny fixed-size
+  # vectors). They come from the compiler's own intrinsic headers, not from our code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+    add_compile_options(-Wno-maybe-uninitialized -Wno-array-bounds)
+  endif()
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Where the assets live, baked in so that `build/bin/ogmp` works from any directory.
+set(OGMP_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets" CACHE PATH "Directory holding robots/, objects/ and tasks/")
+
+add_subdirectory(common)
+add_subdirectory(oracle)
+add_subdirectory(rl)
+if(OGMP_WITH_ENGINE AND EXISTS ${CMAKE_SOURCE_DIR}/engine/CMakeLists.txt)
+  add_subdirectory(engine)
+endif()
+add_subdirectory(tasks)
+add_subdirectory(tools)
+if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+if(OGMP_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(CTest)
+  include(Catch)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,247 @@
+#include "common/config.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "common/error.hpp"
+
+namespace ogmp {
+namespace {
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date/time";
+  }
+}
+
+std::string parse_error_text(const toml::parse_error& e, const std::string& origin) {
+  std::ostringstream os;
+  os << origin << ":" << e.source().begin.line << ":" << e.source().begin.column
+     << ": malformed TOML: " << e.description();
+  return os.str();
+}
+
+std::string join(const std::string& prefix, std::string_view key) {
+  return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
+}
+
+}  // namespace
+
+Config Config::from_file(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw Error("cannot open config file '" + file.string() + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return from_string(ss.str(), file.string());
+}
+
+Config Config::from_string(std::string_view text, const std::string& origin) {
+  Config c;
+  try {
+    c.table_ = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    throw Error(parse_error_text(e, origin));
+  }
+  c.record_origins(c.table_, "", origin);
+  return c;
+}
+
+void Config::record_origins(const toml::table& t, const std::string& prefix,
+                            const std::string& origin) {
+  for (auto&& [k, v] : t) {
+    const std::string key = join(prefix, k.str());
+    if (const auto* sub = v.as_table()) {
+      record_origins(*sub, key, origin);
+    } else {
+      origins_[key] = origin;
+    }
+  }
+}
+
+void Config::overlay_file(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw Error("cannot open config file '" + file.string() + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  overlay_string(ss.str(), file.string());
+}
+
+void Config::overlay_string(std::string_view text, const std::string& origin) {
+  toml::table user;
+  try {
+    user = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    throw Error(parse_error_text(e, origin));
+  }
+  overlay_table(user, table_, "", origin);
+}
+
+void Config::overlay_table(const toml::table& user, toml::table& into, const std::string& prefix,
+                           const std::string& origin) {
+  for (auto&& [k, v] : user) {
+    const std::string key = join(prefix, k.str());
+    toml::node* existing = into.get(k.str());
+    if (existing == nullptr) {
+      throw Error(origin + ": unknown config key '" + key + "'");
+    }
+    if (const auto* sub = v.as_table()) {
+      auto* existing_table = existing->as_table();
+      if (existing_table == nullptr) {
+        throw Error(origin + ": config key '" + key + "' must be " + type_name(*existing) +
+                    ", not a table");
+      }
+      overlay_table(*sub, *existing_table, key, origin);
+      continue;
+    }
+    const bool numeric_widening = existing->is_floating_point() && v.is_integer();
+    if (existing->type() != v.type() && !numeric_widening) {
+      throw Error(origin + ": config key '" + key + "' must be " + type_name(*existing) + ", got " +
+                  type_name(v));
+    }
+    if (numeric_widening) {
+      into.insert_or_assign(k.str(), static_cast<double>(*v.value<int64_t>()));
+    } else {
+      v.visit([&](auto&& value) { into.insert_or_assign(k.str(), value); });
+    }
+    origins_[key] = origin;
+  }
+}
+
+void Config::set(std::string_view assignment) { set(assignment, "--set " + std::string(assignment)); }
+
+void Config::set(std::string_view assignment, const std::string& origin) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw Error(origin + ": expected key=value");
+  }
+  const std::string key(assignment.substr(0, eq));
+  const std::string value(assignment.substr(eq + 1));
+  if (!has(key)) throw Error(origin + ": unknown config key '" + key + "'");
+  const toml::node& current = node(key);
+  if (current.is_table()) throw Error(origin + ": '" + key + "' is a table, not a value");
+
+  // Build a one-key document "a.b.c = value" and overlay it, reusing the type checks.
+  std::string doc = key + " = " + value;
+  bool parsed = true;
+  try {
+    (void)toml::parse(doc, origin);
+  } catch (const toml::parse_error&) {
+    parsed = false;
+  }
+  if (!parsed || (current.is_string() && value.find('"') == std::string::npos)) {
+    // A bare word such as `--set task=soccer-kick`: treat it as a string.
+    std::ostringstream quoted;
+    quoted << key << " = " << toml::value<std::string>(value);
+    doc = quoted.str();
+  }
+  overlay_string(doc, origin);
+}
+
+bool Config::has(std::string_view key) const {
+  return static_cast<bool>(table_.at_path(key));
+}
+
+const toml::node& Config::node(std::string_view key) const {
+  const toml::node* n = table_.at_path(key).node();
+  if (n == nullptr) throw Error("missing config key '" + std::string(key) + "'");
+  return *n;
+}
+
+std::string Config::origin(std::string_view key) const {
+  auto it = origins_.find(key);
+  return it == origins_.end() ? std::string("<defaults>") : it->second;
+}
+
+void Config::fail(std::string_view key, const std::string& what) const {
+  throw Error("config key '" + std::string(key) + "' (from " + origin(key) + ") " + what);
+}
+
+int64_t Config::integer(std::string_view key, int64_t min, int64_t max) const {
+  const auto& n = node(key);
+  if (!n.is_integer()) fail(key, "must be an integer, got " + type_name(n));
+  const int64_t v = *n.value<int64_t>();
+  if (v < min) fail(key, "= " + std::to_string(v) + " must be at least " + std::to_string(min));
+  if (v > max) fail(key, "= " + std::to_string(v) + " must be at most " + std::to_string(max));
+  return v;
+}
+
+double Config::real(std::string_view key, double min, double max) const {
+  const auto& n = node(key);
+  if (!n.is_number()) fail(key, "must be a number, got " + type_name(n));
+  const double v = *n.value<double>();
+  std::ostringstream os;
+  os << "= " << v;
+  if (!(v >= min)) fail(key, os.str() + " must be at least " + std::to_string(min));
+  if (!(v <= max)) fail(key, os.str() + " must be at most " + std::to_string(max));
+  return v;
+}
+
+bool Config::boolean(std::string_view key) const {
+  const auto& n = node(key);
+  if (!n.is_boolean()) fail(key, "must be true or false, got " + type_name(n));
+  return *n.value<bool>();
+}
+
+std::string Config::string(std::string_view key) const {
+  const auto& n = node(key);
+  if (!n.is_string()) fail(key, "must be a string, got " + type_name(n));
+  return *n.value<std::string>();
+}
+
+std::string Config::choice(std::string_view key, const std::vector<std::string>& allowed) const {
+  const std::string v = string(key);
+  std::string list;
+  for (const auto& a : allowed) {
+    if (a == v) return v;
+    list += (list.empty() ? "" : ", ") + a;
+  }
+  fail(key, "= '" + v + "' is not one of: " + list);
+}
+
+std::vector<double> Config::reals(std::string_view key) const {
+  const auto& n = node(key);
+  const auto* arr = n.as_array();
+  if (arr == nullptr) fail(key, "must be an array of numbers, got " + type_name(n));
+  std::vector<double> out;
+  for (const auto& e : *arr) {
+    if (!e.is_number()) fail(key, "must contain only numbers");
+    out.push_back(*e.value<double>());
+  }
+  return out;
+}
+
+std::vector<int64_t> Config::integers(std::string_view key, int64_t min) const {
+  const auto& n = node(key);
+  const auto* arr = n.as_array();
+  if (arr == nullptr) fail(key, "must be an array of integers, got " + type_name(n));
+  std::vector<int64_t> out;
+  for (const auto& e : *arr) {
+    if (!e.is_integer()) fail(key, "must contain only integers");
+    const int64_t v = *e.value<int64_t>();
+    if (v < min) fail(key, "entries must be at least " + std::to_string(min));
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<std::string> Config::table_keys(std::string_view key) const {
+  const auto* t = node(key).as_table();
+  if (t == nullptr) fail(key, "must be a table");
+  std::vector<std::string> out;
+  for (auto&& [k, v] : *t) out.emplace_back(k.str());
+  return out;
+}
+
+std::string Config::to_toml() const {
+  std::ostringstream os;
+  os << table_ << "\n";
+  return os.str();
+}
+
+}  // namespace ogmp

@@ -1,0 +1,76 @@
+#pragma once
+// The paper's reach-avoid oracle (§III): a 2-D point robot, a point obstacle and a goal.
+// Modes: reach (generate references toward the goal) and avoid (around the obstacle).
+// Guard: reach while the obstacle is at least delta away, avoid otherwise.
+// References integrate the mode's velocity field forward over t_H (explicit Euler, H steps):
+//   reach: toward the goal at constant speed, slowing inside goal_slow_radius; when the
+//          straight line to the goal passes within `clearance` of the obstacle, toward the
+//          tangent of the clearance circle instead (the shortest way around a disc).
+//   avoid: along the obstacle's tangent on the goal's side, tilted outward; straight to the
+//          goal once the goal lies away from the obstacle.
+#include "oracle/hybrid_automaton.hpp"
+#include "oracle/reference_window.hpp"
+
+namespace ogmp::oracle {
+
+struct ReachAvoidParams {
+  float speed = 1.0f;             // reference speed (m/s)
+  float avoid_distance = 1.0f;    // delta: switch to avoid when the obstacle is closer (m)
+  float goal_slow_radius = 0.5f;  // reach field slows down linearly inside this radius (m)
+  float avoid_outward = 0.3f;     // weight of the outward direction in the avoid field
+  float clearance = 1.2f;         // reach heads for the tangent of this circle when the obstacle blocks the goal (m)
+  float horizon_s = 1.0f;         // t_H
+  int horizon_steps = 10;         // H
+  int reach_rank = 1;
+  int avoid_rank = 0;
+};
+
+// Environment feedback lambda_t (2 x N each, world frame).
+struct ReachAvoidFeedback {
+  const Eigen::MatrixXf& robot;
+  const Eigen::MatrixXf& obstacle;
+  const Eigen::MatrixXf& goal;
+};
+
+class ReachAvoidOracle {
+ public:
+  enum Mode : int { kReach = 0, kAvoid = 1 };
+  // Reference state: position (2) then velocity (2).
+  static constexpr int kRefDim = 4;
+
+  ReachAvoidOracle(const ReachAvoidParams& params, int num_envs);
+
+  // Starts episodes for the selected envs: mode from the guard region, fresh windows.
+  void begin(const Mask& envs, const ReachAvoidFeedback& fb);
+  void advance_phase() { automaton_.advance_phase(); }
+  // Guard regions, jumps and replanning for all envs.
+  void update(const ReachAvoidFeedback& fb);
+
+  // Desired mode per env from the guard regions.
+  void region(const ReachAvoidFeedback& fb, ModeArray& out) const;
+  // Velocity field of `mode` at points q (2 x N) for every env.
+  void velocity_field(int mode, const Eigen::MatrixXf& q, const ReachAvoidFeedback& fb,
+                      Eigen::MatrixXf& out) const;
+
+  // Each env's reference at its current phase (4 x N).
+  const Eigen::MatrixXf& current_reference();
+
+  const HybridAutomaton& automaton() const { return automaton_; }
+  HybridAutomaton& automaton() { return automaton_; }
+  const ReferenceWindow& window() const { return window_; }
+  ReferenceWindow& mutable_window() { return window_; }  // for restoring saved state
+  const ReachAvoidParams& params() const { return params_; }
+
+ private:
+  void plan(const Mask& envs, const ReachAvoidFeedback& fb);
+
+  ReachAvoidParams params_;
+  HybridAutomaton automaton_;
+  ReferenceWindow window_;
+  ModeArray region_;
+  Eigen::MatrixXf q_, qdot_, current_;
+};
+
+ModeGraph reach_avoid_modes(const ReachAvoidParams& params);
+
+}  // namespace ogmp::oracle

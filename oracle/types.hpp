@@ -1,0 +1,12 @@
+#pragma once
+// Batch types shared by the oracles: one entry (or column) per env.
+#include <cstdint>
+
+#include <Eigen/Core>
+
+namespace ogmp::oracle {
+
+using Mask = Eigen::Array<uint8_t, Eigen::Dynamic, 1>;  // 1 = selected (N)
+using ModeArray = Eigen::ArrayXi;                       // mode index per env (N)
+
+}  // namespace ogmp::oracle

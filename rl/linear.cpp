@@ -1,0 +1,44 @@
+#include "rl/linear.hpp"
+
+#include <cmath>
+
+namespace ogmp::rl {
+
+using ConstMap = Eigen::Map<const Eigen::MatrixXf>;
+using Map = Eigen::Map<Eigen::MatrixXf>;
+
+Linear::Linear(ParameterSet& params, int in, int out) : in_(in), out_(out) {
+  w_ = params.add(static_cast<Eigen::Index>(in) * out);
+  b_ = params.add(out);
+}
+
+void Linear::init(float* params, Rng& rng) const {
+  const double bound = 1.0 / std::sqrt(static_cast<double>(in_));
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(in_) * out_; ++i) {
+    params[w_ + i] = static_cast<float>(rng.uniform(-bound, bound));
+  }
+  for (int i = 0; i < out_; ++i) params[b_ + i] = static_cast<float>(rng.uniform(-bound, bound));
+}
+
+void Linear::forward(const float* params, const MatRef& x, Eigen::MatrixXf& y) const {
+  const ConstMap w(params + w_, out_, in_);
+  const Eigen::Map<const Eigen::VectorXf> b(params + b_, out_);
+  y.resize(out_, x.cols());
+  y.noalias() = w * x;
+  y.colwise() += b;
+}
+
+void Linear::backward(const float* params, const MatRef& x, const MatRef& dy, float* grad,
+                      Eigen::MatrixXf* dx) const {
+  Map gw(grad + w_, out_, in_);
+  Eigen::Map<Eigen::VectorXf> gb(grad + b_, out_);
+  gw.noalias() += dy * x.transpose();
+  gb += dy.rowwise().sum();
+  if (dx != nullptr) {
+    const ConstMap w(params + w_, out_, in_);
+    dx->resize(in_, dy.cols());
+    dx->noalias() = w.transpose() * dy;
+  }
+}
+
+}  // namespace ogmp::rl

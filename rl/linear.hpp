@@ -1,0 +1,35 @@
+#pragma once
+// Fully connected layer y = W x + b on a batch stored one sample per column.
+#include <Eigen/Core>
+
+#include "common/rng.hpp"
+#include "rl/parameters.hpp"
+
+namespace ogmp::rl {
+
+using MatRef = Eigen::Ref<const Eigen::MatrixXf>;
+
+class Linear {
+ public:
+  Linear() = default;
+  Linear(ParameterSet& params, int in, int out);
+
+  // PyTorch's default: W, b ~ U(-1/sqrt(in), 1/sqrt(in)).
+  void init(float* params, Rng& rng) const;
+  // y (out x B) = W x + b.
+  void forward(const float* params, const MatRef& x, Eigen::MatrixXf& y) const;
+  // Accumulates dW += dy x^T and db += sum(dy) into grad; writes dx = W^T dy if dx != nullptr.
+  void backward(const float* params, const MatRef& x, const MatRef& dy, float* grad,
+                Eigen::MatrixXf* dx) const;
+
+  int in() const { return in_; }
+  int out() const { return out_; }
+  Eigen::Index weight_offset() const { return w_; }
+  Eigen::Index bias_offset() const { return b_; }
+
+ private:
+  int in_ = 0, out_ = 0;
+  Eigen::Index w_ = 0, b_ = 0;
+};
+
+}  // namespace ogmp::rl

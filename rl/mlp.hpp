@@ -1,0 +1,39 @@
+#pragma once
+// Multi-layer perceptron: Linear -> ELU -> ... -> Linear (no activation on the output).
+#include <vector>
+
+#include "rl/linear.hpp"
+
+namespace ogmp::rl {
+
+// ELU(x) = x for x > 0, exp(x) - 1 otherwise; its derivative is 1 or exp(x) = ELU(x) + 1.
+inline float elu(float x) { return x > 0.0f ? x : std::exp(x) - 1.0f; }
+
+class Mlp {
+ public:
+  // Activations kept from forward for backward; one per thread/chunk.
+  struct Workspace {
+    std::vector<Eigen::MatrixXf> act;  // act[0] = input, act[l+1] = layer l output
+    Eigen::MatrixXf delta, delta_next;
+  };
+
+  Mlp() = default;
+  Mlp(ParameterSet& params, int in, const std::vector<int>& hidden, int out);
+
+  void init(float* params, Rng& rng) const;
+  // Returns the output (out x B), stored in the workspace.
+  const Eigen::MatrixXf& forward(const float* params, const MatRef& x, Workspace& ws) const;
+  // Backpropagates d(loss)/d(output) (out x B) through the activations of the last forward;
+  // accumulates parameter gradients into grad and writes d(loss)/d(input) into dx if given.
+  void backward(const float* params, Workspace& ws, const MatRef& dout, float* grad,
+                Eigen::MatrixXf* dx) const;
+
+  int in() const { return layers_.front().in(); }
+  int out() const { return layers_.back().out(); }
+  const std::vector<Linear>& layers() const { return layers_; }
+
+ private:
+  std::vector<Linear> layers_;
+};
+
+}  // namespace ogmp::rl

@@ -1,0 +1,57 @@
+#pragma once
+// Running mean / variance observation normaliser (rsl_rl's EmpiricalNormalization):
+// y = (x - mean) / (std + eps), statistics merged batch by batch (Chan et al.) in double.
+#include <Eigen/Core>
+
+namespace ogmp::rl {
+
+class Normalizer {
+ public:
+  explicit Normalizer(int dim = 0, float eps = 1e-2f)
+      : eps_(eps), mean_(Eigen::VectorXd::Zero(dim)), var_(Eigen::VectorXd::Ones(dim)) {}
+
+  // Merges the statistics of a batch (dim x B).
+  void update(const Eigen::MatrixXf& batch) {
+    const double n = static_cast<double>(batch.cols());
+    if (n == 0) return;
+    const Eigen::MatrixXd x = batch.cast<double>();
+    const Eigen::VectorXd batch_mean = x.rowwise().mean();
+    const Eigen::VectorXd batch_var = (x.colwise() - batch_mean).array().square().rowwise().mean();
+    const double total = count_ + n;
+    const Eigen::VectorXd delta = batch_mean - mean_;
+    mean_ += delta * (n / total);
+    var_ = (var_ * count_ + batch_var * n + delta.array().square().matrix() * (count_ * n / total)) / total;
+    count_ = total;
+    refresh();
+  }
+
+  // out = (x - mean) / (std + eps), column by column.
+  void normalize(const Eigen::MatrixXf& x, Eigen::MatrixXf& out) const {
+    out = (x.colwise() - mean_f_).array().colwise() * inv_std_f_.array();
+  }
+
+  int dim() const { return static_cast<int>(mean_.size()); }
+  const Eigen::VectorXd& mean() const { return mean_; }
+  const Eigen::VectorXd& var() const { return var_; }
+  double count() const { return count_; }
+  void restore(const Eigen::VectorXd& mean, const Eigen::VectorXd& var, double count) {
+    mean_ = mean;
+    var_ = var;
+    count_ = count;
+    refresh();
+  }
+
+ private:
+  void refresh() {
+    mean_f_ = mean_.cast<float>();
+    inv_std_f_ = (1.0 / (var_.array().sqrt() + eps_)).matrix().cast<float>();
+  }
+
+  float eps_;
+  Eigen::VectorXd mean_, var_;
+  double count_ = 0.0;
+  Eigen::VectorXf mean_f_ = mean_.cast<float>();
+  Eigen::VectorXf inv_std_f_ = Eigen::VectorXf::Constant(mean_.size(), 1.0f / (1.0f + eps_));
+};
+
+}  // namespace ogmp::rl

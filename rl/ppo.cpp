@@ -1,0 +1,190 @@
+#include "rl/ppo.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "common/rng.hpp"
+#include "rl/gaussian.hpp"
+
+namespace ogmp::rl {
+
+Ppo::Ppo(ActorCritic& model, const PpoConfig& cfg, uint64_t seed)
+    : model_(model), cfg_(cfg), seed_(seed), lr_(cfg.learning_rate), adam_(model.params().size()) {}
+
+float Ppo::adapt_learning_rate(float lr, double kl, const PpoConfig& cfg) {
+  if (kl > 2.0 * cfg.desired_kl) return std::max(cfg.min_lr, lr / 1.5f);
+  if (kl > 0.0 && kl < 0.5 * cfg.desired_kl) return std::min(cfg.max_lr, lr * 1.5f);
+  return lr;
+}
+
+void Ppo::run_chunk(Chunk& c, const RolloutBuffer& b, const Eigen::Index* idx, Eigen::Index m,
+                    double inv_batch) {
+  const int a_dim = model_.spec().action_dim;
+  const float* p = model_.params().data();
+  const float clip = cfg_.clip_param;
+  const float scale = static_cast<float>(inv_batch);
+
+  // Gather this chunk's samples into contiguous columns.
+  c.obs.resize(b.obs.rows(), m);
+  c.actions.resize(a_dim, m);
+  c.mu_old.resize(a_dim, m);
+  c.log_prob_old.resize(m);
+  c.value_old.resize(m);
+  c.returns.resize(m);
+  c.advantages.resize(m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const Eigen::Index i = idx[j];
+    c.obs.col(j) = b.obs.col(i);
+    c.actions.col(j) = b.actions.col(i);
+    c.mu_old.col(j) = b.mu.col(i);
+    c.log_prob_old[j] = b.log_prob[i];
+    c.value_old[j] = b.values[i];
+    c.returns[j] = b.returns[i];
+    c.advantages[j] = b.advantages[i];
+  }
+
+  const Eigen::MatrixXf& mu = model_.actor_forward(p, c.obs, c.ws);
+  const Eigen::MatrixXf& v = model_.critic_forward(p, c.obs, c.ws);
+  const Eigen::VectorXf log_std = model_.log_std(p);
+  const Eigen::ArrayXf inv_std = (-log_std.array()).exp();
+  const float log_norm = -log_std.sum() - static_cast<float>(a_dim) * kHalfLog2Pi;
+
+  c.dmu.resize(a_dim, m);
+  c.dv.resize(1, m);
+  c.log_std_grad = Eigen::VectorXf::Zero(a_dim);
+  PpoLosses& l = c.partial;
+  l = PpoLosses{};
+  for (Eigen::Index j = 0; j < m; ++j) {
+    // Clipped surrogate: max(-A r, -A clip(r, 1-eps, 1+eps)), r = exp(log p - log p_old).
+    const Eigen::ArrayXf z = (c.actions.col(j) - mu.col(j)).array() * inv_std;
+    const float log_prob = -0.5f * z.square().sum() + log_norm;
+    const float ratio = std::exp(log_prob - c.log_prob_old[j]);
+    const float adv = c.advantages[j];
+    const float s1 = -adv * ratio;
+    const float s2 = -adv * std::clamp(ratio, 1.0f - clip, 1.0f + clip);
+    // d/d(log p) of the active branch; the clipped branch is flat in the parameters.
+    const float g_log_prob = (s1 >= s2 ? -adv * ratio : 0.0f) * scale;
+    l.surrogate += std::max(s1, s2);
+    l.clip_fraction += std::abs(ratio - 1.0f) > clip ? 1.0 : 0.0;
+    // d log p / d mu = z / sigma;  d log p / d log sigma = z^2 - 1.
+    c.dmu.col(j) = (g_log_prob * z * inv_std).matrix();
+    c.log_std_grad += (g_log_prob * (z.square() - 1.0f)).matrix();
+
+    // Clipped value loss: max((V - R)^2, (V_old + clip(V - V_old) - R)^2).
+    const float value = v(0, j);
+    const float ret = c.returns[j];
+    const float diff = value - c.value_old[j];
+    const float clipped = c.value_old[j] + std::clamp(diff, -clip, clip);
+    const float l1 = (value - ret) * (value - ret);
+    const float l2 = (clipped - ret) * (clipped - ret);
+    float g_value;
+    if (!cfg_.use_clipped_value_loss || l1 >= l2) {
+      l.value += l1;
+      g_value = 2.0f * (value - ret);
+    } else {
+      l.value += l2;
+      g_value = std::abs(diff) < clip ? 2.0f * (clipped - ret) : 0.0f;
+    }
+    c.dv(0, j) = cfg_.value_loss_coef * g_value * scale;
+
+    l.kl += gaussian_kl(c.mu_old.col(j), b.log_std, mu.col(j), log_std);
+  }
+
+  c.grad.setZero(model_.params().size());
+  model_.actor_backward(p, c.ws, c.dmu, c.grad.data());
+  model_.critic_backward(p, c.ws, c.dv, c.grad.data());
+  c.grad.segment(model_.log_std_offset(), a_dim) += c.log_std_grad;
+}
+
+PpoLosses Ppo::minibatch_gradient(const RolloutBuffer& b, const Eigen::Index* indices, Eigen::Index count,
+                                  Eigen::VectorXf& grad) {
+  const Eigen::Index cs = cfg_.chunk_size;
+  const Eigen::Index num_chunks = (count + cs - 1) / cs;
+  if (static_cast<Eigen::Index>(chunks_.size()) < num_chunks) chunks_.resize(static_cast<size_t>(num_chunks));
+  const double inv_batch = 1.0 / static_cast<double>(count);
+  tbb::parallel_for(
+      tbb::blocked_range<Eigen::Index>(0, num_chunks, 1),
+      [&](const tbb::blocked_range<Eigen::Index>& r) {
+        for (Eigen::Index k = r.begin(); k < r.end(); ++k) {
+          const Eigen::Index begin = k * cs;
+          run_chunk(chunks_[static_cast<size_t>(k)], b, indices + begin, std::min(cs, count - begin), inv_batch);
+        }
+      },
+      tbb::simple_partitioner());
+
+  // Fixed-order reduction.
+  grad.setZero(model_.params().size());
+  PpoLosses sum;
+  for (Eigen::Index k = 0; k < num_chunks; ++k) {
+    const Chunk& c = chunks_[static_cast<size_t>(k)];
+    grad += c.grad;
+    sum.surrogate += c.partial.surrogate;
+    sum.value += c.partial.value;
+    sum.kl += c.partial.kl;
+    sum.clip_fraction += c.partial.clip_fraction;
+  }
+  PpoLosses mean;
+  mean.surrogate = sum.surrogate * inv_batch;
+  mean.value = sum.value * inv_batch;
+  mean.kl = sum.kl * inv_batch;
+  mean.clip_fraction = sum.clip_fraction * inv_batch;
+  const Eigen::VectorXf log_std = model_.log_std(model_.params().data());
+  mean.entropy = gaussian_entropy(log_std);
+  // The entropy bonus -c_e * H has gradient -c_e with respect to every log sigma.
+  grad.segment(model_.log_std_offset(), log_std.size()).array() -= cfg_.entropy_coef;
+  mean.total = mean.surrogate + cfg_.value_loss_coef * mean.value - cfg_.entropy_coef * mean.entropy;
+  return mean;
+}
+
+UpdateStats Ppo::update(const RolloutBuffer& b) {
+  const Eigen::Index n = b.size();
+  // One permutation per update, shared by its epochs (as rsl_rl does).
+  permutation_.resize(static_cast<size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) permutation_[static_cast<size_t>(i)] = i;
+  Rng rng = Rng::stream(seed_, StreamFamily::kMinibatch, updates_);
+  for (Eigen::Index i = n - 1; i > 0; --i) {
+    const auto j = static_cast<Eigen::Index>(rng.below(static_cast<uint32_t>(i + 1)));
+    std::swap(permutation_[static_cast<size_t>(i)], permutation_[static_cast<size_t>(j)]);
+  }
+  const Eigen::Index mb = n / cfg_.num_mini_batches;
+
+  UpdateStats stats;
+  int steps = 0;
+  for (int epoch = 0; epoch < cfg_.num_learning_epochs; ++epoch) {
+    for (int k = 0; k < cfg_.num_mini_batches; ++k) {
+      const PpoLosses l = minibatch_gradient(b, permutation_.data() + k * mb, mb, grad_);
+      if (cfg_.adaptive_lr) lr_ = adapt_learning_rate(lr_, l.kl, cfg_);
+      // As rsl_rl: the actor's and the critic's gradients are clipped separately, so a large
+      // value gradient does not shrink the policy step.
+      const Eigen::Index split = model_.critic_offset();
+      auto actor_grad = grad_.head(split);
+      auto critic_grad = grad_.tail(grad_.size() - split);
+      stats.grad_norm += clip_grad_norm(actor_grad, cfg_.max_grad_norm);
+      clip_grad_norm(critic_grad, cfg_.max_grad_norm);
+      adam_.step(model_.params().values(), grad_, lr_);
+      stats.mean.surrogate += l.surrogate;
+      stats.mean.value += l.value;
+      stats.mean.entropy += l.entropy;
+      stats.mean.kl += l.kl;
+      stats.mean.clip_fraction += l.clip_fraction;
+      stats.mean.total += l.total;
+      ++steps;
+    }
+  }
+  const double inv = 1.0 / std::max(1, steps);
+  stats.mean.surrogate *= inv;
+  stats.mean.value *= inv;
+  stats.mean.entropy *= inv;
+  stats.mean.kl *= inv;
+  stats.mean.clip_fraction *= inv;
+  stats.mean.total *= inv;
+  stats.grad_norm *= inv;
+  stats.learning_rate = lr_;
+  ++updates_;
+  return stats;
+}
+
+}  // namespace ogmp::rl

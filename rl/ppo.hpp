@@ -1,0 +1,90 @@
+#pragma once
+// Proximal Policy Optimisation (Schulman et al. 2017) as rsl_rl's PPO computes it:
+// clipped surrogate, clipped value loss, entropy bonus, gradient-norm clip (by the global norm
+// of the actor's and of the critic's gradients, separately, as rsl_rl does), Adam, and
+// the adaptive-KL learning rate applied per minibatch.
+//
+// Threads: a minibatch is cut into fixed-size chunks (cfg.chunk_size samples); oneTBB runs
+// the chunks' forward/backward in parallel, each into its own gradient buffer, and the
+// buffers are summed in chunk order. The chunking depends only on the batch, never on the
+// thread count, so results are bitwise identical on 1 or K threads.
+#include <vector>
+
+#include "rl/actor_critic.hpp"
+#include "rl/adam.hpp"
+#include "rl/rollout_buffer.hpp"
+
+namespace ogmp::rl {
+
+struct PpoConfig {
+  float clip_param = 0.2f;
+  float gamma = 0.99f;
+  float lam = 0.95f;
+  float value_loss_coef = 1.0f;
+  float entropy_coef = 0.0f;
+  float learning_rate = 1e-3f;
+  bool adaptive_lr = true;  // rsl_rl schedule "adaptive"
+  float desired_kl = 0.01f;
+  float min_lr = 1e-5f;
+  float max_lr = 1e-2f;
+  float max_grad_norm = 1.0f;
+  bool use_clipped_value_loss = true;
+  int num_learning_epochs = 5;
+  int num_mini_batches = 4;
+  int chunk_size = 512;
+};
+
+struct PpoLosses {
+  double surrogate = 0, value = 0, entropy = 0, kl = 0, clip_fraction = 0;
+  double total = 0;  // surrogate + c_v value - c_e entropy
+};
+
+struct UpdateStats {
+  PpoLosses mean;  // averaged over all minibatch steps of the update
+  double grad_norm = 0;  // actor gradient norm before clipping, averaged
+  float learning_rate = 0;
+};
+
+class Ppo {
+ public:
+  Ppo(ActorCritic& model, const PpoConfig& cfg, uint64_t seed);
+
+  // Runs the epochs x minibatches update on a collected rollout (advantages computed).
+  UpdateStats update(const RolloutBuffer& buffer);
+
+  // Loss and its gradient (into grad, size P) on the samples `indices[0..count)`.
+  PpoLosses minibatch_gradient(const RolloutBuffer& buffer, const Eigen::Index* indices,
+                               Eigen::Index count, Eigen::VectorXf& grad);
+
+  // rsl_rl's rule: KL > 2 target -> lr / 1.5 (floor min_lr); 0 < KL < target / 2 -> lr * 1.5 (cap max_lr).
+  static float adapt_learning_rate(float lr, double kl, const PpoConfig& cfg);
+
+  float learning_rate() const { return lr_; }
+  void set_learning_rate(float lr) { lr_ = lr; }
+  Adam& optimizer() { return adam_; }
+  uint64_t& updates_done() { return updates_; }
+  const PpoConfig& config() const { return cfg_; }
+
+ private:
+  struct Chunk {
+    ActorCritic::Workspace ws;
+    Eigen::VectorXf grad, log_std_grad;
+    Eigen::MatrixXf obs, actions, mu_old, dmu, dv;
+    Eigen::VectorXf log_prob_old, value_old, returns, advantages;
+    PpoLosses partial;
+  };
+  void run_chunk(Chunk& c, const RolloutBuffer& b, const Eigen::Index* indices, Eigen::Index count,
+                 double inv_batch);
+
+  ActorCritic& model_;
+  PpoConfig cfg_;
+  uint64_t seed_;
+  float lr_;
+  Adam adam_;
+  uint64_t updates_ = 0;
+  std::vector<Chunk> chunks_;
+  std::vector<Eigen::Index> permutation_;
+  Eigen::VectorXf grad_;
+};
+
+}  // namespace ogmp::rl

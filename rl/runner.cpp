@@ -1,0 +1,263 @@
+#include "rl/runner.hpp"
+
+#include <sstream>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "common/error.hpp"
+#include "rl/checkpoint.hpp"
+#include "rl/gae.hpp"
+#include "rl/gaussian.hpp"
+#include "rl/policy.hpp"
+
+namespace ogmp::rl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+Runner::Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& ppo, const RunnerConfig& cfg)
+    : env_(env),
+      cfg_(cfg),
+      model_(model_spec, cfg.seed),
+      ppo_(model_, ppo, cfg.seed),
+      normalizer_(model_spec.obs_dim),
+      buffer_(cfg.steps_per_env, env.spec().num_envs, model_spec.obs_dim, model_spec.action_dim) {
+  const EnvSpec& s = env.spec();
+  if (s.obs_dim != model_spec.obs_dim || s.action_dim != model_spec.action_dim) {
+    throw Error("policy dimensions do not match the task's observation/action sizes");
+  }
+  if (static_cast<long long>(cfg.steps_per_env) * s.num_envs < ppo.num_mini_batches) {
+    throw Error("rollout (steps_per_env x num_envs) is smaller than the number of minibatches");
+  }
+  for (int e = 0; e < s.num_envs; ++e) action_rng_.push_back(Rng::stream(cfg.seed, StreamFamily::kActionNoise, static_cast<uint64_t>(e)));
+  const int chunks = (s.num_envs + cfg.inference_chunk - 1) / cfg.inference_chunk;
+  workspaces_.resize(static_cast<size_t>(chunks));
+  actions_.resize(s.action_dim, s.num_envs);
+  running_return_ = Eigen::VectorXd::Zero(s.num_envs);
+  running_length_ = Eigen::VectorXi::Zero(s.num_envs);
+  term_sums_.assign(s.reward_terms.size(), 0.0);
+  env_.reset(cfg.seed);
+}
+
+void Runner::act(const Eigen::MatrixXf& obs_norm, int t) {
+  const int n = env_.spec().num_envs;
+  const int chunk = cfg_.inference_chunk;
+  const float* p = model_.params().data();
+  const Eigen::VectorXf log_std = model_.log_std(p);
+  const Eigen::ArrayXf std = log_std.array().exp();
+  const float log_norm = -log_std.sum() - static_cast<float>(log_std.size()) * kHalfLog2Pi;
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, static_cast<int>(workspaces_.size()), 1),
+      [&](const tbb::blocked_range<int>& r) {
+        for (int k = r.begin(); k < r.end(); ++k) {
+          const int begin = k * chunk;
+          const int count = std::min(chunk, n - begin);
+          ActorCritic::Workspace& ws = workspaces_[static_cast<size_t>(k)];
+          const auto obs = obs_norm.middleCols(begin, count);
+          const Eigen::MatrixXf& mu = model_.actor_forward(p, obs, ws);
+          const Eigen::MatrixXf& v = model_.critic_forward(p, obs, ws);
+          for (int j = 0; j < count; ++j) {
+            const int e = begin + j;
+            const Eigen::Index i = buffer_.index(t, e);
+            Rng& rng = action_rng_[static_cast<size_t>(e)];
+            float sq = 0.0f;
+            for (Eigen::Index a = 0; a < mu.rows(); ++a) {
+              const float z = rng.normal();
+              actions_(a, e) = mu(a, j) + std[a] * z;
+              sq += z * z;
+            }
+            buffer_.obs.col(i) = obs.col(j);
+            buffer_.actions.col(i) = actions_.col(e);
+            buffer_.mu.col(i) = mu.col(j);
+            buffer_.log_prob[i] = -0.5f * sq + log_norm;
+            buffer_.values[i] = v(0, j);
+          }
+        }
+      },
+      tbb::simple_partitioner());
+}
+
+void Runner::collect() {
+  const EnvSpec& s = env_.spec();
+  const int n = s.num_envs;
+  const float gamma = ppo_.config().gamma;
+  buffer_.log_std = model_.log_std(model_.params().data());
+  std::fill(term_sums_.begin(), term_sums_.end(), 0.0);
+  episodes_this_iteration_ = 0;
+  for (int t = 0; t < cfg_.steps_per_env; ++t) {
+    auto t0 = Clock::now();
+    const Eigen::MatrixXf& obs = env_.batch().obs;
+    if (cfg_.empirical_normalization) normalizer_.update(obs);
+    normalizer_.normalize(obs, obs_norm_);
+    act(obs_norm_, t);
+    seconds_inference_ += seconds_since(t0);
+
+    t0 = Clock::now();
+    env_.step(actions_);
+    seconds_env_ += seconds_since(t0);
+
+    const StepBatch& b = env_.batch();
+    for (int e = 0; e < n; ++e) {
+      const Eigen::Index i = buffer_.index(t, e);
+      float r = b.reward[e];
+      // Time-out bootstrapping (rsl_rl): a truncated episode still had value left.
+      if (b.truncated[e]) r += gamma * buffer_.values[i];
+      buffer_.rewards[i] = r;
+      buffer_.dones[i] = (b.terminated[e] || b.truncated[e]) ? 1 : 0;
+      running_return_[e] += b.reward[e];
+      running_length_[e] += 1;
+      if (buffer_.dones[i]) {
+        window_return_.push_back(running_return_[e]);
+        window_length_.push_back(running_length_[e]);
+        std::vector<double> m(static_cast<size_t>(b.episode_metrics.rows()));
+        for (size_t k = 0; k < m.size(); ++k) m[k] = b.episode_metrics(static_cast<Eigen::Index>(k), e);
+        window_metrics_.push_back(std::move(m));
+        if (static_cast<int>(window_return_.size()) > cfg_.episode_window) {
+          window_return_.pop_front();
+          window_length_.pop_front();
+          window_metrics_.pop_front();
+        }
+        running_return_[e] = 0;
+        running_length_[e] = 0;
+        ++episodes_this_iteration_;
+      }
+    }
+    for (size_t k = 0; k < term_sums_.size(); ++k) {
+      term_sums_[k] += b.reward_terms.row(static_cast<Eigen::Index>(k)).cast<double>().sum();
+    }
+  }
+  // Values of the states after the last step, for bootstrapping.
+  auto t0 = Clock::now();
+  const Eigen::MatrixXf& obs = env_.batch().obs;
+  normalizer_.normalize(obs, obs_norm_);
+  const float* p = model_.params().data();
+  const int chunk = cfg_.inference_chunk;
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, static_cast<int>(workspaces_.size()), 1),
+      [&](const tbb::blocked_range<int>& r) {
+        for (int k = r.begin(); k < r.end(); ++k) {
+          const int begin = k * chunk;
+          const int count = std::min(chunk, n - begin);
+          const Eigen::MatrixXf& v = model_.critic_forward(p, obs_norm_.middleCols(begin, count), workspaces_[static_cast<size_t>(k)]);
+          buffer_.last_values.segment(begin, count) = v.row(0).transpose();
+        }
+      },
+      tbb::simple_partitioner());
+  seconds_inference_ += seconds_since(t0);
+  env_steps_ += static_cast<long long>(n) * cfg_.steps_per_env;
+}
+
+IterationLog Runner::iterate() {
+  const auto t_start = Clock::now();
+  seconds_env_ = seconds_inference_ = 0;
+  collect();
+  auto t0 = Clock::now();
+  compute_advantages(buffer_, ppo_.config().gamma, ppo_.config().lam);
+  normalize_advantages(buffer_);
+  IterationLog log;
+  log.update = ppo_.update(buffer_);
+  log.seconds_learner = seconds_since(t0);
+  ++iteration_;
+
+  const EnvSpec& s = env_.spec();
+  log.iteration = iteration_;
+  log.env_steps = env_steps_;
+  log.seconds_env = seconds_env_;
+  log.seconds_inference = seconds_inference_;
+  log.seconds_total = seconds_since(t_start);
+  log.steps_per_s = static_cast<double>(s.num_envs) * cfg_.steps_per_env / std::max(1e-9, log.seconds_total);
+  log.episodes_finished = episodes_this_iteration_;
+  const double w = static_cast<double>(window_return_.size());
+  log.episode_metrics.assign(s.episode_metrics.size(), 0.0);
+  for (size_t i = 0; i < window_return_.size(); ++i) {
+    log.mean_return += window_return_[i] / w;
+    log.mean_length += window_length_[i] / w;
+    for (size_t k = 0; k < log.episode_metrics.size(); ++k) log.episode_metrics[k] += window_metrics_[i][k] / w;
+  }
+  const double samples = static_cast<double>(s.num_envs) * cfg_.steps_per_env;
+  for (double v : term_sums_) log.reward_terms.push_back(v / samples);
+  return log;
+}
+
+void Runner::save(const std::filesystem::path& file, const std::string& config_toml) {
+  Checkpoint ck;
+  write_policy_sections(ck, model_, normalizer_);
+  ck.put("config", config_toml);
+  // Optimiser and schedule.
+  Ppo& ppo = ppo_;
+  ck.put_array("adam.m", ppo.optimizer().first_moment());
+  ck.put_array("adam.v", ppo.optimizer().second_moment());
+  Eigen::Matrix<long long, 3, 1> counters(ppo.optimizer().steps(), static_cast<long long>(ppo.updates_done()), iteration_);
+  ck.put_array("counters", counters);
+  Eigen::Matrix<long long, 1, 1> steps(env_steps_);
+  ck.put_array("env_steps", steps);
+  Eigen::Matrix<float, 1, 1> lr(ppo_.learning_rate());
+  ck.put_array("learning_rate", lr);
+  // Random streams and episode bookkeeping.
+  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * action_rng_.size());
+  for (size_t e = 0; e < action_rng_.size(); ++e) {
+    rng[static_cast<Eigen::Index>(2 * e)] = action_rng_[e].state();
+    rng[static_cast<Eigen::Index>(2 * e + 1)] = action_rng_[e].increment();
+  }
+  ck.put_array("action_rng", rng);
+  ck.put_array("running_return", running_return_);
+  ck.put_array("running_length", running_length_);
+  std::ostringstream win;
+  win.precision(17);
+  for (size_t i = 0; i < window_return_.size(); ++i) {
+    win << window_return_[i] << ' ' << window_length_[i];
+    for (double v : window_metrics_[i]) win << ' ' << v;
+    win << '\n';
+  }
+  ck.put("episode_window", win.str());
+  ck.put("env_state", env_.save_state());
+  ck.write(file);
+}
+
+void Runner::load(const std::filesystem::path& file) {
+  const Checkpoint ck = Checkpoint::read(file);
+  read_policy_sections(ck, model_, normalizer_);
+  ck.get_array("adam.m", ppo_.optimizer().first_moment());
+  ck.get_array("adam.v", ppo_.optimizer().second_moment());
+  Eigen::Matrix<long long, 3, 1> counters;
+  ck.get_array("counters", counters);
+  ppo_.optimizer().steps() = counters[0];
+  ppo_.updates_done() = static_cast<uint64_t>(counters[1]);
+  iteration_ = static_cast<int>(counters[2]);
+  Eigen::Matrix<long long, 1, 1> steps;
+  ck.get_array("env_steps", steps);
+  env_steps_ = steps[0];
+  Eigen::Matrix<float, 1, 1> lr;
+  ck.get_array("learning_rate", lr);
+  ppo_.set_learning_rate(lr[0]);
+  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * action_rng_.size());
+  ck.get_array("action_rng", rng);
+  for (size_t e = 0; e < action_rng_.size(); ++e) {
+    action_rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)], rng[static_cast<Eigen::Index>(2 * e + 1)]);
+  }
+  ck.get_array("running_return", running_return_);
+  ck.get_array("running_length", running_length_);
+  window_return_.clear();
+  window_length_.clear();
+  window_metrics_.clear();
+  std::istringstream win(ck.get("episode_window"));
+  std::string line;
+  const size_t metrics = env_.spec().episode_metrics.size();
+  while (std::getline(win, line)) {
+    std::istringstream ls(line);
+    double ret = 0, len = 0;
+    ls >> ret >> len;
+    std::vector<double> m(metrics);
+    for (double& v : m) ls >> v;
+    window_return_.push_back(ret);
+    window_length_.push_back(len);
+    window_metrics_.push_back(std::move(m));
+  }
+  env_.load_state(ck.get("env_state"));
+}
+
+}  // namespace ogmp::rl

@@ -1,0 +1,81 @@
+#pragma once
+// The on-policy training loop: collect T steps from every env, compute advantages, run PPO.
+// Owns the model, optimiser, observation normaliser, rollout buffer and action-noise streams,
+// and saves/loads all of them (plus the env's state) so a resumed run continues bit-exactly.
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/rng.hpp"
+#include "rl/actor_critic.hpp"
+#include "rl/normalizer.hpp"
+#include "rl/ppo.hpp"
+#include "rl/rollout_buffer.hpp"
+#include "rl/vec_env.hpp"
+
+namespace ogmp::rl {
+
+struct RunnerConfig {
+  int steps_per_env = 24;
+  uint64_t seed = 1;
+  bool empirical_normalization = true;
+  int inference_chunk = 256;  // envs per thread task during rollouts (fixed for determinism)
+  int episode_window = 200;   // finished episodes averaged in the logs (rsl_rl keeps 100)
+};
+
+struct IterationLog {
+  int iteration = 0;  // 1-based count of finished iterations
+  long long env_steps = 0;
+  double steps_per_s = 0;
+  double mean_return = 0, mean_length = 0;  // over the episode window
+  int episodes_finished = 0;                // during this iteration
+  std::vector<double> episode_metrics;      // window means, spec().episode_metrics order
+  std::vector<double> reward_terms;         // per-step means this iteration, spec().reward_terms order
+  UpdateStats update;
+  double seconds_env = 0, seconds_inference = 0, seconds_learner = 0, seconds_total = 0;
+};
+
+class Runner {
+ public:
+  Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& ppo, const RunnerConfig& cfg);
+
+  // One iteration: rollout, GAE, PPO update.
+  IterationLog iterate();
+
+  int iteration() const { return iteration_; }
+  long long env_steps() const { return env_steps_; }
+  ActorCritic& model() { return model_; }
+  const Normalizer& normalizer() const { return normalizer_; }
+  Ppo& ppo() { return ppo_; }
+
+  // Everything needed for exact resume; `config_toml` is stored for reference.
+  void save(const std::filesystem::path& file, const std::string& config_toml);
+  void load(const std::filesystem::path& file);
+
+ private:
+  void collect();
+  void act(const Eigen::MatrixXf& obs_norm, int t);
+
+  VecEnv& env_;
+  RunnerConfig cfg_;
+  ActorCritic model_;
+  Ppo ppo_;
+  Normalizer normalizer_;
+  RolloutBuffer buffer_;
+  std::vector<Rng> action_rng_;
+  Eigen::MatrixXf obs_norm_, actions_;
+  std::vector<ActorCritic::Workspace> workspaces_;
+  Eigen::VectorXd running_return_;
+  Eigen::VectorXi running_length_;
+  std::deque<double> window_return_, window_length_;
+  std::deque<std::vector<double>> window_metrics_;
+  std::vector<double> term_sums_;
+  int episodes_this_iteration_ = 0;
+  int iteration_ = 0;
+  long long env_steps_ = 0;
+  double seconds_env_ = 0, seconds_inference_ = 0;
+};
+
+}  // namespace ogmp::rl

@@ -1,0 +1,57 @@
+#pragma once
+// The learner's only view of a task: a batch of N environments stepped together.
+//
+// Layout: one column per env (obs is O x N), so env e's slot is one contiguous column that
+// the thread which stepped env e writes; no gathers, no locks. Done envs reset themselves at
+// the end of step() ("same-step" auto-reset): obs then holds the new episode's first
+// observation and episode_metrics the finished episode's figures.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace ogmp::rl {
+
+using Mask = Eigen::Array<uint8_t, Eigen::Dynamic, 1>;
+
+struct EnvSpec {
+  int num_envs = 0;
+  int obs_dim = 0;
+  int action_dim = 0;
+  int max_episode_steps = 0;
+  float control_dt = 0.0f;                   // seconds per env step
+  std::vector<std::string> reward_terms;     // rows of StepBatch::reward_terms
+  std::vector<std::string> episode_metrics;  // rows of StepBatch::episode_metrics
+  std::vector<std::string> mode_names;       // oracle modes (empty if none)
+};
+
+struct StepBatch {
+  Eigen::MatrixXf obs;              // observation after the step (O x N)
+  Eigen::VectorXf reward;           // total reward of the step (N), = column sums of reward_terms
+  Eigen::MatrixXf reward_terms;     // each named term, already weighted (K x N)
+  Mask terminated;                  // episode ended by failure or bound (N)
+  Mask truncated;                   // episode ended by the time limit (N)
+  Eigen::ArrayXi mode_from;         // oracle mode during the step (N)
+  Eigen::ArrayXi mode_to;           // oracle mode after the step's transition (N)
+  Eigen::MatrixXf episode_metrics;  // finished episode's metrics where done (E x N)
+};
+
+class VecEnv {
+ public:
+  virtual ~VecEnv() = default;
+  virtual const EnvSpec& spec() const = 0;
+  // Starts every env afresh with the random streams of `seed`; fills batch().obs.
+  virtual void reset(uint64_t seed) = 0;
+  // Advances every env by one control step with actions (A x N).
+  virtual void step(const Eigen::MatrixXf& actions) = 0;
+  virtual const StepBatch& batch() const = 0;
+  // Evaluation mode: reference (rho) terminations off, no random initial episode length.
+  virtual void set_evaluation(bool on) = 0;
+  // Everything needed to continue bit-exactly after a resume (random streams, episode state).
+  virtual std::string save_state() const = 0;
+  virtual void load_state(std::string_view bytes) = 0;
+};
+
+}  // namespace ogmp::rl

@@ -1,0 +1,273 @@
+#include "tasks/reach_avoid/reach_avoid_env.hpp"
+
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "common/bytes.hpp"
+#include "common/error.hpp"
+
+namespace ogmp::tasks {
+namespace {
+
+constexpr int kChunk = 256;
+
+template <typename F>
+void for_each_env(int n, F&& f) {
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, n, kChunk),
+      [&](const tbb::blocked_range<int>& r) {
+        for (int e = r.begin(); e < r.end(); ++e) f(e);
+      },
+      tbb::simple_partitioner());
+}
+
+}  // namespace
+
+ReachAvoidSettings ReachAvoidSettings::from_config(const Config& c) {
+  ReachAvoidSettings s;
+  s.num_envs = static_cast<int>(c.integer("env.num_envs", 1, 1 << 20));
+  s.control_dt = static_cast<float>(c.real("env.control_dt", 1e-4, 10.0));
+  const double episode_s = c.real("env.episode_length_s", s.control_dt);
+  s.max_episode_steps = static_cast<int>(std::lround(episode_s / s.control_dt));
+  s.max_accel = static_cast<float>(c.real("env.max_accel", 1e-6));
+  const auto goal = c.reals("env.goal_distance");
+  const auto frac = c.reals("env.obstacle_fraction");
+  if (goal.size() != 2 || !(goal[0] > 0) || goal[1] < goal[0]) {
+    throw Error("config key 'env.goal_distance' (from " + c.origin("env.goal_distance") + ") must be [min, max] with 0 < min <= max");
+  }
+  if (frac.size() != 2 || frac[0] < 0 || frac[1] > 1 || frac[1] < frac[0]) {
+    throw Error("config key 'env.obstacle_fraction' (from " + c.origin("env.obstacle_fraction") + ") must be [min, max] within [0, 1]");
+  }
+  s.goal_distance_min = static_cast<float>(goal[0]);
+  s.goal_distance_max = static_cast<float>(goal[1]);
+  s.obstacle_fraction_min = static_cast<float>(frac[0]);
+  s.obstacle_fraction_max = static_cast<float>(frac[1]);
+  s.obstacle_lateral_std = static_cast<float>(c.real("env.obstacle_lateral_std", 0.0));
+  s.start_position_std = static_cast<float>(c.real("env.start_position_std", 0.0));
+  s.collision_radius = static_cast<float>(c.real("env.collision_radius", 0.0));
+  s.goal_radius = static_cast<float>(c.real("env.goal_radius", 1e-6));
+  s.random_initial_episode_length = c.boolean("env.random_initial_episode_length");
+
+  s.oracle.speed = static_cast<float>(c.real("oracle.speed", 1e-6));
+  s.oracle.avoid_distance = static_cast<float>(c.real("oracle.avoid_distance", 0.0));
+  s.oracle.goal_slow_radius = static_cast<float>(c.real("oracle.goal_slow_radius", 1e-6));
+  s.oracle.avoid_outward = static_cast<float>(c.real("oracle.avoid_outward", 0.0));
+  s.oracle.clearance = static_cast<float>(c.real("oracle.clearance", 0.0));
+  s.oracle.horizon_s = static_cast<float>(c.real("oracle.horizon_s", 1e-3));
+  s.oracle.horizon_steps = static_cast<int>(c.integer("oracle.horizon_steps", 1, 10000));
+  s.oracle.reach_rank = static_cast<int>(c.integer("oracle.reach_rank"));
+  s.oracle.avoid_rank = static_cast<int>(c.integer("oracle.avoid_rank"));
+
+  s.position_weight = static_cast<float>(c.real("reward.position_weight"));
+  s.position_scale = static_cast<float>(c.real("reward.position_scale", 0.0));
+  s.velocity_weight = static_cast<float>(c.real("reward.velocity_weight"));
+  s.velocity_scale = static_cast<float>(c.real("reward.velocity_scale", 0.0));
+  s.preference_weight = static_cast<float>(c.real("reward.preference_weight", 0.0));
+  s.termination_weight = static_cast<float>(c.real("reward.termination_weight", 0.0));
+
+  const auto rho = c.reals("termination.rho");
+  if (rho.size() != 2 || !(rho[0] > 0) || !(rho[1] > 0)) {
+    throw Error("config key 'termination.rho' (from " + c.origin("termination.rho") + ") must be two positive bounds [x, y]");
+  }
+  s.rho = Eigen::Vector2f(static_cast<float>(rho[0]), static_cast<float>(rho[1]));
+  return s;
+}
+
+ReachAvoidEnv::ReachAvoidEnv(const ReachAvoidSettings& s) : s_(s), oracle_(s.oracle, s.num_envs) {
+  const int n = s.num_envs;
+  spec_.num_envs = n;
+  spec_.obs_dim = kObsDim;
+  spec_.action_dim = kActionDim;
+  spec_.max_episode_steps = s.max_episode_steps;
+  spec_.control_dt = s.control_dt;
+  spec_.reward_terms = {"tracking_position", "tracking_velocity", "preference", "termination"};
+  spec_.episode_metrics = {"success", "collision", "goal_reached", "rho_terminated"};
+  spec_.mode_names = oracle_.automaton().graph().names();
+
+  batch_.obs = Eigen::MatrixXf::Zero(kObsDim, n);
+  batch_.reward = Eigen::VectorXf::Zero(n);
+  batch_.reward_terms = Eigen::MatrixXf::Zero(kNumTerms, n);
+  batch_.terminated = rl::Mask::Zero(n);
+  batch_.truncated = rl::Mask::Zero(n);
+  batch_.mode_from = Eigen::ArrayXi::Zero(n);
+  batch_.mode_to = Eigen::ArrayXi::Zero(n);
+  batch_.episode_metrics = Eigen::MatrixXf::Zero(kNumMetrics, n);
+  pos_ = vel_ = obstacle_ = goal_ = Eigen::MatrixXf::Zero(2, n);
+  episode_step_ = Eigen::ArrayXi::Zero(n);
+  reached_goal_ = rl::Mask::Zero(n);
+  done_ = rl::Mask::Zero(n);
+  rng_.resize(static_cast<size_t>(n));
+}
+
+void ReachAvoidEnv::sample_scene(int e) {
+  Rng& r = rng_[static_cast<size_t>(e)];
+  const Eigen::Vector2f start(s_.start_position_std * r.normal(), s_.start_position_std * r.normal());
+  const float angle = static_cast<float>(r.uniform(-M_PI, M_PI));
+  const float dist = static_cast<float>(r.uniform(s_.goal_distance_min, s_.goal_distance_max));
+  const Eigen::Vector2f dir(std::cos(angle), std::sin(angle));
+  const Eigen::Vector2f goal = start + dist * dir;
+  const float frac = static_cast<float>(r.uniform(s_.obstacle_fraction_min, s_.obstacle_fraction_max));
+  const Eigen::Vector2f lateral(-dir.y(), dir.x());
+  const Eigen::Vector2f obstacle = start + frac * dist * dir + s_.obstacle_lateral_std * r.normal() * lateral;
+  pos_.col(e) = start;
+  vel_.col(e).setZero();
+  obstacle_.col(e) = obstacle;
+  goal_.col(e) = goal;
+}
+
+void ReachAvoidEnv::begin_episodes(const rl::Mask& envs) {
+  for (int e = 0; e < spec_.num_envs; ++e) {
+    if (!envs[e]) continue;
+    sample_scene(e);
+    episode_step_[e] = 0;
+    reached_goal_[e] = 0;
+  }
+  oracle_.begin(envs, {pos_, obstacle_, goal_});
+}
+
+void ReachAvoidEnv::place(int e, const Eigen::Vector2f& start, const Eigen::Vector2f& obstacle,
+                          const Eigen::Vector2f& goal) {
+  pos_.col(e) = start;
+  vel_.col(e).setZero();
+  obstacle_.col(e) = obstacle;
+  goal_.col(e) = goal;
+  episode_step_[e] = 0;
+  reached_goal_[e] = 0;
+  rl::Mask one = rl::Mask::Zero(spec_.num_envs);
+  one[e] = 1;
+  oracle_.begin(one, {pos_, obstacle_, goal_});
+  write_observations();
+}
+
+void ReachAvoidEnv::reset(uint64_t seed) {
+  for (int e = 0; e < spec_.num_envs; ++e) {
+    rng_[static_cast<size_t>(e)] = Rng::stream(seed, StreamFamily::kEnvReset, static_cast<uint64_t>(e));
+  }
+  begin_episodes(rl::Mask::Ones(spec_.num_envs));
+  if (s_.random_initial_episode_length && !evaluation_) {
+    // Spread the first time-outs over the episode so rollouts are not synchronised.
+    for (int e = 0; e < spec_.num_envs; ++e) {
+      episode_step_[e] = static_cast<int>(rng_[static_cast<size_t>(e)].below(static_cast<uint32_t>(s_.max_episode_steps)));
+    }
+  }
+  batch_.reward.setZero();
+  batch_.reward_terms.setZero();
+  batch_.terminated.setZero();
+  batch_.truncated.setZero();
+  batch_.mode_from = oracle_.automaton().mode();
+  batch_.mode_to = oracle_.automaton().mode();
+  write_observations();
+}
+
+void ReachAvoidEnv::step(const Eigen::MatrixXf& actions) {
+  const int n = spec_.num_envs;
+  if (actions.rows() != kActionDim || actions.cols() != n) {
+    throw Error("reach-avoid: actions must be " + std::to_string(kActionDim) + " x " + std::to_string(n));
+  }
+  if (!actions.allFinite()) {
+    for (int e = 0; e < n; ++e) {
+      if (!actions.col(e).allFinite()) {
+        throw Error("reach-avoid: env " + std::to_string(e) + " received a non-finite action; refusing to step");
+      }
+    }
+  }
+  const float dt = s_.control_dt;
+  // Exact double-integrator update under a constant, bounded acceleration.
+  for_each_env(n, [&](int e) {
+    const Eigen::Vector2f u = actions.col(e).cwiseMax(-1.0f).cwiseMin(1.0f) * s_.max_accel;
+    pos_.col(e) += vel_.col(e) * dt + 0.5f * u * dt * dt;
+    vel_.col(e) += u * dt;
+  });
+
+  oracle_.advance_phase();
+  const Eigen::MatrixXf& ref = oracle_.current_reference();
+  oracle_.automaton().preference(preference_);
+  for_each_env(n, [&](int e) {
+    const float pos_err = (pos_.col(e) - ref.col(e).head<2>()).norm();
+    const float vel_err = (vel_.col(e) - ref.col(e).tail<2>()).norm();
+    auto terms = batch_.reward_terms.col(e);
+    terms[kPosition] = s_.position_weight * std::exp(-s_.position_scale * pos_err);
+    terms[kVelocity] = s_.velocity_weight * std::exp(-s_.velocity_scale * vel_err);
+    terms[kPreference] = s_.preference_weight * preference_[e];
+
+    const bool collided = (pos_.col(e) - obstacle_.col(e)).norm() < s_.collision_radius;
+    const bool outside =
+        ((pos_.col(e) - ref.col(e).head<2>()).cwiseAbs().array() > s_.rho.array()).any() && !evaluation_;
+    if ((pos_.col(e) - goal_.col(e)).norm() < s_.goal_radius) reached_goal_[e] = 1;
+    episode_step_[e] += 1;
+    const bool terminated = collided || outside;
+    terms[kTermination] = terminated ? -s_.termination_weight : 0.0f;
+    batch_.reward[e] = terms.sum();
+    const bool truncated = !terminated && episode_step_[e] >= s_.max_episode_steps;
+    batch_.terminated[e] = terminated ? 1 : 0;
+    batch_.truncated[e] = truncated ? 1 : 0;
+    done_[e] = (terminated || truncated) ? 1 : 0;
+    if (done_[e]) {
+      auto m = batch_.episode_metrics.col(e);
+      m[kSuccess] = (reached_goal_[e] && !collided) ? 1.0f : 0.0f;
+      m[kCollision] = collided ? 1.0f : 0.0f;
+      m[kGoalReached] = reached_goal_[e] ? 1.0f : 0.0f;
+      m[kBoundViolation] = outside ? 1.0f : 0.0f;
+    }
+  });
+
+  batch_.mode_from = oracle_.automaton().mode();
+  oracle_.update({pos_, obstacle_, goal_});
+  batch_.mode_to = oracle_.automaton().mode();
+  if (done_.any()) begin_episodes(done_);
+  write_observations();
+}
+
+void ReachAvoidEnv::write_observations() {
+  const int h = s_.oracle.horizon_steps;
+  const Eigen::ArrayXi& phase = oracle_.automaton().phase();
+  for_each_env(spec_.num_envs, [&](int e) {
+    auto o = batch_.obs.col(e);
+    o.segment<2>(0) = pos_.col(e);
+    o.segment<2>(2) = vel_.col(e);
+    o.segment<2>(4) = obstacle_.col(e) - pos_.col(e);
+    o.segment<2>(6) = goal_.col(e) - pos_.col(e);
+    const float angle = 2.0f * static_cast<float>(M_PI) * static_cast<float>(phase[e]) / static_cast<float>(h);
+    o[8] = std::sin(angle);
+    o[9] = std::cos(angle);
+  });
+}
+
+std::string ReachAvoidEnv::save_state() const {
+  ByteWriter w;
+  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
+  for (size_t e = 0; e < rng_.size(); ++e) {
+    rng[static_cast<Eigen::Index>(2 * e)] = rng_[e].state();
+    rng[static_cast<Eigen::Index>(2 * e + 1)] = rng_[e].increment();
+  }
+  const auto& a = oracle_.automaton();
+  w.array(rng).array(pos_).array(vel_).array(obstacle_).array(goal_).array(episode_step_).array(reached_goal_);
+  w.array(a.mode()).array(a.phase()).array(a.max_rank()).array(batch_.obs);
+  // The reference windows, env by env.
+  for (int e = 0; e < spec_.num_envs; ++e) w.array(oracle_.window().window(e));
+  w.value(static_cast<uint8_t>(evaluation_));
+  return std::move(w).str();
+}
+
+void ReachAvoidEnv::load_state(std::string_view bytes) {
+  ByteReader r(bytes, "reach-avoid env state");
+  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
+  auto& a = oracle_.automaton();
+  r.array(rng).array(pos_).array(vel_).array(obstacle_).array(goal_).array(episode_step_).array(reached_goal_);
+  r.array(a.mutable_mode()).array(a.mutable_phase()).array(a.mutable_max_rank()).array(batch_.obs);
+  for (size_t e = 0; e < rng_.size(); ++e) rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)], rng[static_cast<Eigen::Index>(2 * e + 1)]);
+  const int samples = oracle_.window().samples();
+  for (int e = 0; e < spec_.num_envs; ++e) {
+    Eigen::MatrixXf win(oracle::ReachAvoidOracle::kRefDim, samples);
+    r.array(win);
+    for (int k = 0; k < samples; ++k) oracle_.mutable_window().at(e, k) = win.col(k);
+  }
+  uint8_t eval = 0;
+  r.value(eval);
+  evaluation_ = eval != 0;
+  if (!r.done()) throw Error("reach-avoid env state: unexpected trailing bytes");
+}
+
+}  // namespace ogmp::tasks

@@ -1,0 +1,33 @@
+#include "tasks/task_factory.hpp"
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "tasks/reach_avoid/reach_avoid_env.hpp"
+
+namespace ogmp::tasks {
+
+std::vector<std::string> known_tasks() { return {"reach-avoid"}; }
+
+std::filesystem::path task_defaults_path(const std::string& task) {
+  std::string list;
+  for (const auto& t : known_tasks()) {
+    if (t == task) return asset_dir() / "tasks" / (task + ".toml");
+    list += (list.empty() ? "" : ", ") + t;
+  }
+  throw Error("unknown task '" + task + "' (known tasks: " + list + ")");
+}
+
+Config load_task_config(const std::string& task) { return Config::from_file(task_defaults_path(task)); }
+
+std::unique_ptr<rl::VecEnv> make_env(const Config& config, int num_envs) {
+  const std::string task = config.string("task");
+  (void)task_defaults_path(task);  // validates the name
+  if (task == "reach-avoid") {
+    ReachAvoidSettings s = ReachAvoidSettings::from_config(config);
+    if (num_envs > 0) s.num_envs = num_envs;
+    return std::make_unique<ReachAvoidEnv>(s);
+  }
+  throw Error("task '" + task + "' has no environment builder");
+}
+
+}  // namespace ogmp::tasks

@@ -1,0 +1,21 @@
+#pragma once
+// Names -> tasks. Each task's defaults (and schema) are assets/tasks/<name>.toml.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/config.hpp"
+#include "rl/vec_env.hpp"
+
+namespace ogmp::tasks {
+
+std::vector<std::string> known_tasks();
+// assets/tasks/<task>.toml; throws naming the known tasks if `task` is not one of them.
+std::filesystem::path task_defaults_path(const std::string& task);
+// Loads a task's defaults.
+Config load_task_config(const std::string& task);
+// Builds the VecEnv the config describes; num_envs > 0 overrides env.num_envs (evaluation).
+std::unique_ptr<rl::VecEnv> make_env(const Config& config, int num_envs = 0);
+
+}  // namespace ogmp::tasks

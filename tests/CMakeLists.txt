@@ -1,0 +1,30 @@
+# Catch2 tests, one executable per source folder, every TEST_CASE registered with ctest.
+# Tags choose the ctest label: [slow] -> slow (left out of tools/test), [integration] ->
+# integration, anything else -> unit.
+add_library(ogmp_test_main STATIC test_main.cpp)
+target_link_libraries(ogmp_test_main PUBLIC Catch2::Catch2)
+
+function(ogmp_test target)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${target} ${T_SOURCES})
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_link_libraries(${target} PRIVATE ogmp_test_main ${T_LIBS})
+  target_compile_definitions(${target} PRIVATE
+    OGMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    OGMP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  catch_discover_tests(${target} TEST_SPEC "~[slow]~[integration]"
+    PROPERTIES LABELS unit)
+  catch_discover_tests(${target} TEST_SPEC "[integration]~[slow]" TEST_PREFIX "integration: "
+    PROPERTIES LABELS integration)
+  catch_discover_tests(${target} TEST_SPEC "[slow]" TEST_PREFIX "slow: "
+    PROPERTIES LABELS slow)
+endfunction()
+
+foreach(dir common oracle rl tasks engine tools)
+  if(dir STREQUAL "engine" AND NOT TARGET ogmp_engine)
+    continue()
+  endif()
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+ogmp_test(common_tests SOURCES config_test.cpp rng_test.cpp LIBS ogmp::common)

@@ -1,0 +1,75 @@
+#include "common/config.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "common/error.hpp"
+
+using ogmp::Config;
+using Catch::Matchers::Contains;
+
+namespace {
+Config defaults() {
+  return Config::from_string(R"(
+task = "reach-avoid"
+[env]
+num_envs = 64
+dt = 0.1
+hidden = [64, 64]
+evaluate = false
+)",
+                             "defaults.toml");
+}
+}  // namespace
+
+TEST_CASE("config reads typed values with origins", "[config]") {
+  Config c = defaults();
+  CHECK(c.integer("env.num_envs", 1) == 64);
+  CHECK(c.real("env.dt") == Approx(0.1));
+  CHECK(c.string("task") == "reach-avoid");
+  CHECK(c.integers("env.hidden") == std::vector<int64_t>{64, 64});
+  CHECK(c.origin("env.dt") == "defaults.toml");
+}
+
+TEST_CASE("config --set overrides with type checks", "[config]") {
+  Config c = defaults();
+  c.set("env.num_envs=128");
+  c.set("env.dt=1");  // an integer widens to a float
+  c.set("task=soccer-kick");
+  c.set("env.hidden=[32]");
+  CHECK(c.integer("env.num_envs") == 128);
+  CHECK(c.real("env.dt") == Approx(1.0));
+  CHECK(c.string("task") == "soccer-kick");
+  CHECK(c.integers("env.hidden") == std::vector<int64_t>{32});
+  CHECK(c.origin("env.num_envs") == "--set env.num_envs=128");
+  CHECK_THROWS_WITH(c.set("env.num_envs=1.5"), Contains("env.num_envs") && Contains("must be an integer"));
+  CHECK_THROWS_WITH(c.set("env.bogus=1"), Contains("unknown config key 'env.bogus'"));
+  CHECK_THROWS_WITH(c.set("novalue"), Contains("expected key=value"));
+  CHECK_THROWS_WITH(c.set("env.evaluate=maybe"), Contains("must be a boolean"));
+}
+
+TEST_CASE("config range errors name the key and its origin", "[config]") {
+  Config c = defaults();
+  c.set("env.num_envs=-4");
+  CHECK_THROWS_WITH(c.integer("env.num_envs", 1),
+                    Contains("env.num_envs") && Contains("--set env.num_envs=-4") && Contains("at least 1"));
+}
+
+TEST_CASE("config overlay rejects unknown keys and malformed TOML", "[config]") {
+  Config c = defaults();
+  CHECK_THROWS_WITH(c.overlay_string("[env]\nnum_env = 3\n", "user.toml"),
+                    Contains("user.toml") && Contains("unknown config key 'env.num_env'"));
+  CHECK_THROWS_WITH(c.overlay_string("[env\nnum_envs = 3\n", "bad.toml"),
+                    Contains("bad.toml:1") && Contains("malformed TOML"));
+  CHECK_THROWS_WITH(Config::from_file("/nonexistent/x.toml"), Contains("/nonexistent/x.toml"));
+  c.overlay_string("[env]\nnum_envs = 8\n", "user.toml");
+  CHECK(c.integer("env.num_envs") == 8);
+  CHECK(c.origin("env.num_envs") == "user.toml");
+}
+
+TEST_CASE("config round-trips through its TOML text", "[config]") {
+  Config c = defaults();
+  c.set("env.num_envs=7");
+  Config back = Config::from_string(c.to_toml(), "resolved.toml");
+  CHECK(back.integer("env.num_envs") == 7);
+  CHECK(back.integers("env.hidden") == std::vector<int64_t>{64, 64});
+}

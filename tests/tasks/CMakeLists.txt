@@ -1,0 +1,1 @@
+ogmp_test(tasks_tests SOURCES reach_avoid_env_test.cpp task_factory_test.cpp LIBS ogmp::tasks)

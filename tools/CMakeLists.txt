@@ -1,0 +1,19 @@
+# The `ogmp` executable: one file per verb, joined in main.cpp.
+add_executable(ogmp
+  main.cpp
+  train_command.cpp
+  eval_command.cpp
+  bench_command.cpp
+  learner_settings.cpp
+  run_config.cpp
+  metrics_log.cpp
+  eval_report.cpp
+)
+target_include_directories(ogmp PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(ogmp PRIVATE ogmp::tasks ogmp::rl ogmp::oracle ogmp::common
+  CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+if(TARGET ogmp_engine)
+  target_sources(ogmp PRIVATE inspect_command.cpp bench_engine_command.cpp)
+  target_link_libraries(ogmp PRIVATE ogmp::engine)
+  target_compile_definitions(ogmp PRIVATE OGMP_HAVE_ENGINE=1)
+endif()

@@ -1,0 +1,16 @@
+#pragma once
+// Each verb of the `ogmp` command registers itself on the CLI11 app from its own file.
+#include <CLI/CLI.hpp>
+
+namespace ogmp::tools {
+
+void add_train_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
+// `ogmp bench <what>`: returns the bench app so each benchmark file can add its sub-verb.
+CLI::App& add_bench_command(CLI::App& app);
+#ifdef OGMP_HAVE_ENGINE
+void add_inspect_command(CLI::App& app);
+void add_bench_engine_command(CLI::App& bench);
+#endif
+
+}  // namespace ogmp::tools

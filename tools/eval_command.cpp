@@ -1,0 +1,61 @@
+// `ogmp eval`: evaluate a run's policy (inference only, no oracle in the policy) and report it.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "rl/policy.hpp"
+#include "tools/commands.hpp"
+#include "tools/eval_report.hpp"
+#include "tools/run_config.hpp"
+
+namespace ogmp::tools {
+namespace {
+
+struct EvalFlags {
+  std::string run, checkpoint, json;
+  int episodes = 0;
+  long long seed = -1;
+  int threads = 0;
+};
+
+void eval(const EvalFlags& f) {
+  const Config config = load_run_config(f.run);
+  EvalRequest req;
+  req.episodes = f.episodes > 0 ? f.episodes : static_cast<int>(config.integer("eval.episodes", 1));
+  if (f.episodes < 0) throw Error("--episodes must be positive, got " + std::to_string(f.episodes));
+  req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed) : static_cast<uint64_t>(config.integer("eval.seed", 0));
+  const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+  const std::filesystem::path ckpt = f.checkpoint.empty() ? rl::latest_checkpoint(f.run) : std::filesystem::path(f.checkpoint);
+  rl::Policy policy(ckpt);
+  const std::string task = config.string("task");
+  const rl::EvalResult r = run_evaluation(config, policy, req);
+  print_eval_table(r, task, req.seed);
+  if (!f.json.empty()) {
+    nlohmann::json j = eval_json(r, task, req.seed);
+    j["checkpoint"] = ckpt.string();
+    write_file_atomic(f.json, j.dump(2) + "\n");
+    std::printf("\nWrote %s\n", f.json.c_str());
+  }
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  auto flags = std::make_shared<EvalFlags>();
+  CLI::App* cmd = app.add_subcommand("eval", "Evaluate a trained run's policy");
+  cmd->add_option("--run", flags->run, "Run directory written by `ogmp train`")->required();
+  cmd->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (default: the run's latest)");
+  cmd->add_option("--episodes", flags->episodes, "Episodes to evaluate (default: eval.episodes)");
+  cmd->add_option("--seed", flags->seed, "Evaluation seed (default: eval.seed)");
+  cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores");
+  cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
+  cmd->callback([flags] { eval(*flags); });
+}
+
+}  // namespace ogmp::tools

@@ -1,0 +1,65 @@
+#include "tools/eval_report.hpp"
+
+#include <cstdio>
+
+#include "tasks/task_factory.hpp"
+
+namespace ogmp::tools {
+
+rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request) {
+  auto env = tasks::make_env(config, request.episodes);
+  return rl::evaluate(*env, policy, request.seed);
+}
+
+nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint64_t seed) {
+  nlohmann::json j;
+  j["task"] = task;
+  j["seed"] = seed;
+  j["episodes"] = r.episodes.size();
+  j["mean_return"] = r.mean_return;
+  j["mean_length"] = r.mean_length;
+  nlohmann::json metrics = nlohmann::json::object();
+  for (size_t k = 0; k < r.metric_names.size(); ++k) {
+    metrics[r.metric_names[k]] = r.metric_means[k];
+    j[r.metric_names[k] + "_rate"] = r.metric_means[k];
+  }
+  j["metrics"] = metrics;
+  j["modes"] = r.modes;
+  const Eigen::MatrixXd p = r.transition_probabilities();
+  nlohmann::json probs = nlohmann::json::array(), counts = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < p.rows(); ++i) {
+    std::vector<double> prow, crow;
+    for (Eigen::Index k = 0; k < p.cols(); ++k) {
+      prow.push_back(p(i, k));
+      crow.push_back(r.transition_counts(i, k));
+    }
+    probs.push_back(prow);
+    counts.push_back(crow);
+  }
+  j["transition_matrix"] = probs;
+  j["transition_counts"] = counts;
+  return j;
+}
+
+void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t seed) {
+  std::printf("\nEvaluation: %s, %zu episodes, seed %llu (reference terminations off)\n", task.c_str(),
+              r.episodes.size(), static_cast<unsigned long long>(seed));
+  std::printf("  %-20s %10s\n", "metric", "value");
+  for (size_t k = 0; k < r.metric_names.size(); ++k) {
+    std::printf("  %-20s %9.1f%%\n", r.metric_names[k].c_str(), 100.0 * r.metric_means[k]);
+  }
+  std::printf("  %-20s %10.2f\n", "mean return", r.mean_return);
+  std::printf("  %-20s %10.1f\n", "mean length (steps)", r.mean_length);
+  if (r.modes.empty()) return;
+  const Eigen::MatrixXd p = r.transition_probabilities();
+  std::printf("\n  mode transitions (row: from, column: to; fraction of all %.0f steps)\n  %-12s", r.transition_counts.sum(), "");
+  for (const auto& m : r.modes) std::printf(" %12s", m.c_str());
+  std::printf("\n");
+  for (Eigen::Index i = 0; i < p.rows(); ++i) {
+    std::printf("  %-12s", r.modes[static_cast<size_t>(i)].c_str());
+    for (Eigen::Index k = 0; k < p.cols(); ++k) std::printf(" %12.4f", p(i, k));
+    std::printf("\n");
+  }
+}
+
+}  // namespace ogmp::tools

@@ -1,0 +1,26 @@
+#pragma once
+// Evaluates a policy on a task and reports it: a table on stdout and a JSON document.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "common/config.hpp"
+#include "rl/evaluation.hpp"
+
+namespace ogmp::tools {
+
+struct EvalRequest {
+  int episodes = 0;
+  uint64_t seed = 0;
+};
+
+// Runs the evaluation (envs = episodes, reference terminations off).
+rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request);
+// JSON keys: episodes, success_rate (and <metric>_rate for every 0/1 metric), mean_return,
+// mean_length, metrics, modes, transition_matrix (probabilities), transition_counts.
+nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint64_t seed);
+// The human-readable table and transition matrix.
+void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t seed);
+
+}  // namespace ogmp::tools

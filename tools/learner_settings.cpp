@@ -1,0 +1,54 @@
+#include "tools/learner_settings.hpp"
+
+namespace ogmp::tools {
+namespace {
+
+std::vector<int> to_int(const std::vector<int64_t>& v) { return {v.begin(), v.end()}; }
+
+}  // namespace
+
+rl::ActorCriticSpec policy_spec_from(const Config& c, int obs_dim, int action_dim) {
+  rl::ActorCriticSpec s;
+  s.obs_dim = obs_dim;
+  s.action_dim = action_dim;
+  s.actor_hidden = to_int(c.integers("policy.actor_hidden", 1));
+  s.critic_hidden = to_int(c.integers("policy.critic_hidden", 1));
+  s.init_noise_std = static_cast<float>(c.real("policy.init_noise_std", 1e-6));
+  return s;
+}
+
+rl::PpoConfig ppo_config_from(const Config& c) {
+  rl::PpoConfig p;
+  p.learning_rate = static_cast<float>(c.real("ppo.learning_rate", 1e-8, 1.0));
+  p.adaptive_lr = c.choice("ppo.schedule", {"adaptive", "fixed"}) == "adaptive";
+  p.desired_kl = static_cast<float>(c.real("ppo.desired_kl", 1e-8));
+  p.clip_param = static_cast<float>(c.real("ppo.clip_param", 1e-6, 1.0));
+  p.gamma = static_cast<float>(c.real("ppo.gamma", 0.0, 1.0));
+  p.lam = static_cast<float>(c.real("ppo.lam", 0.0, 1.0));
+  p.value_loss_coef = static_cast<float>(c.real("ppo.value_loss_coef", 0.0));
+  p.use_clipped_value_loss = c.boolean("ppo.use_clipped_value_loss");
+  p.entropy_coef = static_cast<float>(c.real("ppo.entropy_coef", 0.0));
+  p.max_grad_norm = static_cast<float>(c.real("ppo.max_grad_norm", 1e-8));
+  p.num_learning_epochs = static_cast<int>(c.integer("ppo.num_learning_epochs", 1, 1000));
+  p.num_mini_batches = static_cast<int>(c.integer("ppo.num_mini_batches", 1, 1 << 20));
+  p.chunk_size = static_cast<int>(c.integer("ppo.chunk_size", 1, 1 << 24));
+  return p;
+}
+
+rl::RunnerConfig runner_config_from(const Config& c) {
+  rl::RunnerConfig r;
+  r.steps_per_env = static_cast<int>(c.integer("train.steps_per_env", 1, 100000));
+  r.seed = static_cast<uint64_t>(c.integer("train.seed", 0));
+  r.empirical_normalization = c.boolean("train.empirical_normalization");
+  return r;
+}
+
+TrainSettings train_settings_from(const Config& c) {
+  TrainSettings t;
+  t.iterations = static_cast<int>(c.integer("train.iterations", 1, 100000000));
+  t.threads = static_cast<int>(c.integer("train.threads", 0, 4096));
+  t.checkpoint_every = static_cast<int>(c.integer("train.checkpoint_every", 1));
+  return t;
+}
+
+}  // namespace ogmp::tools

@@ -1,0 +1,176 @@
+// `ogmp train`: train a policy on a task, checkpoint it, then evaluate it.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "rl/policy.hpp"
+#include "rl/runner.hpp"
+#include "tasks/task_factory.hpp"
+#include "tools/commands.hpp"
+#include "tools/eval_report.hpp"
+#include "tools/learner_settings.hpp"
+#include "tools/metrics_log.hpp"
+#include "tools/run_config.hpp"
+
+namespace fs = std::filesystem;
+
+namespace ogmp::tools {
+namespace {
+
+struct TrainFlags {
+  std::string task = "reach-avoid";
+  std::string out, config_file, resume;
+  std::vector<std::string> sets;
+  std::string envs, threads, iterations, seed;
+  bool no_eval = false;
+};
+
+std::string timestamp() {
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y%m%d-%H%M%S", std::gmtime(&now));
+  return buf;
+}
+
+std::string format_duration(double s) {
+  const long long t = std::llround(std::max(0.0, s));
+  char buf[32];
+  if (t >= 3600) std::snprintf(buf, sizeof(buf), "%lldh%02lldm", t / 3600, (t / 60) % 60);
+  else std::snprintf(buf, sizeof(buf), "%lldm%02llds", t / 60, t % 60);
+  return buf;
+}
+
+double metric_or_nan(const rl::EnvSpec& spec, const rl::IterationLog& log, const std::string& name) {
+  for (size_t k = 0; k < spec.episode_metrics.size(); ++k) {
+    if (spec.episode_metrics[k] == name) return log.episode_metrics[k];
+  }
+  return std::nan("");
+}
+
+void train(const TrainFlags& f) {
+  Config config;
+  fs::path run_dir;
+  const bool resuming = !f.resume.empty();
+  if (resuming) {
+    if (!f.config_file.empty() || !f.sets.empty() || !f.envs.empty() || !f.seed.empty()) {
+      throw Error("--resume continues a run exactly as configured; only --iterations and --threads may change");
+    }
+    run_dir = f.resume;
+    config = load_run_config(f.resume);
+    if (!f.iterations.empty()) config.set("train.iterations=" + f.iterations, "--iterations " + f.iterations);
+    if (!f.threads.empty()) config.set("train.threads=" + f.threads, "--threads " + f.threads);
+  } else {
+    ConfigSources src;
+    src.task = f.task;
+    src.config_file = f.config_file;
+    src.sets = f.sets;
+    auto shortcut = [&](const std::string& key, const std::string& flag, const std::string& value) {
+      if (value.empty()) return;
+      src.shortcuts.emplace_back(key, flag + " " + value);
+      src.shortcut_values.push_back(value);
+    };
+    shortcut("env.num_envs", "--envs", f.envs);
+    shortcut("train.threads", "--threads", f.threads);
+    shortcut("train.iterations", "--iterations", f.iterations);
+    shortcut("train.seed", "--seed", f.seed);
+    config = resolve_config(src);
+  }
+
+  // Validate everything before anything is written.
+  const TrainSettings ts = train_settings_from(config);
+  const rl::PpoConfig ppo = ppo_config_from(config);
+  const rl::RunnerConfig rc = runner_config_from(config);
+  const EvalRequest eval{static_cast<int>(config.integer("eval.episodes", 1, 1 << 20)),
+                         static_cast<uint64_t>(config.integer("eval.seed", 0))};
+  const int threads = ts.threads > 0 ? ts.threads : tbb::info::default_concurrency();
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+  std::unique_ptr<rl::VecEnv> env = tasks::make_env(config);
+  const rl::EnvSpec& spec = env->spec();
+  const rl::ActorCriticSpec model = policy_spec_from(config, spec.obs_dim, spec.action_dim);
+  const std::string task = config.string("task");
+
+  if (!resuming) {
+    run_dir = f.out.empty() ? fs::path("runs") / task / timestamp() : fs::path(f.out);
+    if (fs::exists(run_dir / "config.toml")) {
+      throw Error("'" + run_dir.string() + "' already holds a run; pass --resume " + run_dir.string() +
+                  " to continue it or choose another --out");
+    }
+    fs::create_directories(run_dir / "checkpoints");
+    write_file_atomic(run_dir / "config.toml", config.to_toml());
+  }
+  const std::string config_toml = config.to_toml();
+
+  rl::Runner runner(*env, model, ppo, rc);
+  if (resuming) {
+    runner.load(rl::latest_checkpoint(run_dir));
+    std::printf("Resuming %s at iteration %d\n", run_dir.string().c_str(), runner.iteration());
+  }
+  MetricsLog metrics(run_dir / "metrics.csv", spec, resuming);
+  std::printf("Training %s: %d envs x %d steps per iteration, %d iterations, %d threads, seed %llu -> %s\n",
+              task.c_str(), spec.num_envs, rc.steps_per_env, ts.iterations, threads,
+              static_cast<unsigned long long>(rc.seed), run_dir.string().c_str());
+  std::fflush(stdout);
+
+  const auto t_start = std::chrono::steady_clock::now();
+  const int first = runner.iteration();
+  while (runner.iteration() < ts.iterations) {
+    const rl::IterationLog log = runner.iterate();
+    metrics.append(log);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    const double eta = elapsed / (log.iteration - first) * (ts.iterations - log.iteration);
+    std::printf(
+        "[%*d/%d] %8.0f steps/s | return %8.3f | length %6.1f | success %5.1f%% | lr %.2e | kl %.4f | "
+        "env %.2fs infer %.2fs learn %.2fs | ETA %s\n",
+        static_cast<int>(std::to_string(ts.iterations).size()), log.iteration, ts.iterations, log.steps_per_s,
+        log.mean_return, log.mean_length, 100.0 * metric_or_nan(spec, log, "success"), log.update.learning_rate,
+        log.update.mean.kl, log.seconds_env, log.seconds_inference, log.seconds_learner, format_duration(eta).c_str());
+    std::fflush(stdout);
+    if (log.iteration % ts.checkpoint_every == 0 || log.iteration == ts.iterations) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "iter_%06d.ckpt", log.iteration);
+      runner.save(run_dir / "checkpoints" / name, config_toml);
+      fs::copy_file(run_dir / "checkpoints" / name, run_dir / "checkpoints" / "latest.ckpt",
+                    fs::copy_options::overwrite_existing);
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  std::printf("Trained %d iterations (%lld env steps) in %s\n", runner.iteration() - first, runner.env_steps(),
+              format_duration(seconds).c_str());
+
+  if (f.no_eval) return;
+  rl::Policy policy(rl::latest_checkpoint(run_dir));
+  const rl::EvalResult r = run_evaluation(config, policy, eval);
+  print_eval_table(r, task, eval.seed);
+  const nlohmann::json j = eval_json(r, task, eval.seed);
+  write_file_atomic(run_dir / "eval.json", j.dump(2) + "\n");
+  std::printf("\nWrote %s\n", (run_dir / "eval.json").string().c_str());
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app) {
+  auto flags = std::make_shared<TrainFlags>();
+  CLI::App* cmd = app.add_subcommand("train", "Train a policy on a task, then evaluate it");
+  cmd->add_option("--task", flags->task, "Task to train (its defaults: assets/tasks/<task>.toml)")->capture_default_str();
+  cmd->add_option("--envs", flags->envs, "Parallel environments (env.num_envs)");
+  cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores (train.threads)");
+  cmd->add_option("--iterations", flags->iterations, "PPO iterations (train.iterations)");
+  cmd->add_option("--seed", flags->seed, "Random seed (train.seed)");
+  cmd->add_option("--out", flags->out, "Run directory (default runs/<task>/<UTC time>)");
+  cmd->add_option("--config", flags->config_file, "TOML file overriding the task defaults");
+  cmd->add_option("--set", flags->sets, "Override one key, e.g. --set ppo.learning_rate=3e-4 (repeatable)");
+  cmd->add_option("--resume", flags->resume, "Continue the run in this directory from its latest checkpoint");
+  cmd->add_flag("--no-eval", flags->no_eval, "Skip the evaluation after training");
+  cmd->callback([flags] { train(*flags); });
+}
+
+}  // namespace ogmp::tools
