@@ -53,16 +53,7 @@ void ReachAvoidOracle::velocity_field(int mode, const Eigen::MatrixXf& q, const 
     const float speed = params_.speed * std::min(1.0f, goal_dist / params_.goal_slow_radius);
 
     if (mode == kReach) {
-      const float along = to_obstacle.dot(g);
-      const float off_line = std::abs(cross(g, to_obstacle));
-      const bool blocked = along > 0.0f && along < goal_dist && off_line < params_.clearance;
-      Eigen::Vector2f dir = g;
-      if (blocked) {
-        dir = obstacle_dist > params_.clearance
-                  ? rotate(u, -side * std::asin(params_.clearance / obstacle_dist))  // tangent line
-                  : rotate(u, -side * 0.5f * static_cast<float>(M_PI));             // along the circle
-      }
-      out.col(e) = speed * dir;
+      out.col(e) = speed * g;
       continue;
     }
     // Avoid: head for the goal if it lies away from the obstacle, else along the tangent,

@@ -3,9 +3,7 @@
 // Modes: reach (generate references toward the goal) and avoid (around the obstacle).
 // Guard: reach while the obstacle is at least delta away, avoid otherwise.
 // References integrate the mode's velocity field forward over t_H (explicit Euler, H steps):
-//   reach: toward the goal at constant speed, slowing inside goal_slow_radius; when the
-//          straight line to the goal passes within `clearance` of the obstacle, toward the
-//          tangent of the clearance circle instead (the shortest way around a disc).
+//   reach: straight toward the goal at constant speed, slowing to rest inside goal_slow_radius.
 //   avoid: along the obstacle's tangent on the goal's side, tilted outward; straight to the
 //          goal once the goal lies away from the obstacle.
 #include "oracle/hybrid_automaton.hpp"
@@ -15,10 +13,9 @@ namespace ogmp::oracle {
 
 struct ReachAvoidParams {
   float speed = 1.0f;             // reference speed (m/s)
-  float avoid_distance = 1.0f;    // delta: switch to avoid when the obstacle is closer (m)
+  float avoid_distance = 0.6f;    // delta: switch to avoid when the obstacle is closer (m)
   float goal_slow_radius = 0.5f;  // reach field slows down linearly inside this radius (m)
   float avoid_outward = 0.3f;     // weight of the outward direction in the avoid field
-  float clearance = 1.2f;         // reach heads for the tangent of this circle when the obstacle blocks the goal (m)
   float horizon_s = 1.0f;         // t_H
   int horizon_steps = 10;         // H
   int reach_rank = 1;

@@ -54,10 +54,13 @@ EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserv
   if (remaining > 0) throw Error("evaluation: " + std::to_string(remaining) + " episodes did not end within the time limit");
   r.metric_means.assign(s.episode_metrics.size(), 0.0);
   for (const auto& rec : records) {
-    r.mean_return += rec.ret / n;
-    r.mean_length += static_cast<double>(rec.length) / n;
-    for (size_t k = 0; k < rec.metrics.size(); ++k) r.metric_means[k] += rec.metrics[k] / n;
+    r.mean_return += rec.ret;
+    r.mean_length += rec.length;
+    for (size_t k = 0; k < rec.metrics.size(); ++k) r.metric_means[k] += rec.metrics[k];
   }
+  r.mean_return /= n;
+  r.mean_length /= n;
+  for (double& v : r.metric_means) v /= n;
   r.episodes = std::move(records);
   env.set_evaluation(false);
   return r;

@@ -49,6 +49,7 @@ class Runner {
   ActorCritic& model() { return model_; }
   const Normalizer& normalizer() const { return normalizer_; }
   Ppo& ppo() { return ppo_; }
+  const RolloutBuffer& buffer() const { return buffer_; }  // the last rollout
 
   // Everything needed for exact resume; `config_toml` is stored for reference.
   void save(const std::filesystem::path& file, const std::string& config_toml);

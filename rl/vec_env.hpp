@@ -25,6 +25,7 @@ struct EnvSpec {
   std::vector<std::string> reward_terms;     // rows of StepBatch::reward_terms
   std::vector<std::string> episode_metrics;  // rows of StepBatch::episode_metrics
   std::vector<std::string> mode_names;       // oracle modes (empty if none)
+  std::vector<std::string> trace_names;      // rows of StepBatch::trace (for plots)
 };
 
 struct StepBatch {
@@ -36,6 +37,7 @@ struct StepBatch {
   Eigen::ArrayXi mode_from;         // oracle mode during the step (N)
   Eigen::ArrayXi mode_to;           // oracle mode after the step's transition (N)
   Eigen::MatrixXf episode_metrics;  // finished episode's metrics where done (E x N)
+  Eigen::MatrixXf trace;            // named state for plots, before any reset (spec().trace_names x N)
 };
 
 class VecEnv {

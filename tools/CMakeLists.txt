@@ -8,6 +8,8 @@ add_executable(ogmp
   run_config.cpp
   metrics_log.cpp
   eval_report.cpp
+  plots.cpp
+  svg_plot.cpp
 )
 target_include_directories(ogmp PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(ogmp PRIVATE ogmp::tasks ogmp::rl ogmp::oracle ogmp::common

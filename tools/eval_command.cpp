@@ -17,7 +17,7 @@ namespace ogmp::tools {
 namespace {
 
 struct EvalFlags {
-  std::string run, checkpoint, json;
+  std::string run, checkpoint, json, plots;
   int episodes = 0;
   long long seed = -1;
   int threads = 0;
@@ -34,7 +34,7 @@ void eval(const EvalFlags& f) {
   const std::filesystem::path ckpt = f.checkpoint.empty() ? rl::latest_checkpoint(f.run) : std::filesystem::path(f.checkpoint);
   rl::Policy policy(ckpt);
   const std::string task = config.string("task");
-  const rl::EvalResult r = run_evaluation(config, policy, req);
+  const rl::EvalResult r = run_evaluation(config, policy, req, f.plots);
   print_eval_table(r, task, req.seed);
   if (!f.json.empty()) {
     nlohmann::json j = eval_json(r, task, req.seed);
@@ -42,6 +42,7 @@ void eval(const EvalFlags& f) {
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("\nWrote %s\n", f.json.c_str());
   }
+  if (!f.plots.empty()) std::printf("Wrote plots into %s\n", f.plots.c_str());
 }
 
 }  // namespace
@@ -55,6 +56,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--seed", flags->seed, "Evaluation seed (default: eval.seed)");
   cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores");
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
+  cmd->add_option("--plots", flags->plots, "Write SVG plots (transition heatmap, trajectories) into this directory");
   cmd->callback([flags] { eval(*flags); });
 }
 

@@ -3,12 +3,19 @@
 #include <cstdio>
 
 #include "tasks/task_factory.hpp"
+#include "tools/plots.hpp"
 
 namespace ogmp::tools {
 
-rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request) {
+rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request,
+                              const std::filesystem::path& plots_dir) {
   auto env = tasks::make_env(config, request.episodes);
-  return rl::evaluate(*env, policy, request.seed);
+  EvalTraces traces;
+  const rl::EvalResult r = rl::evaluate(*env, policy, request.seed, [&](const rl::StepBatch& b, const rl::Mask& counted) {
+    if (!plots_dir.empty()) traces.observe(b, counted);
+  });
+  if (!plots_dir.empty()) write_eval_plots(plots_dir, config, env->spec(), r, traces);
+  return r;
 }
 
 nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint64_t seed) {

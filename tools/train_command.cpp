@@ -19,6 +19,7 @@
 #include "tools/eval_report.hpp"
 #include "tools/learner_settings.hpp"
 #include "tools/metrics_log.hpp"
+#include "tools/plots.hpp"
 #include "tools/run_config.hpp"
 
 namespace fs = std::filesystem;
@@ -146,13 +147,14 @@ void train(const TrainFlags& f) {
   std::printf("Trained %d iterations (%lld env steps) in %s\n", runner.iteration() - first, runner.env_steps(),
               format_duration(seconds).c_str());
 
+  write_learning_curves(run_dir);
   if (f.no_eval) return;
   rl::Policy policy(rl::latest_checkpoint(run_dir));
-  const rl::EvalResult r = run_evaluation(config, policy, eval);
+  const rl::EvalResult r = run_evaluation(config, policy, eval, run_dir / "plots");
   print_eval_table(r, task, eval.seed);
   const nlohmann::json j = eval_json(r, task, eval.seed);
   write_file_atomic(run_dir / "eval.json", j.dump(2) + "\n");
-  std::printf("\nWrote %s\n", (run_dir / "eval.json").string().c_str());
+  std::printf("\nWrote %s, learning_curves.svg and plots/\n", (run_dir / "eval.json").string().c_str());
 }
 
 }  // namespace

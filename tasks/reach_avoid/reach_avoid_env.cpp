@@ -54,7 +54,6 @@ ReachAvoidSettings ReachAvoidSettings::from_config(const Config& c) {
   s.oracle.avoid_distance = static_cast<float>(c.real("oracle.avoid_distance", 0.0));
   s.oracle.goal_slow_radius = static_cast<float>(c.real("oracle.goal_slow_radius", 1e-6));
   s.oracle.avoid_outward = static_cast<float>(c.real("oracle.avoid_outward", 0.0));
-  s.oracle.clearance = static_cast<float>(c.real("oracle.clearance", 0.0));
   s.oracle.horizon_s = static_cast<float>(c.real("oracle.horizon_s", 1e-3));
   s.oracle.horizon_steps = static_cast<int>(c.integer("oracle.horizon_steps", 1, 10000));
   s.oracle.reach_rank = static_cast<int>(c.integer("oracle.reach_rank"));
@@ -85,6 +84,8 @@ ReachAvoidEnv::ReachAvoidEnv(const ReachAvoidSettings& s) : s_(s), oracle_(s.ora
   spec_.reward_terms = {"tracking_position", "tracking_velocity", "preference", "termination"};
   spec_.episode_metrics = {"success", "collision", "goal_reached", "rho_terminated"};
   spec_.mode_names = oracle_.automaton().graph().names();
+  spec_.trace_names = {"robot_x", "robot_y", "obstacle_x", "obstacle_y", "goal_x", "goal_y"};
+  batch_.trace = Eigen::MatrixXf::Zero(6, n);
 
   batch_.obs = Eigen::MatrixXf::Zero(kObsDim, n);
   batch_.reward = Eigen::VectorXf::Zero(n);
@@ -196,6 +197,10 @@ void ReachAvoidEnv::step(const Eigen::MatrixXf& actions) {
     const bool outside =
         ((pos_.col(e) - ref.col(e).head<2>()).cwiseAbs().array() > s_.rho.array()).any() && !evaluation_;
     if ((pos_.col(e) - goal_.col(e)).norm() < s_.goal_radius) reached_goal_[e] = 1;
+    auto trace = batch_.trace.col(e);
+    trace.segment<2>(0) = pos_.col(e);
+    trace.segment<2>(2) = obstacle_.col(e);
+    trace.segment<2>(4) = goal_.col(e);
     episode_step_[e] += 1;
     const bool terminated = collided || outside;
     terms[kTermination] = terminated ? -s_.termination_weight : 0.0f;

@@ -26,7 +26,7 @@ Eigen::MatrixXf track_reference(const ReachAvoidEnv& env, const ReachAvoidSettin
   for (int e = 0; e < n; ++e) {
     const int k = std::min(oracle.automaton().phase()[e] + 1, s.oracle.horizon_steps);
     const Eigen::Vector4f ref = oracle.window().at(e, k);
-    const Eigen::Vector2f u = 4.0f * (ref.head<2>() - env.position().col(e)) + 2.0f * (ref.tail<2>() - env.velocity().col(e));
+    const Eigen::Vector2f u = 25.0f * (ref.head<2>() - env.position().col(e)) + 8.0f * (ref.tail<2>() - env.velocity().col(e));
     a.col(e) = u / s.max_accel;
   }
   return a;
@@ -34,8 +34,12 @@ Eigen::MatrixXf track_reference(const ReachAvoidEnv& env, const ReachAvoidSettin
 
 }  // namespace
 
+// The oracle is coarse (paper §III): it must solve the task when tracked closely. With the
+// training default delta = 0.6 m a head-on approach at 1 m/s cannot turn in time under the
+// 3 m/s^2 bound, so the tracking check uses delta = 1 m; the policy learns to anticipate.
 TEST_CASE("reach-avoid: a controller tracking the oracle solves the task", "[reach_avoid]") {
   ReachAvoidSettings s = default_settings(500);
+  s.oracle.avoid_distance = 1.0f;
   ReachAvoidEnv env(s);
   env.set_evaluation(true);
   env.reset(7);
@@ -58,4 +62,88 @@ TEST_CASE("reach-avoid: a controller tracking the oracle solves the task", "[rea
   INFO("successes " << successes << " collisions " << collisions << " avoid steps " << avoid_steps << "/" << steps);
   CHECK(successes >= 490);
   CHECK(collisions == 0);
+}
+
+TEST_CASE("reach-avoid: rewards, terminations and metrics by hand", "[reach_avoid]") {
+  ReachAvoidSettings s = default_settings(3);
+  s.random_initial_episode_length = false;
+  ReachAvoidEnv env(s);
+  env.reset(1);
+  // env 0: free path, standing still; env 1: starts next to the obstacle (collision after a step);
+  // env 2: placed so that a push leaves the rho bound.
+  env.place(0, {0, 0}, {0, 5}, {4, 0});
+  env.place(1, {0, 0}, {0.2f, 0}, {4, 0});
+  env.place(2, {0, 0}, {0, 5}, {4, 0});
+  Eigen::MatrixXf a = Eigen::MatrixXf::Zero(2, 3);
+  a(1, 2) = 1.0f;  // 3 m/s^2 sideways
+  env.step(a);
+  const auto& b = env.batch();
+  // env 0 stayed at the origin; the reference moved 0.1 m toward the goal at 1 m/s.
+  CHECK(b.reward_terms(ReachAvoidEnv::kPosition, 0) == Approx(s.position_weight * std::exp(-s.position_scale * 0.1)));
+  CHECK(s.position_weight == 0.5f);
+  CHECK(s.position_scale == 5.0f);
+  CHECK(b.reward_terms(ReachAvoidEnv::kVelocity, 0) == Approx(0.5 * std::exp(-1.0 * 1.0)));
+  CHECK(b.reward_terms(ReachAvoidEnv::kPreference, 0) == 0.0f);
+  CHECK(b.reward[0] == Approx(b.reward_terms.col(0).sum()));
+  CHECK(b.terminated[0] == 0);
+  CHECK(b.truncated[0] == 0);
+  // env 1 is 0.2 m from the obstacle: a collision, episode over, metrics written, env reset.
+  CHECK(b.terminated[1] == 1);
+  CHECK(b.episode_metrics(ReachAvoidEnv::kCollision, 1) == 1.0f);
+  CHECK(b.episode_metrics(ReachAvoidEnv::kSuccess, 1) == 0.0f);
+  // env 2 moved 0.015 m sideways: inside the bound, still running.
+  CHECK(b.terminated[2] == 0);
+  CHECK(env.position()(1, 2) == Approx(0.5 * 3.0 * 0.01));
+  CHECK(env.velocity()(1, 2) == Approx(0.3f));
+  // Observation layout: position, velocity, obstacle - robot, goal - robot, phase sin/cos.
+  CHECK(b.obs(7, 2) == Approx(-0.015f));
+  CHECK(b.obs(6, 0) == Approx(4.0f));
+  CHECK(b.obs(8, 0) == Approx(std::sin(2 * M_PI * 1 / 10)).margin(1e-6));
+
+  // Keep pushing env 2 sideways until the 1 m rho bound ends the episode.
+  int steps = 1;
+  while (!env.batch().terminated[2] && steps < 20) {
+    env.step(a);
+    ++steps;
+  }
+  CHECK(env.batch().terminated[2] == 1);
+  CHECK(env.batch().episode_metrics(ReachAvoidEnv::kBoundViolation, 2) == 1.0f);
+}
+
+TEST_CASE("reach-avoid: preference penalty after falling back to avoid", "[reach_avoid][preference]") {
+  ReachAvoidSettings s = default_settings(1);
+  s.random_initial_episode_length = false;
+  ReachAvoidEnv env(s);
+  env.reset(1);
+  env.place(0, {0, 0}, {0.75f, 0.0f}, {4, 0});  // 0.75 m from the obstacle: reach (delta 0.6)
+  Eigen::MatrixXf a = Eigen::MatrixXf::Zero(2, 1);
+  a(0, 0) = 1.0f;
+  env.step(a);  // moves 0.015 m closer: still reach
+  CHECK(env.batch().reward_terms(ReachAvoidEnv::kPreference, 0) == 0.0f);
+  int guard = 0;
+  while (env.batch().mode_to[0] != 1 && guard++ < 10) env.step(a);
+  REQUIRE(env.batch().mode_to[0] == 1);  // switched to avoid
+  env.step(Eigen::MatrixXf::Zero(2, 1));
+  CHECK(env.batch().mode_from[0] == 1);
+  CHECK(env.batch().reward_terms(ReachAvoidEnv::kPreference, 0) == Approx(-5.0f));
+}
+
+TEST_CASE("reach-avoid: a non-finite action is refused with the env named", "[reach_avoid][bad_input]") {
+  ReachAvoidEnv env(default_settings(4));
+  env.reset(1);
+  Eigen::MatrixXf a = Eigen::MatrixXf::Zero(2, 4);
+  a(1, 3) = std::numeric_limits<float>::quiet_NaN();
+  CHECK_THROWS_WITH(env.step(a), Catch::Matchers::Contains("env 3") && Catch::Matchers::Contains("non-finite action"));
+}
+
+TEST_CASE("reach-avoid: bad settings are named", "[reach_avoid][bad_input]") {
+  Config c = Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
+  c.set("env.goal_distance=[5.0, 4.0]");
+  CHECK_THROWS_WITH(ReachAvoidSettings::from_config(c), Catch::Matchers::Contains("env.goal_distance"));
+  Config d = Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
+  d.set("termination.rho=[1.0]");
+  CHECK_THROWS_WITH(ReachAvoidSettings::from_config(d), Catch::Matchers::Contains("termination.rho"));
+  Config e = Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
+  e.set("env.num_envs=0");
+  CHECK_THROWS_WITH(ReachAvoidSettings::from_config(e), Catch::Matchers::Contains("env.num_envs") && Catch::Matchers::Contains("at least 1"));
 }

@@ -1,0 +1,9 @@
+ogmp_test(rl_tests SOURCES
+  gradient_check.hpp
+  mlp_test.cpp
+  gaussian_test.cpp
+  ppo_test.cpp
+  gae_test.cpp
+  normalizer_test.cpp
+  checkpoint_test.cpp
+  LIBS ogmp::rl)

@@ -1,0 +1,84 @@
+#include "rl/mlp.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "tests/rl/gradient_check.hpp"
+
+using namespace ogmp;
+using namespace ogmp::rl;
+
+namespace {
+
+Eigen::MatrixXf random_matrix(int rows, int cols, Rng& rng) {
+  Eigen::MatrixXf m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = rng.normal();
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("linear layer computes Wx + b and its gradients", "[rl][linear]") {
+  ParameterSet params;
+  Linear layer(params, 3, 2);
+  Rng rng(1, 1);
+  layer.init(params.data(), rng);
+  const Eigen::MatrixXf x = random_matrix(3, 5, rng);
+  Eigen::MatrixXf y;
+  layer.forward(params.data(), x, y);
+  const Eigen::Map<const Eigen::MatrixXf> w(params.data() + layer.weight_offset(), 2, 3);
+  const Eigen::Map<const Eigen::VectorXf> b(params.data() + layer.bias_offset(), 2);
+  CHECK((y - ((w * x).colwise() + b)).cwiseAbs().maxCoeff() < 1e-6f);
+
+  // Loss = sum(c .* y) has dL/dy = c.
+  const Eigen::MatrixXf c = random_matrix(2, 5, rng);
+  auto loss = [&] {
+    Eigen::MatrixXf out;
+    layer.forward(params.data(), x, out);
+    return static_cast<double>((out.array() * c.array()).sum());
+  };
+  Eigen::VectorXf grad = Eigen::VectorXf::Zero(params.size());
+  Eigen::MatrixXf dx;
+  layer.backward(params.data(), x, c, grad.data(), &dx);
+  test::check_gradient(params.values(), loss, grad);
+  CHECK((dx - w.transpose() * c).cwiseAbs().maxCoeff() < 1e-5f);
+}
+
+TEST_CASE("ELU and its derivative", "[rl][elu]") {
+  CHECK(elu(2.0f) == 2.0f);
+  CHECK(elu(0.0f) == 0.0f);
+  CHECK(elu(-1.0f) == Approx(std::exp(-1.0) - 1.0));
+  // Finite differences of ELU through a one-layer-hidden MLP are checked below; here the
+  // output-based derivative used in backward: 1 for y > 0, y + 1 = exp(x) otherwise.
+  const float x = -0.7f;
+  CHECK(elu(x) + 1.0f == Approx(std::exp(x)));
+}
+
+TEST_CASE("MLP gradients match finite differences (parameters and inputs)", "[rl][mlp]") {
+  ParameterSet params;
+  Mlp mlp(params, 4, {8, 6}, 3);
+  Rng rng(2, 3);
+  mlp.init(params.data(), rng);
+  Eigen::MatrixXf x = random_matrix(4, 7, rng);
+  const Eigen::MatrixXf c = random_matrix(3, 7, rng);
+  Mlp::Workspace ws;
+  auto loss = [&] {
+    Mlp::Workspace w;
+    const Eigen::MatrixXf& out = mlp.forward(params.data(), x, w);
+    return static_cast<double>((out.array() * c.array()).sum() + 0.5 * out.array().square().sum());
+  };
+  const Eigen::MatrixXf out = mlp.forward(params.data(), x, ws);
+  const Eigen::MatrixXf dout = c + out;
+  Eigen::VectorXf grad = Eigen::VectorXf::Zero(params.size());
+  Eigen::MatrixXf dx;
+  mlp.backward(params.data(), ws, dout, grad.data(), &dx);
+  test::check_gradient(params.values(), loss, grad);
+
+  // Input gradient: treat x as the parameter vector.
+  Eigen::VectorXf xv = Eigen::Map<Eigen::VectorXf>(x.data(), x.size());
+  auto loss_x = [&] {
+    x = Eigen::Map<Eigen::MatrixXf>(xv.data(), 4, 7);
+    return loss();
+  };
+  const Eigen::VectorXf dxv = Eigen::Map<Eigen::VectorXf>(dx.data(), dx.size());
+  test::check_gradient(xv, loss_x, dxv);
+}

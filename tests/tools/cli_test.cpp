@@ -1,0 +1,172 @@
+// The `ogmp` command as a user runs it: bad input gives a clear message and a non-zero exit;
+// a short train + eval writes the run directory it promises.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "common/files.hpp"
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run_ogmp(const std::string& args) {
+  const std::string cmd = std::string(OGMP_BIN_DIR) + "/ogmp " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof(buf), pipe)) out.append(buf, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("ogmp_cli_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+// metrics.csv without the timing columns (those legitimately differ run to run).
+std::string metrics_without_timing(const fs::path& file) {
+  std::istringstream in(ogmp::read_file(file));
+  std::string line, out;
+  std::getline(in, line);
+  std::vector<bool> keep;
+  std::stringstream header(line);
+  for (std::string col; std::getline(header, col, ',');) {
+    keep.push_back(col.find("seconds") == std::string::npos && col != "steps_per_s");
+  }
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    size_t i = 0;
+    for (std::string v; std::getline(row, v, ','); ++i) {
+      if (keep[i]) out += v + ",";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("ogmp --help lists the verbs", "[cli]") {
+  const Result r = run_ogmp("--help");
+  CHECK(r.status == 0);
+  CHECK_THAT(r.output, Contains("train") && Contains("eval") && Contains("bench"));
+  CHECK(run_ogmp("train --help").status == 0);
+  CHECK(run_ogmp("eval --help").status == 0);
+}
+
+TEST_CASE("bad input is named and exits non-zero", "[cli][bad_input]") {
+  Result r = run_ogmp("train --task soccer-dribble");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("unknown task 'soccer-dribble'") && Contains("reach-avoid"));
+
+  const fs::path bad = scratch("bad.toml");
+  { std::ofstream(bad) << "[env]\nnum_envs = = 3\n"; }
+  r = run_ogmp("train --config " + bad.string());
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains(bad.string() + ":2") && Contains("malformed TOML"));
+
+  const fs::path unknown = scratch("unknown.toml");
+  { std::ofstream(unknown) << "[ppo]\nlearning_rte = 0.1\n"; }
+  r = run_ogmp("train --config " + unknown.string());
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("unknown config key 'ppo.learning_rte'") && Contains(unknown.string()));
+
+  r = run_ogmp("train --set ppo.bogus=1");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("unknown config key 'ppo.bogus'"));
+
+  r = run_ogmp("train --envs -4");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("env.num_envs") && Contains("--envs -4") && Contains("at least 1"));
+
+  r = run_ogmp("train --iterations 0");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("train.iterations") && Contains("at least 1"));
+
+  r = run_ogmp("train --set ppo.gamma=1.5");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("ppo.gamma") && Contains("at most 1"));
+
+  r = run_ogmp("train --config /nonexistent/ogmp.toml");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("cannot open config file '/nonexistent/ogmp.toml'"));
+
+  r = run_ogmp("eval --run /nonexistent/run");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("not a run directory"));
+  fs::remove(bad);
+  fs::remove(unknown);
+}
+
+TEST_CASE("train then eval writes a complete run directory", "[cli][integration]") {
+  const fs::path run = scratch("run");
+  Result r = run_ogmp("train --iterations 3 --envs 64 --seed 3 --out " + run.string() + " --set eval.episodes=50");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Contains("[1/3]") && Contains("steps/s") && Contains("ETA") && Contains("success"));
+  CHECK(fs::exists(run / "config.toml"));
+  CHECK(fs::exists(run / "checkpoints" / "latest.ckpt"));
+  CHECK(fs::exists(run / "checkpoints" / "iter_000003.ckpt"));
+  const std::string csv = ogmp::read_file(run / "metrics.csv");
+  CHECK_THAT(csv, Contains("reward/tracking_position") && Contains("reward/preference") && Contains("episode/success"));
+  const auto j = nlohmann::json::parse(ogmp::read_file(run / "eval.json"));
+  CHECK(j["episodes"] == 50);
+  CHECK(j.contains("success_rate"));
+  CHECK(j["modes"] == std::vector<std::string>{"reach", "avoid"});
+  CHECK(j["transition_matrix"].size() == 2);
+
+  const fs::path out = scratch("eval.json");
+  r = run_ogmp("eval --run " + run.string() + " --episodes 20 --seed 5 --json " + out.string());
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Contains("mode transitions"));
+  const auto e = nlohmann::json::parse(ogmp::read_file(out));
+  CHECK(e["episodes"] == 20);
+  double total = 0;
+  for (const auto& row : e["transition_matrix"]) for (double v : row) total += v;
+  CHECK(total == Approx(1.0));
+
+  // A damaged checkpoint is reported, not loaded.
+  const std::string bytes = ogmp::read_file(run / "checkpoints" / "latest.ckpt");
+  ogmp::write_file_atomic(run / "checkpoints" / "latest.ckpt", bytes.substr(0, bytes.size() / 2));
+  r = run_ogmp("eval --run " + run.string());
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("latest.ckpt") && Contains("truncated"));
+
+  // Refuses to overwrite a run.
+  r = run_ogmp("train --iterations 1 --out " + run.string());
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("already holds a run"));
+  fs::remove_all(run);
+  fs::remove(out);
+}
+
+TEST_CASE("the same seed gives the same metrics on 1 and 2 threads, and after a resume", "[cli][integration][determinism]") {
+  const fs::path a = scratch("t1"), b = scratch("t2"), c = scratch("resumed");
+  const std::string common = " --iterations 4 --envs 100 --seed 11 --no-eval";
+  REQUIRE(run_ogmp("train --threads 1 --out " + a.string() + common).status == 0);
+  REQUIRE(run_ogmp("train --threads 2 --out " + b.string() + common).status == 0);
+  CHECK(metrics_without_timing(a / "metrics.csv") == metrics_without_timing(b / "metrics.csv"));
+  REQUIRE(run_ogmp("train --threads 2 --iterations 2 --envs 100 --seed 11 --no-eval --out " + c.string()).status == 0);
+  const Result r = run_ogmp("train --resume " + c.string() + " --iterations 4 --no-eval");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(metrics_without_timing(c / "metrics.csv") == metrics_without_timing(a / "metrics.csv"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+  fs::remove_all(c);
+}
