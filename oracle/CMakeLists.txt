@@ -3,6 +3,7 @@
 add_library(ogmp_oracle
   hybrid_automaton.cpp
   reach_avoid_oracle.cpp
+  reach_manipulate_detach.cpp
 )
 add_library(ogmp::oracle ALIAS ogmp_oracle)
 target_include_directories(ogmp_oracle PUBLIC ${CMAKE_SOURCE_DIR})
