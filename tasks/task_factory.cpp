@@ -3,10 +3,19 @@
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "tasks/reach_avoid/reach_avoid_env.hpp"
+#ifdef OGMP_HAVE_ENGINE
+#include "tasks/loco_manipulation/loco_manipulation_env.hpp"
+#endif
 
 namespace ogmp::tasks {
 
-std::vector<std::string> known_tasks() { return {"reach-avoid"}; }
+std::vector<std::string> known_tasks() {
+#ifdef OGMP_HAVE_ENGINE
+  return {"reach-avoid", "soccer-kick", "soccer-stop", "move-box", "move-box-slope"};
+#else
+  return {"reach-avoid"};
+#endif
+}
 
 std::filesystem::path task_defaults_path(const std::string& task) {
   std::string list;
@@ -27,6 +36,13 @@ std::unique_ptr<rl::VecEnv> make_env(const Config& config, int num_envs) {
     if (num_envs > 0) s.num_envs = num_envs;
     return std::make_unique<ReachAvoidEnv>(s);
   }
+#ifdef OGMP_HAVE_ENGINE
+  if (is_loco_manipulation_task(task)) {
+    LocoManipulationSettings s = LocoManipulationSettings::from_config(config);
+    if (num_envs > 0) s.num_envs = num_envs;
+    return std::make_unique<LocoManipulationEnv>(s);
+  }
+#endif
   throw Error("task '" + task + "' has no environment builder");
 }
 

@@ -6,6 +6,12 @@
 #include "tools/plots.hpp"
 
 namespace ogmp::tools {
+namespace {
+
+// Episode metrics that count events; every other metric is a 0/1 rate.
+bool is_count(const std::string& metric) { return metric == "contacts"; }
+
+}  // namespace
 
 rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request,
                               const std::filesystem::path& plots_dir) {
@@ -28,7 +34,7 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
   nlohmann::json metrics = nlohmann::json::object();
   for (size_t k = 0; k < r.metric_names.size(); ++k) {
     metrics[r.metric_names[k]] = r.metric_means[k];
-    j[r.metric_names[k] + "_rate"] = r.metric_means[k];
+    j[is_count(r.metric_names[k]) ? "avg_" + r.metric_names[k] : r.metric_names[k] + "_rate"] = r.metric_means[k];
   }
   j["metrics"] = metrics;
   j["modes"] = r.modes;
@@ -53,7 +59,11 @@ void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t
               r.episodes.size(), static_cast<unsigned long long>(seed));
   std::printf("  %-20s %10s\n", "metric", "value");
   for (size_t k = 0; k < r.metric_names.size(); ++k) {
-    std::printf("  %-20s %9.1f%%\n", r.metric_names[k].c_str(), 100.0 * r.metric_means[k]);
+    if (is_count(r.metric_names[k])) {
+      std::printf("  %-20s %10.2f\n", ("avg " + r.metric_names[k]).c_str(), r.metric_means[k]);
+    } else {
+      std::printf("  %-20s %9.1f%%\n", r.metric_names[k].c_str(), 100.0 * r.metric_means[k]);
+    }
   }
   std::printf("  %-20s %10.2f\n", "mean return", r.mean_return);
   std::printf("  %-20s %10.1f\n", "mean length (steps)", r.mean_length);

@@ -31,7 +31,7 @@ struct TrainFlags {
   std::string task = "reach-avoid";
   std::string out, config_file, resume;
   std::vector<std::string> sets;
-  std::string envs, threads, iterations, seed;
+  std::string envs, threads, iterations, seed, robot;
   bool no_eval = false;
 };
 
@@ -62,7 +62,7 @@ void train(const TrainFlags& f) {
   fs::path run_dir;
   const bool resuming = !f.resume.empty();
   if (resuming) {
-    if (!f.config_file.empty() || !f.sets.empty() || !f.envs.empty() || !f.seed.empty()) {
+    if (!f.config_file.empty() || !f.sets.empty() || !f.envs.empty() || !f.seed.empty() || !f.robot.empty()) {
       throw Error("--resume continues a run exactly as configured; only --iterations and --threads may change");
     }
     run_dir = f.resume;
@@ -79,6 +79,7 @@ void train(const TrainFlags& f) {
       src.shortcuts.emplace_back(key, flag + " " + value);
       src.shortcut_values.push_back(value);
     };
+    shortcut("robot", "--robot", f.robot);
     shortcut("env.num_envs", "--envs", f.envs);
     shortcut("train.threads", "--threads", f.threads);
     shortcut("train.iterations", "--iterations", f.iterations);
@@ -100,7 +101,8 @@ void train(const TrainFlags& f) {
   const std::string task = config.string("task");
 
   if (!resuming) {
-    run_dir = f.out.empty() ? fs::path("runs") / task / timestamp() : fs::path(f.out);
+    const std::string name = config.has("robot") ? task + "-" + config.string("robot") : task;
+    run_dir = f.out.empty() ? fs::path("runs") / name / timestamp() : fs::path(f.out);
     if (fs::exists(run_dir / "config.toml")) {
       throw Error("'" + run_dir.string() + "' already holds a run; pass --resume " + run_dir.string() +
                   " to continue it or choose another --out");
@@ -116,8 +118,9 @@ void train(const TrainFlags& f) {
     std::printf("Resuming %s at iteration %d\n", run_dir.string().c_str(), runner.iteration());
   }
   MetricsLog metrics(run_dir / "metrics.csv", spec, resuming);
+  const std::string what = config.has("robot") ? task + " with " + config.string("robot") : task;
   std::printf("Training %s: %d envs x %d steps per iteration, %d iterations, %d threads, seed %llu -> %s\n",
-              task.c_str(), spec.num_envs, rc.steps_per_env, ts.iterations, threads,
+              what.c_str(), spec.num_envs, rc.steps_per_env, ts.iterations, threads,
               static_cast<unsigned long long>(rc.seed), run_dir.string().c_str());
   std::fflush(stdout);
 
@@ -163,6 +166,7 @@ void add_train_command(CLI::App& app) {
   auto flags = std::make_shared<TrainFlags>();
   CLI::App* cmd = app.add_subcommand("train", "Train a policy on a task, then evaluate it");
   cmd->add_option("--task", flags->task, "Task to train (its defaults: assets/tasks/<task>.toml)")->capture_default_str();
+  cmd->add_option("--robot", flags->robot, "Robot for a loco-manipulation task (robot): hector_v1, berkeley_humanoid, unitree_g1, unitree_h1");
   cmd->add_option("--envs", flags->envs, "Parallel environments (env.num_envs)");
   cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores (train.threads)");
   cmd->add_option("--iterations", flags->iterations, "PPO iterations (train.iterations)");

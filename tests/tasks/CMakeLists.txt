@@ -1,5 +1,9 @@
-ogmp_test(tasks_tests SOURCES
+set(tasks_test_sources
   reach_avoid_env_test.cpp
   task_factory_test.cpp
   training_test.cpp
-  LIBS ogmp::tasks)
+  reward_terms_test.cpp)
+if(TARGET ogmp_engine)
+  list(APPEND tasks_test_sources loco_manipulation_env_test.cpp)
+endif()
+ogmp_test(tasks_tests SOURCES ${tasks_test_sources} LIBS ogmp::tasks)

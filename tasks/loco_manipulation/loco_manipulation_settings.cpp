@@ -1,0 +1,119 @@
+#include "tasks/loco_manipulation/loco_manipulation_settings.hpp"
+
+#include <cmath>
+
+#include "common/error.hpp"
+
+namespace ogmp::tasks {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+float f(const Config& c, const std::string& key, double min = -1e30, double max = 1e30) {
+  return static_cast<float>(c.real(key, min, max));
+}
+
+template <int N>
+Eigen::Matrix<float, N, 1> bounds(const Config& c, const std::string& key) {
+  const auto v = c.reals(key);
+  if (static_cast<int>(v.size()) != N) {
+    throw Error("config key '" + key + "' (from " + c.origin(key) + ") must hold " + std::to_string(N) + " bounds");
+  }
+  Eigen::Matrix<float, N, 1> out;
+  for (int i = 0; i < N; ++i) {
+    if (v[static_cast<size_t>(i)] < 0) throw Error("config key '" + key + "' (from " + c.origin(key) + ") must not be negative");
+    out[i] = static_cast<float>(v[static_cast<size_t>(i)]);
+  }
+  return out;
+}
+
+}  // namespace
+
+bool is_loco_manipulation_task(const std::string& task) {
+  return task == "soccer-kick" || task == "soccer-stop" || task == "move-box" || task == "move-box-slope";
+}
+
+LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) {
+  LocoManipulationSettings s;
+  s.task = c.string("task");
+  s.robot = c.string("robot");
+  const std::vector<std::string> robots = c.table_keys("robots");
+  if (std::find(robots.begin(), robots.end(), s.robot) == robots.end()) {
+    std::string list;
+    for (const auto& r : robots) list += (list.empty() ? "" : ", ") + r;
+    throw Error("task '" + s.task + "' has no settings for robot '" + s.robot + "' (from " + c.origin("robot") +
+                "; known robots: " + list + ")");
+  }
+  const std::string r = "robots." + s.robot + ".";
+
+  s.num_envs = static_cast<int>(c.integer("env.num_envs", 1, 1 << 20));
+  s.physics_dt = c.real("env.physics_dt", 1e-5, 0.1);
+  s.decimation = static_cast<int>(c.integer("env.decimation", 1, 1000));
+  s.terrain = c.string("env.terrain");
+  const auto heading = c.reals("env.heading_range_deg");
+  if (heading.size() != 2 || heading[1] < heading[0]) {
+    throw Error("config key 'env.heading_range_deg' (from " + c.origin("env.heading_range_deg") + ") must be [min, max]");
+  }
+  s.heading_min = static_cast<float>(heading[0] * kDeg);
+  s.heading_max = static_cast<float>(heading[1] * kDeg);
+  s.action_scale = f(c, "env.action_scale", 1e-6);
+  s.action_offset_default = c.boolean("env.action_offset_default");
+  s.train_joint_offset = c.real("env.train_joint_offset", 0.0, 1.0);
+  s.eval_joint_offset = c.real("env.eval_joint_offset", 0.0, 1.0);
+  s.random_initial_episode_length = c.boolean("env.random_initial_episode_length");
+
+  s.object = c.string(r + "object");
+  s.object_start = f(c, r + "object_start", 0.0);
+  s.target_distance = f(c, r + "target_distance", 0.0);
+  s.object_spawn_height = f(c, r + "object_spawn_height", 0.0);
+  const double episode_s = c.real(r + "episode_length_s", 0.1);
+  s.max_episode_steps = static_cast<int>(std::lround(episode_s / (s.physics_dt * s.decimation)));
+  s.regularize = c.boolean(r + "regularize");
+  s.fall_height = f(c, r + "fall_height", 0.0);
+  s.proximity_radius = f(c, r + "proximity_radius", 0.0);
+
+  oracle::RmdParams& o = s.oracle;
+  const std::string variant = c.choice("oracle.variant", {"kick", "stop", "box"});
+  o.variant = variant == "kick" ? oracle::DetachVariant::kKick
+              : variant == "stop" ? oracle::DetachVariant::kStop
+                                  : oracle::DetachVariant::kBox;
+  s.free_yaw_in_detach = o.variant == oracle::DetachVariant::kBox;
+  o.reach_threshold = f(c, r + "reach_threshold", 1e-6);
+  o.detach_threshold = f(c, "oracle.detach_threshold", 1e-6);
+  o.speed = f(c, r + "speed", 0.0);
+  o.kick_speed = f(c, "oracle.kick_speed", 0.0);
+  o.nominal_height = f(c, r + "nominal_height", 1e-3);
+  o.object_height = f(c, r + "object_height", 0.0);
+  o.horizon_s = f(c, "oracle.horizon_s", 1e-3);
+  o.horizon_steps = static_cast<int>(c.integer("oracle.horizon_steps", 1, 100000));
+  const auto ranks = c.integers("oracle.ranks");
+  if (ranks.size() != 3) throw Error("config key 'oracle.ranks' (from " + c.origin("oracle.ranks") + ") must hold 3 ranks");
+  for (int i = 0; i < 3; ++i) o.ranks[i] = static_cast<int>(ranks[static_cast<size_t>(i)]);
+
+  RewardWeights& w = s.weights;
+  w.base_position = f(c, "reward.base_position");
+  w.base_orientation = f(c, "reward.base_orientation");
+  w.base_linear_velocity = f(c, "reward.base_linear_velocity");
+  w.base_angular_velocity = f(c, "reward.base_angular_velocity");
+  w.torque_magnitude = f(c, "reward.torque_magnitude");
+  w.torque_rate = f(c, "reward.torque_rate");
+  w.joint_velocity = f(c, "reward.joint_velocity");
+  w.default_joint_position = f(c, "reward.default_joint_position");
+  w.preference = f(c, "reward.preference");
+  w.object_proximity = f(c, "reward.object_proximity");
+  w.object_position = f(c, "reward.object_position");
+  w.object_velocity = f(c, "reward.object_velocity");
+  w.object_rest = f(c, "reward.object_rest");
+
+  s.base_rho = bounds<3>(c, "termination.base_rho");
+  s.object_rho = bounds<2>(c, "termination.object_rho");
+  s.kick_success_distance = f(c, "success.kick_distance", 0.0);
+  s.stop_success_radius = f(c, "success.stop_radius", 0.0);
+  s.stop_success_speed = f(c, "success.stop_speed", 0.0);
+  if (s.target_distance <= s.object_start && o.variant != oracle::DetachVariant::kBox) {
+    throw Error("robots." + s.robot + ": target_distance must exceed object_start");
+  }
+  return s;
+}
+
+}  // namespace ogmp::tasks
