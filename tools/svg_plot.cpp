@@ -152,8 +152,10 @@ std::string trajectory_panels_svg(const std::string& title, const std::vector<Tr
   for (size_t p = 0; p < panels.size(); ++p) {
     const TrajectoryPanel& t = panels[p];
     double lx = std::numeric_limits<double>::infinity(), hx = -lx, ly = lx, hy = -lx;
-    range(t.x, lx, hx);
-    range(t.y, ly, hy);
+    for (const auto& path : t.paths) {
+      range(path.x, lx, hx);
+      range(path.y, ly, hy);
+    }
     for (const auto& c : t.circles) {
       lx = std::min(lx, c.x - c.r);
       hx = std::max(hx, c.x + c.r);
@@ -171,9 +173,11 @@ std::string trajectory_panels_svg(const std::string& title, const std::vector<Tr
          << (c.filled ? "fill='" + c.colour + "' fill-opacity='0.5'" : "fill='none' stroke='" + c.colour + "' stroke-dasharray='3,2'")
          << "/>\n";
     }
-    os << "<polyline fill='none' stroke='#1f77b4' stroke-width='1.5' points='";
-    for (size_t i = 0; i < t.x.size(); ++i) os << b.px(t.x[i]) << "," << b.py(t.y[i]) << " ";
-    os << "'/>\n";
+    for (const auto& path : t.paths) {
+      os << "<polyline fill='none' stroke='" << path.colour << "' stroke-width='1.5' points='";
+      for (size_t i = 0; i < path.x.size(); ++i) os << b.px(path.x[i]) << "," << b.py(path.y[i]) << " ";
+      os << "'/>\n";
+    }
   }
   os << "</svg>\n";
   return os.str();

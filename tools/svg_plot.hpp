@@ -28,9 +28,13 @@ struct Circle {
   std::string colour;
   bool filled;
 };
+struct Path {
+  std::vector<double> x, y;
+  std::string colour = "#1f77b4";
+};
 struct TrajectoryPanel {
   std::string title;
-  std::vector<double> x, y;     // the path
+  std::vector<Path> paths;      // robot, object, ...
   std::vector<Circle> circles;  // obstacles, goal regions
 };
 std::string trajectory_panels_svg(const std::string& title, const std::vector<TrajectoryPanel>& panels);
