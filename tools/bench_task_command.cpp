@@ -1,0 +1,81 @@
+// `ogmp bench task`: what the oracle, observation and reward code costs next to the physics,
+// measured in the same run on the same envs (target: at most 3% of the physics time).
+#include <cstdio>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include "common/files.hpp"
+#include "tasks/loco_manipulation/loco_manipulation_env.hpp"
+#include "tasks/task_factory.hpp"
+#include "tools/commands.hpp"
+
+namespace ogmp::tools {
+namespace {
+
+struct TaskBenchFlags {
+  std::string task = "soccer-kick", robot = "berkeley_humanoid", json;
+  int envs = 256, steps = 200, threads = 0;
+};
+
+void bench_task(const TaskBenchFlags& f) {
+  if (f.envs < 1 || f.steps < 1) throw Error("--envs and --steps must be positive");
+  if (!tasks::is_loco_manipulation_task(f.task)) throw Error("bench task: '" + f.task + "' is not a loco-manipulation task");
+  const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+  Config config = tasks::load_task_config(f.task);
+  config.set("robot=" + f.robot, "--robot " + f.robot);
+  tasks::LocoManipulationSettings s = tasks::LocoManipulationSettings::from_config(config);
+  s.num_envs = f.envs;
+  tasks::LocoManipulationEnv env(s);
+  env.reset(1);
+  // Default pose plus a deterministic wobble, so that contacts and terminations happen.
+  const Eigen::MatrixXf q0 = env.pool().robot().default_joint_pos.cast<float>().replicate(1, f.envs);
+  Eigen::MatrixXf actions = q0;
+  Rng rng(7, 7);
+  const int warmup = std::min(20, f.steps);
+  for (int t = 0; t < warmup; ++t) env.step(q0);
+  const double physics0 = env.physics_seconds(), task0 = env.task_seconds();
+  for (int t = 0; t < f.steps; ++t) {
+    for (Eigen::Index i = 0; i < actions.size(); ++i) actions.data()[i] = q0.data()[i] + 0.1f * rng.normal();
+    env.step(actions);
+    if ((t + 1) % 50 == 0) std::fprintf(stderr, "  step %d/%d\n", t + 1, f.steps);
+  }
+  const double physics = env.physics_seconds() - physics0, task = env.task_seconds() - task0;
+  const double env_steps = static_cast<double>(f.envs) * f.steps;
+  const double ratio = task / physics;
+  std::printf("bench task: %s with %s, %d envs x %d steps, %d threads\n", f.task.c_str(), f.robot.c_str(), f.envs, f.steps, threads);
+  std::printf("  physics              %8.2f us per env step\n", 1e6 * physics / env_steps);
+  std::printf("  oracle+obs+reward    %8.2f us per env step\n", 1e6 * task / env_steps);
+  std::printf("  task / physics       %8.2f %%   (target <= 3 %%)\n", 100.0 * ratio);
+  if (!f.json.empty()) {
+    nlohmann::json j;
+    j["task"] = f.task;
+    j["robot"] = f.robot;
+    j["envs"] = f.envs;
+    j["steps"] = f.steps;
+    j["threads"] = threads;
+    j["physics_us_per_env_step"] = 1e6 * physics / env_steps;
+    j["task_us_per_env_step"] = 1e6 * task / env_steps;
+    j["task_over_physics"] = ratio;
+    write_file_atomic(f.json, j.dump(2) + "\n");
+  }
+}
+
+}  // namespace
+
+void add_bench_task_command(CLI::App& bench) {
+  auto flags = std::make_shared<TaskBenchFlags>();
+  CLI::App* cmd = bench.add_subcommand("task", "Oracle + observation + reward cost against the physics, in one run");
+  cmd->add_option("--task", flags->task, "Loco-manipulation task")->capture_default_str();
+  cmd->add_option("--robot", flags->robot, "Robot")->capture_default_str();
+  cmd->add_option("--envs", flags->envs, "Environments")->capture_default_str();
+  cmd->add_option("--steps", flags->steps, "Measured env steps")->capture_default_str();
+  cmd->add_option("--threads", flags->threads, "Threads, 0 = all cores");
+  cmd->add_option("--json", flags->json, "Write the figures as JSON");
+  cmd->callback([flags] { bench_task(*flags); });
+}
+
+}  // namespace ogmp::tools
