@@ -20,12 +20,12 @@ option(OGMP_WITH_ENGINE "Build the Bullet engine and the tasks on it" ON)
 add_compile_options(-Wall -Wextra)
 if(OGMP_NATIVE)
   add_compile_options(-march=native)
-  # GCC 12 reports false positives inside Eigen's AVX-512 kernels (intrinsics built on
-  # _mm512_undefined_ps, and 512-bit loads it cannot prove in bounds for tiny fixed-size
-  # vectors). They come from the compiler's own intrinsic headers, not from our code.
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
-    add_compile_options(-Wno-maybe-uninitialized -Wno-array-bounds)
-  endif()
+endif()
+# GCC 12 reports false positives inside Eigen's vector kernels (intrinsics built on
+# _mm512_undefined_ps, and 128/512-bit loads it cannot prove in bounds for tiny fixed-size
+# vectors such as Vector2f). They come from the compiler's own intrinsic headers.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+  add_compile_options(-Wno-maybe-uninitialized -Wno-array-bounds)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -9,7 +9,7 @@ OGMP_BUILD="${OGMP_BUILD:-$OGMP_ROOT/build}"
 ogmp_packages=(
   build-essential cmake pkg-config
   libeigen3-dev libtbb-dev catch2
-  libbullet-dev liburdfdom-dev libassimp-dev
+  libbullet-dev liburdfdom-dev libtinyxml-dev libassimp-dev valgrind
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
 )
 

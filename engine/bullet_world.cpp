@@ -1,0 +1,269 @@
+#include "engine/bullet_world.hpp"
+
+#include <cmath>
+
+#include "engine/pd_actuator.hpp"
+
+namespace ogmp::engine {
+namespace {
+
+// Collision filtering: the robot never collides with itself (no self-collision, cheapest), only
+// with the object and the terrain. Bits above Bullet's predefined filter groups.
+constexpr int kRobotGroup = 1 << 6;
+constexpr int kObjectGroup = 1 << 7;
+constexpr int kTerrainGroup = 1 << 8;
+
+// A manifold point closer than this counts as touching (Bullet keeps points up to the
+// contact-breaking threshold, 2 cm, apart).
+constexpr btScalar kTouchDistance = btScalar(0.005);
+
+// Small pools: Bullet's defaults (4096 manifolds and algorithms) cost megabytes per world, and
+// a robot-ball-ground scene has a handful of pairs; Bullet falls back to the heap beyond them.
+constexpr int kPoolSize = 64;
+
+btVector3 to_bt(const Eigen::Vector3d& v) {
+  return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
+}
+
+btQuaternion to_bt_quat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w()));
+}
+
+}  // namespace
+
+EnvWorld::EnvWorld(const SceneSpec& scene, const SceneShapes& shapes)
+    : scene_(scene),
+      model_(*scene.robot),
+      base_com_from_link_(to_bt(model_.urdf.bodies[0].inertial_frame).inverse()),
+      dt_(btScalar(scene.physics_dt)),
+      object_drag_(scene.object ? btScalar(scene.object->drag_coefficient) : btScalar(0)) {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = kPoolSize;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = kPoolSize;
+  info.m_useEpaPenetrationAlgorithm = true;  // the default; the Minkowski solver races (§4.2)
+  collision_config_ = std::make_unique<btDefaultCollisionConfiguration>(info);
+  dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
+  broadphase_ = std::make_unique<btSimpleBroadphase>(64);  // a few dozen proxies at most
+  solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+  world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                                      solver_.get(), collision_config_.get());
+  world_->setGravity(to_bt(scene.gravity));
+  world_->getSolverInfo().m_numIterations = scene.solver_iterations;
+  // Bullet's split impulse corrects penetration for rigid bodies only; Featherstone bodies lose
+  // the correction, and a joint driven into its limit (or a foot into the ground) would sink
+  // for good. Plain Baumgarte (ERP) applies to both.
+  world_->getSolverInfo().m_splitImpulse = false;
+
+  foot_of_body_.assign(model_.urdf.bodies.size(), -1);
+  for (size_t f = 0; f < model_.foot_bodies.size(); ++f)
+    foot_of_body_[model_.foot_bodies[f]] = int(f);
+
+  build_robot(shapes);
+  build_object(shapes);
+  build_terrain(shapes);
+}
+
+EnvWorld::~EnvWorld() {
+  // Constraints and bodies leave the world before it goes; collision objects are unlinked by
+  // the world's destructor (declared last, destroyed first).
+  for (auto& limit : limits_) world_->removeMultiBodyConstraint(limit.get());
+  world_->removeMultiBody(robot_.get());
+}
+
+void EnvWorld::build_robot(const SceneShapes& shapes) {
+  const std::vector<Body>& bodies = model_.urdf.bodies;
+  const int J = model_.num_joints();
+  const Body& base = bodies[0];
+  robot_ = std::make_unique<btMultiBody>(J, btScalar(base.mass), to_bt(base.principal_inertia),
+                                         scene_.fixed_base, /*canSleep=*/false);
+  for (int j = 0; j < J; ++j) {
+    const Body& child = bodies[j + 1];
+    const Body& parent = bodies[child.parent];
+    const UrdfJoint& joint = model_.urdf.joints[child.joint];
+    // Bullet's link frames are COM principal frames; the joint frame is the child body frame.
+    const Eigen::Matrix3d R_pc = parent.inertial_frame.linear();  // parent COM axes in parent
+    const Eigen::Matrix3d R_cc = child.inertial_frame.linear();   // child COM axes in child
+    const Eigen::Matrix3d R_pb = child.joint_origin.linear();     // child frame in parent
+    const Eigen::Matrix3d rot_parent_to_this = R_cc.transpose() * R_pb.transpose() * R_pc;
+    const Eigen::Vector3d axis = R_cc.transpose() * joint.axis;
+    const Eigen::Vector3d parent_com_to_pivot =
+        R_pc.transpose() * (child.joint_origin.translation() - parent.inertial_frame.translation());
+    const Eigen::Vector3d pivot_to_com = R_cc.transpose() * child.inertial_frame.translation();
+    const int parent_link = child.parent - 1;  // Bullet: -1 is the base
+    if (joint.type == JointType::kPrismatic) {
+      robot_->setupPrismatic(j, btScalar(child.mass), to_bt(child.principal_inertia), parent_link,
+                             to_bt_quat(rot_parent_to_this), to_bt(axis),
+                             to_bt(parent_com_to_pivot), to_bt(pivot_to_com),
+                             /*disableParentCollision=*/true);
+    } else {
+      robot_->setupRevolute(j, btScalar(child.mass), to_bt(child.principal_inertia), parent_link,
+                            to_bt_quat(rot_parent_to_this), to_bt(axis), to_bt(parent_com_to_pivot),
+                            to_bt(pivot_to_com), /*disableParentCollision=*/true);
+    }
+  }
+  robot_->finalizeMultiDof();
+  robot_->setCanSleep(false);
+  robot_->setHasSelfCollision(false);
+  // No artificial damping (Bullet defaults to 0.04): the analytic tests need the bare dynamics.
+  robot_->setLinearDamping(0);
+  robot_->setAngularDamping(0);
+  robot_->setMaxCoordinateVelocity(btScalar(scene_.max_joint_speed));
+  robot_->setUseGyroTerm(true);
+  world_->addMultiBody(robot_.get(), kRobotGroup, kObjectGroup | kTerrainGroup);
+
+  for (size_t b = 0; b < bodies.size(); ++b) {
+    btCollisionShape* shape = shapes.robot_body(int(b));
+    const int link = int(b) - 1;
+    // Bullet solves a joint-limit constraint only in the island of its link's collider (and
+    // its non-split path passes the wrong constraint count), so a link that must not collide
+    // still gets a collider: an empty shape in no collision group.
+    const bool placeholder = shape == nullptr;
+    if (placeholder && link < 0) continue;
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(robot_.get(), link);
+    collider->setCollisionShape(placeholder ? shapes.placeholder() : shape);
+    collider->setFriction(btScalar(model_.friction));
+    collider->setRestitution(0);
+    collider->setUserIndex(int(b));
+    collider->setUserIndex2(int(ColliderKind::kRobot));
+    collider->setActivationState(DISABLE_DEACTIVATION);
+    if (placeholder) {
+      world_->addCollisionObject(collider.get(), 0, 0);
+    } else {
+      world_->addCollisionObject(collider.get(), kRobotGroup, kObjectGroup | kTerrainGroup);
+    }
+    if (link < 0) {
+      robot_->setBaseCollider(collider.get());
+    } else {
+      robot_->getLink(link).m_collider = collider.get();
+    }
+    colliders_.push_back(std::move(collider));
+  }
+  for (int j = 0; j < J; ++j) {
+    const UrdfJoint& joint = model_.urdf.actuated(j);
+    if (!joint.has_limits) continue;
+    limits_.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
+        robot_.get(), j, btScalar(joint.lower), btScalar(joint.upper)));
+    world_->addMultiBodyConstraint(limits_.back().get());
+  }
+  scratch_rot_.resize(J + 1);
+  scratch_pos_.resize(J + 1);
+}
+
+void EnvWorld::build_object(const SceneShapes& shapes) {
+  if (!scene_.object) return;
+  const ObjectSpec& spec = *scene_.object;
+  const Body& body = spec.urdf.bodies[0];
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(body.mass), nullptr, shapes.object(),
+                                                to_bt(body.principal_inertia));
+  info.m_friction = btScalar(spec.friction);
+  info.m_restitution = btScalar(spec.restitution);
+  info.m_rollingFriction = btScalar(spec.rolling_friction);
+  object_ = std::make_unique<btRigidBody>(info);
+  object_->setActivationState(DISABLE_DEACTIVATION);
+  object_->setUserIndex(-1);
+  object_->setUserIndex2(int(ColliderKind::kObject));
+  world_->addRigidBody(object_.get(), kObjectGroup, kRobotGroup | kTerrainGroup);
+}
+
+void EnvWorld::build_terrain(const SceneShapes& shapes) {
+  for (const TerrainPiece& piece : shapes.terrain()) {
+    btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, piece.shape);
+    info.m_startWorldTransform = piece.pose;
+    info.m_friction = btScalar(scene_.terrain.friction);
+    info.m_restitution = btScalar(scene_.terrain.restitution);
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setUserIndex(-1);
+    body->setUserIndex2(int(ColliderKind::kTerrain));
+    world_->addRigidBody(body.get(), kTerrainGroup, kRobotGroup | kObjectGroup);
+    terrain_.push_back(std::move(body));
+  }
+}
+
+void EnvWorld::substep(const float* targets, float* torque_out) {
+  const int J = model_.num_joints();
+  for (int j = 0; j < J; ++j) {
+    const double tau =
+        pd_torque(model_.actuators[j], targets[j], robot_->getJointPos(j), robot_->getJointVel(j));
+    robot_->addJointTorque(j, btScalar(tau));
+    torque_out[j] = float(tau);
+  }
+  if (object_drag_ > 0) {  // reference-implementation §2: F = -0.5 v|v| per horizontal axis
+    const btVector3& v = object_->getLinearVelocity();
+    object_->applyCentralForce(
+        btVector3(-object_drag_ * v.x() * btFabs(v.x()), -object_drag_ * v.y() * btFabs(v.y()), 0));
+  }
+  // maxSubSteps = 0: exactly one internal step of dt, no interpolation.
+  world_->stepSimulation(dt_, 0, dt_);
+}
+
+SubstepContacts EnvWorld::contacts() const {
+  SubstepContacts out;
+  const int n = dispatcher_->getNumManifolds();
+  for (int m = 0; m < n; ++m) {
+    const btPersistentManifold* manifold = dispatcher_->getInternalManifoldPointer()[m];
+    bool touching = false;
+    for (int p = 0; p < manifold->getNumContacts() && !touching; ++p) {
+      touching = manifold->getContactPoint(p).getDistance() <= kTouchDistance;
+    }
+    if (!touching) continue;
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    if (ColliderKind(a->getUserIndex2()) != ColliderKind::kRobot) std::swap(a, b);
+    if (ColliderKind(a->getUserIndex2()) != ColliderKind::kRobot) continue;  // object-terrain
+    const ColliderKind other = ColliderKind(b->getUserIndex2());
+    if (other == ColliderKind::kObject) {
+      out.robot_object = true;
+    } else if (other == ColliderKind::kTerrain) {
+      const int foot = foot_of_body_[a->getUserIndex()];
+      if (foot >= 0) out.feet |= 1u << foot;
+    }
+  }
+  return out;
+}
+
+void EnvWorld::set_state(const btTransform& base_link_pose, const double* q,
+                         const btTransform& object_pose) {
+  const btTransform base_link_from_com = base_com_from_link_.inverse();
+  robot_->setBaseWorldTransform(base_link_pose * base_link_from_com);
+  robot_->setBaseVel(btVector3(0, 0, 0));
+  robot_->setBaseOmega(btVector3(0, 0, 0));
+  for (int j = 0; j < model_.num_joints(); ++j) {
+    robot_->setJointPos(j, btScalar(q[j]));
+    robot_->setJointVel(j, 0);
+  }
+  robot_->clearForcesAndTorques();
+  robot_->clearConstraintForces();
+  robot_->updateCollisionObjectWorldTransforms(scratch_rot_, scratch_pos_);
+  if (object_) {
+    const btTransform object_link_from_com = to_bt(scene_.object->urdf.bodies[0].inertial_frame);
+    object_->setWorldTransform(object_pose * object_link_from_com);
+    object_->setInterpolationWorldTransform(object_->getWorldTransform());
+    object_->setLinearVelocity(btVector3(0, 0, 0));
+    object_->setAngularVelocity(btVector3(0, 0, 0));
+    object_->setInterpolationLinearVelocity(btVector3(0, 0, 0));
+    object_->setInterpolationAngularVelocity(btVector3(0, 0, 0));
+    object_->clearForces();
+  }
+  // Forget cached contacts (and their warm-start impulses): a reset world continues exactly
+  // like a fresh one from the same state.
+  btOverlappingPairCache* pairs = broadphase_->getOverlappingPairCache();
+  for (int i = 0; i < world_->getNumCollisionObjects(); ++i) {
+    btCollisionObject* o = world_->getCollisionObjectArray()[i];
+    if (o->getBroadphaseHandle() != nullptr)
+      pairs->cleanProxyFromPairs(o->getBroadphaseHandle(), dispatcher_.get());
+  }
+}
+
+btTransform EnvWorld::base_link_pose() const {
+  return robot_->getBaseWorldTransform() * base_com_from_link_;
+}
+
+void EnvWorld::base_velocity(btVector3& linear, btVector3& angular) const {
+  angular = robot_->getBaseOmega();
+  const btTransform com = robot_->getBaseWorldTransform();
+  const btVector3 com_to_link = com.getBasis() * base_com_from_link_.getOrigin();
+  linear = robot_->getBaseVel() + angular.cross(com_to_link);
+}
+
+}  // namespace ogmp::engine

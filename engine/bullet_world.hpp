@@ -1,0 +1,88 @@
+#pragma once
+// One env's Bullet world: the robot as a btMultiBody, the object as a btRigidBody, the static
+// terrain, and everything Bullet needs to step them, owned together (declaration order makes
+// the world go first on destruction, while the bodies it references are still alive).
+//
+// EnvWorld knows nothing of batches: WorldPool steps many of them and writes their state.
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <memory>
+#include <vector>
+
+#include "engine/collision_shapes.hpp"
+#include "engine/scene.hpp"
+
+namespace ogmp::engine {
+
+// What a collision object is, in its user index 2 (user index 1 holds the robot body index).
+enum class ColliderKind : int { kRobot = 1, kObject = 2, kTerrain = 3 };
+
+// Contacts seen at the end of one substep.
+struct SubstepContacts {
+  bool robot_object = false;
+  uint32_t feet = 0;  // bit f: foot f touches the terrain
+};
+
+class EnvWorld {
+ public:
+  EnvWorld(const SceneSpec& scene, const SceneShapes& shapes);
+  ~EnvWorld();
+  EnvWorld(const EnvWorld&) = delete;
+  EnvWorld& operator=(const EnvWorld&) = delete;
+
+  // One physics substep: explicit PD towards `targets` (J, already clamped), object drag, then
+  // Bullet's step. Writes the applied torques to `torque_out` (J). Allocates nothing.
+  void substep(const float* targets, float* torque_out);
+  // Scans the contact manifolds left by the last substep.
+  SubstepContacts contacts() const;
+
+  // Teleports: base link frame pose (URDF base link, not the COM), zero velocities, joint
+  // positions `q` (J); the object to `object_pose` at rest. Drops cached contacts.
+  void set_state(const btTransform& base_link_pose, const double* q,
+                 const btTransform& object_pose);
+
+  // Base link frame (URDF base link), world.
+  btTransform base_link_pose() const;
+  // Velocity of the base link origin and the base angular velocity, world.
+  void base_velocity(btVector3& linear, btVector3& angular) const;
+
+  btMultiBody& robot() { return *robot_; }
+  const btMultiBody& robot() const { return *robot_; }
+  btRigidBody* object() { return object_.get(); }
+  const btRigidBody* object() const { return object_.get(); }
+  btMultiBodyDynamicsWorld& world() { return *world_; }
+
+ private:
+  void build_robot(const SceneShapes& shapes);
+  void build_object(const SceneShapes& shapes);
+  void build_terrain(const SceneShapes& shapes);
+
+  const SceneSpec& scene_;
+  const RobotModel& model_;
+  btTransform base_com_from_link_;  // inverse of the base's inertial frame
+  btScalar dt_;
+  btScalar object_drag_;
+  std::vector<int> foot_of_body_;  // body index -> foot index, -1 if not a foot
+
+  // Bullet machinery, then bodies, then the world (destroyed first).
+  std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btBroadphaseInterface> broadphase_;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver_;
+  std::unique_ptr<btMultiBody> robot_;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits_;
+  std::unique_ptr<btRigidBody> object_;
+  std::vector<std::unique_ptr<btRigidBody>> terrain_;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world_;
+  // Scratch for forward kinematics on teleport (sized once).
+  btAlignedObjectArray<btQuaternion> scratch_rot_;
+  btAlignedObjectArray<btVector3> scratch_pos_;
+};
+
+}  // namespace ogmp::engine

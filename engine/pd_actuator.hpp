@@ -1,0 +1,31 @@
+#pragma once
+// Explicit joint-space PD with the DC-motor model of the reference's IdentifiedActuator
+// (reference-implementation §4): tau = clip(Kp (q* - q) - Kd qdot) - fs tanh(qdot / 0.1) - fd qdot,
+// where the clip is the effort limit, narrowed by the torque-speed line when a stall torque
+// ("saturation") is given, as in Isaac Lab's DCMotor:
+//   tau_hi = clamp(sat (1 - qdot / v_max), 0, effort), tau_lo = clamp(sat (-1 - qdot / v_max),
+//   -effort, 0).
+#include <algorithm>
+#include <cmath>
+
+#include "engine/robot_model.hpp"
+
+namespace ogmp::engine {
+
+// Isaac Lab's friction activation velocity (robots.md §2): rad/s.
+inline constexpr double kFrictionActivationVelocity = 0.1;
+
+inline double pd_torque(const JointActuator& a, double target, double q, double qdot) {
+  double hi = a.effort, lo = -a.effort;
+  if (a.saturation > 0 && a.velocity_limit > 0) {
+    hi = std::clamp(a.saturation * (1.0 - qdot / a.velocity_limit), 0.0, a.effort);
+    lo = std::clamp(a.saturation * (-1.0 - qdot / a.velocity_limit), -a.effort, 0.0);
+  }
+  double tau = std::clamp(a.kp * (target - q) - a.kd * qdot, lo, hi);
+  if (a.static_friction > 0)
+    tau -= a.static_friction * std::tanh(qdot / kFrictionActivationVelocity);
+  tau -= (a.dynamic_friction + a.damping) * qdot;  // motor friction + passive URDF damping
+  return tau;
+}
+
+}  // namespace ogmp::engine

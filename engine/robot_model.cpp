@@ -1,0 +1,170 @@
+#include "engine/robot_model.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <limits>
+#include <regex>
+
+#include "common/config.hpp"
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "engine/urdf_import.hpp"
+
+namespace ogmp::engine {
+namespace {
+
+std::vector<std::string> string_list(const Config& config, const std::string& key,
+                                     const std::string& file) {
+  std::vector<std::string> out;
+  if (!config.has(key)) return out;
+  const toml::array* array = config.table().at_path(key).as_array();
+  if (array == nullptr) throw Error(file + ": '" + key + "' must be an array of strings");
+  for (const toml::node& n : *array) {
+    const auto s = n.value<std::string>();
+    if (!s) throw Error(file + ": '" + key + "' must be an array of strings");
+    out.push_back(*s);
+  }
+  return out;
+}
+
+void read_actuators(const Config& config, const std::string& file, RobotModel& robot) {
+  const int J = robot.num_joints();
+  robot.actuators.assign(J, JointActuator{});
+  std::vector<std::string> group_of(J);
+  for (const std::string& group : config.table_keys("actuators")) {
+    const std::string key = "actuators." + group;
+    std::regex pattern;
+    try {
+      pattern = std::regex(config.string(key + ".joints"));
+    } catch (const std::regex_error& e) {
+      throw Error(file + ": '" + key + ".joints' is not a valid regular expression: " + e.what());
+    }
+    JointActuator a;
+    a.kp = config.real(key + ".kp", 0);
+    a.kd = config.real(key + ".kd", 0);
+    const bool has_effort = config.has(key + ".effort");
+    if (has_effort) a.effort = config.real(key + ".effort", 0);
+    if (config.has(key + ".saturation")) a.saturation = config.real(key + ".saturation", 0);
+    if (config.has(key + ".static_friction"))
+      a.static_friction = config.real(key + ".static_friction", 0);
+    if (config.has(key + ".dynamic_friction"))
+      a.dynamic_friction = config.real(key + ".dynamic_friction", 0);
+    if (config.has(key + ".armature")) a.armature = config.real(key + ".armature", 0);
+    int matched = 0;
+    for (int j = 0; j < J; ++j) {
+      if (!std::regex_match(robot.joint_names[j], pattern)) continue;
+      if (!group_of[j].empty()) {
+        throw Error(file + ": joint '" + robot.joint_names[j] + "' matches both actuator groups '" +
+                    group_of[j] + "' and '" + group + "'");
+      }
+      group_of[j] = group;
+      ++matched;
+      const UrdfJoint& joint = robot.urdf.actuated(j);
+      JointActuator& out = robot.actuators[j];
+      out = a;
+      if (!has_effort) out.effort = joint.effort;
+      out.velocity_limit = joint.velocity;
+      out.damping = joint.damping;
+      if (out.effort <= 0) {
+        throw Error(file + ": joint '" + joint.name + "' has no effort limit (set '" + key +
+                    ".effort' or the URDF <limit effort>)");
+      }
+    }
+    if (matched == 0) throw Error(file + ": '" + key + ".joints' matches no joint");
+  }
+  for (int j = 0; j < J; ++j) {
+    if (group_of[j].empty()) {
+      throw Error(file + ": joint '" + robot.joint_names[j] + "' is in no [actuators.*] group");
+    }
+  }
+}
+
+// A rotor of inertia `armature` spinning about the joint axis adds armature * a a^T to the
+// child body's inertia (about any point: the term is rotational only). Exact for the joint's own
+// coordinate; it also adds the rotor's inertia to the body's rotation about that axis driven by
+// other joints, a small error next to the link inertias. Re-diagonalises the body.
+void add_armature(UrdfModel& urdf, int j, double armature) {
+  if (armature <= 0) return;
+  Body& body = urdf.bodies[j + 1];
+  const Eigen::Matrix3d R = body.inertial_frame.linear();
+  const Eigen::Vector3d axis = urdf.actuated(j).axis;  // in the body (joint) frame
+  const Eigen::Matrix3d I =
+      R * body.principal_inertia.asDiagonal() * R.transpose() + armature * axis * axis.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+  Eigen::Matrix3d axes = eig.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+  body.principal_inertia = eig.eigenvalues();
+  body.inertial_frame.linear() = axes;
+}
+
+}  // namespace
+
+std::filesystem::path robot_toml_path(const std::string& name_or_toml) {
+  const std::filesystem::path p(name_or_toml);
+  if (p.extension() == ".toml") return p;
+  return asset_dir() / "robots" / (name_or_toml + ".toml");
+}
+
+std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml) {
+  const std::filesystem::path toml_path = robot_toml_path(name_or_toml);
+  if (!std::filesystem::is_regular_file(toml_path)) {
+    throw Error("robot '" + name_or_toml + "': no robot file '" + toml_path.string() + "'");
+  }
+  const std::string file = toml_path.string();
+  const Config config = Config::from_file(toml_path);
+
+  auto robot = std::make_shared<RobotModel>();
+  robot->name = toml_path.stem().string();
+  robot->toml_file = file;
+  robot->urdf = import_urdf(toml_path.parent_path() / config.string("urdf"));
+  const int J = robot->num_joints();
+  for (int j = 0; j < J; ++j) robot->joint_names.push_back(robot->urdf.actuated(j).name);
+
+  robot->nominal_height = config.real("nominal_height", 0.05, 5.0);
+  robot->spawn_height = config.real("spawn_height", 0.05, 5.0);
+  robot->action_clamp = config.real("action_clamp", 0.0);
+  robot->tau_max = config.real("tau_max", 1e-9);
+  robot->qdot_max = config.real("qdot_max", 1e-9);
+  if (config.has("friction")) robot->friction = config.real("friction", 0.0);
+
+  robot->default_joint_pos = Eigen::VectorXd::Zero(J);
+  if (config.has("default_joint_pos")) {
+    for (const std::string& joint : config.table_keys("default_joint_pos")) {
+      const int j = robot->urdf.actuated_index(joint);
+      if (j < 0) {
+        throw Error(file + ": 'default_joint_pos." + joint + "' names no actuated joint of " +
+                    robot->urdf.file);
+      }
+      robot->default_joint_pos(j) = config.real("default_joint_pos." + joint);
+    }
+  }
+  robot->joint_lower.resize(J);
+  robot->joint_upper.resize(J);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < J; ++j) {
+    const UrdfJoint& joint = robot->urdf.actuated(j);
+    robot->joint_lower(j) = joint.has_limits ? joint.lower : -inf;
+    robot->joint_upper(j) = joint.has_limits ? joint.upper : inf;
+  }
+  read_actuators(config, file, *robot);
+  for (int j = 0; j < J; ++j) add_armature(robot->urdf, j, robot->actuators[j].armature);
+
+  robot->foot_links = string_list(config, "feet", file);
+  robot->hand_links = string_list(config, "hands", file);
+  auto bodies_of = [&](const std::vector<std::string>& links, const char* key) {
+    std::vector<int> out;
+    for (const std::string& l : links) {
+      try {
+        out.push_back(robot->urdf.body_of_link(l));
+      } catch (const Error&) {
+        throw Error(file + ": '" + key + "' names link '" + l + "', which " + robot->urdf.file +
+                    " does not have");
+      }
+    }
+    return out;
+  };
+  robot->foot_bodies = bodies_of(robot->foot_links, "feet");
+  robot->hand_bodies = bodies_of(robot->hand_links, "hands");
+  return robot;
+}
+
+}  // namespace ogmp::engine

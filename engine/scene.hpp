@@ -1,0 +1,65 @@
+#pragma once
+// What one env contains: a robot, at most one object (ball or box), a terrain, and the physics
+// settings. Built once (from assets/), shared read-only by every world of a pool.
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine/robot_model.hpp"
+#include "engine/urdf_model.hpp"
+
+namespace ogmp::engine {
+
+// A free rigid object from assets/objects/<name>.toml + the one-link URDF it names.
+struct ObjectSpec {
+  std::string name;
+  UrdfModel urdf;         // bodies[0] holds mass, inertia and shapes
+  double friction = 0.5;  // Bullet combines with the other body's (average)
+  double restitution = 0;
+  double rolling_friction = 0;
+  double drag_coefficient = 0;  // F = -c v|v| per horizontal axis, every substep
+  Eigen::Vector3d default_position = Eigen::Vector3d::Zero();  // world, where reset puts it
+};
+
+enum class TerrainType { kPlane, kSlope };
+
+// The ground: an infinite plane at z = 0, optionally with a ramp rising along +x from
+// `slope_start` at `slope_angle` for `slope_length` (along the incline), then a plateau.
+struct TerrainSpec {
+  std::string name = "flat_ground";
+  TerrainType type = TerrainType::kPlane;
+  double friction = 1.0;  // reference-implementation §2: ground 1.0, restitution 0
+  double restitution = 0;
+  double slope_angle = 0;     // rad
+  double slope_start = 0;     // m along +x where the incline begins
+  double slope_length = 0;    // m along the incline
+  double slope_width = 0;     // m across (y)
+  double plateau_length = 0;  // m of flat top after the incline
+};
+
+struct SceneSpec {
+  std::shared_ptr<const RobotModel> robot;
+  std::shared_ptr<const ObjectSpec> object;  // null: no object
+  TerrainSpec terrain;
+  double physics_dt = 1.0 / 120.0;  // reference-implementation §2: 120 Hz physics
+  int decimation = 4;               // substeps per env step: 30 Hz control
+  int solver_iterations = 10;
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
+  bool fixed_base = false;        // pin the robot's base (test rigs, pendulums)
+  double joint_offset_range = 0;  // reset: q0 = default + U(-r, r) per joint (rad)
+  // A world beyond these is declared unstable, reset and counted (see WorldPool).
+  double max_position = 1e3;      // m, any coordinate of base or object
+  double max_linear_speed = 100;  // m/s, base or object
+  double max_joint_speed = 1e3;   // rad/s
+};
+
+std::shared_ptr<const ObjectSpec> load_object(const std::string& name_or_toml);
+TerrainSpec load_terrain(const std::string& name_or_toml);
+
+// assets/robots/<robot>.toml, assets/objects/<object>.toml ("" or "none": no object) and
+// assets/objects/<terrain>.toml.
+SceneSpec make_scene(const std::string& robot, const std::string& object = "",
+                     const std::string& terrain = "flat_ground");
+
+}  // namespace ogmp::engine

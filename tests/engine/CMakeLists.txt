@@ -1,0 +1,16 @@
+# Engine tests: URDF import, physics against analytic results, PD actuation, the four robots
+# standing, the world pool (determinism, resets, faults, contacts), and the inspect command.
+ogmp_test(engine_tests
+  SOURCES
+    urdf_import_test.cpp
+    urdf_errors_test.cpp
+    robot_assets_test.cpp
+    kinematics_test.cpp
+    physics_test.cpp
+    pd_actuator_test.cpp
+    standing_test.cpp
+    world_pool_test.cpp
+    inspect_command_test.cpp
+  LIBS ogmp::engine nlohmann_json::nlohmann_json)
+# The inspect test runs the built `ogmp` command.
+add_dependencies(engine_tests ogmp)

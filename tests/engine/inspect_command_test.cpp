@@ -1,0 +1,55 @@
+// `ogmp inspect --json` on each robot asset reports its DOF and total mass; a bad URDF gives an
+// `ogmp: error:` line naming the file and exits 1.
+#include <array>
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "test_paths.hpp"
+
+namespace {
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string command = std::string(OGMP_BIN_DIR) + "/ogmp " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string out;
+  std::array<char, 4096> buffer;
+  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+}  // namespace
+
+TEST_CASE("ogmp inspect --json reports each robot's DOF and total mass", "[integration]") {
+  const std::pair<const char*, std::pair<int, double>> robots[] = {
+      {"hector_v1", {10, 11.689}},
+      {"berkeley_humanoid", {12, 16.057}},
+      {"unitree_g1", {23, 32.107}},
+      {"unitree_h1", {19, 51.602}}};
+  for (const auto& [name, expected] : robots) {
+    INFO(name);
+    const Result r = run("inspect --json " + ogmp::engine::test::robot_urdf(name));
+    REQUIRE(r.status == 0);
+    const nlohmann::json j = nlohmann::json::parse(r.output);
+    CHECK(j["dof"] == expected.first);
+    CHECK(j["total_mass"].get<double>() == Approx(expected.second).margin(0.002));
+    CHECK(j["links"].is_array());
+    CHECK(j["joints"].is_array());
+    CHECK(j["joints"][0].contains("effort"));
+  }
+}
+
+TEST_CASE("ogmp inspect on a bad URDF prints the error and exits 1", "[integration]") {
+  const Result r = run("inspect " + ogmp::engine::test::data("bad_cycle.urdf"));
+  CHECK(r.status == 1);
+  CHECK(r.output.find("ogmp: error:") != std::string::npos);
+  CHECK(r.output.find("bad_cycle.urdf") != std::string::npos);
+}

@@ -1,0 +1,186 @@
+// WorldPool: bitwise determinism across thread counts, masked resets with placements and
+// randomisation, refused non-finite actions, unstable worlds reset without touching the others,
+// contact onsets and foot contacts, and the state layout.
+#include "engine/world_pool.hpp"
+
+#include <tbb/global_control.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "common/error.hpp"
+#include "engine/bullet_world.hpp"
+
+using namespace ogmp::engine;
+
+namespace {
+
+// Default pose plus a per-env, per-step wiggle, so envs differ and contacts change.
+RowArrayXXf wiggle(const WorldPool& pool, int step) {
+  RowArrayXXf t(pool.num_envs(), pool.num_joints());
+  for (int i = 0; i < pool.num_envs(); ++i) {
+    for (int j = 0; j < pool.num_joints(); ++j) {
+      t(i, j) =
+          float(pool.robot().default_joint_pos(j) + 0.3 * std::sin(0.1 * step + 0.7 * i + 1.3 * j));
+    }
+  }
+  return t;
+}
+
+template <typename A>
+bool same_bits(const A& a, const A& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(*a.data()) * a.size()) == 0;
+}
+
+PoolState run(int threads, int envs, int steps) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  SceneSpec scene = make_scene("unitree_g1", "soccer_ball");
+  scene.joint_offset_range = 0.1;
+  WorldPool pool(scene, envs, 1234);
+  EnvMask every_third = EnvMask::Zero(envs);
+  for (int i = 0; i < envs; i += 3) every_third(i) = true;
+  for (int k = 0; k < steps; ++k) {
+    pool.step(wiggle(pool, k));
+    if (k == steps / 2) pool.reset(every_third);  // resets draw from the per-env streams
+  }
+  return pool.state();
+}
+
+}  // namespace
+
+TEST_CASE("the same seed gives bitwise-identical states on 1 and 2 threads", "[pool]") {
+  const PoolState one = run(1, 24, 20), two = run(2, 24, 20);
+  CHECK(same_bits(one.base_pos, two.base_pos));
+  CHECK(same_bits(one.base_quat, two.base_quat));
+  CHECK(same_bits(one.base_lin_vel, two.base_lin_vel));
+  CHECK(same_bits(one.base_ang_vel, two.base_ang_vel));
+  CHECK(same_bits(one.joint_pos, two.joint_pos));
+  CHECK(same_bits(one.joint_vel, two.joint_vel));
+  CHECK(same_bits(one.joint_torque, two.joint_torque));
+  CHECK(same_bits(one.object_pos, two.object_pos));
+  CHECK(same_bits(one.object_lin_vel, two.object_lin_vel));
+  CHECK(same_bits(one.foot_contact, two.foot_contact));
+  CHECK(same_bits(one.contact_onsets, two.contact_onsets));
+}
+
+TEST_CASE("reset restores the masked envs only, with their placements", "[pool]") {
+  SceneSpec scene = make_scene("berkeley_humanoid", "soccer_ball");
+  scene.joint_offset_range = 0.05;
+  WorldPool pool(scene, 4, 5);
+  const RobotModel& robot = pool.robot();
+  for (int k = 0; k < 10; ++k) pool.step(wiggle(pool, k));
+  const PoolState before = pool.state();
+
+  EnvMask mask = EnvMask::Zero(4);
+  mask(1) = mask(3) = true;
+  std::vector<ObjectPlacement> at(4);
+  at[1].position = Eigen::Vector3f(2.0f, 1.0f, 0.07f);
+  at[3].position = Eigen::Vector3f(-1.0f, 0.5f, 0.07f);
+  at[3].yaw = 1.0f;
+  pool.reset(mask, at);
+  const PoolState& s = pool.state();
+
+  for (int i : {0, 2}) {  // untouched
+    CHECK(same_bits(RowArrayXXf(s.joint_pos.row(i)), RowArrayXXf(before.joint_pos.row(i))));
+    CHECK(s.object_pos.row(i).isApprox(before.object_pos.row(i)));
+  }
+  for (int i : {1, 3}) {
+    CHECK(s.base_pos(i, 0) == Approx(0).margin(1e-6));
+    CHECK(s.base_pos(i, 2) == Approx(robot.spawn_height).margin(1e-6));
+    CHECK(s.base_lin_vel.row(i).abs().maxCoeff() == Approx(0).margin(1e-6));
+    CHECK(s.joint_vel.row(i).abs().maxCoeff() == Approx(0).margin(1e-6));
+    const Eigen::ArrayXf offsets =
+        s.joint_pos.row(i).transpose() - robot.default_joint_pos.cast<float>().array();
+    CHECK(offsets.abs().maxCoeff() <= 0.05f + 1e-6f);
+    CHECK(offsets.abs().maxCoeff() > 0.0f);  // randomised
+    CHECK(s.object_pos.row(i).matrix().isApprox(at[i].position.transpose(), 1e-6f));
+    CHECK(s.engine_reset(i) == 0);
+  }
+  // yaw 1 rad about z: quaternion (cos 0.5, 0, 0, sin 0.5).
+  CHECK(s.object_quat(3, 0) == Approx(std::cos(0.5)).margin(1e-6));
+  CHECK(s.object_quat(3, 3) == Approx(std::sin(0.5)).margin(1e-6));
+  CHECK(pool.counters().resets == 2);
+  // Env 1 and env 3 drew different offsets (independent streams).
+  CHECK_FALSE(s.joint_pos.row(1).isApprox(s.joint_pos.row(3)));
+}
+
+TEST_CASE("ObjectPlacement::along puts the object at a distance and heading", "[pool]") {
+  const ObjectPlacement p = ObjectPlacement::along(2.0, M_PI / 2, 0.07);
+  CHECK(p.position.x() == Approx(0).margin(1e-6));
+  CHECK(p.position.y() == Approx(2.0));
+  CHECK(p.position.z() == Approx(0.07));
+  CHECK(p.yaw == Approx(M_PI / 2));
+}
+
+TEST_CASE("a non-finite joint target is refused with the env and joint named", "[pool]") {
+  WorldPool pool(make_scene("hector_v1"), 3, 1);
+  RowArrayXXf t = wiggle(pool, 0);
+  t(2, 4) = std::numeric_limits<float>::quiet_NaN();
+  const PoolState before = pool.state();
+  REQUIRE_THROWS_WITH(pool.step(t), Catch::Contains("env 2") && Catch::Contains("'L_toe_joint'"));
+  CHECK(pool.counters().steps == 0);  // nothing was stepped
+  CHECK(same_bits(pool.state().joint_pos, before.joint_pos));
+  REQUIRE_THROWS_WITH(pool.step(RowArrayXXf::Zero(2, 10)), Catch::Contains("(3 x 10)"));
+}
+
+TEST_CASE("an unstable world is reset and counted without poisoning the others", "[pool]") {
+  WorldPool pool(make_scene("hector_v1"), 3, 1);
+  const RowArrayXXf t = wiggle(pool, 0);
+  pool.step(t);
+  // Inject a fault into env 1's Bullet state.
+  pool.env_world(1).robot().setBaseVel(btVector3(std::numeric_limits<btScalar>::quiet_NaN(), 0, 0));
+  pool.step(t);
+  const PoolState& s = pool.state();
+  CHECK(s.engine_reset(1) == 1);
+  CHECK(s.engine_reset(0) == 0);
+  CHECK(s.engine_reset(2) == 0);
+  CHECK(pool.counters().unstable_resets == 1);
+  CHECK(s.base_pos(1, 2) == Approx(pool.robot().spawn_height).margin(1e-6));
+  CHECK(s.base_pos.allFinite());
+  CHECK(s.joint_pos.allFinite());
+  for (int k = 0; k < 5; ++k) pool.step(t);  // and it keeps going
+  CHECK(pool.state().base_pos.allFinite());
+  CHECK(pool.counters().unstable_resets == 1);
+}
+
+TEST_CASE("touching the ball counts one contact onset; feet report ground contact", "[pool]") {
+  SceneSpec scene = make_scene("unitree_h1", "soccer_ball");
+  WorldPool pool(scene, 2, 1);
+  // Env 0: the ball drops onto the left foot's toe; env 1: the ball lies 2 m away.
+  std::vector<ObjectPlacement> at(2);
+  at[0].position = Eigen::Vector3f(0.1f, 0.2f, 0.2f);
+  at[1].position = Eigen::Vector3f(2.0f, 0.0f, 0.07f);
+  pool.reset(EnvMask::Ones(2), at);
+  RowArrayXXf t(2, pool.num_joints());
+  for (int j = 0; j < pool.num_joints(); ++j)
+    t.col(j).setConstant(float(pool.robot().default_joint_pos(j)));
+  int onsets0 = 0, onsets1 = 0;
+  for (int k = 0; k < 30; ++k) {
+    pool.step(t);
+    onsets0 += pool.state().contact_onsets(0);
+    onsets1 += pool.state().contact_onsets(1);
+  }
+  CHECK(onsets0 >= 1);
+  CHECK(onsets1 == 0);
+  CHECK(pool.state().object_contact(1) == 0);
+  CHECK(pool.state().foot_contact(1, 0) == 1);
+  CHECK(pool.state().foot_contact(1, 1) == 1);
+}
+
+TEST_CASE("state arrays are (N x k), one row per env", "[pool]") {
+  WorldPool pool(make_scene("unitree_g1", "box_1m"), 5, 1);
+  const PoolState& s = pool.state();
+  CHECK(s.base_pos.rows() == 5);
+  CHECK(s.base_quat.cols() == 4);
+  CHECK(s.joint_pos.rows() == 5);
+  CHECK(s.joint_pos.cols() == 23);
+  CHECK(s.foot_contact.cols() == 2);
+  CHECK(s.projected_gravity(0, 2) == Approx(-1.0).margin(1e-6));
+  CHECK(s.object_pos(0, 2) == Approx(0.5).margin(1e-6));  // the 1 m box rests on the ground
+  // Row-major: env 1's joints follow env 0's in memory.
+  CHECK(&s.joint_pos(1, 0) == &s.joint_pos(0, 0) + 23);
+  CHECK(pool.env_dt() == Approx(4.0 / 120.0));
+}

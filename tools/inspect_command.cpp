@@ -1,0 +1,147 @@
+// `ogmp inspect FILE.urdf [--json]`: what the engine makes of a URDF — links, joints, actuated
+// DOF, total mass, and the collision shapes of each body after fixed joints are merged.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/urdf_import.hpp"
+#include "tools/commands.hpp"
+
+namespace ogmp::tools {
+namespace {
+
+using engine::UrdfModel;
+
+nlohmann::json vec(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+// Infinite limits (continuous joints) are written as null: JSON has no infinity.
+nlohmann::json limit(double v, bool has) {
+  return has ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json shape_json(const engine::CollisionShape& s) {
+  nlohmann::json j;
+  j["type"] = engine::shape_type_name(s.type);
+  j["link"] = s.link;
+  j["position"] = vec(s.pose.translation());
+  switch (s.type) {
+    case engine::ShapeType::kBox:
+      j["size"] = vec(s.box_size);
+      break;
+    case engine::ShapeType::kCylinder:
+      j["radius"] = s.radius;
+      j["length"] = s.length;
+      break;
+    case engine::ShapeType::kSphere:
+      j["radius"] = s.radius;
+      break;
+    case engine::ShapeType::kMesh:
+      j["file"] = s.mesh_file;
+      j["hull_vertices"] = s.hull_points.size();
+      break;
+  }
+  return j;
+}
+
+nlohmann::json model_json(const UrdfModel& m) {
+  nlohmann::json j;
+  j["file"] = m.file;
+  j["name"] = m.name;
+  j["dof"] = m.dof();
+  j["total_mass"] = m.total_mass();
+  j["links"] = nlohmann::json::array();
+  for (const engine::UrdfLink& l : m.links) {
+    j["links"].push_back({{"name", l.name},
+                          {"mass", l.mass},
+                          {"com", vec(l.com)},
+                          {"inertia_diagonal", vec(l.inertia.diagonal())},
+                          {"collisions", l.num_collisions},
+                          {"body", m.bodies[m.body_of_link(l.name)].name}});
+  }
+  j["joints"] = nlohmann::json::array();
+  for (const engine::UrdfJoint& jt : m.joints) {
+    const int index = m.actuated_index(jt.name);
+    j["joints"].push_back(
+        {{"name", jt.name},
+         {"type", engine::joint_type_name(jt.type)},
+         {"parent", jt.parent},
+         {"child", jt.child},
+         {"axis", vec(jt.axis)},
+         {"lower", limit(jt.lower, jt.has_limits)},
+         {"upper", limit(jt.upper, jt.has_limits)},
+         {"effort", jt.effort},
+         {"velocity", jt.velocity},
+         {"actuated_index", index >= 0 ? nlohmann::json(index) : nlohmann::json(nullptr)}});
+  }
+  j["bodies"] = nlohmann::json::array();
+  int num_shapes = 0;
+  for (const engine::Body& b : m.bodies) {
+    nlohmann::json shapes = nlohmann::json::array();
+    for (const engine::CollisionShape& s : b.shapes) shapes.push_back(shape_json(s));
+    num_shapes += static_cast<int>(b.shapes.size());
+    j["bodies"].push_back({{"name", b.name},
+                           {"mass", b.mass},
+                           {"merged_links", b.links},
+                           {"principal_inertia", vec(b.principal_inertia)},
+                           {"shapes", shapes}});
+  }
+  j["collision_shapes"] = num_shapes;
+  return j;
+}
+
+void print_table(const UrdfModel& m) {
+  std::printf("%s  (robot '%s')\n", m.file.c_str(), m.name.c_str());
+  std::printf("  actuated DOF %d, total mass %.3f kg, %zu links, %zu joints, %zu rigid bodies\n\n",
+              m.dof(), m.total_mass(), m.links.size(), m.joints.size(), m.bodies.size());
+  std::printf("  %-3s %-26s %-10s %-22s %-22s %-18s %-17s %7s %6s\n", "#", "joint", "type",
+              "parent", "child", "axis", "limits", "effort", "vel");
+  for (const engine::UrdfJoint& jt : m.joints) {
+    const int index = m.actuated_index(jt.name);
+    char axis[64], limits[64];
+    std::snprintf(axis, sizeof axis, "(%.3g %.3g %.3g)", jt.axis.x(), jt.axis.y(), jt.axis.z());
+    if (jt.has_limits) {
+      std::snprintf(limits, sizeof limits, "[%.3f, %.3f]", jt.lower, jt.upper);
+    } else {
+      std::snprintf(limits, sizeof limits, "-");
+    }
+    std::printf("  %-3s %-26s %-10s %-22s %-22s %-18s %-17s %7.1f %6.1f\n",
+                index >= 0 ? std::to_string(index).c_str() : "-", jt.name.c_str(),
+                engine::joint_type_name(jt.type), jt.parent.c_str(), jt.child.c_str(),
+                jt.type == engine::JointType::kFixed ? "-" : axis, limits, jt.effort, jt.velocity);
+  }
+  std::printf("\n  %-26s %8s  %s\n", "body (merged links)", "mass", "collision shapes");
+  for (const engine::Body& b : m.bodies) {
+    std::string shapes;
+    for (const engine::CollisionShape& s : b.shapes) {
+      shapes += (shapes.empty() ? "" : ", ") + std::string(engine::shape_type_name(s.type));
+    }
+    std::string name = b.name;
+    if (b.links.size() > 1) name += " (+" + std::to_string(b.links.size() - 1) + ")";
+    std::printf("  %-26s %8.3f  %s\n", name.c_str(), b.mass,
+                shapes.empty() ? "none" : shapes.c_str());
+  }
+}
+
+}  // namespace
+
+void add_inspect_command(CLI::App& app) {
+  auto file = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand("inspect", "Show what the engine reads from a URDF");
+  cmd->add_option("file", *file, "URDF file")->required();
+  cmd->add_flag("--json", *json, "Print JSON (keys: dof, total_mass, links, joints, bodies)");
+  cmd->callback([file, json] {
+    const UrdfModel model = engine::import_urdf(*file);
+    if (*json) {
+      std::printf("%s\n", model_json(model).dump(2).c_str());
+    } else {
+      print_table(model);
+    }
+  });
+}
+
+}  // namespace ogmp::tools
