@@ -3,6 +3,10 @@
 add_library(ogmp_rl
   linear.cpp
   mlp.cpp
+  lstm.cpp
+  gru.cpp
+  memory.cpp
+  trajectories.cpp
   actor_critic.cpp
   gae.cpp
   ppo.cpp

@@ -30,11 +30,16 @@ EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserv
   Mask counted = Mask::Ones(n);
   Eigen::MatrixXf actions;
   int remaining = n;
+  policy.reset_all();
+  Mask ended(n);
   // An episode cannot outlast the time limit; the margin guards against an env that never ends.
   for (int step = 0; remaining > 0 && step <= s.max_episode_steps + 1; ++step) {
     policy.act(env.batch().obs, actions);
     env.step(actions);
     const StepBatch& b = env.batch();
+    // A recurrent policy starts each env's next episode from a zero memory.
+    ended = b.terminated.max(b.truncated);
+    policy.reset(ended);
     if (observer) observer(b, counted);
     for (int e = 0; e < n; ++e) {
       if (!counted[e]) continue;

@@ -18,7 +18,10 @@ class Mlp {
   };
 
   Mlp() = default;
-  Mlp(ParameterSet& params, int in, const std::vector<int>& hidden, int out);
+  // vectorized_elu: ELU through Eigen's SIMD exp instead of std::exp. It differs from std::exp
+  // in the last bit, so the feedforward networks (whose committed results were produced with
+  // std::exp) keep the scalar form; the recurrent networks, which have no such history, use it.
+  Mlp(ParameterSet& params, int in, const std::vector<int>& hidden, int out, bool vectorized_elu = false);
 
   void init(float* params, Rng& rng) const;
   // Returns the output (out x B), stored in the workspace.
@@ -34,6 +37,7 @@ class Mlp {
 
  private:
   std::vector<Linear> layers_;
+  bool vectorized_elu_ = false;
 };
 
 }  // namespace ogmp::rl

@@ -26,6 +26,8 @@ void write_policy_sections(Checkpoint& ck, const ActorCritic& model, const Norma
   spec.precision(9);
   spec << "obs_dim " << s.obs_dim << "\naction_dim " << s.action_dim << "\nactor_hidden" << join(s.actor_hidden)
        << "\ncritic_hidden" << join(s.critic_hidden) << "\ninit_noise_std " << s.init_noise_std << "\n";
+  // Written only for recurrent networks, so feedforward checkpoints stay byte-identical.
+  if (s.memory != MemoryKind::kNone) spec << "memory " << memory_kind_name(s.memory) << "\nmemory_hidden " << s.memory_hidden << "\n";
   ck.put("policy.spec", spec.str());
   ck.put_array("policy.params", model.params().values());
   ck.put_array("normalizer.mean", normalizer.mean());
@@ -47,6 +49,16 @@ ActorCriticSpec read_policy_spec(const Checkpoint& ck) {
     if (key == "obs_dim") ls >> s.obs_dim;
     else if (key == "action_dim") ls >> s.action_dim;
     else if (key == "init_noise_std") ls >> s.init_noise_std;
+    else if (key == "memory_hidden") ls >> s.memory_hidden;
+    else if (key == "memory") {
+      std::string kind;
+      ls >> kind;
+      try {
+        s.memory = memory_kind_from_name(kind);
+      } catch (const Error& e) {
+        throw Error("checkpoint '" + ck.source().string() + "': " + e.what());
+      }
+    }
     else if (key == "actor_hidden" || key == "critic_hidden") {
       auto& v = key == "actor_hidden" ? s.actor_hidden : s.critic_hidden;
       for (int x; ls >> x;) v.push_back(x);
@@ -60,10 +72,12 @@ void read_policy_sections(const Checkpoint& ck, ActorCritic& model, Normalizer& 
   const ActorCriticSpec s = read_policy_spec(ck);
   const ActorCriticSpec& m = model.spec();
   if (s.obs_dim != m.obs_dim || s.action_dim != m.action_dim || s.actor_hidden != m.actor_hidden ||
-      s.critic_hidden != m.critic_hidden) {
+      s.critic_hidden != m.critic_hidden || s.memory != m.memory ||
+      (s.memory != MemoryKind::kNone && s.memory_hidden != m.memory_hidden)) {
     throw Error("checkpoint '" + ck.source().string() + "' holds a network of another shape (obs " +
-                std::to_string(s.obs_dim) + ", actions " + std::to_string(s.action_dim) + ") than the configured one (obs " +
-                std::to_string(m.obs_dim) + ", actions " + std::to_string(m.action_dim) + ")");
+                std::to_string(s.obs_dim) + ", actions " + std::to_string(s.action_dim) + ", memory " +
+                memory_kind_name(s.memory) + ") than the configured one (obs " + std::to_string(m.obs_dim) + ", actions " +
+                std::to_string(m.action_dim) + ", memory " + memory_kind_name(m.memory) + ")");
   }
   ck.get_array("policy.params", model.params().values());
   Eigen::VectorXd mean(s.obs_dim), var(s.obs_dim);
@@ -93,17 +107,30 @@ void Policy::act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) {
   const int chunks = (n + kChunk - 1) / kChunk;
   if (static_cast<int>(workspaces_.size()) < chunks) workspaces_.resize(static_cast<size_t>(chunks));
   const float* p = model_.params().data();
+  const bool recurrent = model_.recurrent();
+  if (recurrent && state_.cols() != n) state_.setZero(model_.actor_state_rows(), n);
   tbb::parallel_for(
       tbb::blocked_range<int>(0, chunks, 1),
       [&](const tbb::blocked_range<int>& r) {
         for (int k = r.begin(); k < r.end(); ++k) {
           const int begin = k * kChunk;
           const int count = std::min(kChunk, n - begin);
-          actions.middleCols(begin, count) =
-              model_.actor_forward(p, obs_norm_.middleCols(begin, count), workspaces_[static_cast<size_t>(k)]);
+          ActorCritic::Workspace& ws = workspaces_[static_cast<size_t>(k)];
+          const Recurrence rec{count, recurrent ? state_.col(begin).data() : nullptr, nullptr};
+          actions.middleCols(begin, count) = model_.actor_forward(p, obs_norm_.middleCols(begin, count), ws, rec);
+          if (recurrent) model_.actor_final_state(ws, state_.middleCols(begin, count));
         }
       },
       tbb::simple_partitioner());
+}
+
+void Policy::reset(const Mask& dones) {
+  if (state_.cols() == 0) return;
+  if (dones.size() != state_.cols()) throw Error("policy reset: done mask has " + std::to_string(dones.size()) +
+                                                 " entries for " + std::to_string(state_.cols()) + " envs");
+  for (Eigen::Index e = 0; e < dones.size(); ++e) {
+    if (dones[e]) state_.col(e).setZero();
+  }
 }
 
 std::filesystem::path latest_checkpoint(const std::filesystem::path& run_dir) {

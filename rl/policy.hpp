@@ -1,11 +1,14 @@
 #pragma once
 // Inference-only policy: observation normaliser + actor, loaded from a checkpoint. It needs no
 // oracle and no critic, as in the paper's deployment; `ogmp eval` and `ogmp play` use it.
+// A recurrent policy keeps each env's actor memory state between calls to act(); call
+// reset(dones) after every env step so that a new episode starts from a zero state.
 #include <filesystem>
 
 #include "rl/actor_critic.hpp"
 #include "rl/checkpoint.hpp"
 #include "rl/normalizer.hpp"
+#include "rl/vec_env.hpp"
 
 namespace ogmp::rl {
 
@@ -20,7 +23,13 @@ class Policy {
   Policy(const ActorCriticSpec& spec, const Eigen::VectorXf& params, const Normalizer& normalizer);
 
   // Deterministic actions (the Gaussian means) for raw observations (O x N) -> (A x N).
+  // Recurrent: advances each env's memory state (all zero on the first call, or when N changes).
   void act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions);
+  // Zeroes the memory state of the envs whose episode ended (no-op for feedforward policies).
+  void reset(const Mask& dones);
+  // Zeroes every env's memory state.
+  void reset_all() { state_.resize(0, 0); }
+  const Eigen::MatrixXf& memory_state() const { return state_; }  // (S x N), empty if feedforward
 
   const ActorCriticSpec& spec() const { return model_.spec(); }
   const std::string& config_toml() const { return config_toml_; }
@@ -30,6 +39,7 @@ class Policy {
   Normalizer normalizer_;
   std::string config_toml_;
   Eigen::MatrixXf obs_norm_;
+  Eigen::MatrixXf state_;  // actor memory state per env (S x N)
   std::vector<ActorCritic::Workspace> workspaces_;
 };
 

@@ -8,6 +8,13 @@
 // the chunks' forward/backward in parallel, each into its own gradient buffer, and the
 // buffers are summed in chunk order. The chunking depends only on the batch, never on the
 // thread count, so results are bitwise identical on 1 or K threads.
+//
+// Recurrent policies (rsl_rl's recurrent generator): a minibatch is num_envs / num_mini_batches
+// whole envs, in env order, with all T steps each; a chunk is chunk_size / T whole envs. The
+// memory runs over each env's column from the state stored at step 0, reset after every done,
+// which is rsl_rl's split-pad-unpad computation without the padding (rl/trajectories.hpp; the
+// equivalence is tested). BPTT is truncated at the rollout length and no gradient reaches the
+// stored states.
 #include <vector>
 
 #include "rl/actor_critic.hpp"
@@ -31,7 +38,7 @@ struct PpoConfig {
   bool use_clipped_value_loss = true;
   int num_learning_epochs = 5;
   int num_mini_batches = 4;
-  int chunk_size = 512;
+  int chunk_size = 512;  // samples per thread task; recurrent: chunk_size / T whole envs
 };
 
 struct PpoLosses {
@@ -55,6 +62,9 @@ class Ppo {
   // Loss and its gradient (into grad, size P) on the samples `indices[0..count)`.
   PpoLosses minibatch_gradient(const RolloutBuffer& buffer, const Eigen::Index* indices,
                                Eigen::Index count, Eigen::VectorXf& grad);
+  // Recurrent policies: the same on the whole envs [env_begin, env_begin + env_count).
+  PpoLosses recurrent_minibatch_gradient(const RolloutBuffer& buffer, int env_begin, int env_count,
+                                         Eigen::VectorXf& grad);
 
   // rsl_rl's rule: KL > 2 target -> lr / 1.5 (floor min_lr); 0 < KL < target / 2 -> lr * 1.5 (cap max_lr).
   static float adapt_learning_rate(float lr, double kl, const PpoConfig& cfg);
@@ -71,10 +81,21 @@ class Ppo {
     Eigen::VectorXf grad, log_std_grad;
     Eigen::MatrixXf obs, actions, mu_old, dmu, dv;
     Eigen::VectorXf log_prob_old, value_old, returns, advantages;
+    Eigen::MatrixXf actor_state, critic_state;  // recurrent: states entering step 0 (S x envs)
+    std::vector<uint8_t> reset;                 // recurrent: state zeroed before (t, env)
     PpoLosses partial;
   };
   void run_chunk(Chunk& c, const RolloutBuffer& b, const Eigen::Index* indices, Eigen::Index count,
                  double inv_batch);
+  void run_recurrent_chunk(Chunk& c, const RolloutBuffer& b, int env_begin, int env_count, double inv_batch);
+  // Gathers sample i of the buffer into column j of the chunk.
+  static void gather_sample(Chunk& c, const RolloutBuffer& b, Eigen::Index i, Eigen::Index j);
+  // Surrogate, value loss and KL of the chunk's m samples; d loss / d (mu, V) into c.dmu, c.dv.
+  void chunk_losses(Chunk& c, const RolloutBuffer& b, Eigen::Index m, const Eigen::MatrixXf& mu,
+                    const Eigen::MatrixXf& v, float scale);
+  // Sums the first num_chunks chunks in order into grad and returns the minibatch's mean losses.
+  PpoLosses reduce_chunks(Eigen::Index num_chunks, double inv_batch, Eigen::VectorXf& grad);
+  void resize_chunks(Eigen::Index num_chunks);
 
   ActorCritic& model_;
   PpoConfig cfg_;

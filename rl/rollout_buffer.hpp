@@ -23,6 +23,12 @@ struct RolloutBuffer {
         log_std(action_dim),
         last_values(envs) {}
 
+  // Recurrent policies: the memory state entering every step (S x TN), as rsl_rl stores it.
+  void allocate_states(int actor_rows, int critic_rows) {
+    actor_state.setZero(actor_rows, size());
+    critic_state.setZero(critic_rows, size());
+  }
+
   Eigen::Index index(int t, int e) const { return static_cast<Eigen::Index>(t) * envs + e; }
   Eigen::Index size() const { return static_cast<Eigen::Index>(steps) * envs; }
 
@@ -38,6 +44,8 @@ struct RolloutBuffer {
   Mask dones;                   // terminated or truncated (TN)
   Eigen::VectorXf log_std;      // policy log-std at collection (A)
   Eigen::VectorXf last_values;  // V(s_T) for bootstrapping (N)
+  Eigen::MatrixXf actor_state;  // actor memory state before each step; empty if feedforward
+  Eigen::MatrixXf critic_state; // critic memory state before each step; empty if feedforward
 };
 
 }  // namespace ogmp::rl

@@ -33,6 +33,10 @@ Runner::Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& 
   if (static_cast<long long>(cfg.steps_per_env) * s.num_envs < ppo.num_mini_batches) {
     throw Error("rollout (steps_per_env x num_envs) is smaller than the number of minibatches");
   }
+  if (model_spec.memory != MemoryKind::kNone && s.num_envs < ppo.num_mini_batches) {
+    throw Error("a recurrent policy's minibatches are whole envs: ppo.num_mini_batches (" +
+                std::to_string(ppo.num_mini_batches) + ") exceeds env.num_envs (" + std::to_string(s.num_envs) + ")");
+  }
   for (int e = 0; e < s.num_envs; ++e) action_rng_.push_back(Rng::stream(cfg.seed, StreamFamily::kActionNoise, static_cast<uint64_t>(e)));
   const int chunks = (s.num_envs + cfg.inference_chunk - 1) / cfg.inference_chunk;
   workspaces_.resize(static_cast<size_t>(chunks));
@@ -40,6 +44,11 @@ Runner::Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& 
   running_return_ = Eigen::VectorXd::Zero(s.num_envs);
   running_length_ = Eigen::VectorXi::Zero(s.num_envs);
   term_sums_.assign(s.reward_terms.size(), 0.0);
+  if (model_.recurrent()) {
+    actor_state_.setZero(model_.actor_state_rows(), s.num_envs);
+    critic_state_.setZero(model_.critic_state_rows(), s.num_envs);
+    buffer_.allocate_states(model_.actor_state_rows(), model_.critic_state_rows());
+  }
   env_.reset(cfg.seed);
 }
 
@@ -50,6 +59,7 @@ void Runner::act(const Eigen::MatrixXf& obs_norm, int t) {
   const Eigen::VectorXf log_std = model_.log_std(p);
   const Eigen::ArrayXf std = log_std.array().exp();
   const float log_norm = -log_std.sum() - static_cast<float>(log_std.size()) * kHalfLog2Pi;
+  const bool recurrent = model_.recurrent();
   tbb::parallel_for(
       tbb::blocked_range<int>(0, static_cast<int>(workspaces_.size()), 1),
       [&](const tbb::blocked_range<int>& r) {
@@ -58,8 +68,22 @@ void Runner::act(const Eigen::MatrixXf& obs_norm, int t) {
           const int count = std::min(chunk, n - begin);
           ActorCritic::Workspace& ws = workspaces_[static_cast<size_t>(k)];
           const auto obs = obs_norm.middleCols(begin, count);
-          const Eigen::MatrixXf& mu = model_.actor_forward(p, obs, ws);
-          const Eigen::MatrixXf& v = model_.critic_forward(p, obs, ws);
+          Recurrence actor_rec, critic_rec;
+          if (recurrent) {
+            // Store the states the actions are taken from (rsl_rl stores them before act).
+            for (int j = 0; j < count; ++j) {
+              buffer_.actor_state.col(buffer_.index(t, begin + j)) = actor_state_.col(begin + j);
+              buffer_.critic_state.col(buffer_.index(t, begin + j)) = critic_state_.col(begin + j);
+            }
+            actor_rec = {count, actor_state_.col(begin).data(), nullptr};
+            critic_rec = {count, critic_state_.col(begin).data(), nullptr};
+          }
+          const Eigen::MatrixXf& mu = model_.actor_forward(p, obs, ws, actor_rec);
+          const Eigen::MatrixXf& v = model_.critic_forward(p, obs, ws, critic_rec);
+          if (recurrent) {
+            model_.actor_final_state(ws, actor_state_.middleCols(begin, count));
+            model_.critic_final_state(ws, critic_state_.middleCols(begin, count));
+          }
           for (int j = 0; j < count; ++j) {
             const int e = begin + j;
             const Eigen::Index i = buffer_.index(t, e);
@@ -108,6 +132,11 @@ void Runner::collect() {
       if (b.truncated[e]) r += gamma * buffer_.values[i];
       buffer_.rewards[i] = r;
       buffer_.dones[i] = (b.terminated[e] || b.truncated[e]) ? 1 : 0;
+      // A new episode starts from a zero memory (rsl_rl's reset(dones)).
+      if (buffer_.dones[i] && model_.recurrent()) {
+        actor_state_.col(e).setZero();
+        critic_state_.col(e).setZero();
+      }
       running_return_[e] += b.reward[e];
       running_length_[e] += 1;
       if (buffer_.dones[i]) {
@@ -142,7 +171,9 @@ void Runner::collect() {
         for (int k = r.begin(); k < r.end(); ++k) {
           const int begin = k * chunk;
           const int count = std::min(chunk, n - begin);
-          const Eigen::MatrixXf& v = model_.critic_forward(p, obs_norm_.middleCols(begin, count), workspaces_[static_cast<size_t>(k)]);
+          // The critic's memory state is read, not advanced: the next rollout starts from it.
+          const Recurrence rec{count, critic_state_.size() > 0 ? critic_state_.col(begin).data() : nullptr, nullptr};
+          const Eigen::MatrixXf& v = model_.critic_forward(p, obs_norm_.middleCols(begin, count), workspaces_[static_cast<size_t>(k)], rec);
           buffer_.last_values.segment(begin, count) = v.row(0).transpose();
         }
       },
@@ -214,6 +245,10 @@ void Runner::save(const std::filesystem::path& file, const std::string& config_t
     win << '\n';
   }
   ck.put("episode_window", win.str());
+  if (model_.recurrent()) {
+    ck.put_array("memory.actor_state", actor_state_);
+    ck.put_array("memory.critic_state", critic_state_);
+  }
   ck.put("env_state", env_.save_state());
   ck.write(file);
 }
@@ -256,6 +291,10 @@ void Runner::load(const std::filesystem::path& file) {
     window_return_.push_back(ret);
     window_length_.push_back(len);
     window_metrics_.push_back(std::move(m));
+  }
+  if (model_.recurrent()) {
+    ck.get_array("memory.actor_state", actor_state_);
+    ck.get_array("memory.critic_state", critic_state_);
   }
   env_.load_state(ck.get("env_state"));
 }

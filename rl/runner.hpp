@@ -50,6 +50,8 @@ class Runner {
   const Normalizer& normalizer() const { return normalizer_; }
   Ppo& ppo() { return ppo_; }
   const RolloutBuffer& buffer() const { return buffer_; }  // the last rollout
+  const Eigen::MatrixXf& actor_state() const { return actor_state_; }
+  const Eigen::MatrixXf& critic_state() const { return critic_state_; }
 
   // Everything needed for exact resume; `config_toml` is stored for reference.
   void save(const std::filesystem::path& file, const std::string& config_toml);
@@ -67,6 +69,9 @@ class Runner {
   RolloutBuffer buffer_;
   std::vector<Rng> action_rng_;
   Eigen::MatrixXf obs_norm_, actions_;
+  // Recurrent policies: each env's memory state carried between steps (S x N), zeroed where an
+  // episode ended; empty for feedforward policies.
+  Eigen::MatrixXf actor_state_, critic_state_;
   std::vector<ActorCritic::Workspace> workspaces_;
   Eigen::VectorXd running_return_;
   Eigen::VectorXi running_length_;

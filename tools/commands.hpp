@@ -8,9 +8,13 @@ void add_train_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 // `ogmp bench <what>`: returns the bench app so each benchmark file can add its sub-verb.
 CLI::App& add_bench_command(CLI::App& app);
+void add_bench_ppo_command(CLI::App& bench);
 #ifdef OGMP_HAVE_ENGINE
 void add_inspect_command(CLI::App& app);
 void add_bench_engine_command(CLI::App& bench);
+void add_bench_task_command(CLI::App& bench);
+void add_bench_mujoco_command(CLI::App& bench);
+void add_bench_all_command(CLI::App& bench);
 #endif
 
 }  // namespace ogmp::tools

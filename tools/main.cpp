@@ -14,9 +14,13 @@ int main(int argc, char** argv) {
   ogmp::tools::add_train_command(app);
   ogmp::tools::add_eval_command(app);
   [[maybe_unused]] CLI::App& bench = ogmp::tools::add_bench_command(app);
+  ogmp::tools::add_bench_ppo_command(bench);
 #ifdef OGMP_HAVE_ENGINE
   ogmp::tools::add_inspect_command(app);
   ogmp::tools::add_bench_engine_command(bench);
+  ogmp::tools::add_bench_task_command(bench);
+  ogmp::tools::add_bench_mujoco_command(bench);
+  ogmp::tools::add_bench_all_command(bench);
 #endif
   try {
     app.parse(argc, argv);

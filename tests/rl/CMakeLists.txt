@@ -1,6 +1,11 @@
 ogmp_test(rl_tests SOURCES
   gradient_check.hpp
   mlp_test.cpp
+  recurrent_check.hpp
+  lstm_test.cpp
+  gru_test.cpp
+  trajectories_test.cpp
+  recurrent_ppo_test.cpp
   gaussian_test.cpp
   ppo_test.cpp
   gae_test.cpp

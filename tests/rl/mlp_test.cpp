@@ -82,3 +82,16 @@ TEST_CASE("MLP gradients match finite differences (parameters and inputs)", "[rl
   const Eigen::VectorXf dxv = Eigen::Map<Eigen::VectorXf>(dx.data(), dx.size());
   test::check_gradient(xv, loss_x, dxv);
 }
+
+TEST_CASE("the vectorised ELU agrees with the scalar one", "[rl][mlp][elu]") {
+  ParameterSet pa, pb;
+  Mlp scalar(pa, 4, {16, 8}, 3), simd(pb, 4, {16, 8}, 3, /*vectorized_elu=*/true);
+  Rng rng(9, 1);
+  scalar.init(pa.data(), rng);
+  pb.values() = pa.values();
+  const Eigen::MatrixXf x = 3.0f * random_matrix(4, 33, rng);  // both signs, large magnitudes
+  Mlp::Workspace wa, wb;
+  const Eigen::MatrixXf ya = scalar.forward(pa.data(), x, wa);
+  const Eigen::MatrixXf yb = simd.forward(pb.data(), x, wb);
+  CHECK((ya - yb).cwiseAbs().maxCoeff() < 1e-5f);
+}

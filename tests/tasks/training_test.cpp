@@ -84,6 +84,42 @@ TEST_CASE("a run stopped and resumed continues bit-exactly", "[integration][chec
 
 namespace {
 
+Setup recurrent_setup(rl::MemoryKind kind) {
+  Setup s = small_setup();
+  s.model.memory = kind;
+  s.model.memory_hidden = 16;
+  s.ppo.chunk_size = 8 * 24;  // 24 whole envs per chunk: 75 envs per minibatch span 4 chunks
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("recurrent training is bitwise identical on 1 and 2 threads", "[integration][determinism][recurrent]") {
+  for (rl::MemoryKind kind : {rl::MemoryKind::kLstm, rl::MemoryKind::kGru}) {
+    const Setup s = recurrent_setup(kind);
+    const Trace one = train(s, 3, 1);
+    const Trace two = train(s, 3, 2);
+    REQUIRE(one.numbers.size() == two.numbers.size());
+    for (size_t i = 0; i < one.numbers.size(); ++i) CHECK(one.numbers[i] == two.numbers[i]);
+    CHECK(std::memcmp(one.params.data(), two.params.data(), sizeof(float) * static_cast<size_t>(one.params.size())) == 0);
+  }
+}
+
+TEST_CASE("a recurrent run stopped and resumed continues bit-exactly", "[integration][checkpoint][recurrent]") {
+  // The memory states carried across the checkpoint are part of what is saved.
+  const Setup s = recurrent_setup(rl::MemoryKind::kLstm);
+  const auto file = std::filesystem::temp_directory_path() / "ogmp_resume_recurrent_test.ckpt";
+  const Trace straight = train(s, 4, 2, &file);
+  const Trace resumed = train(s, 4, 1, nullptr, &file);
+  REQUIRE(resumed.numbers.size() * 2 == straight.numbers.size());
+  const size_t half = straight.numbers.size() / 2;
+  for (size_t i = 0; i < resumed.numbers.size(); ++i) CHECK(resumed.numbers[i] == straight.numbers[half + i]);
+  CHECK(std::memcmp(straight.params.data(), resumed.params.data(), sizeof(float) * static_cast<size_t>(straight.params.size())) == 0);
+  std::filesystem::remove(file);
+}
+
+namespace {
+
 // One env, constant reward 1, truncated every second step: checks the time-out bootstrap.
 class TwoStepEnv final : public rl::VecEnv {
  public:

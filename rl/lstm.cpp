@@ -1,0 +1,138 @@
+#include "rl/lstm.hpp"
+
+#include <cmath>
+
+#include "common/error.hpp"
+#include "rl/sequence_state.hpp"
+
+namespace ogmp::rl {
+namespace {
+
+using ConstMap = Eigen::Map<const Eigen::MatrixXf>;
+using Map = Eigen::Map<Eigen::MatrixXf>;
+using VecMap = Eigen::Map<Eigen::VectorXf>;
+using ConstVecMap = Eigen::Map<const Eigen::VectorXf>;
+
+}  // namespace
+
+Lstm::Lstm(ParameterSet& params, int in, int hidden) : in_(in), hidden_(hidden) {
+  const Eigen::Index g = 4 * static_cast<Eigen::Index>(hidden);
+  w_ih_ = params.add(g * in);
+  w_hh_ = params.add(g * hidden);
+  b_ih_ = params.add(g);
+  b_hh_ = params.add(g);
+}
+
+void Lstm::init(float* params, Rng& rng) const {
+  const double bound = 1.0 / std::sqrt(static_cast<double>(hidden_));
+  const Eigen::Index g = 4 * static_cast<Eigen::Index>(hidden_);
+  for (Eigen::Index i = w_ih_; i < b_hh_ + g; ++i) params[i] = static_cast<float>(rng.uniform(-bound, bound));
+}
+
+const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int batch, const MatRef& state,
+                                     const uint8_t* reset, Workspace& ws) const {
+  const int h = hidden_;
+  const Eigen::Index tb = x.cols();
+  if (batch < 1 || tb % batch != 0 || x.rows() != in_) throw Error("lstm: input is not (in x T*batch)");
+  if (state.cols() != 0 && (state.cols() != batch || state.rows() != 2 * h)) throw Error("lstm: state is not (2H x batch)");
+  ws.steps = static_cast<int>(tb / batch);
+  ws.batch = batch;
+  if (reset != nullptr) ws.reset.assign(reset, reset + tb);
+  else ws.reset.clear();
+  const uint8_t* r = reset != nullptr ? ws.reset.data() : nullptr;
+
+  const ConstMap w_ih(params + w_ih_, 4 * h, in_);
+  const ConstMap w_hh(params + w_hh_, 4 * h, h);
+  const ConstVecMap b_ih(params + b_ih_, 4 * h), b_hh(params + b_hh_, 4 * h);
+  ws.gates.resize(4 * h, tb);
+  ws.h_prev.resize(h, tb);
+  ws.c_prev.resize(h, tb);
+  ws.cell.resize(h, tb);
+  ws.tanh_c.resize(h, tb);
+  ws.out.resize(h, tb);
+  // The input projection of every step at once: one GEMM over all T*B columns.
+  ws.x = x;
+  ws.gates.colwise() = (b_ih + b_hh);  // the GEMM accumulates onto the bias: no zero-fill pass
+  ws.gates.noalias() += w_ih * ws.x;
+
+  const bool given = state.cols() != 0;
+  const MatRef h0 = state.topRows(given ? h : 0);
+  const MatRef c0 = state.bottomRows(given ? h : 0);
+  for (int t = 0; t < ws.steps; ++t) {
+    const Eigen::Index col = static_cast<Eigen::Index>(t) * batch;
+    const Eigen::Index last = t > 0 ? col - batch : 0;  // step t - 1 (not read at t = 0)
+    auto hp = ws.h_prev.middleCols(col, batch);
+    auto cp = ws.c_prev.middleCols(col, batch);
+    detail::enter_step(hp, t, h0, ws.out.middleCols(last, batch), r);
+    detail::enter_step(cp, t, c0, ws.cell.middleCols(last, batch), r);
+    auto g = ws.gates.middleCols(col, batch);
+    g.noalias() += w_hh * hp;
+    g.topRows(2 * h) = g.topRows(2 * h).array().logistic();  // i, f
+    g.middleRows(2 * h, h) = g.middleRows(2 * h, h).array().tanh();
+    g.bottomRows(h) = g.bottomRows(h).array().logistic();  // o
+    auto c = ws.cell.middleCols(col, batch);
+    c = g.topRows(h).array() * g.middleRows(2 * h, h).array() + g.middleRows(h, h).array() * cp.array();
+    auto tc = ws.tanh_c.middleCols(col, batch);
+    tc = c.array().tanh();
+    ws.out.middleCols(col, batch) = g.bottomRows(h).array() * tc.array();
+  }
+  return ws.out;
+}
+
+void Lstm::final_state(const Workspace& ws, Eigen::Ref<Eigen::MatrixXf> state) const {
+  const Eigen::Index col = static_cast<Eigen::Index>(ws.steps - 1) * ws.batch;
+  state.topRows(hidden_) = ws.out.middleCols(col, ws.batch);
+  state.bottomRows(hidden_) = ws.cell.middleCols(col, ws.batch);
+}
+
+void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, float* grad, Eigen::MatrixXf* dx,
+                    Eigen::MatrixXf* dstate) const {
+  const int h = hidden_;
+  const int batch = ws.batch;
+  const Eigen::Index tb = static_cast<Eigen::Index>(ws.steps) * batch;
+  const uint8_t* r = ws.reset.empty() ? nullptr : ws.reset.data();
+  const ConstMap w_ih(params + w_ih_, 4 * h, in_);
+  const ConstMap w_hh(params + w_hh_, 4 * h, h);
+  ws.dgates.resize(4 * h, tb);
+  ws.dh.setZero(h, batch);  // gradient arriving at h_t from step t + 1
+  ws.dc.setZero(h, batch);  // ... and at c_t
+  for (int t = ws.steps - 1; t >= 0; --t) {
+    const Eigen::Index col = static_cast<Eigen::Index>(t) * batch;
+    const auto g = ws.gates.middleCols(col, batch).array();
+    const auto i = g.topRows(h), f = g.middleRows(h, h), gg = g.middleRows(2 * h, h), o = g.bottomRows(h);
+    const auto tc = ws.tanh_c.middleCols(col, batch).array();
+    const auto cp = ws.c_prev.middleCols(col, batch).array();
+    // h_t = o tanh(c_t): d/do = tanh(c_t), d/dc_t = o (1 - tanh^2).
+    ws.dh += dout.middleCols(col, batch);
+    ws.dc.array() += ws.dh.array() * o * (1.0f - tc.square());
+    auto dg = ws.dgates.middleCols(col, batch).array();
+    dg.topRows(h) = ws.dc.array() * gg * i * (1.0f - i);            // through sigmoid(i)
+    dg.middleRows(h, h) = ws.dc.array() * cp * f * (1.0f - f);      // through sigmoid(f)
+    dg.middleRows(2 * h, h) = ws.dc.array() * i * (1.0f - gg.square());  // through tanh(g)
+    dg.bottomRows(h) = ws.dh.array() * tc * o * (1.0f - o);         // through sigmoid(o)
+    // To the state entering step t; a reset there cut it off.
+    ws.dc.array() *= f;
+    ws.dh.noalias() = w_hh.transpose() * ws.dgates.middleCols(col, batch);
+    detail::cut_at_resets(ws.dh, t, r);
+    detail::cut_at_resets(ws.dc, t, r);
+  }
+  if (dstate != nullptr) {
+    dstate->resize(2 * h, batch);
+    dstate->topRows(h) = ws.dh;
+    dstate->bottomRows(h) = ws.dc;
+  }
+  // Parameter gradients of all steps: three GEMMs over T*B columns.
+  Map gw_ih(grad + w_ih_, 4 * h, in_);
+  Map gw_hh(grad + w_hh_, 4 * h, h);
+  gw_ih.noalias() += ws.dgates * ws.x.transpose();
+  gw_hh.noalias() += ws.dgates * ws.h_prev.transpose();
+  ws.db = ws.dgates.rowwise().sum();
+  VecMap(grad + b_ih_, 4 * h) += ws.db;
+  VecMap(grad + b_hh_, 4 * h) += ws.db;
+  if (dx != nullptr) {
+    dx->resize(in_, tb);
+    dx->noalias() = w_ih.transpose() * ws.dgates;
+  }
+}
+
+}  // namespace ogmp::rl
