@@ -185,6 +185,7 @@ void Runner::collect() {
 IterationLog Runner::iterate() {
   const auto t_start = Clock::now();
   seconds_env_ = seconds_inference_ = 0;
+  const EnvTiming timing_start = env_.timing();
   collect();
   auto t0 = Clock::now();
   compute_advantages(buffer_, ppo_.config().gamma, ppo_.config().lam);
@@ -198,6 +199,8 @@ IterationLog Runner::iterate() {
   log.iteration = iteration_;
   log.env_steps = env_steps_;
   log.seconds_env = seconds_env_;
+  log.seconds_physics = env_.timing().physics - timing_start.physics;
+  log.seconds_task = env_.timing().task - timing_start.task;
   log.seconds_inference = seconds_inference_;
   log.seconds_total = seconds_since(t_start);
   log.steps_per_s = static_cast<double>(s.num_envs) * cfg_.steps_per_env / std::max(1e-9, log.seconds_total);

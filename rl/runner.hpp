@@ -35,6 +35,7 @@ struct IterationLog {
   std::vector<double> reward_terms;         // per-step means this iteration, spec().reward_terms order
   UpdateStats update;
   double seconds_env = 0, seconds_inference = 0, seconds_learner = 0, seconds_total = 0;
+  double seconds_physics = 0, seconds_task = 0;  // the env's own split of seconds_env
 };
 
 class Runner {

@@ -40,6 +40,12 @@ struct StepBatch {
   Eigen::MatrixXf trace;            // named state for plots, before any reset (spec().trace_names x N)
 };
 
+// Where an env's step time goes, cumulative since construction (seconds).
+struct EnvTiming {
+  double physics = 0;  // the simulator (or the model's integrator)
+  double task = 0;     // oracle, rewards, terminations, observations, resets
+};
+
 class VecEnv {
  public:
   virtual ~VecEnv() = default;
@@ -54,6 +60,7 @@ class VecEnv {
   // Everything needed to continue bit-exactly after a resume (random streams, episode state).
   virtual std::string save_state() const = 0;
   virtual void load_state(std::string_view bytes) = 0;
+  virtual EnvTiming timing() const { return {}; }
 };
 
 }  // namespace ogmp::rl

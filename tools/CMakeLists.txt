@@ -3,6 +3,7 @@ add_executable(ogmp
   main.cpp
   train_command.cpp
   eval_command.cpp
+  play_command.cpp
   bench_command.cpp
   bench_ppo_command.cpp
   learner_settings.cpp

@@ -22,6 +22,7 @@
 #include "common/files.hpp"
 #include "engine/bullet_world.hpp"
 #include "engine/world_pool.hpp"
+#include "tools/bench_runs.hpp"
 #include "tools/commands.hpp"
 
 namespace ogmp::tools {
@@ -31,11 +32,8 @@ using engine::RowArrayXXf;
 using engine::WorldPool;
 
 struct BenchFlags {
-  std::string robot, object = "soccer_ball", json;
-  int envs = 256;
-  int threads = 0;
-  int steps = 20;
-  int rounds = 5;
+  EngineBenchOptions options;
+  std::string json;
 };
 
 // Resident set size of this process, from /proc/self/statm.
@@ -76,7 +74,9 @@ double time_bare_loop(WorldPool& pool, const RowArrayXXf& targets, int steps) {
   return seconds_since(start);
 }
 
-void bench(const BenchFlags& f) {
+}  // namespace
+
+nlohmann::json run_engine_bench(const EngineBenchOptions& f) {
   if (f.envs < 1 || f.steps < 1 || f.rounds < 1) {
     throw Error("bench engine: --envs, --steps and --rounds must be positive");
   }
@@ -126,11 +126,16 @@ void bench(const BenchFlags& f) {
   j["seconds"] = {
       {"pool_1_thread", pool_1}, {"bare_loop_1_thread", bare_1}, {"pool_k_threads", pool_k}};
   j["unstable_resets"] = pool.counters().unstable_resets;
+  return j;
+}
 
+void print_engine_bench(const nlohmann::json& j) {
+  const int threads = j["threads"].get<int>();
   std::printf(
       "ogmp bench engine: %s + %s, %d envs, %d steps x %d substeps (dt %.5f s), best of %d\n",
-      f.robot.c_str(), f.object.c_str(), f.envs, f.steps, pool.scene().decimation,
-      pool.scene().physics_dt, f.rounds);
+      j["robot"].get<std::string>().c_str(), j["object"].get<std::string>().c_str(),
+      j["envs"].get<int>(), j["steps"].get<int>(), j["decimation"].get<int>(),
+      j["physics_dt"].get<double>(), j["rounds"].get<int>());
   std::printf("  env steps/s (%d threads)        %12.0f\n", threads,
               j["env_steps_per_s"].get<double>());
   std::printf("  substeps/s  (%d threads)        %12.0f\n", threads,
@@ -144,10 +149,17 @@ void bench(const BenchFlags& f) {
   std::printf("  thread_scaling (%d vs 1)         %12.3f   target >= 1.85 at 2\n", threads,
               j["thread_scaling"].get<double>());
   std::printf("  bytes_per_env                   %12.0f   (%.2f GiB for 4096 envs, target <= 4)\n",
-              bytes_per_env, j["gib_for_4096_envs"].get<double>());
-  if (!f.json.empty()) {
-    write_file_atomic(f.json, j.dump(2) + "\n");
-    std::printf("Wrote %s\n", f.json.c_str());
+              j["bytes_per_env"].get<double>(), j["gib_for_4096_envs"].get<double>());
+}
+
+namespace {
+
+void bench(const BenchFlags& flags) {
+  const nlohmann::json j = run_engine_bench(flags.options);
+  print_engine_bench(j);
+  if (!flags.json.empty()) {
+    write_file_atomic(flags.json, j.dump(2) + "\n");
+    std::printf("Wrote %s\n", flags.json.c_str());
   }
 }
 
@@ -157,14 +169,14 @@ void add_bench_engine_command(CLI::App& bench_app) {
   auto flags = std::make_shared<BenchFlags>();
   CLI::App* cmd = bench_app.add_subcommand(
       "engine", "WorldPool physics throughput, pool overhead and thread scaling");
-  cmd->add_option("--robot", flags->robot, "Robot (assets/robots/<name>.toml)")->required();
-  cmd->add_option("--object", flags->object,
+  cmd->add_option("--robot", flags->options.robot, "Robot (assets/robots/<name>.toml)")->required();
+  cmd->add_option("--object", flags->options.object,
                   "Object in every env (assets/objects/<name>.toml, or none)");
-  cmd->add_option("--envs", flags->envs, "Number of envs (default 256)");
-  cmd->add_option("--threads", flags->threads,
+  cmd->add_option("--envs", flags->options.envs, "Number of envs (default 256)");
+  cmd->add_option("--threads", flags->options.threads,
                   "Worker threads for the K-thread phase, 0 = all cores");
-  cmd->add_option("--steps", flags->steps, "Env steps per timed phase (default 20)");
-  cmd->add_option("--rounds", flags->rounds, "Timed rounds; the fastest counts (default 5)");
+  cmd->add_option("--steps", flags->options.steps, "Env steps per timed phase (default 20)");
+  cmd->add_option("--rounds", flags->options.rounds, "Timed rounds; the fastest counts (default 5)");
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->callback([flags] { bench(*flags); });
 }

@@ -10,17 +10,20 @@
 #include "common/files.hpp"
 #include "tasks/loco_manipulation/loco_manipulation_env.hpp"
 #include "tasks/task_factory.hpp"
+#include "tools/bench_runs.hpp"
 #include "tools/commands.hpp"
 
 namespace ogmp::tools {
 namespace {
 
 struct TaskBenchFlags {
-  std::string task = "soccer-kick", robot = "berkeley_humanoid", json;
-  int envs = 256, steps = 200, threads = 0;
+  TaskBenchOptions options;
+  std::string json;
 };
 
-void bench_task(const TaskBenchFlags& f) {
+}  // namespace
+
+nlohmann::json run_task_bench(const TaskBenchOptions& f) {
   if (f.envs < 1 || f.steps < 1) throw Error("--envs and --steps must be positive");
   if (!tasks::is_loco_manipulation_task(f.task)) throw Error("bench task: '" + f.task + "' is not a loco-manipulation task");
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
@@ -46,22 +49,32 @@ void bench_task(const TaskBenchFlags& f) {
   const double physics = env.physics_seconds() - physics0, task = env.task_seconds() - task0;
   const double env_steps = static_cast<double>(f.envs) * f.steps;
   const double ratio = task / physics;
-  std::printf("bench task: %s with %s, %d envs x %d steps, %d threads\n", f.task.c_str(), f.robot.c_str(), f.envs, f.steps, threads);
-  std::printf("  physics              %8.2f us per env step\n", 1e6 * physics / env_steps);
-  std::printf("  oracle+obs+reward    %8.2f us per env step\n", 1e6 * task / env_steps);
-  std::printf("  task / physics       %8.2f %%   (target <= 3 %%)\n", 100.0 * ratio);
-  if (!f.json.empty()) {
-    nlohmann::json j;
-    j["task"] = f.task;
-    j["robot"] = f.robot;
-    j["envs"] = f.envs;
-    j["steps"] = f.steps;
-    j["threads"] = threads;
-    j["physics_us_per_env_step"] = 1e6 * physics / env_steps;
-    j["task_us_per_env_step"] = 1e6 * task / env_steps;
-    j["task_over_physics"] = ratio;
-    write_file_atomic(f.json, j.dump(2) + "\n");
-  }
+  nlohmann::json j;
+  j["task"] = f.task;
+  j["robot"] = f.robot;
+  j["envs"] = f.envs;
+  j["steps"] = f.steps;
+  j["threads"] = threads;
+  j["physics_us_per_env_step"] = 1e6 * physics / env_steps;
+  j["task_us_per_env_step"] = 1e6 * task / env_steps;
+  j["task_over_physics"] = ratio;
+  return j;
+}
+
+void print_task_bench(const nlohmann::json& j) {
+  std::printf("bench task: %s with %s, %d envs x %d steps, %d threads\n", j["task"].get<std::string>().c_str(),
+              j["robot"].get<std::string>().c_str(), j["envs"].get<int>(), j["steps"].get<int>(), j["threads"].get<int>());
+  std::printf("  physics              %8.2f us per env step\n", j["physics_us_per_env_step"].get<double>());
+  std::printf("  oracle+obs+reward    %8.2f us per env step\n", j["task_us_per_env_step"].get<double>());
+  std::printf("  task / physics       %8.2f %%   (target <= 3 %%)\n", 100.0 * j["task_over_physics"].get<double>());
+}
+
+namespace {
+
+void bench_task(const TaskBenchFlags& flags) {
+  const nlohmann::json j = run_task_bench(flags.options);
+  print_task_bench(j);
+  if (!flags.json.empty()) write_file_atomic(flags.json, j.dump(2) + "\n");
 }
 
 }  // namespace
@@ -69,11 +82,11 @@ void bench_task(const TaskBenchFlags& f) {
 void add_bench_task_command(CLI::App& bench) {
   auto flags = std::make_shared<TaskBenchFlags>();
   CLI::App* cmd = bench.add_subcommand("task", "Oracle + observation + reward cost against the physics, in one run");
-  cmd->add_option("--task", flags->task, "Loco-manipulation task")->capture_default_str();
-  cmd->add_option("--robot", flags->robot, "Robot")->capture_default_str();
-  cmd->add_option("--envs", flags->envs, "Environments")->capture_default_str();
-  cmd->add_option("--steps", flags->steps, "Measured env steps")->capture_default_str();
-  cmd->add_option("--threads", flags->threads, "Threads, 0 = all cores");
+  cmd->add_option("--task", flags->options.task, "Loco-manipulation task")->capture_default_str();
+  cmd->add_option("--robot", flags->options.robot, "Robot")->capture_default_str();
+  cmd->add_option("--envs", flags->options.envs, "Environments")->capture_default_str();
+  cmd->add_option("--steps", flags->options.steps, "Measured env steps")->capture_default_str();
+  cmd->add_option("--threads", flags->options.threads, "Threads, 0 = all cores");
   cmd->add_option("--json", flags->json, "Write the figures as JSON");
   cmd->callback([flags] { bench_task(*flags); });
 }

@@ -11,6 +11,7 @@ ogmp_packages=(
   libeigen3-dev libtbb-dev catch2
   libbullet-dev liburdfdom-dev libtinyxml-dev libassimp-dev valgrind
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
+  libmujoco-dev  # the MuJoCo peer of `ogmp bench mujoco` (optional: ogmp builds without it)
 )
 
 ogmp_install_packages() {

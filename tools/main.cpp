@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "ogmp 0.1.0");
   ogmp::tools::add_train_command(app);
   ogmp::tools::add_eval_command(app);
+  ogmp::tools::add_play_command(app);
   [[maybe_unused]] CLI::App& bench = ogmp::tools::add_bench_command(app);
   ogmp::tools::add_bench_ppo_command(bench);
 #ifdef OGMP_HAVE_ENGINE

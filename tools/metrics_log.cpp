@@ -14,7 +14,7 @@ MetricsLog::MetricsLog(const std::filesystem::path& file, const rl::EnvSpec& spe
   for (const auto& m : spec.episode_metrics) out_ << ",episode/" << m;
   for (const auto& t : spec.reward_terms) out_ << ",reward/" << t;
   out_ << ",learning_rate,kl,surrogate_loss,value_loss,entropy,clip_fraction,grad_norm"
-       << ",seconds_env,seconds_inference,seconds_learner,seconds_total\n";
+       << ",seconds_env,seconds_physics,seconds_task,seconds_inference,seconds_learner,seconds_total\n";
   out_.flush();
 }
 
@@ -26,7 +26,7 @@ void MetricsLog::append(const rl::IterationLog& l) {
   const auto& u = l.update;
   out_ << ',' << u.learning_rate << ',' << u.mean.kl << ',' << u.mean.surrogate << ',' << u.mean.value << ','
        << u.mean.entropy << ',' << u.mean.clip_fraction << ',' << u.grad_norm << ',' << l.seconds_env << ','
-       << l.seconds_inference << ',' << l.seconds_learner << ',' << l.seconds_total << '\n';
+       << l.seconds_physics << ',' << l.seconds_task << ',' << l.seconds_inference << ',' << l.seconds_learner << ',' << l.seconds_total << '\n';
   out_.flush();
 }
 

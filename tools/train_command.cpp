@@ -133,10 +133,11 @@ void train(const TrainFlags& f) {
     const double eta = elapsed / (log.iteration - first) * (ts.iterations - log.iteration);
     std::printf(
         "[%*d/%d] %8.0f steps/s | return %8.3f | length %6.1f | success %5.1f%% | lr %.2e | kl %.4f | "
-        "env %.2fs infer %.2fs learn %.2fs | ETA %s\n",
+        "physics %.2fs task %.2fs infer %.2fs learn %.2fs | ETA %s\n",
         static_cast<int>(std::to_string(ts.iterations).size()), log.iteration, ts.iterations, log.steps_per_s,
         log.mean_return, log.mean_length, 100.0 * metric_or_nan(spec, log, "success"), log.update.learning_rate,
-        log.update.mean.kl, log.seconds_env, log.seconds_inference, log.seconds_learner, format_duration(eta).c_str());
+        log.update.mean.kl, log.seconds_physics, log.seconds_task, log.seconds_inference, log.seconds_learner,
+        format_duration(eta).c_str());
     std::fflush(stdout);
     if (log.iteration % ts.checkpoint_every == 0 || log.iteration == ts.iterations) {
       char name[32];

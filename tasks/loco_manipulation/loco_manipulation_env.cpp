@@ -8,6 +8,7 @@
 #include "common/bytes.hpp"
 #include "common/error.hpp"
 #include "engine/scene.hpp"
+#include "tasks/loco_manipulation/episode_success.hpp"
 #include "tasks/loco_manipulation/reward_terms.hpp"
 
 namespace ogmp::tasks {
@@ -52,7 +53,11 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s)
                         "preference", "object_proximity", "object_position", "object_velocity", "object_rest"};
   spec_.episode_metrics = {"success", "fall", "contacts", "reached_detach", "rho_terminated", "unstable"};
   spec_.mode_names = oracle_.automaton().graph().names();
-  spec_.trace_names = {"robot_x", "robot_y", "base_z", "object_x", "object_y", "target_x", "target_y", "mode"};
+  // Trace: what plots and `ogmp play` recordings show (the full pose, for replay).
+  spec_.trace_names = {"robot_x", "robot_y", "base_z", "object_x", "object_y", "target_x", "target_y", "mode",
+                       "base_qw", "base_qx", "base_qy", "base_qz", "object_z", "object_qw", "object_qx", "object_qy",
+                       "object_qz"};
+  for (const auto& name : robot_->joint_names) spec_.trace_names.push_back("q/" + name);
 
   batch_.obs = Eigen::MatrixXf::Zero(spec_.obs_dim, n);
   batch_.reward = Eigen::VectorXf::Zero(n);
@@ -228,7 +233,9 @@ void LocoManipulationEnv::step(const Eigen::MatrixXf& actions) {
     done_[e] = terminated || truncated;
 
     auto tr = batch_.trace.col(e);
-    tr << p.x(), p.y(), p.z(), obj.x(), obj.y(), target_(0, e), target_(1, e), static_cast<float>(mode[e]);
+    tr.head<17>() << p.x(), p.y(), p.z(), obj.x(), obj.y(), target_(0, e), target_(1, e), static_cast<float>(mode[e]), q[0],
+        q[1], q[2], q[3], obj.z(), st.object_quat(e, 0), st.object_quat(e, 1), st.object_quat(e, 2), st.object_quat(e, 3);
+    tr.tail(num_joints_) = qpos.matrix();
   });
 
   batch_.mode_from = mode;
@@ -244,20 +251,9 @@ void LocoManipulationEnv::step(const Eigen::MatrixXf& actions) {
       const Eigen::Vector2f target = target_.col(e);
       const Eigen::Vector2f dir(std::cos(heading_[e]), std::sin(heading_[e]));
       const bool completed = batch_.truncated[e] != 0;
-      const bool robot_at_target = (robot - target).norm() <= dt_detach;
-      bool success = false;
-      switch (s_.oracle.variant) {
-        case oracle::DetachVariant::kKick:
-          success = robot_at_target && (obj - target).dot(dir) >= s_.kick_success_distance;
-          break;
-        case oracle::DetachVariant::kStop:
-          success = robot_at_target && (obj - target).norm() <= s_.stop_success_radius &&
-                    st.object_lin_vel.row(e).matrix().norm() <= s_.stop_success_speed;
-          break;
-        case oracle::DetachVariant::kBox:
-          success = (obj - target).norm() <= dt_detach;
-          break;
-      }
+      const SuccessCriteria criteria{dt_detach, s_.kick_success_distance, s_.stop_success_radius, s_.stop_success_speed};
+      const bool success = episode_success(s_.oracle.variant, criteria, robot, obj,
+                                           st.object_lin_vel.row(e).matrix().norm(), target, dir);
       auto m = batch_.episode_metrics.col(e);
       m[kSuccess] = completed && success ? 1.0f : 0.0f;
       m[kFall] = fell_[e] ? 1.0f : 0.0f;

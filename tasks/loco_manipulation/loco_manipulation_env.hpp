@@ -52,6 +52,8 @@ class LocoManipulationEnv final : public rl::VecEnv {
   std::string save_state() const override;
   void load_state(std::string_view bytes) override;
 
+  rl::EnvTiming timing() const override { return {physics_seconds_, task_seconds_}; }
+
   const engine::WorldPool& pool() const { return *pool_; }
   const oracle::ReachManipulateDetachOracle& oracle() const { return oracle_; }
   const Eigen::MatrixXf& target() const { return target_; }

@@ -1,5 +1,6 @@
 #include "tasks/reach_avoid/reach_avoid_env.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include <tbb/blocked_range.h>
@@ -175,6 +176,8 @@ void ReachAvoidEnv::step(const Eigen::MatrixXf& actions) {
     }
   }
   const float dt = s_.control_dt;
+  using Clock = std::chrono::steady_clock;
+  auto t0 = Clock::now();
   // Exact double-integrator update under a constant, bounded acceleration.
   for_each_env(n, [&](int e) {
     const Eigen::Vector2f u = actions.col(e).cwiseMax(-1.0f).cwiseMin(1.0f) * s_.max_accel;
@@ -182,6 +185,8 @@ void ReachAvoidEnv::step(const Eigen::MatrixXf& actions) {
     vel_.col(e) += u * dt;
   });
 
+  timing_.physics += std::chrono::duration<double>(Clock::now() - t0).count();
+  t0 = Clock::now();
   oracle_.advance_phase();
   const Eigen::MatrixXf& ref = oracle_.current_reference();
   oracle_.automaton().preference(preference_);
@@ -223,6 +228,7 @@ void ReachAvoidEnv::step(const Eigen::MatrixXf& actions) {
   batch_.mode_to = oracle_.automaton().mode();
   if (done_.any()) begin_episodes(done_);
   write_observations();
+  timing_.task += std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
 void ReachAvoidEnv::write_observations() {

@@ -57,6 +57,7 @@ class ReachAvoidEnv final : public rl::VecEnv {
   void set_evaluation(bool on) override { evaluation_ = on; }
   std::string save_state() const override;
   void load_state(std::string_view bytes) override;
+  rl::EnvTiming timing() const override { return timing_; }
 
   // Read-only state for tests and tools (2 x N each).
   const Eigen::MatrixXf& position() const { return pos_; }
@@ -82,6 +83,7 @@ class ReachAvoidEnv final : public rl::VecEnv {
   Eigen::ArrayXi episode_step_;
   rl::Mask reached_goal_, done_;
   Eigen::ArrayXf preference_;
+  rl::EnvTiming timing_;
 };
 
 }  // namespace ogmp::tasks

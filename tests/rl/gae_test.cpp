@@ -40,3 +40,23 @@ TEST_CASE("GAE keeps envs separate", "[rl][gae]") {
   CHECK(b.advantages[b.index(1, 1)] == Approx(5.0f));
   CHECK(b.advantages[b.index(0, 1)] == Approx(2.5f));
 }
+
+#include "rl/evaluation.hpp"
+
+TEST_CASE("transition probabilities normalise over all steps", "[rl][metrics]") {
+  ogmp::rl::EvalResult r;
+  r.transition_counts = Eigen::MatrixXd::Zero(3, 3);
+  r.transition_counts(0, 0) = 90;  // 90 reach steps, 1 jump to manipulate, 8 manipulate steps, 1 jump to detach
+  r.transition_counts(0, 1) = 1;
+  r.transition_counts(1, 1) = 8;
+  r.transition_counts(1, 2) = 1;
+  const Eigen::MatrixXd p = r.transition_probabilities();
+  CHECK(p(0, 0) == Approx(0.9));
+  CHECK(p(0, 1) == Approx(0.01));
+  CHECK(p(1, 2) == Approx(0.01));
+  CHECK(p.sum() == Approx(1.0));
+  r.metric_names = {"success", "contacts"};
+  r.metric_means = {0.98, 9.76};
+  CHECK(r.metric("contacts") == Approx(9.76));
+  CHECK_THROWS(r.metric("falls"));
+}

@@ -47,3 +47,24 @@ TEST_CASE("object terms are gated by the mode", "[rewards]") {
   CHECK(object_at_rest({0.03f, 0.05f, 0.0f}, true) == 0.0f);
   CHECK(object_at_rest({0.0f, 0.0f, 0.0f}, false) == 0.0f);
 }
+
+#include "tasks/loco_manipulation/episode_success.hpp"
+
+TEST_CASE("success on synthetic final states", "[metrics]") {
+  using ogmp::oracle::DetachVariant;
+  using ogmp::tasks::episode_success;
+  const ogmp::tasks::SuccessCriteria c;
+  const Eigen::Vector2f target(3, 0), heading(1, 0);
+  // Kick: robot at the target, ball 1.5 m past it along the heading.
+  CHECK(episode_success(DetachVariant::kKick, c, {2.8f, 0.1f}, {4.5f, 0.3f}, 0.5f, target, heading));
+  CHECK_FALSE(episode_success(DetachVariant::kKick, c, {2.8f, 0.1f}, {3.5f, 0.0f}, 0.5f, target, heading));  // short
+  CHECK_FALSE(episode_success(DetachVariant::kKick, c, {2.0f, 0.0f}, {4.5f, 0.0f}, 0.5f, target, heading));  // robot away
+  CHECK_FALSE(episode_success(DetachVariant::kKick, c, {2.8f, 0.1f}, {1.0f, 0.0f}, 0.5f, target, heading));  // wrong way
+  // Stop: the ball at rest near the target.
+  CHECK(episode_success(DetachVariant::kStop, c, {3.1f, 0.0f}, {3.3f, 0.2f}, 0.05f, target, heading));
+  CHECK_FALSE(episode_success(DetachVariant::kStop, c, {3.1f, 0.0f}, {3.3f, 0.2f}, 0.5f, target, heading));  // rolling
+  CHECK_FALSE(episode_success(DetachVariant::kStop, c, {3.1f, 0.0f}, {4.0f, 0.0f}, 0.0f, target, heading));  // too far
+  // Box: only where the box ends matters.
+  CHECK(episode_success(DetachVariant::kBox, c, {0.0f, 0.0f}, {3.3f, 0.2f}, 0.0f, target, heading));
+  CHECK_FALSE(episode_success(DetachVariant::kBox, c, {3.0f, 0.0f}, {2.5f, 0.0f}, 0.0f, target, heading));
+}

@@ -118,7 +118,7 @@ TEST_CASE("train then eval writes a complete run directory", "[cli][integration]
   Result r = run_ogmp("train --iterations 3 --envs 64 --seed 3 --out " + run.string() + " --set eval.episodes=50");
   INFO(r.output);
   REQUIRE(r.status == 0);
-  CHECK_THAT(r.output, Contains("[1/3]") && Contains("steps/s") && Contains("ETA") && Contains("success"));
+  CHECK_THAT(r.output, Contains("[1/3]") && Contains("steps/s") && Contains("ETA") && Contains("success") && Contains("physics") && Contains("learn"));
   CHECK(fs::exists(run / "config.toml"));
   CHECK(fs::exists(run / "checkpoints" / "latest.ckpt"));
   CHECK(fs::exists(run / "checkpoints" / "iter_000003.ckpt"));
@@ -170,3 +170,41 @@ TEST_CASE("the same seed gives the same metrics on 1 and 2 threads, and after a 
   fs::remove_all(b);
   fs::remove_all(c);
 }
+
+#ifdef OGMP_HAVE_ENGINE
+// Paper Table I: every task-robot pair trains end to end, and eval prints the table and plots.
+TEST_CASE("every Table I task-robot pair trains and evaluates", "[cli][integration][loco]") {
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"soccer-stop", "hector_v1"},        {"soccer-kick", "berkeley_humanoid"}, {"soccer-kick", "unitree_g1"},
+      {"soccer-kick", "unitree_h1"},       {"move-box", "hector_v1"},            {"move-box", "berkeley_humanoid"},
+      {"move-box", "unitree_g1"},          {"move-box", "unitree_h1"}};
+  for (const auto& [task, robot] : pairs) {
+    const fs::path run = scratch(task + "-" + robot);
+    Result r = run_ogmp("train --task " + task + " --robot " + robot + " --iterations 1 --envs 8 --out " + run.string() +
+                        " --set train.steps_per_env=8 --set eval.episodes=3 --no-eval");
+    INFO(task << " / " << robot << "\n" << r.output);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.output, Contains("Training " + task + " with " + robot));
+    const fs::path json = run / "eval.json";
+    r = run_ogmp("eval --run " + run.string() + " --json " + json.string() + " --plots " + (run / "plots").string());
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.output, Contains("success") && Contains("fall") && Contains("avg contacts") && Contains("mode transitions"));
+    const auto j = nlohmann::json::parse(ogmp::read_file(json));
+    for (const char* key : {"success_rate", "fall_rate", "avg_contacts", "transition_matrix", "modes", "episodes"}) {
+      CHECK(j.contains(key));
+    }
+    CHECK(j["episodes"] == 3);
+    CHECK(j["modes"] == std::vector<std::string>{"reach", "manipulate", "detach"});
+    CHECK(fs::exists(run / "plots" / "transition_matrix.svg"));
+    CHECK(fs::exists(run / "plots" / "trajectories.svg"));
+    CHECK(fs::exists(run / "plots" / "base_height.svg"));
+    fs::remove_all(run);
+  }
+}
+
+TEST_CASE("an unknown robot for a task is named", "[cli][bad_input][loco]") {
+  const Result r = run_ogmp("train --task soccer-kick --robot atlas");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("no settings for robot 'atlas'"));
+}
+#endif

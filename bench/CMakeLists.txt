@@ -1,0 +1,4 @@
+# Benchmarks and performance-regression workloads.
+add_subdirectory(perf)
+add_subdirectory(mujoco)
+add_subdirectory(scaling)

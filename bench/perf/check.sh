@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Instruction-count regression check (deterministic, unlike wall time): runs every workload of
+# ogmp_perf under callgrind and compares its instruction count with bench/perf/baseline.json.
+# Fails, naming the workload and the change, when one costs more than the tolerance over its
+# baseline.
+#
+#   bench/perf/check.sh                 check (CI runs this)
+#   bench/perf/check.sh --update        measure and rewrite the baseline after an intended change
+#   OGMP_PERF_TOLERANCE=0.05 bench/perf/check.sh
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${OGMP_PERF_BUILD:-$root/build-perf}"
+baseline="$root/bench/perf/baseline.json"
+tolerance="${OGMP_PERF_TOLERANCE:-0.03}"
+update=0
+[[ "${1:-}" == "--update" ]] && update=1
+
+command -v valgrind >/dev/null || { echo "perf check: valgrind is missing (tools/bootstrap.sh installs it)" >&2; exit 1; }
+# Portable code generation: valgrind cannot decode AVX-512, and counts must not depend on the
+# host's vector unit.
+if [[ ! -f "$build/CMakeCache.txt" ]]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DOGMP_NATIVE=OFF -DOGMP_BUILD_TESTS=OFF >&2
+fi
+cmake --build "$build" -j "$(nproc)" --target ogmp_perf >&2
+
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+declare -A measured
+for w in $("$build/bin/ogmp_perf" --list); do
+  valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file="$out/$w.out" \
+    "$build/bin/ogmp_perf" "$w" > "$out/$w.log" 2>&1 || { cat "$out/$w.log" >&2; echo "perf check: workload $w failed" >&2; exit 1; }
+  measured[$w]=$(awk '/^totals:/ {print $2; exit}' "$out/$w.out")
+  echo "  measured $w: ${measured[$w]} instructions" >&2
+done
+
+if ((update)); then
+  {
+    echo "{"
+    first=1
+    for w in $(printf '%s\n' "${!measured[@]}" | sort); do
+      ((first)) || echo ","
+      printf '  "%s": %s' "$w" "${measured[$w]}"
+      first=0
+    done
+    echo ""
+    echo "}"
+  } > "$baseline"
+  echo "perf check: wrote $baseline"
+  exit 0
+fi
+
+[[ -f "$baseline" ]] || { echo "perf check: no baseline at $baseline; run bench/perf/check.sh --update" >&2; exit 1; }
+status=0
+printf '%-34s %16s %16s %9s\n' workload baseline measured change
+for w in $(printf '%s\n' "${!measured[@]}" | sort); do
+  base=$(sed -n "s/^ *\"$w\": *\([0-9]*\).*/\1/p" "$baseline")
+  if [[ -z "$base" ]]; then
+    echo "perf check: workload $w has no baseline; run bench/perf/check.sh --update" >&2
+    status=1
+    continue
+  fi
+  change=$(awk -v m="${measured[$w]}" -v b="$base" 'BEGIN { printf "%+.2f%%", 100 * (m - b) / b }')
+  printf '%-34s %16s %16s %9s\n' "$w" "$base" "${measured[$w]}" "$change"
+  if awk -v m="${measured[$w]}" -v b="$base" -v t="$tolerance" 'BEGIN { exit !(m > b * (1 + t)) }'; then
+    echo "perf check: FAILED: $w costs $change instructions over its baseline (tolerance $(awk -v t="$tolerance" 'BEGIN{printf "%.0f%%", 100*t}'))" >&2
+    status=1
+  fi
+done
+((status == 0)) && echo "perf check: all workloads within tolerance"
+exit $status

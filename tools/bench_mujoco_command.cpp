@@ -1,0 +1,258 @@
+// `ogmp bench mujoco --robot R [--envs N] [--steps S] [--rounds K] [--wobble W] [--json FILE]`:
+// Bullet (a WorldPool on 1 thread) against MuJoCo 2.2 (Debian's libmujoco-dev) stepping an
+// equivalent model of the same robot, bench/mujoco/<robot>.xml, in the same run: same envs,
+// same dt and decimation, the same explicit PD computed by us every substep (the engine's
+// pd_torque, written to MuJoCo's qfrc_applied), the same targets (the default pose, as
+// `ogmp bench engine`, plus W N(0, 1) per joint and step if --wobble W > 0, the wobble of
+// `ogmp bench task`), the same soccer ball. Reports each
+// engine's us per substep per env and ours / MuJoCo (target <= 1.5). The phases alternate for
+// --rounds rounds; the fastest round of each counts.
+//
+// A comparison is only meaningful if both robots stand: a separate 10 s run of 8 envs under
+// the same PD and wobble records each engine's lowest base height, reported beside the timing.
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/rng.hpp"
+#include "engine/world_pool.hpp"
+#include "tools/bench_runs.hpp"
+#include "tools/commands.hpp"
+#ifdef OGMP_HAVE_MUJOCO
+#include "bench/mujoco/mujoco_peer.hpp"
+#endif
+
+namespace ogmp::tools {
+namespace {
+
+using engine::RowArrayXXf;
+
+struct MujocoFlags {
+  MujocoBenchOptions options;
+  std::string json;
+};
+
+#ifdef OGMP_HAVE_MUJOCO
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Targets for `steps` control steps of `envs` envs (N x J each): the default pose plus
+// wobble N(0, 1) from one fixed stream, clamped as WorldPool clamps them.
+std::vector<RowArrayXXf> wobble_targets(const engine::RobotModel& robot, int envs, int steps,
+                                        float wobble) {
+  Rng rng(7, 7);
+  const int J = robot.num_joints();
+  std::vector<RowArrayXXf> out(static_cast<size_t>(steps), RowArrayXXf(envs, J));
+  const float clamp = static_cast<float>(robot.action_clamp);
+  for (RowArrayXXf& t : out) {
+    for (int i = 0; i < envs; ++i) {
+      for (int j = 0; j < J; ++j) {
+        const float q = static_cast<float>(robot.default_joint_pos(j)) + wobble * rng.normal();
+        t(i, j) = std::clamp(q, -clamp, clamp);
+      }
+    }
+  }
+  return out;
+}
+
+struct Heights {
+  double bullet_min = 1e300, mujoco_min = 1e300, bullet_final = 0, mujoco_final = 0;
+};
+
+// 10 s of both engines on a few envs: the lowest base height over all envs and steps, and the
+// mean at the end.
+Heights stand_check(const engine::SceneSpec& scene, const std::filesystem::path& mjcf,
+                    float wobble) {
+  constexpr int kEnvs = 8;
+  const int steps = static_cast<int>(10.0 / (scene.physics_dt * scene.decimation) + 0.5);
+  engine::WorldPool pool(scene, kEnvs, /*seed=*/1);
+  bench::MujocoPool peer(mjcf, pool.scene(), kEnvs);
+  const std::vector<RowArrayXXf> targets = wobble_targets(pool.robot(), kEnvs, steps, wobble);
+  Heights h;
+  tbb::task_arena arena(1);
+  for (int s = 0; s < steps; ++s) {
+    arena.execute([&] { pool.step(targets[static_cast<size_t>(s)]); });
+    peer.step(targets[static_cast<size_t>(s)].data());
+    for (int i = 0; i < kEnvs; ++i) {
+      h.bullet_min = std::min(h.bullet_min, double(pool.state().base_pos(i, 2)));
+      h.mujoco_min = std::min(h.mujoco_min, peer.base_height(i));
+    }
+  }
+  for (int i = 0; i < kEnvs; ++i) {
+    h.bullet_final += pool.state().base_pos(i, 2) / double(kEnvs);
+    h.mujoco_final += peer.base_height(i) / kEnvs;
+  }
+  if (pool.counters().unstable_resets > 0) h.bullet_min = 0;  // an engine reset hides a fall
+  return h;
+}
+#endif
+
+}  // namespace
+
+nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
+  if (o.envs < 1 || o.steps < 1 || o.rounds < 1)
+    throw Error("bench mujoco: --envs, --steps and --rounds must be positive");
+  if (!(o.wobble >= 0)) throw Error("bench mujoco: --wobble must be >= 0");
+  nlohmann::json j;
+  j["robot"] = o.robot;
+#ifndef OGMP_HAVE_MUJOCO
+  j["skipped"] =
+      "ogmp was built without MuJoCo: CMake found no libmujoco-dev (mujocoConfig.cmake) when it "
+      "configured this "
+      "build; install it (tools/bootstrap.sh installs it) and reconfigure";
+  return j;
+#else
+  const engine::SceneSpec scene = engine::make_scene(o.robot, "soccer_ball");
+  const std::filesystem::path mjcf = bench::mujoco_model_path(o.robot);
+  if (!std::filesystem::exists(mjcf)) {
+    j["skipped"] =
+        "no MuJoCo model for robot '" + o.robot + "': " + mjcf.string() + " does not exist";
+    return j;
+  }
+  std::fprintf(stderr, "bench mujoco: building %d Bullet worlds and %d MuJoCo datas of %s ...\n",
+               o.envs, o.envs, o.robot.c_str());
+  engine::WorldPool pool(scene, o.envs, /*seed=*/1);
+  bench::MujocoPool peer(mjcf, pool.scene(), o.envs);
+  const std::vector<RowArrayXXf> targets = wobble_targets(pool.robot(), o.envs, o.steps, o.wobble);
+  tbb::task_arena arena(1);
+  auto time_bullet = [&](int steps) {
+    pool.reset_all();
+    const auto t0 = std::chrono::steady_clock::now();
+    arena.execute([&] {
+      for (int s = 0; s < steps; ++s) pool.step(targets[static_cast<size_t>(s)]);
+    });
+    return seconds_since(t0);
+  };
+  auto time_mujoco = [&](int steps) {
+    peer.reset_all();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int s = 0; s < steps; ++s) peer.step(targets[static_cast<size_t>(s)].data());
+    return seconds_since(t0);
+  };
+  time_bullet(std::max(1, o.steps / 5));  // warm-up: lazily built manifolds, MuJoCo's arenas
+  time_mujoco(std::max(1, o.steps / 5));
+  double bullet = 1e300, mujoco = 1e300;
+  std::vector<double> loads;
+  for (int r = 0; r < o.rounds; ++r) {
+    std::fprintf(stderr, "bench mujoco: round %d/%d: Bullet pool x1 thread, MuJoCo x1 thread\n",
+                 r + 1, o.rounds);
+    loads.push_back(load_average_1min());
+    bullet = std::min(bullet, time_bullet(o.steps));
+    mujoco = std::min(mujoco, time_mujoco(o.steps));
+  }
+  double bullet_end = 0, mujoco_end = 0;  // mean base height after the last timed phase
+  for (int i = 0; i < o.envs; ++i) {
+    bullet_end += pool.state().base_pos(i, 2) / double(o.envs);
+    mujoco_end += peer.base_height(i) / o.envs;
+  }
+  std::fprintf(stderr, "bench mujoco: stand check (8 envs, 10 s, both engines) ...\n");
+  const Heights h = stand_check(scene, mjcf, o.wobble);
+  const double nominal = pool.robot().nominal_height;
+  const double stand_floor = 0.7 * nominal;  // a fallen robot's base is far below this
+
+  const double substeps = double(o.envs) * o.steps * scene.decimation;
+  j["object"] = "soccer_ball";
+  j["envs"] = o.envs;
+  j["steps"] = o.steps;
+  j["rounds"] = o.rounds;
+  j["wobble_rad"] = o.wobble;
+  j["decimation"] = scene.decimation;
+  j["physics_dt"] = scene.physics_dt;
+  j["mujoco_version"] = peer.facts().version;
+  j["mjcf"] = mjcf.string();
+  j["mjcf_robot_mass"] = peer.facts().robot_mass;
+  j["bullet_us_per_substep_per_env"] = bullet * 1e6 / substeps;
+  j["mujoco_us_per_substep_per_env"] = mujoco * 1e6 / substeps;
+  j["ours_over_mujoco"] = bullet / mujoco;
+  j["seconds"] = {{"bullet_pool_1_thread", bullet}, {"mujoco_1_thread", mujoco}};
+  j["load_average_1min"] = loads;
+  j["base_height"] = {{"nominal", nominal},
+                      {"bullet_mean_after_timing", bullet_end},
+                      {"mujoco_mean_after_timing", mujoco_end},
+                      {"stand_check_seconds", 10.0},
+                      {"bullet_min_10s", h.bullet_min},
+                      {"mujoco_min_10s", h.mujoco_min},
+                      {"bullet_mean_at_10s", h.bullet_final},
+                      {"mujoco_mean_at_10s", h.mujoco_final},
+                      {"stand_threshold", stand_floor}};
+  j["both_stand"] = h.bullet_min > stand_floor && h.mujoco_min > stand_floor;
+  j["unstable_resets"] = pool.counters().unstable_resets;
+  return j;
+#endif
+}
+
+void print_mujoco_bench(const nlohmann::json& j) {
+  if (j.contains("skipped")) {
+    std::printf("bench mujoco: %s: skipped: %s\n", j["robot"].get<std::string>().c_str(),
+                j["skipped"].get<std::string>().c_str());
+    return;
+  }
+  const nlohmann::json& h = j["base_height"];
+  std::printf(
+      "ogmp bench mujoco: %s + soccer ball, %d envs, %d steps x %d substeps (dt %.5f s), wobble "
+      "%.2f rad, "
+      "1 thread each, best of %d\n",
+      j["robot"].get<std::string>().c_str(), j["envs"].get<int>(), j["steps"].get<int>(),
+      j["decimation"].get<int>(), j["physics_dt"].get<double>(), j["wobble_rad"].get<double>(),
+      j["rounds"].get<int>());
+  std::printf("  MuJoCo %s, %s\n", j["mujoco_version"].get<std::string>().c_str(),
+              j["mjcf"].get<std::string>().c_str());
+  std::printf("  Bullet (WorldPool) us per substep per env %8.2f\n",
+              j["bullet_us_per_substep_per_env"].get<double>());
+  std::printf("  MuJoCo             us per substep per env %8.2f\n",
+              j["mujoco_us_per_substep_per_env"].get<double>());
+  std::printf("  ours / MuJoCo                             %8.3f   target <= 1.5\n",
+              j["ours_over_mujoco"].get<double>());
+  std::printf(
+      "  base height, 10 s stand check (nominal %.3f m): Bullet min %.3f, end %.3f; MuJoCo min "
+      "%.3f, end %.3f -> %s\n",
+      h["nominal"].get<double>(), h["bullet_min_10s"].get<double>(),
+      h["bullet_mean_at_10s"].get<double>(), h["mujoco_min_10s"].get<double>(),
+      h["mujoco_mean_at_10s"].get<double>(),
+      j["both_stand"].get<bool>() ? "both stand"
+                                  : "NOT BOTH STANDING: the comparison is not like for like");
+}
+
+namespace {
+
+void bench(const MujocoFlags& flags) {
+  const nlohmann::json j = run_mujoco_bench(flags.options);
+  if (j.contains("skipped")) throw Error("bench mujoco: " + j["skipped"].get<std::string>());
+  print_mujoco_bench(j);
+  if (!flags.json.empty()) {
+    write_file_atomic(flags.json, j.dump(2) + "\n");
+    std::printf("Wrote %s\n", flags.json.c_str());
+  }
+}
+
+}  // namespace
+
+void add_bench_mujoco_command(CLI::App& bench_app) {
+  auto flags = std::make_shared<MujocoFlags>();
+  CLI::App* cmd = bench_app.add_subcommand(
+      "mujoco",
+      "Bullet WorldPool against MuJoCo on an equivalent model (us per substep, 1 thread each)");
+  cmd->add_option("--robot", flags->options.robot, "Robot with a model in bench/mujoco/<robot>.xml")
+      ->capture_default_str();
+  cmd->add_option("--envs", flags->options.envs, "Envs per engine")->capture_default_str();
+  cmd->add_option("--steps", flags->options.steps, "Env steps per timed phase")
+      ->capture_default_str();
+  cmd->add_option("--rounds", flags->options.rounds,
+                  "Timed rounds per engine, alternating; the fastest counts")
+      ->capture_default_str();
+  cmd->add_option("--wobble", flags->options.wobble,
+                  "Target noise around the default pose (rad, N(0,1) scale)")
+      ->capture_default_str();
+  cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
+  cmd->callback([flags] { bench(*flags); });
+}
+
+}  // namespace ogmp::tools
