@@ -140,6 +140,18 @@ TEST_CASE("train then eval writes a complete run directory", "[cli][integration]
   for (const auto& row : e["transition_matrix"]) for (double v : row) total += v;
   CHECK(total == Approx(1.0));
 
+  // play: one episode, recorded for replay.
+  const fs::path rec = scratch("play.json");
+  r = run_ogmp("play --checkpoint " + (run / "checkpoints" / "latest.ckpt").string() + " --record " + rec.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const auto p = nlohmann::json::parse(ogmp::read_file(rec));
+  CHECK(p["task"] == "reach-avoid");
+  CHECK(p["frames"].size() > 0);
+  CHECK(p["state_names"][0] == "robot_x");
+  CHECK(p["frames"][0]["state"].size() == p["state_names"].size());
+  fs::remove(rec);
+
   // A damaged checkpoint is reported, not loaded.
   const std::string bytes = ogmp::read_file(run / "checkpoints" / "latest.ckpt");
   ogmp::write_file_atomic(run / "checkpoints" / "latest.ckpt", bytes.substr(0, bytes.size() / 2));
@@ -198,6 +210,14 @@ TEST_CASE("every Table I task-robot pair trains and evaluates", "[cli][integrati
     CHECK(fs::exists(run / "plots" / "transition_matrix.svg"));
     CHECK(fs::exists(run / "plots" / "trajectories.svg"));
     CHECK(fs::exists(run / "plots" / "base_height.svg"));
+    if (task == "soccer-kick" && robot == "berkeley_humanoid") {
+      const fs::path rec = run / "play.json";
+      r = run_ogmp("play --checkpoint " + (run / "checkpoints" / "latest.ckpt").string() + " --record " + rec.string());
+      REQUIRE(r.status == 0);
+      const auto p = nlohmann::json::parse(ogmp::read_file(rec));
+      CHECK(p["robot"] == "berkeley_humanoid");
+      CHECK(p["state_names"].size() == 17 + 12);  // pose, object, target, mode and the 12 joints
+    }
     fs::remove_all(run);
   }
 }
