@@ -7,6 +7,7 @@
 #   bench/perf/check.sh                 check (CI runs this)
 #   bench/perf/check.sh --update        measure and rewrite the baseline after an intended change
 #   OGMP_PERF_TOLERANCE=0.05 bench/perf/check.sh
+#   OGMP_PERF_ONLY=ppo-minibatch bench/perf/check.sh     one workload (not with --update)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${OGMP_PERF_BUILD:-$root/build-perf}"
@@ -26,7 +27,13 @@ cmake --build "$build" -j "$(nproc)" --target ogmp_perf >&2
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 declare -A measured
-for w in $("$build/bin/ogmp_perf" --list); do
+workloads=$("$build/bin/ogmp_perf" --list)
+if [[ -n "${OGMP_PERF_ONLY:-}" ]]; then
+  ((update)) && { echo "perf check: --update measures every workload; unset OGMP_PERF_ONLY" >&2; exit 2; }
+  grep -qx "$OGMP_PERF_ONLY" <<<"$workloads" || { echo "perf check: unknown workload '$OGMP_PERF_ONLY'" >&2; exit 2; }
+  workloads="$OGMP_PERF_ONLY"
+fi
+for w in $workloads; do
   valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file="$out/$w.out" \
     "$build/bin/ogmp_perf" "$w" > "$out/$w.log" 2>&1 || { cat "$out/$w.log" >&2; echo "perf check: workload $w failed" >&2; exit 1; }
   measured[$w]=$(awk '/^totals:/ {print $2; exit}' "$out/$w.out")
