@@ -7,36 +7,17 @@
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include "common/files.hpp"
+#include "run_ogmp.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
+using ogmp::test::Result;
+using ogmp::test::run_ogmp;
+using ogmp::test::scratch;
 
 namespace {
-
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result run_ogmp(const std::string& args) {
-  const std::string cmd = std::string(OGMP_BIN_DIR) + "/ogmp " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof(buf), pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("ogmp_cli_test_" + name);
-  fs::remove_all(p);
-  return p;
-}
 
 // metrics.csv without the timing columns (those legitimately differ run to run).
 std::string metrics_without_timing(const fs::path& file) {

@@ -1,0 +1,154 @@
+// `ogmp bench ...` as a user runs it: every bench verb at tiny sizes writes the JSON it
+// promises, with each compared figure a finite ratio measured in the same run; bad input is
+// named. (Timings are never asserted: only that they were measured and are consistent.)
+#include <cmath>
+#include <filesystem>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "common/files.hpp"
+#include "run_ogmp.hpp"
+
+using Catch::Matchers::Contains;
+using nlohmann::json;
+using ogmp::test::Result;
+using ogmp::test::run_ogmp;
+using ogmp::test::scratch;
+
+namespace {
+
+json read_json(const std::filesystem::path& file) {
+  REQUIRE(std::filesystem::exists(file));
+  return json::parse(ogmp::read_file(file));
+}
+
+bool positive_finite(const json& v) { return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() > 0; }
+
+}  // namespace
+
+#ifdef OGMP_HAVE_ENGINE
+TEST_CASE("ogmp bench all writes every section, each ratio measured in the run", "[cli][bench][integration]") {
+  const auto out = scratch("bench_all.json");
+  const Result r = run_ogmp(
+      "bench all --json " + out.string() +
+      " --robots hector_v1 berkeley_humanoid --threads 2 --engine-envs 8 --engine-steps 3"
+      " --task-envs 8 --task-steps 6 --ppo-envs 16 --mujoco-envs 4 --mujoco-steps 3"
+      " --e2e-envs 16 --e2e-iterations 2");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const json j = read_json(out);
+  CHECK(j.at("threads") == 2);
+
+  // Engine: one entry per robot, our pool against the bare Bullet loop and 2 threads against 1.
+  REQUIRE(j.at("engine").size() == 2);
+  CHECK(j["engine"][0].at("robot") == "hector_v1");
+  CHECK(j["engine"][1].at("robot") == "berkeley_humanoid");
+  for (const json& e : j["engine"]) {
+    CHECK(e.at("envs") == 8);
+    CHECK(positive_finite(e.at("overhead_ratio")));
+    CHECK(positive_finite(e.at("thread_scaling")));
+    CHECK(positive_finite(e.at("bytes_per_env")));
+  }
+
+  // Task terms against the physics of the same envs.
+  const json& task = j.at("task");
+  CHECK(task.at("envs") == 8);
+  CHECK(positive_finite(task.at("task_over_physics")));
+  CHECK(task["task_over_physics"].get<double>() < 1.0);
+
+  // PPO update against the GEMM peak measured in the same run.
+  const json& ppo = j.at("ppo");
+  CHECK(ppo.at("envs") == 16);
+  CHECK(ppo.at("memory") == "lstm");
+  CHECK(ppo.at("memory_hidden") == 128);
+  CHECK(positive_finite(ppo.at("fraction_of_peak")));
+  CHECK(positive_finite(ppo.at("inference_samples_per_s")));
+
+  // MuJoCo on the same robot, when the peer is built.
+  const json& mujoco = j.at("mujoco");
+  if (mujoco.contains("skipped")) {
+    CHECK_THAT(mujoco["skipped"].get<std::string>(), Contains("libmujoco-dev"));
+  } else {
+    CHECK(mujoco.at("robot") == "berkeley_humanoid");
+    CHECK(positive_finite(mujoco.at("ours_over_mujoco")));
+    CHECK(mujoco.at("both_stand") == true);
+  }
+
+  // End to end: the iteration's time split adds up; env steps are envs x 32.
+  const json& last = j.at("end_to_end").at("last");
+  CHECK(j["end_to_end"].at("iterations").size() == 2);
+  CHECK(last.at("env_steps") == 16 * 32);
+  const double env = last.at("seconds_env"), physics = last.at("seconds_physics"),
+               task_s = last.at("seconds_task"), total = last.at("seconds_total");
+  CHECK(physics > 0);
+  CHECK(physics + task_s <= env * 1.0001);
+  CHECK(env + last.at("seconds_inference").get<double>() + last.at("seconds_learner").get<double>() <=
+        total * 1.0001);
+  CHECK(positive_finite(last.at("env_steps_per_s_per_core")));
+  std::filesystem::remove(out);
+}
+
+TEST_CASE("ogmp bench engine and bench task write their JSON", "[cli][bench][integration]") {
+  const auto engine_json = scratch("bench_engine.json");
+  Result r = run_ogmp("bench engine --robot unitree_h1 --envs 4 --steps 2 --rounds 1 --threads 2 --json " +
+                      engine_json.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const json e = read_json(engine_json);
+  CHECK(e.at("robot") == "unitree_h1");
+  CHECK(e.at("steps") == 2);
+  CHECK(positive_finite(e.at("seconds").at("pool_1_thread")));
+  CHECK(positive_finite(e.at("seconds").at("pool_k_threads")));
+  CHECK(positive_finite(e.at("overhead_ratio")));
+
+  const auto task_json = scratch("bench_task.json");
+  r = run_ogmp("bench task --task move-box --robot hector_v1 --envs 4 --steps 3 --threads 1 --json " +
+               task_json.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const json t = read_json(task_json);
+  CHECK(t.at("task") == "move-box");
+  CHECK(positive_finite(t.at("physics_us_per_env_step")));
+  CHECK(positive_finite(t.at("task_us_per_env_step")));
+  std::filesystem::remove(engine_json);
+  std::filesystem::remove(task_json);
+}
+
+TEST_CASE("bench verbs name bad input", "[cli][bench][bad_input]") {
+  Result r = run_ogmp("bench engine --robot atlas --envs 2");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("robot 'atlas'") && Contains("atlas.toml"));
+
+  r = run_ogmp("bench mujoco --robot unitree_g1");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("unitree_g1.xml"));
+
+  r = run_ogmp("bench task --task reach-avoid");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("'reach-avoid' is not a loco-manipulation task"));
+
+  r = run_ogmp("bench ppo --envs 0");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("must be positive"));
+
+  r = run_ogmp("bench ppo --envs 4 --peer --peer-script /nonexistent/peer.py");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("peer script '/nonexistent/peer.py' not found"));
+}
+#endif
+
+TEST_CASE("ogmp bench ppo writes its JSON", "[cli][bench]") {
+  const auto out = scratch("bench_ppo.json");
+  const Result r = run_ogmp("bench ppo --envs 8 --steps 4 --rounds 1 --threads 1 --memory gru --json " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const json j = read_json(out);
+  CHECK(j.at("memory") == "gru");
+  CHECK(j.at("envs") == 8);
+  CHECK(j.at("steps") == 4);
+  CHECK(positive_finite(j.at("update_samples_per_s")));
+  CHECK(positive_finite(j.at("gemm_peak_gflops")));
+  CHECK(positive_finite(j.at("fraction_of_peak")));
+  std::filesystem::remove(out);
+}

@@ -1,0 +1,35 @@
+#pragma once
+// Runs the built `ogmp` command as a user would, for the CLI tests.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <catch2/catch.hpp>
+#include <sys/wait.h>
+
+namespace ogmp::test {
+
+struct Result {
+  int status;          // exit status, -1 if it did not exit (a crash)
+  std::string output;  // stdout and stderr together
+};
+
+inline Result run_ogmp(const std::string& args) {
+  const std::string cmd = std::string(OGMP_BIN_DIR) + "/ogmp " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof(buf), pipe)) out.append(buf, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// A fresh path under the temp directory (removed if it exists).
+inline std::filesystem::path scratch(const std::string& name) {
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("ogmp_cli_test_" + name);
+  std::filesystem::remove_all(p);
+  return p;
+}
+
+}  // namespace ogmp::test
