@@ -47,7 +47,7 @@ std::vector<float> default_targets(const ogmp::engine::SceneSpec& scene, int env
 }  // namespace
 
 TEST_CASE("the shipped MJCFs are the engine's robots and stand like them", "[bench][mujoco]") {
-  for (const std::string robot : {"berkeley_humanoid", "hector_v1"}) {
+  for (const std::string robot : {"berkeley_humanoid", "hector_v1", "unitree_h1", "unitree_g1"}) {
     INFO(robot);
     const ogmp::engine::SceneSpec scene = ogmp::engine::make_scene(robot, "soccer_ball");
     MujocoPool mujoco(ogmp::bench::mujoco_model_path(robot), scene, 2);

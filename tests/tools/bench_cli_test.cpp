@@ -120,9 +120,13 @@ TEST_CASE("bench verbs name bad input", "[cli][bench][bad_input]") {
   CHECK(r.status != 0);
   CHECK_THAT(r.output, Contains("robot 'atlas'") && Contains("atlas.toml"));
 
-  r = run_ogmp("bench mujoco --robot unitree_g1");
+  r = run_ogmp("bench mujoco --robot atlas");
   CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("unitree_g1.xml"));
+  CHECK_THAT(r.output, Contains("robot 'atlas'"));
+
+  r = run_ogmp("bench mujoco --robot hector_v1 --wobble -1");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("--wobble must be >= 0"));
 
   r = run_ogmp("bench task --task reach-avoid");
   CHECK(r.status != 0);
