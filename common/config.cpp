@@ -175,10 +175,14 @@ double Config::real(std::string_view key, double min, double max) const {
   const auto& n = node(key);
   if (!n.is_number()) fail(key, "must be a number, got " + type_name(n));
   const double v = *n.value<double>();
-  std::ostringstream os;
-  os << "= " << v;
-  if (!(v >= min)) fail(key, os.str() + " must be at least " + std::to_string(min));
-  if (!(v <= max)) fail(key, os.str() + " must be at most " + std::to_string(max));
+  // Shortest round-trip form (1e-08, 0.5), not std::to_string's six decimals ("0.000000").
+  const auto show = [](double x) {
+    std::ostringstream os;
+    os << x;
+    return os.str();
+  };
+  if (!(v >= min)) fail(key, "= " + show(v) + " must be at least " + show(min));
+  if (!(v <= max)) fail(key, "= " + show(v) + " must be at most " + show(max));
   return v;
 }
 

@@ -52,6 +52,11 @@ TEST_CASE("config range errors name the key and its origin", "[config]") {
   c.set("env.num_envs=-4");
   CHECK_THROWS_WITH(c.integer("env.num_envs", 1),
                     Contains("env.num_envs") && Contains("--set env.num_envs=-4") && Contains("at least 1"));
+  // Small bounds are printed as written, not rounded to "0.000000".
+  c.set("env.dt=1e-10");
+  CHECK_THROWS_WITH(c.real("env.dt", 1e-8, 1.0), Contains("= 1e-10 must be at least 1e-08"));
+  c.set("env.dt=2.5");
+  CHECK_THROWS_WITH(c.real("env.dt", 1e-8, 1.0), Contains("= 2.5 must be at most 1"));
 }
 
 TEST_CASE("config overlay rejects unknown keys and malformed TOML", "[config]") {
