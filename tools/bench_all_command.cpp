@@ -10,7 +10,6 @@
 // The 1-minute load average is recorded with every section.
 #include <tbb/global_control.h>
 #include <tbb/info.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -44,33 +43,6 @@ struct AllFlags {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// `ogmp bench ppo` is its own verb (tools/bench_ppo_command.cpp); it is run here through its own
-// CLI registration, in this process, and its JSON read back, so both report the same code.
-nlohmann::json run_ppo_bench(const AllFlags& f, int threads) {
-  const std::filesystem::path out = std::filesystem::temp_directory_path() /
-                                    ("ogmp_bench_all_ppo_" + std::to_string(::getpid()) + ".json");
-  CLI::App app;
-  CLI::App& bench = add_bench_command(app);
-  add_bench_ppo_command(bench);
-  // CLI11 takes a vector of arguments last first.
-  std::vector<std::string> args = {out.string(),
-                                   "--json",
-                                   std::to_string(threads),
-                                   "--threads",
-                                   std::to_string(f.ppo_rounds),
-                                   "--rounds",
-                                   std::to_string(f.ppo_steps),
-                                   "--steps",
-                                   std::to_string(f.ppo_envs),
-                                   "--envs",
-                                   "ppo",
-                                   "bench"};
-  app.parse(args);
-  nlohmann::json j = nlohmann::json::parse(read_file(out));
-  std::filesystem::remove(out);
-  return j;
 }
 
 // Training iterations of soccer-kick with the Berkeley Humanoid as `ogmp train` builds them:
@@ -182,8 +154,14 @@ void bench_all(const AllFlags& f) {
   all["task"]["load_average_1min"] = load_average_1min();
   print_task_bench(all["task"]);
 
-  all["ppo"] = run_ppo_bench(f, threads);
+  PpoBenchOptions p;
+  p.envs = f.ppo_envs;
+  p.steps = f.ppo_steps;
+  p.rounds = f.ppo_rounds;
+  p.threads = threads;
+  all["ppo"] = run_ppo_bench(p);
   all["ppo"]["load_average_1min"] = load_average_1min();
+  print_ppo_bench(all["ppo"]);
 
   MujocoBenchOptions m;
   m.envs = f.mujoco_envs;

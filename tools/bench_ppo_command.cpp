@@ -31,19 +31,15 @@
 #include "common/files.hpp"
 #include "common/rng.hpp"
 #include "rl/runner.hpp"
+#include "tools/bench_runs.hpp"
 #include "tools/commands.hpp"
 
 namespace ogmp::tools {
 namespace {
 
 struct BenchPpoFlags {
-  int envs = 4096, steps = 32, obs = 41, actions = 12, threads = 0;
-  std::string memory = "lstm";
-  int hidden = 128;
-  int epochs = 5, minibatches = 4, chunk_envs = 64, rounds = 3;
-  int episode_steps = 450;  // BH soccer: 15 s at 30 Hz
-  std::string json, peer_script, peer_python = "/usr/bin/python3";
-  bool peer = false;
+  PpoBenchOptions options;
+  std::string json;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -147,14 +143,14 @@ double gemm_peak_gflops(int threads) {
   return 2.0 * 200 * 128 * 4096 * kReps * threads / best / 1e9;
 }
 
-std::filesystem::path peer_script(const BenchPpoFlags& f) {
+std::filesystem::path peer_script(const PpoBenchOptions& f) {
   const std::filesystem::path script = f.peer_script.empty() ? asset_dir().parent_path() / "bench" / "peers" / "ppo_torch.py"
                                                              : std::filesystem::path(f.peer_script);
   if (!std::filesystem::exists(script)) throw Error("bench ppo --peer: peer script '" + script.string() + "' not found");
   return script;
 }
 
-nlohmann::json run_peer(const BenchPpoFlags& f, int threads) {
+nlohmann::json run_peer(const PpoBenchOptions& f, int threads) {
   const std::filesystem::path script = peer_script(f);
   const auto out = std::filesystem::temp_directory_path() / ("ogmp_ppo_peer_" + std::to_string(::getpid()) + ".json");
   // perf-anchors §7: Debian's torch.set_num_threads does not reach OpenBLAS; K torch threads
@@ -177,7 +173,9 @@ nlohmann::json run_peer(const BenchPpoFlags& f, int threads) {
   return j;
 }
 
-void bench(const BenchPpoFlags& f) {
+}  // namespace
+
+nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
   if (f.envs < 1 || f.steps < 1 || f.obs < 1 || f.actions < 1 || f.rounds < 1 || f.epochs < 1 || f.minibatches < 1 ||
       f.chunk_envs < 1 || f.episode_steps < 1 || f.hidden < 1) {
     throw Error("bench ppo: --envs, --steps, --obs, --actions, --hidden, --epochs, --minibatches, --chunk-envs, "
@@ -253,31 +251,51 @@ void bench(const BenchPpoFlags& f) {
   j["inference_seconds_median"] = t_infer;
   j["inference_samples_per_s"] = samples / t_infer;
 
-  std::printf("ogmp bench ppo: %s-%d + MLP [200, 100], %d envs x %d steps, obs %d, actions %d, %d threads, "
-              "%d epochs x %d minibatches, median of %d\n",
-              f.memory.c_str(), f.hidden, f.envs, f.steps, f.obs, f.actions, threads, f.epochs, f.minibatches, f.rounds);
-  std::printf("  update                 %8.3f s   %10.0f samples/s\n", t_learn, samples / t_learn);
-  std::printf("  update GFLOP/s         %8.1f     (%.1f GFLOP per update, GEMM FLOPs only)\n", flops / t_learn / 1e9, flops / 1e9);
-  std::printf("  Eigen sgemm peak       %8.1f     (200x128 * 128x4096 on %d threads)\n", peak, threads);
-  std::printf("  fraction of peak       %8.3f     target >= 0.5 (median over rounds)\n", fraction);
-  std::printf("  rollout inference      %8.3f s   %10.0f samples/s\n", t_infer, samples / t_infer);
   if (f.peer) {
     const nlohmann::json peer = run_peer(f, threads);
     j["peer"] = peer;
-    const double peer_update = peer.at("update_samples_per_s").get<double>();
-    const double peer_infer = peer.at("inference_samples_per_s").get<double>();
-    j["peer_update_ratio"] = samples / t_learn / peer_update;
-    j["peer_inference_ratio"] = samples / t_infer / peer_infer;
+    j["peer_update_ratio"] = samples / t_learn / peer.at("update_samples_per_s").get<double>();
+    j["peer_inference_ratio"] = samples / t_infer / peer.at("inference_samples_per_s").get<double>();
+  }
+  return j;
+}
+
+void print_ppo_bench(const nlohmann::json& j) {
+  const double samples = j.at("envs").get<double>() * j.at("steps").get<double>();
+  const double t_learn = j.at("update_seconds_median"), t_infer = j.at("inference_seconds_median");
+  std::printf("ogmp bench ppo: %s-%d + MLP [200, 100], %d envs x %d steps, obs %d, actions %d, %d threads, "
+              "%d epochs x %d minibatches, median of %d\n",
+              j.at("memory").get<std::string>().c_str(), j.at("memory_hidden").get<int>(), j.at("envs").get<int>(),
+              j.at("steps").get<int>(), j.at("obs").get<int>(), j.at("actions").get<int>(), j.at("threads").get<int>(),
+              j.at("epochs").get<int>(), j.at("minibatches").get<int>(), j.at("rounds").get<int>());
+  std::printf("  update                 %8.3f s   %10.0f samples/s\n", t_learn, samples / t_learn);
+  std::printf("  update GFLOP/s         %8.1f     (%.1f GFLOP per update, GEMM FLOPs only)\n", j.at("gflops").get<double>(),
+              j.at("update_gflop").get<double>());
+  std::printf("  Eigen sgemm peak       %8.1f     (200x128 * 128x4096 on %d threads)\n", j.at("gemm_peak_gflops").get<double>(),
+              j.at("threads").get<int>());
+  std::printf("  fraction of peak       %8.3f     target >= 0.5 (median over rounds)\n", j.at("fraction_of_peak").get<double>());
+  std::printf("  rollout inference      %8.3f s   %10.0f samples/s\n", t_infer, samples / t_infer);
+  if (j.contains("peer")) {
+    const nlohmann::json& peer = j["peer"];
     std::printf("  PyTorch %s (BLAS: %s, torch threads %d, BLAS threads %s)\n", peer.value("torch_version", "?").c_str(),
                 peer.value("blas", "?").c_str(), peer.value("torch_threads", 0), peer.value("blas_threads", "?").c_str());
-    std::printf("  peer update            %8.3f s   %10.0f samples/s\n", peer.at("update_seconds_median").get<double>(), peer_update);
-    std::printf("  peer rollout inference %8.3f s   %10.0f samples/s\n", peer.at("inference_seconds_median").get<double>(), peer_infer);
+    std::printf("  peer update            %8.3f s   %10.0f samples/s\n", peer.at("update_seconds_median").get<double>(),
+                peer.at("update_samples_per_s").get<double>());
+    std::printf("  peer rollout inference %8.3f s   %10.0f samples/s\n", peer.at("inference_seconds_median").get<double>(),
+                peer.at("inference_samples_per_s").get<double>());
     std::printf("  ours / peer: update    %8.2fx    target >= 2\n", j["peer_update_ratio"].get<double>());
     std::printf("  ours / peer: inference %8.2fx\n", j["peer_inference_ratio"].get<double>());
   }
-  if (!f.json.empty()) {
-    write_file_atomic(f.json, j.dump(2) + "\n");
-    std::printf("Wrote %s\n", f.json.c_str());
+}
+
+namespace {
+
+void bench(const BenchPpoFlags& flags) {
+  const nlohmann::json j = run_ppo_bench(flags.options);
+  print_ppo_bench(j);
+  if (!flags.json.empty()) {
+    write_file_atomic(flags.json, j.dump(2) + "\n");
+    std::printf("Wrote %s\n", flags.json.c_str());
   }
 }
 
@@ -286,22 +304,22 @@ void bench(const BenchPpoFlags& f) {
 void add_bench_ppo_command(CLI::App& bench_app) {
   auto flags = std::make_shared<BenchPpoFlags>();
   CLI::App* cmd = bench_app.add_subcommand("ppo", "Recurrent PPO learner throughput (update, inference) vs GEMM peak and PyTorch");
-  cmd->add_option("--envs", flags->envs, "Envs per rollout")->capture_default_str();
-  cmd->add_option("--steps", flags->steps, "Steps per env per rollout (BPTT length)")->capture_default_str();
-  cmd->add_option("--obs", flags->obs, "Observation size")->capture_default_str();
-  cmd->add_option("--actions", flags->actions, "Action size")->capture_default_str();
-  cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores")->capture_default_str();
-  cmd->add_option("--memory", flags->memory, "Recurrent layer: lstm or gru")->capture_default_str();
-  cmd->add_option("--hidden", flags->hidden, "Recurrent units")->capture_default_str();
-  cmd->add_option("--epochs", flags->epochs, "PPO epochs per update")->capture_default_str();
-  cmd->add_option("--minibatches", flags->minibatches, "Minibatches per epoch (whole envs each)")->capture_default_str();
-  cmd->add_option("--chunk-envs", flags->chunk_envs, "Envs per thread task in the update")->capture_default_str();
-  cmd->add_option("--episode-steps", flags->episode_steps, "Mean synthetic episode length (dones with p = 1/this)")->capture_default_str();
-  cmd->add_option("--rounds", flags->rounds, "Timed iterations after one warm-up; medians are reported")->capture_default_str();
+  cmd->add_option("--envs", flags->options.envs, "Envs per rollout")->capture_default_str();
+  cmd->add_option("--steps", flags->options.steps, "Steps per env per rollout (BPTT length)")->capture_default_str();
+  cmd->add_option("--obs", flags->options.obs, "Observation size")->capture_default_str();
+  cmd->add_option("--actions", flags->options.actions, "Action size")->capture_default_str();
+  cmd->add_option("--threads", flags->options.threads, "Worker threads, 0 = all cores")->capture_default_str();
+  cmd->add_option("--memory", flags->options.memory, "Recurrent layer: lstm or gru")->capture_default_str();
+  cmd->add_option("--hidden", flags->options.hidden, "Recurrent units")->capture_default_str();
+  cmd->add_option("--epochs", flags->options.epochs, "PPO epochs per update")->capture_default_str();
+  cmd->add_option("--minibatches", flags->options.minibatches, "Minibatches per epoch (whole envs each)")->capture_default_str();
+  cmd->add_option("--chunk-envs", flags->options.chunk_envs, "Envs per thread task in the update")->capture_default_str();
+  cmd->add_option("--episode-steps", flags->options.episode_steps, "Mean synthetic episode length (dones with p = 1/this)")->capture_default_str();
+  cmd->add_option("--rounds", flags->options.rounds, "Timed iterations after one warm-up; medians are reported")->capture_default_str();
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
-  cmd->add_flag("--peer", flags->peer, "Also run the PyTorch peer (bench/peers/ppo_torch.py) and print ours over theirs");
-  cmd->add_option("--peer-script", flags->peer_script, "Peer script (default: bench/peers/ppo_torch.py of this checkout)");
-  cmd->add_option("--peer-python", flags->peer_python, "Python with Debian's python3-torch")->capture_default_str();
+  cmd->add_flag("--peer", flags->options.peer, "Also run the PyTorch peer (bench/peers/ppo_torch.py) and print ours over theirs");
+  cmd->add_option("--peer-script", flags->options.peer_script, "Peer script (default: bench/peers/ppo_torch.py of this checkout)");
+  cmd->add_option("--peer-python", flags->options.peer_python, "Python with Debian's python3-torch")->capture_default_str();
   cmd->callback([flags] { bench(*flags); });
 }
 

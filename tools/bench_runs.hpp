@@ -17,6 +17,20 @@ inline double load_average_1min() {
   return load;
 }
 
+// `ogmp bench ppo`: the learner (rollout inference + PPO update) on synthetic data against an
+// Eigen sgemm peak measured in the same run; with `peer`, the PyTorch peer on the same sizes.
+struct PpoBenchOptions {
+  int envs = 4096, steps = 32, obs = 41, actions = 12, threads = 0;  // threads 0 = all cores
+  std::string memory = "lstm";
+  int hidden = 128;
+  int epochs = 5, minibatches = 4, chunk_envs = 64, rounds = 3;
+  int episode_steps = 450;  // BH soccer: 15 s at 30 Hz
+  bool peer = false;
+  std::string peer_script, peer_python = "/usr/bin/python3";  // script "" = bench/peers/ppo_torch.py
+};
+nlohmann::json run_ppo_bench(const PpoBenchOptions& o);
+void print_ppo_bench(const nlohmann::json& j);
+
 #ifdef OGMP_HAVE_ENGINE
 // `ogmp bench engine`: pool (1 thread), bare Bullet loop (1 thread), pool (K threads).
 struct EngineBenchOptions {

@@ -2,6 +2,7 @@
 // promises, with each compared figure a finite ratio measured in the same run; bad input is
 // named. (Timings are never asserted: only that they were measured and are consistent.)
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include <catch2/catch.hpp>
@@ -154,5 +155,28 @@ TEST_CASE("ogmp bench ppo writes its JSON", "[cli][bench]") {
   CHECK(positive_finite(j.at("update_samples_per_s")));
   CHECK(positive_finite(j.at("gemm_peak_gflops")));
   CHECK(positive_finite(j.at("fraction_of_peak")));
+  std::filesystem::remove(out);
+}
+
+TEST_CASE("ogmp bench ppo --peer compares against PyTorch, or says what it needs", "[cli][bench][integration]") {
+  const auto out = scratch("bench_ppo_peer.json");
+  const Result r = run_ogmp("bench ppo --envs 8 --steps 4 --rounds 1 --threads 1 --peer --json " + out.string());
+  INFO(r.output);
+  const bool have_torch = std::system("/usr/bin/python3 -c 'import torch' > /dev/null 2>&1") == 0;
+  if (have_torch) {
+    REQUIRE(r.status == 0);
+    const json j = read_json(out);
+    CHECK(positive_finite(j.at("peer_update_ratio")));
+    CHECK(positive_finite(j.at("peer_inference_ratio")));
+    CHECK(j.at("peer").at("envs") == 8);
+    CHECK_THAT(r.output, Contains("ours / peer: update"));
+  } else {
+    CHECK(r.status != 0);
+    CHECK_THAT(r.output, Contains("the peer failed (needs python3-torch"));
+  }
+  // A Python that cannot run the peer is reported as such, wherever torch is installed.
+  const Result bad = run_ogmp("bench ppo --envs 8 --steps 4 --rounds 1 --threads 1 --peer --peer-python /bin/false");
+  CHECK(bad.status != 0);
+  CHECK_THAT(bad.output, Contains("the peer failed (needs python3-torch"));
   std::filesystem::remove(out);
 }
