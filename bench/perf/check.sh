@@ -8,10 +8,11 @@
 #   bench/perf/check.sh --update        measure and rewrite the baseline after an intended change
 #   OGMP_PERF_TOLERANCE=0.05 bench/perf/check.sh
 #   OGMP_PERF_ONLY=ppo-minibatch bench/perf/check.sh     one workload (not with --update)
+#   OGMP_PERF_BASELINE=FILE bench/perf/check.sh         another baseline file (selftest.sh)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${OGMP_PERF_BUILD:-$root/build-perf}"
-baseline="$root/bench/perf/baseline.json"
+baseline="${OGMP_PERF_BASELINE:-$root/bench/perf/baseline.json}"
 tolerance="${OGMP_PERF_TOLERANCE:-0.03}"
 update=0
 [[ "${1:-}" == "--update" ]] && update=1
