@@ -4,6 +4,7 @@ add_executable(ogmp
   train_command.cpp
   eval_command.cpp
   play_command.cpp
+  plot_command.cpp
   bench_command.cpp
   bench_ppo_command.cpp
   learner_settings.cpp

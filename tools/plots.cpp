@@ -1,8 +1,10 @@
 #include "tools/plots.hpp"
 
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
+#include "common/error.hpp"
 #include "common/files.hpp"
 #include "tools/svg_plot.hpp"
 
@@ -28,19 +30,43 @@ void EvalTraces::observe(const rl::StepBatch& b, const rl::Mask& counted) {
   }
 }
 
-void write_learning_curves(const fs::path& run_dir) {
-  std::istringstream in(read_file(run_dir / "metrics.csv"));
+MetricColumns read_metrics_csv(const fs::path& file) {
+  if (!fs::exists(file)) throw Error("no metrics file '" + file.string() + "' (not a run directory?)");
+  std::istringstream in(read_file(file));
   std::string line;
-  std::getline(in, line);
+  if (!std::getline(in, line) || line.empty()) throw Error("'" + file.string() + "' is empty: no header");
   std::vector<std::string> cols;
   std::stringstream hs(line);
   for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
-  std::map<std::string, std::vector<double>> data;
-  while (std::getline(in, line)) {
+  MetricColumns data;
+  data.names = cols;
+  for (const auto& c : cols) data.values[c];
+  for (int line_no = 2; std::getline(in, line); ++line_no) {
+    if (line.empty()) continue;
     std::stringstream rs(line);
     size_t i = 0;
-    for (std::string v; std::getline(rs, v, ',') && i < cols.size(); ++i) data[cols[i]].push_back(std::stod(v));
+    for (std::string v; std::getline(rs, v, ','); ++i) {
+      char* end = nullptr;
+      const double x = i < cols.size() ? std::strtod(v.c_str(), &end) : 0.0;
+      if (i >= cols.size() || end == v.c_str() || *end != '\0') {
+        throw Error("'" + file.string() + "':" + std::to_string(line_no) + ": " +
+                    (i >= cols.size() ? "more values than the header's " + std::to_string(cols.size()) + " columns"
+                                      : "'" + v + "' in column '" + cols[i] + "' is not a number"));
+      }
+      data.values[cols[i]].push_back(x);
+    }
+    if (i != cols.size()) {
+      throw Error("'" + file.string() + "':" + std::to_string(line_no) + ": " + std::to_string(i) +
+                  " values, the header has " + std::to_string(cols.size()) + " columns");
+    }
   }
+  return data;
+}
+
+void write_learning_curves(const fs::path& run_dir) {
+  const MetricColumns m = read_metrics_csv(run_dir / "metrics.csv");
+  const std::vector<std::string>& cols = m.names;
+  std::map<std::string, std::vector<double>> data = m.values;
   const auto& it = data["iteration"];
   std::vector<LinePanel> panels;
   panels.push_back({"mean return", {{"", it, data["mean_return"]}}});

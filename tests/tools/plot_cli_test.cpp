@@ -1,0 +1,87 @@
+// `ogmp plot RUN... --out FILE.svg`: several runs' learning curves on shared axes; a missing run,
+// a malformed metrics.csv or an unknown metric is named.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "common/files.hpp"
+#include "run_ogmp.hpp"
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using ogmp::test::Result;
+using ogmp::test::run_ogmp;
+using ogmp::test::scratch;
+
+namespace {
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+fs::path fake_run(const std::string& name, const std::string& csv) {
+  const fs::path dir = scratch(name);
+  fs::create_directories(dir);
+  std::ofstream(dir / "metrics.csv") << csv;
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("ogmp plot draws one line per run in each metric's panel", "[cli][plot]") {
+  const fs::path a = fake_run("plot_run_a",
+                              "iteration,env_steps,mean_return,mean_length,episode/success\n"
+                              "1,100,1.5,10,0\n2,200,2.5,12,0.1\n3,300,3.0,15,0.2\n");
+  const fs::path b = fake_run("plot_run_b",
+                              "iteration,env_steps,mean_return,mean_length,episode/success\n"
+                              "1,100,0.5,8,0\n2,200,1.0,9,0\n");
+  const fs::path out = scratch("plot.svg");
+  Result r = run_ogmp("plot " + a.string() + " " + b.string() + " --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Contains("2 runs, 3 panels against env_steps"));
+  const std::string svg = ogmp::read_file(out);
+  CHECK(count(svg, "<polyline") == 6);  // 3 panels (return, length, episode/success) x 2 runs
+  CHECK_THAT(svg, Contains("ogmp_cli_test_plot_run_a") && Contains("ogmp_cli_test_plot_run_b"));
+  CHECK_THAT(svg, Contains("episode/success") && Contains("env_steps"));
+
+  r = run_ogmp("plot " + a.string() + " " + b.string() + " --out " + out.string() +
+               " --x iteration --metrics mean_return");
+  REQUIRE(r.status == 0);
+  CHECK(count(ogmp::read_file(out), "<polyline") == 2);
+
+  fs::remove_all(a);
+  fs::remove_all(b);
+  fs::remove(out);
+}
+
+TEST_CASE("ogmp plot names a bad run, row or metric", "[cli][plot][bad_input]") {
+  const fs::path out = scratch("plot_bad.svg");
+  Result r = run_ogmp("plot /nonexistent/run --out " + out.string());
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("'/nonexistent/run' is not a run directory"));
+
+  const fs::path bad = fake_run("plot_run_bad", "iteration,env_steps,mean_return\n1,100,1.0\n2,200,oops\n");
+  r = run_ogmp("plot " + bad.string() + " --out " + out.string());
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("metrics.csv':3") && Contains("'oops' in column 'mean_return' is not a number"));
+
+  const fs::path short_row = fake_run("plot_run_short", "iteration,env_steps,mean_return\n1,100\n");
+  r = run_ogmp("plot " + short_row.string() + " --out " + out.string());
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("metrics.csv':2: 2 values, the header has 3 columns"));
+
+  const fs::path ok = fake_run("plot_run_ok", "iteration,env_steps,mean_return\n1,100,1.0\n");
+  r = run_ogmp("plot " + ok.string() + " --out " + out.string() + " --metrics episode/fall");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("no run has the metric 'episode/fall'") && Contains("mean_return"));
+  r = run_ogmp("plot " + ok.string() + " --out " + out.string() + " --x seconds");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("no column 'seconds' for --x"));
+  CHECK_FALSE(fs::exists(out));
+  for (const auto& d : {bad, short_row, ok}) fs::remove_all(d);
+}

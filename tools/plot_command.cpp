@@ -1,0 +1,94 @@
+// `ogmp plot RUN... --out FILE.svg`: the learning curves of several runs on shared axes, one
+// panel per metric and one line per run (e.g. a run with and without the preference term, or
+// two action parametrisations), against env steps or iterations. Reads each run's metrics.csv.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "tools/commands.hpp"
+#include "tools/plots.hpp"
+#include "tools/svg_plot.hpp"
+
+namespace fs = std::filesystem;
+
+namespace ogmp::tools {
+namespace {
+
+struct PlotFlags {
+  std::vector<std::string> runs;
+  std::string out, x = "env_steps", title = "Learning curves";
+  std::vector<std::string> metrics;  // empty: mean_return, mean_length and every episode/* column
+};
+
+// A run's name in the legend: its directory name, or the whole path where two runs share it.
+std::vector<std::string> legend_names(const std::vector<std::string>& runs) {
+  std::vector<std::string> names;
+  std::set<std::string> seen, repeated;
+  for (const auto& r : runs) {
+    const std::string n = fs::path(r).lexically_normal().filename().string();
+    if (!seen.insert(n).second) repeated.insert(n);
+    names.push_back(n);
+  }
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (repeated.count(names[i])) names[i] = runs[i];
+  }
+  return names;
+}
+
+void plot(const PlotFlags& f) {
+  if (f.runs.empty()) throw Error("plot: name at least one run directory");
+  if (f.out.empty()) throw Error("plot: --out FILE.svg is required");
+  std::vector<MetricColumns> data;
+  for (const auto& run : f.runs) {
+    if (!fs::is_directory(run)) throw Error("plot: '" + run + "' is not a run directory");
+    data.push_back(read_metrics_csv(fs::path(run) / "metrics.csv"));
+    if (!data.back().has(f.x)) {
+      throw Error("plot: '" + run + "/metrics.csv' has no column '" + f.x + "' for --x (try env_steps or iteration)");
+    }
+  }
+  std::vector<std::string> metrics = f.metrics;
+  if (metrics.empty()) {
+    metrics = {"mean_return", "mean_length"};
+    for (const auto& name : data.front().names) {
+      if (name.rfind("episode/", 0) == 0) metrics.push_back(name);
+    }
+  }
+  const std::vector<std::string> names = legend_names(f.runs);
+  std::vector<LinePanel> panels;
+  for (const auto& metric : metrics) {
+    LinePanel panel{metric, {}};
+    for (size_t r = 0; r < data.size(); ++r) {
+      if (data[r].has(metric)) panel.series.push_back({names[r], data[r].at(f.x), data[r].at(metric)});
+    }
+    if (panel.series.empty()) {
+      std::string columns;
+      for (const auto& c : data.front().names) columns += (columns.empty() ? "" : ", ") + c;
+      throw Error("plot: no run has the metric '" + metric + "' (" + f.runs.front() + " has: " + columns + ")");
+    }
+    panels.push_back(std::move(panel));
+  }
+  write_file_atomic(f.out, line_plot_svg(f.title, f.x, panels));
+  std::printf("Wrote %s: %zu runs, %zu panels against %s\n", f.out.c_str(), f.runs.size(), panels.size(), f.x.c_str());
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app) {
+  auto flags = std::make_shared<PlotFlags>();
+  CLI::App* cmd = app.add_subcommand("plot", "Learning curves of several runs on shared axes (SVG)");
+  cmd->add_option("runs", flags->runs, "Run directories (each with a metrics.csv)")->required();
+  cmd->add_option("--out", flags->out, "SVG file to write")->required();
+  cmd->add_option("--x", flags->x, "Column for the x axis: env_steps or iteration")->capture_default_str();
+  cmd->add_option("--metrics", flags->metrics,
+                  "Columns to plot, one panel each (default: mean_return, mean_length, episode/*)")
+      ->delimiter(',');
+  cmd->add_option("--title", flags->title, "Plot title")->capture_default_str();
+  cmd->callback([flags] { plot(*flags); });
+}
+
+}  // namespace ogmp::tools
