@@ -105,9 +105,14 @@ std::string line_plot_svg(const std::string& title, const std::string& xlabel, c
         if (std::isfinite(s.y[i])) os << b.px(s.x[i]) << "," << b.py(s.y[i]) << " ";
       }
       os << "'/>\n";
+    }
+    // Legend after every line, each name on a white halo, so that no line crosses out a name.
+    for (size_t k = 0; k < panel.series.size(); ++k) {
+      const Series& s = panel.series[k];
       if (panel.series.size() > 1 || !s.name.empty()) {
-        os << "<text x='" << b.x0 + b.w - 4 << "' y='" << b.y0 + 14 + 13 * k << "' font-size='10' text-anchor='end' fill='"
-           << colour << "'>" << escape(s.name) << "</text>\n";
+        os << "<text x='" << b.x0 + b.w - 4 << "' y='" << b.y0 + 14 + 13 * k
+           << "' font-size='10' text-anchor='end' paint-order='stroke' stroke='white' stroke-width='3' fill='"
+           << kPalette[k % 6] << "'>" << escape(s.name) << "</text>\n";
       }
     }
   }
