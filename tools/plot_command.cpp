@@ -11,7 +11,7 @@
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "tools/commands.hpp"
-#include "tools/plots.hpp"
+#include "tools/metrics_log.hpp"
 #include "tools/svg_plot.hpp"
 
 namespace fs = std::filesystem;

@@ -1,11 +1,10 @@
 #include "tools/plots.hpp"
 
-#include <cstdlib>
-#include <map>
 #include <sstream>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "tools/metrics_log.hpp"
 #include "tools/svg_plot.hpp"
 
 namespace fs = std::filesystem;
@@ -30,55 +29,25 @@ void EvalTraces::observe(const rl::StepBatch& b, const rl::Mask& counted) {
   }
 }
 
-MetricColumns read_metrics_csv(const fs::path& file) {
-  if (!fs::exists(file)) throw Error("no metrics file '" + file.string() + "' (not a run directory?)");
-  std::istringstream in(read_file(file));
-  std::string line;
-  if (!std::getline(in, line) || line.empty()) throw Error("'" + file.string() + "' is empty: no header");
-  std::vector<std::string> cols;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
-  MetricColumns data;
-  data.names = cols;
-  for (const auto& c : cols) data.values[c];
-  for (int line_no = 2; std::getline(in, line); ++line_no) {
-    if (line.empty()) continue;
-    std::stringstream rs(line);
-    size_t i = 0;
-    for (std::string v; std::getline(rs, v, ','); ++i) {
-      char* end = nullptr;
-      const double x = i < cols.size() ? std::strtod(v.c_str(), &end) : 0.0;
-      if (i >= cols.size() || end == v.c_str() || *end != '\0') {
-        throw Error("'" + file.string() + "':" + std::to_string(line_no) + ": " +
-                    (i >= cols.size() ? "more values than the header's " + std::to_string(cols.size()) + " columns"
-                                      : "'" + v + "' in column '" + cols[i] + "' is not a number"));
-      }
-      data.values[cols[i]].push_back(x);
-    }
-    if (i != cols.size()) {
-      throw Error("'" + file.string() + "':" + std::to_string(line_no) + ": " + std::to_string(i) +
-                  " values, the header has " + std::to_string(cols.size()) + " columns");
-    }
-  }
-  return data;
-}
-
 void write_learning_curves(const fs::path& run_dir) {
-  const MetricColumns m = read_metrics_csv(run_dir / "metrics.csv");
-  const std::vector<std::string>& cols = m.names;
-  std::map<std::string, std::vector<double>> data = m.values;
-  const auto& it = data["iteration"];
+  const fs::path file = run_dir / "metrics.csv";
+  const MetricColumns m = read_metrics_csv(file);
+  const auto column = [&](const std::string& name) -> const std::vector<double>& {
+    if (!m.has(name)) throw Error("'" + file.string() + "' has no column '" + name + "'");
+    return m.at(name);
+  };
+  const auto& it = column("iteration");
   std::vector<LinePanel> panels;
-  panels.push_back({"mean return", {{"", it, data["mean_return"]}}});
+  panels.push_back({"mean return", {{"", it, column("mean_return")}}});
   LinePanel episodes{"rate", {}};
-  for (const auto& c : cols) {
-    if (c.rfind("episode/", 0) == 0) episodes.series.push_back({c.substr(8), it, data[c]});
+  for (const auto& c : m.names) {
+    if (c.rfind("episode/", 0) == 0) episodes.series.push_back({c.substr(8), it, m.at(c)});
   }
   if (!episodes.series.empty()) panels.push_back(episodes);
-  panels.push_back({"episode length (steps)", {{"", it, data["mean_length"]}}});
+  panels.push_back({"episode length (steps)", {{"", it, column("mean_length")}}});
   LinePanel terms{"reward per step", {}};
-  for (const auto& c : cols) {
-    if (c.rfind("reward/", 0) == 0) terms.series.push_back({c.substr(7), it, data[c]});
+  for (const auto& c : m.names) {
+    if (c.rfind("reward/", 0) == 0) terms.series.push_back({c.substr(7), it, m.at(c)});
   }
   panels.push_back(terms);
   write_file_atomic(run_dir / "learning_curves.svg", line_plot_svg("Training: " + run_dir.filename().string(), "iteration", panels));

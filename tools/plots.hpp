@@ -2,9 +2,6 @@
 // The pictures of a run: learning curves from metrics.csv, and from an evaluation the
 // transition-matrix heatmap and trajectory panels.
 #include <filesystem>
-#include <map>
-#include <string>
-#include <vector>
 
 #include "common/config.hpp"
 #include "rl/evaluation.hpp"
@@ -23,16 +20,6 @@ class EvalTraces {
   int max_;
   std::vector<std::vector<Eigen::VectorXf>> traces_;
 };
-
-// metrics.csv as columns, one value per iteration each, names in the header's order.
-struct MetricColumns {
-  std::vector<std::string> names;
-  std::map<std::string, std::vector<double>> values;
-  bool has(const std::string& name) const { return values.count(name) != 0; }
-  const std::vector<double>& at(const std::string& name) const { return values.at(name); }
-};
-// A missing file or a malformed row throws ogmp::Error naming the file and line.
-MetricColumns read_metrics_csv(const std::filesystem::path& file);
 
 // Writes learning_curves.svg next to metrics.csv.
 void write_learning_curves(const std::filesystem::path& run_dir);

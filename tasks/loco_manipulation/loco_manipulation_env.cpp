@@ -8,7 +8,6 @@
 #include "common/bytes.hpp"
 #include "common/error.hpp"
 #include "engine/scene.hpp"
-#include "tasks/loco_manipulation/episode_success.hpp"
 #include "tasks/loco_manipulation/reward_terms.hpp"
 
 namespace ogmp::tasks {
@@ -243,7 +242,6 @@ void LocoManipulationEnv::step(const Eigen::MatrixXf& actions) {
   batch_.mode_to = oracle_.automaton().mode();
 
   if (done_.any()) {
-    const float dt_detach = s_.oracle.detach_threshold;
     for (int e = 0; e < n; ++e) {
       if (!done_[e]) continue;
       const Eigen::Vector2f robot = st.base_pos.row(e).head<2>().transpose();
@@ -251,8 +249,7 @@ void LocoManipulationEnv::step(const Eigen::MatrixXf& actions) {
       const Eigen::Vector2f target = target_.col(e);
       const Eigen::Vector2f dir(std::cos(heading_[e]), std::sin(heading_[e]));
       const bool completed = batch_.truncated[e] != 0;
-      const SuccessCriteria criteria{dt_detach, s_.kick_success_distance, s_.stop_success_radius, s_.stop_success_speed};
-      const bool success = episode_success(s_.oracle.variant, criteria, robot, obj,
+      const bool success = episode_success(s_.oracle.variant, s_.success, robot, obj,
                                            st.object_lin_vel.row(e).matrix().norm(), target, dir);
       auto m = batch_.episode_metrics.col(e);
       m[kSuccess] = completed && success ? 1.0f : 0.0f;

@@ -107,9 +107,10 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
 
   s.base_rho = bounds<3>(c, "termination.base_rho");
   s.object_rho = bounds<2>(c, "termination.object_rho");
-  s.kick_success_distance = f(c, "success.kick_distance", 0.0);
-  s.stop_success_radius = f(c, "success.stop_radius", 0.0);
-  s.stop_success_speed = f(c, "success.stop_speed", 0.0);
+  s.success.detach_threshold = o.detach_threshold;
+  s.success.kick_distance = f(c, "success.kick_distance", 0.0);
+  s.success.stop_radius = f(c, "success.stop_radius", 0.0);
+  s.success.stop_speed = f(c, "success.stop_speed", 0.0);
   if (s.target_distance <= s.object_start && o.variant != oracle::DetachVariant::kBox) {
     throw Error("robots." + s.robot + ": target_distance must exceed object_start");
   }

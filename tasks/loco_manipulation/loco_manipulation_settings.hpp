@@ -9,6 +9,7 @@
 
 #include "common/config.hpp"
 #include "oracle/reach_manipulate_detach.hpp"
+#include "tasks/loco_manipulation/episode_success.hpp"
 
 namespace ogmp::tasks {
 
@@ -41,7 +42,7 @@ struct LocoManipulationSettings {
   RewardWeights weights;
   Eigen::Vector3f base_rho{0.4f, 0.4f, 0.2f};  // 0 = axis unchecked
   Eigen::Vector2f object_rho{0.4f, 0.0f};      // checked in detach only
-  float kick_success_distance = 1.0f, stop_success_radius = 0.5f, stop_success_speed = 0.1f;
+  SuccessCriteria success;  // [success], with the oracle's detach threshold as the target region
 
   // Reads and checks the config; `robot` must have a [robots.<robot>] section.
   static LocoManipulationSettings from_config(const Config& c);
