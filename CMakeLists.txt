@@ -12,14 +12,18 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-# Eigen's float GEMM is ~3.5x faster with the host's vector units (DESIGN.md, performance model).
-option(OGMP_NATIVE "Compile with -march=native" ON)
+# The instruction set, -march=<OGMP_ARCH>. "native" (default): this host's vector units; Eigen's
+# float GEMM is ~3.5x faster than without (DESIGN.md, performance model), and AVX-512 where the
+# host has it. A fixed level such as x86-64-v3 compiles the same arithmetic for every machine
+# of that level, so a run reproduces bit for bit on any of them (README, "Reproducibility");
+# empty: the compiler's default (baseline x86-64).
+set(OGMP_ARCH "native" CACHE STRING "Instruction set: -march=<value>; empty for the compiler's default")
 option(OGMP_BUILD_TESTS "Build the Catch2 tests" ON)
 option(OGMP_WITH_ENGINE "Build the Bullet engine and the tasks on it" ON)
 
 add_compile_options(-Wall -Wextra)
-if(OGMP_NATIVE)
-  add_compile_options(-march=native)
+if(OGMP_ARCH)
+  add_compile_options(-march=${OGMP_ARCH})
 endif()
 # GCC 12 reports false positives inside Eigen's vector kernels (intrinsics built on
 # _mm512_undefined_ps, and 128/512-bit loads it cannot prove in bounds for tiny fixed-size

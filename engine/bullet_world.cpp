@@ -127,6 +127,8 @@ void EnvWorld::build_robot(const SceneShapes& shapes) {
     collider->setUserIndex(int(b));
     collider->setUserIndex2(int(ColliderKind::kRobot));
     collider->setActivationState(DISABLE_DEACTIVATION);
+    if (scene_.contact_processing_threshold)
+      collider->setContactProcessingThreshold(btScalar(*scene_.contact_processing_threshold));
     if (placeholder) {
       world_->addCollisionObject(collider.get(), 0, 0);
     } else {

@@ -45,6 +45,10 @@ struct SceneSpec {
   double physics_dt = 1.0 / 120.0;  // reference-implementation §2: 120 Hz physics
   int decimation = 4;               // substeps per env step: 30 Hz control
   int solver_iterations = 10;
+  // Bullet drops a manifold point from the solver when it is farther apart than this (m); its
+  // default keeps every point up to the contact-breaking distance. Unset: Bullet's default.
+  // Only benchmarks change it (`ogmp bench mujoco --contact-threshold`): it changes the physics.
+  std::optional<double> contact_processing_threshold;
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
   bool fixed_base = false;        // pin the robot's base (test rigs, pendulums)
   double joint_offset_range = 0;  // reset: q0 = default + U(-r, r) per joint (rad)

@@ -67,6 +67,11 @@ WorldPool::WorldPool(SceneSpec scene, int num_envs, uint64_t seed)
     throw Error("WorldPool: physics_dt must be positive and decimation at least 1");
   }
   if (scene_.robot->foot_bodies.size() > 32) throw Error("WorldPool: at most 32 feet");
+  if (scene_.solver_iterations < 1)
+    throw Error("WorldPool: solver_iterations must be at least 1, got " +
+                std::to_string(scene_.solver_iterations));
+  if (scene_.contact_processing_threshold && !(*scene_.contact_processing_threshold >= 0))
+    throw Error("WorldPool: contact_processing_threshold must be >= 0 (m)");
   configure_bullet_globals();  // before any worker steps a world
   num_joints_ = scene_.robot->num_joints();
   shapes_ = std::make_unique<SceneShapes>(scene_);

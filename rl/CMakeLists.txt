@@ -1,6 +1,7 @@
 # The learner: networks, PPO, rollout storage, the training loop, checkpoints, policies.
 # Knows only its VecEnv interface, never a concrete task.
 add_library(ogmp_rl
+  gemm_blocking.cpp
   linear.cpp
   mlp.cpp
   lstm.cpp

@@ -2,12 +2,15 @@
 
 #include <cmath>
 
+#include "rl/gemm_blocking.hpp"
+
 namespace ogmp::rl {
 
 using ConstMap = Eigen::Map<const Eigen::MatrixXf>;
 using Map = Eigen::Map<Eigen::MatrixXf>;
 
 Linear::Linear(ParameterSet& params, int in, int out) : in_(in), out_(out) {
+  pin_gemm_blocking();
   w_ = params.add(static_cast<Eigen::Index>(in) * out);
   b_ = params.add(out);
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "rl/gemm_blocking.hpp"
 #include "rl/sequence_state.hpp"
 
 namespace ogmp::rl {
@@ -16,6 +17,7 @@ using ConstVecMap = Eigen::Map<const Eigen::VectorXf>;
 }  // namespace
 
 Lstm::Lstm(ParameterSet& params, int in, int hidden) : in_(in), hidden_(hidden) {
+  pin_gemm_blocking();
   const Eigen::Index g = 4 * static_cast<Eigen::Index>(hidden);
   w_ih_ = params.add(g * in);
   w_hh_ = params.add(g * hidden);

@@ -12,12 +12,14 @@ function(ogmp_test target)
   target_compile_definitions(${target} PRIVATE
     OGMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     OGMP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-  catch_discover_tests(${target} TEST_SPEC "~[slow]~[integration]"
+  # --warn NoTests: a ctest entry whose name Catch no longer matches fails instead of passing
+  # with nothing run (a ';' in a TEST_CASE name, for one, splits it into a CMake list).
+  catch_discover_tests(${target} TEST_SPEC "~[slow]~[integration]" EXTRA_ARGS --warn NoTests
     PROPERTIES LABELS unit)
   catch_discover_tests(${target} TEST_SPEC "[integration]~[slow]" TEST_PREFIX "integration: "
-    PROPERTIES LABELS integration)
+    EXTRA_ARGS --warn NoTests PROPERTIES LABELS integration)
   catch_discover_tests(${target} TEST_SPEC "[slow]" TEST_PREFIX "slow: "
-    PROPERTIES LABELS slow)
+    EXTRA_ARGS --warn NoTests PROPERTIES LABELS slow)
 endfunction()
 
 foreach(dir common oracle rl tasks engine tools bench)

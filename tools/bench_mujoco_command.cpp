@@ -1,4 +1,5 @@
-// `ogmp bench mujoco --robot R [--envs N] [--steps S] [--rounds K] [--wobble W] [--json FILE]`:
+// `ogmp bench mujoco --robot R [--envs N] [--steps S] [--rounds K] [--wobble W]
+//   [--solver-iterations I] [--contact-threshold M] [--json FILE]`:
 // Bullet (a WorldPool on 1 thread) against MuJoCo 2.2 (Debian's libmujoco-dev) stepping an
 // equivalent model of the same robot, bench/mujoco/<robot>.xml, in the same run: same envs,
 // same dt and decimation, the same explicit PD computed by us every substep (the engine's
@@ -101,6 +102,9 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
   if (o.envs < 1 || o.steps < 1 || o.rounds < 1)
     throw Error("bench mujoco: --envs, --steps and --rounds must be positive");
   if (!(o.wobble >= 0)) throw Error("bench mujoco: --wobble must be >= 0");
+  if (o.solver_iterations < 0) throw Error("bench mujoco: --solver-iterations must be >= 1");
+  if (o.contact_threshold && !(*o.contact_threshold >= 0))
+    throw Error("bench mujoco: --contact-threshold must be >= 0 (m)");
   nlohmann::json j;
   j["robot"] = o.robot;
 #ifndef OGMP_HAVE_MUJOCO
@@ -110,7 +114,9 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
       "build; install it (tools/bootstrap.sh installs it) and reconfigure";
   return j;
 #else
-  const engine::SceneSpec scene = engine::make_scene(o.robot, "soccer_ball");
+  engine::SceneSpec scene = engine::make_scene(o.robot, "soccer_ball");
+  if (o.solver_iterations > 0) scene.solver_iterations = o.solver_iterations;
+  scene.contact_processing_threshold = o.contact_threshold;
   const std::filesystem::path mjcf = bench::mujoco_model_path(o.robot);
   if (!std::filesystem::exists(mjcf)) {
     j["skipped"] =
@@ -166,6 +172,9 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
   j["wobble_rad"] = o.wobble;
   j["decimation"] = scene.decimation;
   j["physics_dt"] = scene.physics_dt;
+  j["bullet_solver_iterations"] = scene.solver_iterations;
+  j["bullet_contact_threshold"] =
+      o.contact_threshold ? nlohmann::json(*o.contact_threshold) : nlohmann::json("default");
   j["mujoco_version"] = peer.facts().version;
   j["mjcf"] = mjcf.string();
   j["mjcf_robot_mass"] = peer.facts().robot_mass;
@@ -205,6 +214,14 @@ void print_mujoco_bench(const nlohmann::json& j) {
       j["rounds"].get<int>());
   std::printf("  MuJoCo %s, %s\n", j["mujoco_version"].get<std::string>().c_str(),
               j["mjcf"].get<std::string>().c_str());
+  const nlohmann::json& threshold = j["bullet_contact_threshold"];
+  if (threshold.is_string()) {
+    std::printf("  Bullet: %d solver iterations, contact processing threshold Bullet's default\n",
+                j["bullet_solver_iterations"].get<int>());
+  } else {
+    std::printf("  Bullet: %d solver iterations, contact processing threshold %g m\n",
+                j["bullet_solver_iterations"].get<int>(), threshold.get<double>());
+  }
   std::printf("  Bullet (WorldPool) us per substep per env %8.2f\n",
               j["bullet_us_per_substep_per_env"].get<double>());
   std::printf("  MuJoCo             us per substep per env %8.2f\n",
@@ -251,6 +268,14 @@ void add_bench_mujoco_command(CLI::App& bench_app) {
   cmd->add_option("--wobble", flags->options.wobble,
                   "Target noise around the default pose (rad, N(0,1) scale)")
       ->capture_default_str();
+  cmd->add_option("--solver-iterations", flags->options.solver_iterations,
+                  "Bullet PGS iterations (default: the engine's 10); changes the physics")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option_function<double>(
+         "--contact-threshold", [flags](const double& m) { flags->options.contact_threshold = m; },
+         "Bullet contact processing threshold of the robot's colliders, m (default: "
+                  "Bullet's, every manifold point solved); changes the physics")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->callback([flags] { bench(*flags); });
 }

@@ -4,6 +4,7 @@
 // several in one process. Each run_* returns the JSON its verb writes with --json.
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 namespace ogmp::tools {
@@ -61,6 +62,11 @@ struct MujocoBenchOptions {
   // task`); 0 = the default pose held, as `ogmp bench engine` (under the TOML's gains the
   // Berkeley Humanoid falls within 10 s from 0.02 rad on, in both engines).
   float wobble = 0.0f;
+  // Bullet-only physics levers, to time what they buy (both change the physics, so training
+  // keeps the defaults): PGS iterations, and the contact processing threshold of the robot's
+  // colliders (m; unset: Bullet's default, every manifold point is solved).
+  int solver_iterations = 0;  // 0: the scene's (SceneSpec, 10)
+  std::optional<double> contact_threshold;
 };
 nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o);
 void print_mujoco_bench(const nlohmann::json& j);

@@ -121,30 +121,49 @@ std::string line_plot_svg(const std::string& title, const std::string& xlabel, c
 }
 
 std::string heatmap_svg(const std::string& title, const std::vector<std::string>& labels, const Eigen::MatrixXd& m) {
-  const double cell = 90, left = 110, top = 60;
-  const double n = static_cast<double>(m.rows());
-  std::ostringstream os;
-  os << header(left + n * cell + 30, top + n * cell + 40, title);
-  const double max = std::max(1e-12, m.maxCoeff());
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    os << "<text x='" << left - 8 << "' y='" << top + (i + 0.5) * cell + 4 << "' font-size='12' text-anchor='end'>"
-       << escape(labels[static_cast<size_t>(i)]) << "</text>\n";
-    os << "<text x='" << left + (i + 0.5) * cell << "' y='" << top - 8 << "' font-size='12' text-anchor='middle'>"
-       << escape(labels[static_cast<size_t>(i)]) << "</text>\n";
-    for (Eigen::Index k = 0; k < m.cols(); ++k) {
-      // Square-root colour scale: self-transitions dominate, the rare jumps must still show.
-      const double t = std::sqrt(m(i, k) / max);
-      const int shade = static_cast<int>(255 - 200 * t);
-      os << "<rect x='" << left + k * cell << "' y='" << top + i * cell << "' width='" << cell << "' height='" << cell
-         << "' fill='rgb(" << shade << "," << shade << ",255)' stroke='white'/>\n";
-      char buf[32];
-      std::snprintf(buf, sizeof(buf), "%.4f", m(i, k));
-      os << "<text x='" << left + (k + 0.5) * cell << "' y='" << top + (i + 0.5) * cell + 4
-         << "' font-size='12' text-anchor='middle' fill='" << (t > 0.6 ? "white" : "black") << "'>" << buf << "</text>\n";
-    }
+  return heatmaps_svg(title, {HeatmapPanel{"", labels, m}});
+}
+
+std::string heatmaps_svg(const std::string& title, const std::vector<HeatmapPanel>& panels) {
+  const double cell = 90, left = 110, top = 66, gap = 40;
+  double n = 0, max = 1e-12;
+  for (const HeatmapPanel& p : panels) {
+    n = std::max(n, static_cast<double>(p.m.rows()));
+    if (p.m.size() > 0) max = std::max(max, p.m.maxCoeff());
   }
-  os << "<text x='" << left + n * cell / 2 << "' y='" << top + n * cell + 24
-     << "' font-size='11' text-anchor='middle'>row: mode before the step, column: mode after</text>\n</svg>\n";
+  const double panel_width = left + n * cell;
+  std::ostringstream os;
+  os << header(panels.size() * (panel_width + gap) - gap + 30, top + n * cell + 40, title);
+  for (size_t p = 0; p < panels.size(); ++p) {
+    const HeatmapPanel& panel = panels[p];
+    const double x0 = static_cast<double>(p) * (panel_width + gap) + left;
+    const double width = static_cast<double>(panel.m.cols()) * cell;
+    if (!panel.title.empty()) {
+      os << "<text x='" << x0 + width / 2 << "' y='" << top - 26 << "' font-size='13' text-anchor='middle'>"
+         << escape(panel.title) << "</text>\n";
+    }
+    for (Eigen::Index i = 0; i < panel.m.rows(); ++i) {
+      const std::string label = i < static_cast<Eigen::Index>(panel.labels.size()) ? panel.labels[static_cast<size_t>(i)] : "";
+      os << "<text x='" << x0 - 8 << "' y='" << top + (i + 0.5) * cell + 4 << "' font-size='12' text-anchor='end'>"
+         << escape(label) << "</text>\n";
+      os << "<text x='" << x0 + (i + 0.5) * cell << "' y='" << top - 8 << "' font-size='12' text-anchor='middle'>"
+         << escape(label) << "</text>\n";
+      for (Eigen::Index k = 0; k < panel.m.cols(); ++k) {
+        // Square-root colour scale: self-transitions dominate, the rare jumps must still show.
+        const double t = std::sqrt(std::max(0.0, panel.m(i, k)) / max);
+        const int shade = static_cast<int>(255 - 200 * t);
+        os << "<rect x='" << x0 + k * cell << "' y='" << top + i * cell << "' width='" << cell << "' height='" << cell
+           << "' fill='rgb(" << shade << "," << shade << ",255)' stroke='white'/>\n";
+        char buf[32];
+        std::snprintf(buf, sizeof(buf), "%.4f", panel.m(i, k));
+        os << "<text x='" << x0 + (k + 0.5) * cell << "' y='" << top + (i + 0.5) * cell + 4
+           << "' font-size='12' text-anchor='middle' fill='" << (t > 0.6 ? "white" : "black") << "'>" << buf << "</text>\n";
+      }
+    }
+    os << "<text x='" << x0 + width / 2 << "' y='" << top + n * cell + 24
+       << "' font-size='11' text-anchor='middle'>row: mode before the step, column: mode after</text>\n";
+  }
+  os << "</svg>\n";
   return os.str();
 }
 

@@ -23,6 +23,15 @@ std::string line_plot_svg(const std::string& title, const std::string& xlabel, c
 // Row = from, column = to; cells coloured by value and labelled with it.
 std::string heatmap_svg(const std::string& title, const std::vector<std::string>& labels, const Eigen::MatrixXd& m);
 
+// Several heatmaps side by side on one colour scale (e.g. the transition matrices of a run with
+// and without the preference term), each under its own title.
+struct HeatmapPanel {
+  std::string title;
+  std::vector<std::string> labels;
+  Eigen::MatrixXd m;
+};
+std::string heatmaps_svg(const std::string& title, const std::vector<HeatmapPanel>& panels);
+
 struct Circle {
   double x, y, r;
   std::string colour;

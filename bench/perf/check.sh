@@ -21,7 +21,7 @@ command -v valgrind >/dev/null || { echo "perf check: valgrind is missing (tools
 # Portable code generation: valgrind cannot decode AVX-512, and counts must not depend on the
 # host's vector unit.
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DOGMP_NATIVE=OFF -DOGMP_BUILD_TESTS=OFF >&2
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DOGMP_ARCH= -DOGMP_BUILD_TESTS=OFF >&2
 fi
 cmake --build "$build" -j "$(nproc)" --target ogmp_perf >&2
 

@@ -146,7 +146,7 @@ TEST_CASE("an unstable world is reset and counted without poisoning the others",
   CHECK(pool.counters().unstable_resets == 1);
 }
 
-TEST_CASE("touching the ball counts one contact onset; feet report ground contact", "[pool]") {
+TEST_CASE("touching the ball counts one contact onset, and feet report ground contact", "[pool]") {
   SceneSpec scene = make_scene("unitree_h1", "soccer_ball");
   WorldPool pool(scene, 2, 1);
   // Env 0: the ball drops onto the left foot's toe; env 1: the ball lies 2 m away.
@@ -183,4 +183,34 @@ TEST_CASE("state arrays are (N x k), one row per env", "[pool]") {
   // Row-major: env 1's joints follow env 0's in memory.
   CHECK(&s.joint_pos(1, 0) == &s.joint_pos(0, 0) + 23);
   CHECK(pool.env_dt() == Approx(4.0 / 120.0));
+}
+
+TEST_CASE("the benchmark physics levers reach Bullet, and bad values are refused", "[pool]") {
+  // solver_iterations and contact_processing_threshold exist for `ogmp bench mujoco`: each must
+  // change what Bullet computes (or the timing it reports would be of the default physics).
+  auto final_state = [](const SceneSpec& scene) {
+    WorldPool pool(scene, 4, 1);  // standing on the default pose after the drop at reset
+    RowArrayXXf hold(pool.num_envs(), pool.num_joints());
+    for (int i = 0; i < pool.num_envs(); ++i) hold.row(i) = pool.robot().default_joint_pos.cast<float>().transpose();
+    for (int k = 0; k < 30; ++k) pool.step(hold);
+    return pool.state();
+  };
+  const SceneSpec base = make_scene("berkeley_humanoid", "soccer_ball");
+  const PoolState reference = final_state(base);
+  SceneSpec fewer = base;
+  fewer.solver_iterations = 3;
+  SceneSpec threshold = base;
+  threshold.contact_processing_threshold = 0.0;
+  for (const SceneSpec& changed : {fewer, threshold}) {
+    const PoolState s = final_state(changed);
+    CHECK_FALSE(same_bits(s.base_pos, reference.base_pos));
+    for (int i = 0; i < 4; ++i) CHECK(s.base_pos(i, 2) > 0.7 * base.robot->nominal_height);
+  }
+  SceneSpec bad = base;
+  bad.solver_iterations = 0;
+  REQUIRE_THROWS_WITH(WorldPool(bad, 1, 1), Catch::Contains("solver_iterations must be at least 1"));
+  bad = base;
+  bad.contact_processing_threshold = -0.01;
+  REQUIRE_THROWS_WITH(WorldPool(bad, 1, 1),
+                      Catch::Contains("contact_processing_threshold must be >= 0"));
 }

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "rl/gemm_blocking.hpp"
 #include "tests/rl/gradient_check.hpp"
 
 using namespace ogmp;
@@ -94,4 +95,23 @@ TEST_CASE("the vectorised ELU agrees with the scalar one", "[rl][mlp][elu]") {
   const Eigen::MatrixXf ya = scalar.forward(pa.data(), x, wa);
   const Eigen::MatrixXf yb = simd.forward(pb.data(), x, wb);
   CHECK((ya - yb).cwiseAbs().maxCoeff() < 1e-5f);
+}
+
+TEST_CASE("network layers pin Eigen's GEMM blocking to fixed cache sizes", "[rl][linear]") {
+  ParameterSet params;
+  const Linear layer(params, 3, 2);
+  CHECK(Eigen::l1CacheSize() == kGemmL1Bytes);
+  CHECK(Eigen::l2CacheSize() == kGemmL2Bytes);
+  CHECK(Eigen::l3CacheSize() == kGemmL3Bytes);
+
+  // Why: a gradient-sized product (a sum over 4096 samples) under another machine's caches is
+  // split into other depth blocks and rounds differently.
+  Rng rng(3, 3);
+  const Eigen::MatrixXf a = random_matrix(64, 4096, rng), b = random_matrix(4096, 64, rng);
+  const Eigen::MatrixXf pinned = a * b;
+  Eigen::setCpuCacheSizes(32 * 1024, 256 * 1024, 8 * 1024 * 1024);
+  const Eigen::MatrixXf elsewhere = a * b;
+  Eigen::setCpuCacheSizes(kGemmL1Bytes, kGemmL2Bytes, kGemmL3Bytes);
+  CHECK((pinned - elsewhere).cwiseAbs().maxCoeff() > 0.0f);
+  CHECK((pinned - elsewhere).cwiseAbs().maxCoeff() < 1e-2f);
 }

@@ -93,7 +93,7 @@ TEST_CASE("regularisation follows the robot's section (paper Table I)", "[loco][
   }
 }
 
-TEST_CASE("rho bounds terminate in training only; falls always", "[loco][terminations]") {
+TEST_CASE("rho bounds terminate in training only, falls always", "[loco][terminations]") {
   LocoManipulationSettings s = settings("soccer-kick", "berkeley_humanoid", 1);
   s.base_rho = Eigen::Vector3f(1e-4f, 1e-4f, 0.0f);  // so tight the first step leaves them
   {

@@ -116,6 +116,26 @@ TEST_CASE("ogmp bench engine and bench task write their JSON", "[cli][bench][int
   std::filesystem::remove(task_json);
 }
 
+TEST_CASE("ogmp bench mujoco records the Bullet levers it ran with", "[cli][bench][integration]") {
+  const auto mujoco_json = scratch("bench_mujoco_levers.json");
+  const Result r = run_ogmp(
+      "bench mujoco --robot hector_v1 --envs 2 --steps 2 --rounds 1 --solver-iterations 5 "
+      "--contact-threshold 0 --json " +
+      mujoco_json.string());
+  INFO(r.output);
+  if (r.status != 0 && r.output.find("libmujoco-dev") != std::string::npos) {
+    SUCCEED("built without MuJoCo: the verb says so and measures nothing");
+    return;
+  }
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Contains("5 solver iterations") && Contains("threshold 0 m"));
+  const json m = read_json(mujoco_json);
+  CHECK(m.at("bullet_solver_iterations") == 5);
+  CHECK(m.at("bullet_contact_threshold") == 0.0);
+  CHECK(positive_finite(m.at("ours_over_mujoco")));
+  std::filesystem::remove(mujoco_json);
+}
+
 TEST_CASE("bench verbs name bad input", "[cli][bench][bad_input]") {
   Result r = run_ogmp("bench engine --robot atlas --envs 2");
   CHECK(r.status != 0);
@@ -128,6 +148,14 @@ TEST_CASE("bench verbs name bad input", "[cli][bench][bad_input]") {
   r = run_ogmp("bench mujoco --robot hector_v1 --wobble -1");
   CHECK(r.status != 0);
   CHECK_THAT(r.output, Contains("--wobble must be >= 0"));
+
+  r = run_ogmp("bench mujoco --robot hector_v1 --contact-threshold -0.5");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("--contact-threshold"));
+
+  r = run_ogmp("bench mujoco --robot hector_v1 --solver-iterations 0");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("--solver-iterations"));
 
   r = run_ogmp("bench task --task reach-avoid");
   CHECK(r.status != 0);

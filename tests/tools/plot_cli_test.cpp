@@ -85,3 +85,47 @@ TEST_CASE("ogmp plot names a bad run, row or metric", "[cli][plot][bad_input]") 
   CHECK_FALSE(fs::exists(out));
   for (const auto& d : {bad, short_row, ok}) fs::remove_all(d);
 }
+
+TEST_CASE("ogmp plot --transitions puts the runs' transition matrices side by side", "[cli][plot]") {
+  const fs::path a = scratch("plot_transitions_a"), b = scratch("plot_transitions_b");
+  fs::create_directories(a);
+  fs::create_directories(b);
+  std::ofstream(a / "eval.json") << R"({"modes": ["reach", "avoid"], "transition_matrix": [[0.9, 0.05], [0.0, 0.05]]})";
+  std::ofstream(b / "eval.json") << R"({"modes": ["reach", "avoid"], "transition_matrix": [[0.7, 0.125], [0.0625, 0.1125]]})";
+  const fs::path out = scratch("transitions.svg");
+  Result r = run_ogmp("plot " + a.string() + " " + b.string() + " --transitions --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Contains("the transition matrices of 2 runs"));
+  const std::string svg = ogmp::read_file(out);
+  CHECK(count(svg, "<rect x=") == 8);  // 2 runs x 2 x 2 cells (the background has no x)
+  CHECK_THAT(svg, Contains(">0.9000<") && Contains(">0.1250<") && Contains(">0.0625<"));
+  CHECK_THAT(svg, Contains("ogmp_cli_test_plot_transitions_a") && Contains("ogmp_cli_test_plot_transitions_b"));
+  // One colour scale: the largest value of both runs is the darkest cell, the other run's 0.7
+  // is lighter.
+  CHECK(count(svg, "fill='rgb(55,55,255)'") == 1);
+
+  // The file itself may be named; bad files are named with what is wrong.
+  r = run_ogmp("plot " + (a / "eval.json").string() + " --transitions --out " + out.string());
+  CHECK(r.status == 0);
+  std::ofstream(b / "eval.json") << R"({"modes": ["reach", "avoid"], "transition_matrix": [[0.7, 0.1]]})";
+  r = run_ogmp("plot " + b.string() + " --transitions --out " + out.string());
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("plot_transitions_b/eval.json") && Contains("one row per mode"));
+  std::ofstream(b / "eval.json") << R"({"modes": ["reach", "avoid"], "transition_matrix": [[0.7, 1.5], [0, 0]]})";
+  r = run_ogmp("plot " + b.string() + " --transitions --out " + out.string());
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("not a probability"));
+  std::ofstream(b / "eval.json") << "{\"modes\": [";
+  r = run_ogmp("plot " + b.string() + " --transitions --out " + out.string());
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("is not valid JSON"));
+  fs::remove(b / "eval.json");
+  r = run_ogmp("plot " + b.string() + " --transitions --out " + out.string());
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("does not exist") && Contains("ogmp eval --run"));
+
+  fs::remove_all(a);
+  fs::remove_all(b);
+  fs::remove(out);
+}
