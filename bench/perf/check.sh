@@ -19,10 +19,9 @@ update=0
 
 command -v valgrind >/dev/null || { echo "perf check: valgrind is missing (tools/bootstrap.sh installs it)" >&2; exit 1; }
 # Portable code generation: valgrind cannot decode AVX-512, and counts must not depend on the
-# host's vector unit.
-if [[ ! -f "$build/CMakeCache.txt" ]]; then
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DOGMP_ARCH= -DOGMP_BUILD_TESTS=OFF >&2
-fi
+# host's vector unit. Configured every time, so an existing build directory cannot keep another
+# instruction set (OGMP_ARCH defaults to native).
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DOGMP_ARCH= -DOGMP_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build" -j "$(nproc)" --target ogmp_perf >&2
 
 out="$(mktemp -d)"

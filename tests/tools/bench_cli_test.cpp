@@ -14,6 +14,7 @@
 using Catch::Matchers::Contains;
 using nlohmann::json;
 using ogmp::test::Result;
+using ogmp::test::check_fails_with;
 using ogmp::test::run_ogmp;
 using ogmp::test::scratch;
 
@@ -137,37 +138,21 @@ TEST_CASE("ogmp bench mujoco records the Bullet levers it ran with", "[cli][benc
 }
 
 TEST_CASE("bench verbs name bad input", "[cli][bench][bad_input]") {
-  Result r = run_ogmp("bench engine --robot atlas --envs 2");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("robot 'atlas'") && Contains("atlas.toml"));
+  check_fails_with("bench engine --robot atlas --envs 2", {"robot 'atlas'", "atlas.toml"});
 
-  r = run_ogmp("bench mujoco --robot atlas");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("robot 'atlas'"));
+  check_fails_with("bench mujoco --robot atlas", {"robot 'atlas'"});
 
-  r = run_ogmp("bench mujoco --robot hector_v1 --wobble -1");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("--wobble must be >= 0"));
+  check_fails_with("bench mujoco --robot hector_v1 --wobble -1", {"--wobble must be >= 0"});
 
-  r = run_ogmp("bench mujoco --robot hector_v1 --contact-threshold -0.5");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("--contact-threshold"));
+  check_fails_with("bench mujoco --robot hector_v1 --contact-threshold -0.5", {"--contact-threshold"});
 
-  r = run_ogmp("bench mujoco --robot hector_v1 --solver-iterations 0");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("--solver-iterations"));
+  check_fails_with("bench mujoco --robot hector_v1 --solver-iterations 0", {"--solver-iterations"});
 
-  r = run_ogmp("bench task --task reach-avoid");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("'reach-avoid' is not a loco-manipulation task"));
+  check_fails_with("bench task --task reach-avoid", {"'reach-avoid' is not a loco-manipulation task"});
 
-  r = run_ogmp("bench ppo --envs 0");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("must be positive"));
+  check_fails_with("bench ppo --envs 0", {"must be positive"});
 
-  r = run_ogmp("bench ppo --envs 4 --peer --peer-script /nonexistent/peer.py");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("peer script '/nonexistent/peer.py' not found"));
+  check_fails_with("bench ppo --envs 4 --peer --peer-script /nonexistent/peer.py", {"peer script '/nonexistent/peer.py' not found"});
 }
 #endif
 

@@ -14,6 +14,7 @@
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using ogmp::test::Result;
+using ogmp::test::check_fails_with;
 using ogmp::test::run_ogmp;
 using ogmp::test::scratch;
 
@@ -51,45 +52,27 @@ TEST_CASE("ogmp --help lists the verbs", "[cli]") {
 }
 
 TEST_CASE("bad input is named and exits non-zero", "[cli][bad_input]") {
-  Result r = run_ogmp("train --task soccer-dribble");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("unknown task 'soccer-dribble'") && Contains("reach-avoid"));
+  check_fails_with("train --task soccer-dribble", {"unknown task 'soccer-dribble'", "reach-avoid"});
 
   const fs::path bad = scratch("bad.toml");
   { std::ofstream(bad) << "[env]\nnum_envs = = 3\n"; }
-  r = run_ogmp("train --config " + bad.string());
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains(bad.string() + ":2") && Contains("malformed TOML"));
+  check_fails_with("train --config " + bad.string(), {bad.string() + ":2", "malformed TOML"});
 
   const fs::path unknown = scratch("unknown.toml");
   { std::ofstream(unknown) << "[ppo]\nlearning_rte = 0.1\n"; }
-  r = run_ogmp("train --config " + unknown.string());
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("unknown config key 'ppo.learning_rte'") && Contains(unknown.string()));
+  check_fails_with("train --config " + unknown.string(), {"unknown config key 'ppo.learning_rte'", unknown.string()});
 
-  r = run_ogmp("train --set ppo.bogus=1");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("unknown config key 'ppo.bogus'"));
+  check_fails_with("train --set ppo.bogus=1", {"unknown config key 'ppo.bogus'"});
 
-  r = run_ogmp("train --envs -4");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("env.num_envs") && Contains("--envs -4") && Contains("at least 1"));
+  check_fails_with("train --envs -4", {"env.num_envs", "--envs -4", "at least 1"});
 
-  r = run_ogmp("train --iterations 0");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("train.iterations") && Contains("at least 1"));
+  check_fails_with("train --iterations 0", {"train.iterations", "at least 1"});
 
-  r = run_ogmp("train --set ppo.gamma=1.5");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("ppo.gamma") && Contains("at most 1"));
+  check_fails_with("train --set ppo.gamma=1.5", {"ppo.gamma", "at most 1"});
 
-  r = run_ogmp("train --config /nonexistent/ogmp.toml");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("cannot open config file '/nonexistent/ogmp.toml'"));
+  check_fails_with("train --config /nonexistent/ogmp.toml", {"cannot open config file '/nonexistent/ogmp.toml'"});
 
-  r = run_ogmp("eval --run /nonexistent/run");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("not a run directory"));
+  check_fails_with("eval --run /nonexistent/run", {"not a run directory"});
   fs::remove(bad);
   fs::remove(unknown);
 }
@@ -136,14 +119,10 @@ TEST_CASE("train then eval writes a complete run directory", "[cli][integration]
   // A damaged checkpoint is reported, not loaded.
   const std::string bytes = ogmp::read_file(run / "checkpoints" / "latest.ckpt");
   ogmp::write_file_atomic(run / "checkpoints" / "latest.ckpt", bytes.substr(0, bytes.size() / 2));
-  r = run_ogmp("eval --run " + run.string());
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("latest.ckpt") && Contains("truncated"));
+  check_fails_with("eval --run " + run.string(), {"latest.ckpt", "truncated"});
 
   // Refuses to overwrite a run.
-  r = run_ogmp("train --iterations 1 --out " + run.string());
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("already holds a run"));
+  check_fails_with("train --iterations 1 --out " + run.string(), {"already holds a run"});
   fs::remove_all(run);
   fs::remove(out);
 }
@@ -204,8 +183,6 @@ TEST_CASE("every Table I task-robot pair trains and evaluates", "[cli][integrati
 }
 
 TEST_CASE("an unknown robot for a task is named", "[cli][bad_input][loco]") {
-  const Result r = run_ogmp("train --task soccer-kick --robot atlas");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("no settings for robot 'atlas'"));
+  check_fails_with("train --task soccer-kick --robot atlas", {"no settings for robot 'atlas'"});
 }
 #endif

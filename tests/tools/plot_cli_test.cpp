@@ -12,6 +12,7 @@
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using ogmp::test::Result;
+using ogmp::test::check_fails_with;
 using ogmp::test::run_ogmp;
 using ogmp::test::scratch;
 
@@ -61,27 +62,17 @@ TEST_CASE("ogmp plot draws one line per run in each metric's panel", "[cli][plot
 
 TEST_CASE("ogmp plot names a bad run, row or metric", "[cli][plot][bad_input]") {
   const fs::path out = scratch("plot_bad.svg");
-  Result r = run_ogmp("plot /nonexistent/run --out " + out.string());
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("'/nonexistent/run' is not a run directory"));
+  check_fails_with("plot /nonexistent/run --out " + out.string(), {"'/nonexistent/run' is not a run directory"});
 
   const fs::path bad = fake_run("plot_run_bad", "iteration,env_steps,mean_return\n1,100,1.0\n2,200,oops\n");
-  r = run_ogmp("plot " + bad.string() + " --out " + out.string());
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("metrics.csv':3") && Contains("'oops' in column 'mean_return' is not a number"));
+  check_fails_with("plot " + bad.string() + " --out " + out.string(), {"metrics.csv':3", "'oops' in column 'mean_return' is not a number"});
 
   const fs::path short_row = fake_run("plot_run_short", "iteration,env_steps,mean_return\n1,100\n");
-  r = run_ogmp("plot " + short_row.string() + " --out " + out.string());
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("metrics.csv':2: 2 values, the header has 3 columns"));
+  check_fails_with("plot " + short_row.string() + " --out " + out.string(), {"metrics.csv':2: 2 values, the header has 3 columns"});
 
   const fs::path ok = fake_run("plot_run_ok", "iteration,env_steps,mean_return\n1,100,1.0\n");
-  r = run_ogmp("plot " + ok.string() + " --out " + out.string() + " --metrics episode/fall");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("no run has the metric 'episode/fall'") && Contains("mean_return"));
-  r = run_ogmp("plot " + ok.string() + " --out " + out.string() + " --x seconds");
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("no column 'seconds' for --x"));
+  check_fails_with("plot " + ok.string() + " --out " + out.string() + " --metrics episode/fall", {"no run has the metric 'episode/fall'", "mean_return"});
+  check_fails_with("plot " + ok.string() + " --out " + out.string() + " --x seconds", {"no column 'seconds' for --x"});
   CHECK_FALSE(fs::exists(out));
   for (const auto& d : {bad, short_row, ok}) fs::remove_all(d);
 }
@@ -109,21 +100,13 @@ TEST_CASE("ogmp plot --transitions puts the runs' transition matrices side by si
   r = run_ogmp("plot " + (a / "eval.json").string() + " --transitions --out " + out.string());
   CHECK(r.status == 0);
   std::ofstream(b / "eval.json") << R"({"modes": ["reach", "avoid"], "transition_matrix": [[0.7, 0.1]]})";
-  r = run_ogmp("plot " + b.string() + " --transitions --out " + out.string());
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("plot_transitions_b/eval.json") && Contains("one row per mode"));
+  check_fails_with("plot " + b.string() + " --transitions --out " + out.string(), {"plot_transitions_b/eval.json", "one row per mode"});
   std::ofstream(b / "eval.json") << R"({"modes": ["reach", "avoid"], "transition_matrix": [[0.7, 1.5], [0, 0]]})";
-  r = run_ogmp("plot " + b.string() + " --transitions --out " + out.string());
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("not a probability"));
+  check_fails_with("plot " + b.string() + " --transitions --out " + out.string(), {"not a probability"});
   std::ofstream(b / "eval.json") << "{\"modes\": [";
-  r = run_ogmp("plot " + b.string() + " --transitions --out " + out.string());
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("is not valid JSON"));
+  check_fails_with("plot " + b.string() + " --transitions --out " + out.string(), {"is not valid JSON"});
   fs::remove(b / "eval.json");
-  r = run_ogmp("plot " + b.string() + " --transitions --out " + out.string());
-  CHECK(r.status != 0);
-  CHECK_THAT(r.output, Contains("does not exist") && Contains("ogmp eval --run"));
+  check_fails_with("plot " + b.string() + " --transitions --out " + out.string(), {"does not exist", "ogmp eval --run"});
 
   fs::remove_all(a);
   fs::remove_all(b);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 #include <sys/wait.h>
@@ -23,6 +24,15 @@ inline Result run_ogmp(const std::string& args) {
   while (size_t n = fread(buf, 1, sizeof(buf), pipe)) out.append(buf, n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// Runs `ogmp ARGS`, which must fail cleanly (a non-zero exit, not a crash) with every one of
+// `parts` in its output: the bad-input tests' one pattern.
+inline void check_fails_with(const std::string& args, const std::vector<std::string>& parts) {
+  const Result r = run_ogmp(args);
+  INFO("ogmp " << args << "\n" << r.output);
+  CHECK(r.status > 0);
+  for (const std::string& part : parts) CHECK_THAT(r.output, Catch::Matchers::Contains(part));
 }
 
 // A fresh path under the temp directory (removed if it exists).
