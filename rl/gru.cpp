@@ -3,33 +3,13 @@
 #include <cmath>
 
 #include "common/error.hpp"
-#include "rl/gemm_blocking.hpp"
 #include "rl/sequence_state.hpp"
 
 namespace ogmp::rl {
-namespace {
+Gru::Gru(ParameterSet& params, int in, int hidden)
+    : in_(in), hidden_(hidden), weights_(params, 3, in, hidden) {}
 
-using ConstMap = Eigen::Map<const Eigen::MatrixXf>;
-using Map = Eigen::Map<Eigen::MatrixXf>;
-using VecMap = Eigen::Map<Eigen::VectorXf>;
-using ConstVecMap = Eigen::Map<const Eigen::VectorXf>;
-
-}  // namespace
-
-Gru::Gru(ParameterSet& params, int in, int hidden) : in_(in), hidden_(hidden) {
-  pin_gemm_blocking();
-  const Eigen::Index g = 3 * static_cast<Eigen::Index>(hidden);
-  w_ih_ = params.add(g * in);
-  w_hh_ = params.add(g * hidden);
-  b_ih_ = params.add(g);
-  b_hh_ = params.add(g);
-}
-
-void Gru::init(float* params, Rng& rng) const {
-  const double bound = 1.0 / std::sqrt(static_cast<double>(hidden_));
-  const Eigen::Index g = 3 * static_cast<Eigen::Index>(hidden_);
-  for (Eigen::Index i = w_ih_; i < b_hh_ + g; ++i) params[i] = static_cast<float>(rng.uniform(-bound, bound));
-}
+void Gru::init(float* params, Rng& rng) const { weights_.init(params, rng); }
 
 const Eigen::MatrixXf& Gru::forward(const float* params, const MatRef& x, int batch, const MatRef& state,
                                     const uint8_t* reset, Workspace& ws) const {
@@ -43,9 +23,9 @@ const Eigen::MatrixXf& Gru::forward(const float* params, const MatRef& x, int ba
   else ws.reset.clear();
   const uint8_t* r = reset != nullptr ? ws.reset.data() : nullptr;
 
-  const ConstMap w_ih(params + w_ih_, 3 * h, in_);
-  const ConstMap w_hh(params + w_hh_, 3 * h, h);
-  const ConstVecMap b_ih(params + b_ih_, 3 * h), b_hh(params + b_hh_, 3 * h);
+  const auto w_ih = weights_.w_ih(params);
+  const auto w_hh = weights_.w_hh(params);
+  const auto b_ih = weights_.b_ih(params), b_hh = weights_.b_hh(params);
   ws.x = x;
   ws.gates.resize(3 * h, tb);
   ws.hn.resize(h, tb);
@@ -83,8 +63,8 @@ void Gru::backward(const float* params, Workspace& ws, const MatRef& dout, float
   const int batch = ws.batch;
   const Eigen::Index tb = static_cast<Eigen::Index>(ws.steps) * batch;
   const uint8_t* rs = ws.reset.empty() ? nullptr : ws.reset.data();
-  const ConstMap w_ih(params + w_ih_, 3 * h, in_);
-  const ConstMap w_hh(params + w_hh_, 3 * h, h);
+  const auto w_ih = weights_.w_ih(params);
+  const auto w_hh = weights_.w_hh(params);
   ws.dgx.resize(3 * h, tb);
   ws.dgh.resize(3 * h, tb);
   ws.dh.setZero(h, batch);  // gradient arriving at h_t from step t + 1
@@ -109,14 +89,14 @@ void Gru::backward(const float* params, Workspace& ws, const MatRef& dout, float
     detail::cut_at_resets(ws.dh, t, rs);  // a reset replaced h_{t-1} with zero
   }
   if (dstate != nullptr) *dstate = ws.dh;
-  Map gw_ih(grad + w_ih_, 3 * h, in_);
-  Map gw_hh(grad + w_hh_, 3 * h, h);
+  auto gw_ih = weights_.w_ih(grad);
+  auto gw_hh = weights_.w_hh(grad);
   gw_ih.noalias() += ws.dgx * ws.x.transpose();
   gw_hh.noalias() += ws.dgh * ws.h_prev.transpose();
   ws.db = ws.dgx.rowwise().sum();
-  VecMap(grad + b_ih_, 3 * h) += ws.db;
+  weights_.b_ih(grad) += ws.db;
   ws.db = ws.dgh.rowwise().sum();
-  VecMap(grad + b_hh_, 3 * h) += ws.db;
+  weights_.b_hh(grad) += ws.db;
   if (dx != nullptr) {
     dx->resize(in_, tb);
     dx->noalias() = w_ih.transpose() * ws.dgx;

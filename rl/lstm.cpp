@@ -3,33 +3,13 @@
 #include <cmath>
 
 #include "common/error.hpp"
-#include "rl/gemm_blocking.hpp"
 #include "rl/sequence_state.hpp"
 
 namespace ogmp::rl {
-namespace {
+Lstm::Lstm(ParameterSet& params, int in, int hidden)
+    : in_(in), hidden_(hidden), weights_(params, 4, in, hidden) {}
 
-using ConstMap = Eigen::Map<const Eigen::MatrixXf>;
-using Map = Eigen::Map<Eigen::MatrixXf>;
-using VecMap = Eigen::Map<Eigen::VectorXf>;
-using ConstVecMap = Eigen::Map<const Eigen::VectorXf>;
-
-}  // namespace
-
-Lstm::Lstm(ParameterSet& params, int in, int hidden) : in_(in), hidden_(hidden) {
-  pin_gemm_blocking();
-  const Eigen::Index g = 4 * static_cast<Eigen::Index>(hidden);
-  w_ih_ = params.add(g * in);
-  w_hh_ = params.add(g * hidden);
-  b_ih_ = params.add(g);
-  b_hh_ = params.add(g);
-}
-
-void Lstm::init(float* params, Rng& rng) const {
-  const double bound = 1.0 / std::sqrt(static_cast<double>(hidden_));
-  const Eigen::Index g = 4 * static_cast<Eigen::Index>(hidden_);
-  for (Eigen::Index i = w_ih_; i < b_hh_ + g; ++i) params[i] = static_cast<float>(rng.uniform(-bound, bound));
-}
+void Lstm::init(float* params, Rng& rng) const { weights_.init(params, rng); }
 
 const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int batch, const MatRef& state,
                                      const uint8_t* reset, Workspace& ws) const {
@@ -43,9 +23,9 @@ const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int b
   else ws.reset.clear();
   const uint8_t* r = reset != nullptr ? ws.reset.data() : nullptr;
 
-  const ConstMap w_ih(params + w_ih_, 4 * h, in_);
-  const ConstMap w_hh(params + w_hh_, 4 * h, h);
-  const ConstVecMap b_ih(params + b_ih_, 4 * h), b_hh(params + b_hh_, 4 * h);
+  const auto w_ih = weights_.w_ih(params);
+  const auto w_hh = weights_.w_hh(params);
+  const auto b_ih = weights_.b_ih(params), b_hh = weights_.b_hh(params);
   ws.gates.resize(4 * h, tb);
   ws.h_prev.resize(h, tb);
   ws.c_prev.resize(h, tb);
@@ -93,8 +73,8 @@ void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, floa
   const int batch = ws.batch;
   const Eigen::Index tb = static_cast<Eigen::Index>(ws.steps) * batch;
   const uint8_t* r = ws.reset.empty() ? nullptr : ws.reset.data();
-  const ConstMap w_ih(params + w_ih_, 4 * h, in_);
-  const ConstMap w_hh(params + w_hh_, 4 * h, h);
+  const auto w_ih = weights_.w_ih(params);
+  const auto w_hh = weights_.w_hh(params);
   ws.dgates.resize(4 * h, tb);
   ws.dh.setZero(h, batch);  // gradient arriving at h_t from step t + 1
   ws.dc.setZero(h, batch);  // ... and at c_t
@@ -124,13 +104,13 @@ void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, floa
     dstate->bottomRows(h) = ws.dc;
   }
   // Parameter gradients of all steps: three GEMMs over T*B columns.
-  Map gw_ih(grad + w_ih_, 4 * h, in_);
-  Map gw_hh(grad + w_hh_, 4 * h, h);
+  auto gw_ih = weights_.w_ih(grad);
+  auto gw_hh = weights_.w_hh(grad);
   gw_ih.noalias() += ws.dgates * ws.x.transpose();
   gw_hh.noalias() += ws.dgates * ws.h_prev.transpose();
   ws.db = ws.dgates.rowwise().sum();
-  VecMap(grad + b_ih_, 4 * h) += ws.db;
-  VecMap(grad + b_hh_, 4 * h) += ws.db;
+  weights_.b_ih(grad) += ws.db;
+  weights_.b_hh(grad) += ws.db;
   if (dx != nullptr) {
     dx->resize(in_, tb);
     dx->noalias() = w_ih.transpose() * ws.dgates;

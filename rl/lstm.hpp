@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rl/linear.hpp"
+#include "rl/recurrent_weights.hpp"
 
 namespace ogmp::rl {
 
@@ -56,7 +57,7 @@ class Lstm {
 
  private:
   int in_ = 0, hidden_ = 0;
-  Eigen::Index w_ih_ = 0, w_hh_ = 0, b_ih_ = 0, b_hh_ = 0;
+  RecurrentWeights weights_;
 };
 
 }  // namespace ogmp::rl
