@@ -8,6 +8,7 @@
 #include "common/bytes.hpp"
 #include "common/error.hpp"
 #include "engine/scene.hpp"
+#include "tasks/episode_start.hpp"
 #include "tasks/loco_manipulation/reward_terms.hpp"
 
 namespace ogmp::tasks {
@@ -134,21 +135,12 @@ void LocoManipulationEnv::reset(uint64_t seed) {
     seed_ = seed;
     build_pool();
   }
-  for (int e = 0; e < s_.num_envs; ++e) {
-    rng_[static_cast<size_t>(e)] = Rng::stream(seed, StreamFamily::kEnvReset, static_cast<uint64_t>(e));
-  }
+  seed_reset_streams(seed, rng_);
   begin_episodes(engine::EnvMask::Ones(s_.num_envs));
   if (s_.random_initial_episode_length && !evaluation_) {
-    // Spread the first time-outs so that rollouts are not synchronised (reference §2).
-    for (int e = 0; e < s_.num_envs; ++e) {
-      episode_step_[e] = static_cast<int>(rng_[static_cast<size_t>(e)].below(static_cast<uint32_t>(s_.max_episode_steps)));
-    }
+    spread_first_timeouts(rng_, episode_step_, s_.max_episode_steps);
   }
-  batch_.reward.setZero();
-  batch_.reward_terms.setZero();
-  batch_.terminated.setZero();
-  batch_.truncated.setZero();
-  batch_.mode_from = batch_.mode_to = oracle_.automaton().mode();
+  clear_step_outcome(batch_, oracle_.automaton().mode());
   write_observations();
 }
 

@@ -8,6 +8,7 @@
 
 #include "common/bytes.hpp"
 #include "common/error.hpp"
+#include "tasks/episode_start.hpp"
 
 namespace ogmp::tasks {
 namespace {
@@ -144,22 +145,12 @@ void ReachAvoidEnv::place(int e, const Eigen::Vector2f& start, const Eigen::Vect
 }
 
 void ReachAvoidEnv::reset(uint64_t seed) {
-  for (int e = 0; e < spec_.num_envs; ++e) {
-    rng_[static_cast<size_t>(e)] = Rng::stream(seed, StreamFamily::kEnvReset, static_cast<uint64_t>(e));
-  }
+  seed_reset_streams(seed, rng_);
   begin_episodes(rl::Mask::Ones(spec_.num_envs));
   if (s_.random_initial_episode_length && !evaluation_) {
-    // Spread the first time-outs over the episode so rollouts are not synchronised.
-    for (int e = 0; e < spec_.num_envs; ++e) {
-      episode_step_[e] = static_cast<int>(rng_[static_cast<size_t>(e)].below(static_cast<uint32_t>(s_.max_episode_steps)));
-    }
+    spread_first_timeouts(rng_, episode_step_, s_.max_episode_steps);
   }
-  batch_.reward.setZero();
-  batch_.reward_terms.setZero();
-  batch_.terminated.setZero();
-  batch_.truncated.setZero();
-  batch_.mode_from = oracle_.automaton().mode();
-  batch_.mode_to = oracle_.automaton().mode();
+  clear_step_outcome(batch_, oracle_.automaton().mode());
   write_observations();
 }
 
