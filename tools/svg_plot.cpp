@@ -133,7 +133,7 @@ std::string heatmaps_svg(const std::string& title, const std::vector<HeatmapPane
   }
   const double panel_width = left + n * cell;
   std::ostringstream os;
-  os << header(panels.size() * (panel_width + gap) - gap + 30, top + n * cell + 40, title);
+  os << header(panels.size() * (panel_width + gap) - gap + 80, top + n * cell + 40, title);  // room for long run names
   for (size_t p = 0; p < panels.size(); ++p) {
     const HeatmapPanel& panel = panels[p];
     const double x0 = static_cast<double>(p) * (panel_width + gap) + left;
