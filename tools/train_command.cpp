@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -29,7 +30,7 @@ namespace {
 
 struct TrainFlags {
   std::string task = "reach-avoid";
-  std::string out, config_file, resume;
+  std::string out, config_file, resume, init_from;
   std::vector<std::string> sets;
   std::string envs, threads, iterations, seed, robot;
   bool no_eval = false;
@@ -57,10 +58,41 @@ double metric_or_nan(const rl::EnvSpec& spec, const rl::IterationLog& log, const
   return std::nan("");
 }
 
+// A run that starts from another run's latest checkpoint (fine-tuning with a changed setting):
+// the source run's config, then --config and --set, then --iterations and --threads. Whatever
+// decides the checkpoint's shapes and streams (task, robot, env count, seed) stays the source's.
+Config init_from_config(const TrainFlags& f) {
+  if (!f.envs.empty() || !f.seed.empty() || !f.robot.empty() || f.task != "reach-avoid") {
+    throw Error("--init-from keeps the source run's task, robot, env count and seed; change other keys with --set");
+  }
+  Config config = load_run_config(f.init_from);
+  const Config source = config;
+  if (!f.config_file.empty()) config.overlay_file(f.config_file);
+  for (const std::string& s : f.sets) config.set(s);
+  auto text = [](const Config& c, const char* key) {
+    std::ostringstream out;
+    out << c.table().at_path(key);
+    return out.str();
+  };
+  for (const char* key : {"task", "robot", "env.num_envs", "train.seed"}) {
+    if (source.has(key) && text(config, key) != text(source, key)) {
+      throw Error(std::string("--init-from ") + f.init_from + ": '" + key + "' must stay the source run's (" +
+                  text(source, key) + "); the checkpoint's shapes and random streams depend on it");
+    }
+  }
+  config.set("train.init_from=\"" + f.init_from + "\"", "--init-from " + f.init_from);
+  if (!f.iterations.empty()) config.set("train.iterations=" + f.iterations, "--iterations " + f.iterations);
+  if (!f.threads.empty()) config.set("train.threads=" + f.threads, "--threads " + f.threads);
+  return config;
+}
+
 void train(const TrainFlags& f) {
   Config config;
   fs::path run_dir;
   const bool resuming = !f.resume.empty();
+  if (resuming && !f.init_from.empty()) {
+    throw Error("--init-from starts a new run and --resume continues one; pass only one");
+  }
   if (resuming) {
     if (!f.config_file.empty() || !f.sets.empty() || !f.envs.empty() || !f.seed.empty() || !f.robot.empty()) {
       throw Error("--resume continues a run exactly as configured; only --iterations and --threads may change");
@@ -69,6 +101,8 @@ void train(const TrainFlags& f) {
     config = load_run_config(f.resume);
     if (!f.iterations.empty()) config.set("train.iterations=" + f.iterations, "--iterations " + f.iterations);
     if (!f.threads.empty()) config.set("train.threads=" + f.threads, "--threads " + f.threads);
+  } else if (!f.init_from.empty()) {
+    config = init_from_config(f);
   } else {
     ConfigSources src;
     src.task = f.task;
@@ -85,6 +119,10 @@ void train(const TrainFlags& f) {
     shortcut("train.iterations", "--iterations", f.iterations);
     shortcut("train.seed", "--seed", f.seed);
     config = resolve_config(src);
+    if (!config.string("train.init_from").empty()) {
+      throw Error("train.init_from is recorded by --init-from; pass --init-from " + config.string("train.init_from") +
+                  " to start from that run");
+    }
   }
 
   // Validate everything before anything is written.
@@ -116,6 +154,10 @@ void train(const TrainFlags& f) {
   if (resuming) {
     runner.load(rl::latest_checkpoint(run_dir));
     std::printf("Resuming %s at iteration %d\n", run_dir.string().c_str(), runner.iteration());
+  } else if (!f.init_from.empty()) {
+    runner.load(rl::latest_checkpoint(f.init_from));
+    std::printf("Starting from %s at iteration %d (%lld env steps)\n", f.init_from.c_str(), runner.iteration(),
+                runner.env_steps());
   }
   MetricsLog metrics(run_dir / "metrics.csv", spec, resuming);
   const std::string what = config.has("robot") ? task + " with " + config.string("robot") : task;
@@ -176,6 +218,8 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--config", flags->config_file, "TOML file overriding the task defaults");
   cmd->add_option("--set", flags->sets, "Override one key, e.g. --set ppo.learning_rate=3e-4 (repeatable)");
   cmd->add_option("--resume", flags->resume, "Continue the run in this directory from its latest checkpoint");
+  cmd->add_option("--init-from", flags->init_from,
+                  "Start a new run (--out) from this run's latest checkpoint, with its config and your --set changes");
   cmd->add_flag("--no-eval", flags->no_eval, "Skip the evaluation after training");
   cmd->callback([flags] { train(*flags); });
 }

@@ -143,6 +143,49 @@ TEST_CASE("the same seed gives the same metrics on 1 and 2 threads, and after a 
   fs::remove_all(c);
 }
 
+TEST_CASE("train --init-from starts a new run from another run's checkpoint, with the changes it names", "[cli][integration]") {
+  const fs::path source = scratch("init_source"), same = scratch("init_same"), changed = scratch("init_changed"),
+                 resumed = scratch("init_resumed");
+  const std::string common = " --threads 1 --no-eval";
+  REQUIRE(run_ogmp("train --iterations 2 --envs 100 --seed 11 --out " + source.string() + common).status == 0);
+  fs::copy(source, resumed, fs::copy_options::recursive);
+
+  // Without a change it is the source run resumed: the same rows, numbered on from the source.
+  const Result r = run_ogmp("train --init-from " + source.string() + " --iterations 4 --out " + same.string() + common);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Contains("Starting from " + source.string() + " at iteration 2"));
+  REQUIRE(run_ogmp("train --resume " + resumed.string() + " --iterations 4" + common).status == 0);
+  const std::string resumed_rows = metrics_without_timing(resumed / "metrics.csv");
+  const std::string resumed_tail = resumed_rows.substr(resumed_rows.find("\n3,") + 1);
+  CHECK(metrics_without_timing(same / "metrics.csv") == resumed_tail);
+  const std::string config = ogmp::read_file(same / "config.toml");
+  CHECK_THAT(config, Contains("init_from = '" + source.string() + "'"));
+  CHECK_THAT(config, Contains("num_envs = 100"));
+
+  // With a change the new run trains under it; the source run is left as it was.
+  const std::string source_metrics = ogmp::read_file(source / "metrics.csv");
+  REQUIRE(run_ogmp("train --init-from " + source.string() + " --set reward.preference_weight=0 --iterations 3 --out " +
+                   changed.string() + common)
+              .status == 0);
+  CHECK_THAT(ogmp::read_file(changed / "config.toml"), Contains("preference_weight = 0"));
+  CHECK(metrics_without_timing(changed / "metrics.csv") != resumed_tail.substr(0, resumed_tail.find("\n4,") + 1));
+  CHECK(ogmp::read_file(source / "metrics.csv") == source_metrics);
+  // It resumes as any run does.
+  REQUIRE(run_ogmp("train --resume " + changed.string() + " --iterations 4" + common).status == 0);
+
+  check_fails_with("train --init-from " + source.string() + " --resume " + resumed.string(), {"pass only one"});
+  check_fails_with("train --init-from " + source.string() + " --set env.num_envs=50 --out " + scratch("x").string(),
+                   {"env.num_envs", "must stay", "100"});
+  check_fails_with("train --init-from " + source.string() + " --envs 50 --out " + scratch("x").string(),
+                   {"--init-from keeps"});
+  check_fails_with("train --init-from " + scratch("missing").string() + " --out " + scratch("x").string(),
+                   {"ogmp_cli_test_missing", "not a run directory"});
+  check_fails_with("train --set train.init_from=" + source.string() + " --out " + scratch("x").string(),
+                   {"pass --init-from"});
+  for (const fs::path& p : {source, same, changed, resumed}) fs::remove_all(p);
+}
+
 #ifdef OGMP_HAVE_ENGINE
 // Paper Table I: every task-robot pair trains end to end, and eval prints the table and plots.
 TEST_CASE("every Table I task-robot pair trains and evaluates", "[cli][integration][loco]") {
