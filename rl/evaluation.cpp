@@ -16,6 +16,26 @@ double EvalResult::metric(const std::string& name) const {
   throw Error("evaluation has no metric '" + name + "'");
 }
 
+std::vector<EvalResult::ModeEntry> EvalResult::mode_entries() const {
+  std::vector<ModeEntry> out(modes.size());
+  for (const EpisodeRecord& rec : episodes) {
+    if (rec.final_mode >= 0 && static_cast<size_t>(rec.final_mode) < out.size()) out[static_cast<size_t>(rec.final_mode)].ended_in += 1;
+    for (size_t k = 0; k < out.size() && k < rec.first_step_in_mode.size(); ++k) {
+      const int first = rec.first_step_in_mode[k];
+      if (first < 0) continue;
+      out[k].episodes += 1;
+      out[k].first_step += first;
+      out[k].steps_after += rec.length - first;
+    }
+  }
+  for (ModeEntry& m : out) {
+    if (m.episodes == 0) continue;
+    m.first_step /= m.episodes;
+    m.steps_after /= m.episodes;
+  }
+  return out;
+}
+
 EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserver& observer) {
   const EnvSpec& s = env.spec();
   const int n = s.num_envs;
@@ -45,9 +65,17 @@ EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserv
       if (!counted[e]) continue;
       EpisodeRecord& rec = records[static_cast<size_t>(e)];
       rec.env = e;
+      if (!s.mode_names.empty()) {
+        r.transition_counts(b.mode_from[e], b.mode_to[e]) += 1;
+        rec.first_step_in_mode.resize(s.mode_names.size(), -1);
+        int& from = rec.first_step_in_mode[static_cast<size_t>(b.mode_from[e])];
+        if (from < 0) from = rec.length;
+        int& to = rec.first_step_in_mode[static_cast<size_t>(b.mode_to[e])];
+        if (to < 0) to = rec.length + 1;
+        rec.final_mode = b.mode_to[e];
+      }
       rec.length += 1;
       rec.ret += b.reward[e];
-      if (!s.mode_names.empty()) r.transition_counts(b.mode_from[e], b.mode_to[e]) += 1;
       if (b.terminated[e] || b.truncated[e]) {
         rec.metrics.resize(s.episode_metrics.size());
         for (size_t k = 0; k < rec.metrics.size(); ++k) rec.metrics[k] = b.episode_metrics(static_cast<Eigen::Index>(k), e);

@@ -16,6 +16,10 @@ struct EpisodeRecord {
   int length = 0;
   double ret = 0;
   std::vector<double> metrics;  // spec().episode_metrics order
+  // Per oracle mode, the step (0-based) at which the episode first was in it; -1 if never.
+  // A jump during step t counts as entering at t + 1, so a mode reached on the last step shows.
+  std::vector<int> first_step_in_mode;
+  int final_mode = -1;  // the mode the episode ended in (-1 without modes)
 };
 
 struct EvalResult {
@@ -27,6 +31,15 @@ struct EvalResult {
   Eigen::MatrixXd transition_counts;  // M x M, row = from, col = to
   Eigen::MatrixXd transition_probabilities() const;
   double metric(const std::string& name) const;  // mean of a named metric; throws if unknown
+
+  // Per mode, over the episodes that entered it: how many did, the mean first step in it and the
+  // mean number of steps from then to the episode's end (e.g. how long a robot stood after a kick).
+  struct ModeEntry {
+    int episodes = 0;
+    double first_step = 0, steps_after = 0;
+    int ended_in = 0;  // episodes that ended in this mode
+  };
+  std::vector<ModeEntry> mode_entries() const;
 };
 
 // Called after every step with the batch and which envs are still in their first episode.

@@ -51,6 +51,33 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
   }
   j["transition_matrix"] = probs;
   j["transition_counts"] = counts;
+  if (!r.modes.empty()) {
+    nlohmann::json entries = nlohmann::json::object();
+    const auto me = r.mode_entries();
+    for (size_t k = 0; k < r.modes.size(); ++k) {
+      entries[r.modes[k]] = {{"episodes", me[k].episodes},
+                             {"mean_first_step", me[k].first_step},
+                             {"mean_steps_after", me[k].steps_after},
+                             {"ended_in", me[k].ended_in}};
+    }
+    j["mode_entries"] = entries;
+  }
+  nlohmann::json per_episode = nlohmann::json::array();
+  for (const rl::EpisodeRecord& rec : r.episodes) {
+    nlohmann::json e = {{"env", rec.env}, {"length", rec.length}, {"return", rec.ret}};
+    for (size_t k = 0; k < r.metric_names.size() && k < rec.metrics.size(); ++k) e[r.metric_names[k]] = rec.metrics[k];
+    if (!r.modes.empty()) {
+      nlohmann::json first = nlohmann::json::object();
+      for (size_t k = 0; k < r.modes.size() && k < rec.first_step_in_mode.size(); ++k) {
+        const int step = rec.first_step_in_mode[k];
+        first[r.modes[k]] = step < 0 ? nlohmann::json(nullptr) : nlohmann::json(step);
+      }
+      e["first_step_in_mode"] = first;
+      e["final_mode"] = r.modes[static_cast<size_t>(rec.final_mode)];
+    }
+    per_episode.push_back(e);
+  }
+  j["per_episode"] = per_episode;
   return j;
 }
 
@@ -76,6 +103,14 @@ void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t
     std::printf("  %-12s", r.modes[static_cast<size_t>(i)].c_str());
     for (Eigen::Index k = 0; k < p.cols(); ++k) std::printf(" %12.4f", p(i, k));
     std::printf("\n");
+  }
+  std::printf("\n  %-12s %12s %12s %12s %12s\n", "mode", "entered", "first step", "steps after", "ended in");
+  const auto me = r.mode_entries();
+  for (size_t k = 0; k < r.modes.size(); ++k) {
+    const double share = r.episodes.empty() ? 0.0 : 100.0 * me[k].episodes / static_cast<double>(r.episodes.size());
+    const double ended = r.episodes.empty() ? 0.0 : 100.0 * me[k].ended_in / static_cast<double>(r.episodes.size());
+    std::printf("  %-12s %11.1f%% %12.1f %12.1f %11.1f%%\n", r.modes[k].c_str(), share, me[k].first_step,
+                me[k].steps_after, ended);
   }
 }
 

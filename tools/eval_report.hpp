@@ -20,7 +20,10 @@ struct EvalRequest {
 rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request,
                               const std::filesystem::path& plots_dir = {});
 // JSON keys: episodes, success_rate (and <metric>_rate for every 0/1 metric), mean_return,
-// mean_length, metrics, modes, transition_matrix (probabilities), transition_counts.
+// mean_length, metrics, modes, transition_matrix (probabilities), transition_counts,
+// mode_entries (per mode: episodes that entered it, mean first step, mean steps after, episodes
+// that ended in it) and per_episode (env, length, return, every metric, first_step_in_mode,
+// final_mode).
 nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint64_t seed);
 // The human-readable table and transition matrix.
 void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t seed);

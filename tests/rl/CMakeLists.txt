@@ -9,6 +9,7 @@ ogmp_test(rl_tests SOURCES
   gaussian_test.cpp
   ppo_test.cpp
   gae_test.cpp
+  evaluation_test.cpp
   normalizer_test.cpp
   checkpoint_test.cpp
   LIBS ogmp::rl)

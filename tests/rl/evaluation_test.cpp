@@ -1,0 +1,101 @@
+// Evaluation bookkeeping on a scripted env: episode lengths, metrics, the transition counts and
+// when each episode first entered each mode, all known by hand.
+#include "rl/evaluation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "rl/actor_critic.hpp"
+#include "rl/normalizer.hpp"
+
+using namespace ogmp::rl;
+
+namespace {
+
+// Two envs with three modes. Env 0: reach for steps 0-1, jumps to manipulate during step 1,
+// to detach during step 3, and ends (terminated) after step 5. Env 1: reach throughout,
+// truncated after step 3; its second episode is not counted.
+class ScriptedModesEnv final : public VecEnv {
+ public:
+  ScriptedModesEnv() {
+    spec_.num_envs = 2;
+    spec_.obs_dim = 1;
+    spec_.action_dim = 1;
+    spec_.max_episode_steps = 6;
+    spec_.reward_terms = {"one"};
+    spec_.episode_metrics = {"success"};
+    spec_.mode_names = {"reach", "manipulate", "detach"};
+    batch_.obs = Eigen::MatrixXf::Zero(1, 2);
+    batch_.reward = Eigen::VectorXf::Ones(2);
+    batch_.reward_terms = Eigen::MatrixXf::Ones(1, 2);
+    batch_.terminated = batch_.truncated = Mask::Zero(2);
+    batch_.mode_from = batch_.mode_to = Eigen::ArrayXi::Zero(2);
+    batch_.episode_metrics = Eigen::MatrixXf::Zero(1, 2);
+  }
+  const EnvSpec& spec() const override { return spec_; }
+  void reset(uint64_t) override { t_ = 0; }
+  void step(const Eigen::MatrixXf&) override {
+    static const int from0[] = {0, 0, 1, 1, 2, 2}, to0[] = {0, 1, 1, 2, 2, 2};
+    const int t = t_ % 6;
+    batch_.mode_from[0] = from0[t];
+    batch_.mode_to[0] = to0[t];
+    batch_.terminated[0] = t == 5;
+    batch_.episode_metrics(0, 0) = t == 5 ? 1.0f : 0.0f;
+    batch_.truncated[1] = t_ % 4 == 3;
+    batch_.episode_metrics(0, 1) = 0.0f;
+    ++t_;
+  }
+  const StepBatch& batch() const override { return batch_; }
+  void set_evaluation(bool) override {}
+  std::string save_state() const override { return {}; }
+  void load_state(std::string_view) override {}
+
+ private:
+  EnvSpec spec_;
+  StepBatch batch_;
+  int t_ = 0;
+};
+
+}  // namespace
+
+TEST_CASE("evaluation records when each episode first entered each mode", "[rl][metrics]") {
+  ScriptedModesEnv env;
+  ActorCriticSpec spec;
+  spec.obs_dim = 1;
+  spec.action_dim = 1;
+  spec.actor_hidden = {2};
+  spec.critic_hidden = {2};
+  ActorCritic model(spec, 1);
+  Policy policy(spec, model.params().values(), Normalizer(1));
+  const EvalResult r = evaluate(env, policy, 7);
+
+  REQUIRE(r.episodes.size() == 2);
+  CHECK(r.episodes[0].length == 6);
+  CHECK(r.episodes[1].length == 4);
+  CHECK(r.episodes[0].ret == Approx(6.0));
+  CHECK(r.metric("success") == Approx(0.5));
+  CHECK(r.episodes[0].first_step_in_mode == std::vector<int>{0, 2, 4});
+  CHECK(r.episodes[1].first_step_in_mode == std::vector<int>{0, -1, -1});
+  CHECK(r.episodes[0].final_mode == 2);
+  CHECK(r.episodes[1].final_mode == 0);
+  // 2 + 4 reach->reach steps, one jump each, 1 manipulate step, 2 detach steps.
+  CHECK(r.transition_counts(0, 0) == 5);
+  CHECK(r.transition_counts(0, 1) == 1);
+  CHECK(r.transition_counts(1, 1) == 1);
+  CHECK(r.transition_counts(1, 2) == 1);
+  CHECK(r.transition_counts(2, 2) == 2);
+  CHECK(r.transition_counts.sum() == 10);
+
+  const auto entries = r.mode_entries();
+  REQUIRE(entries.size() == 3);
+  CHECK(entries[0].episodes == 2);
+  CHECK(entries[0].first_step == 0.0);
+  CHECK(entries[0].steps_after == Approx(5.0));  // (6 + 4) / 2
+  CHECK(entries[1].episodes == 1);
+  CHECK(entries[1].first_step == 2.0);
+  CHECK(entries[1].steps_after == 4.0);
+  CHECK(entries[2].episodes == 1);
+  CHECK(entries[2].steps_after == 2.0);
+  CHECK(entries[0].ended_in == 1);
+  CHECK(entries[1].ended_in == 0);
+  CHECK(entries[2].ended_in == 1);
+}
