@@ -138,6 +138,19 @@ void train(const TrainFlags& f) {
   const rl::ActorCriticSpec model = policy_spec_from(config, spec.obs_dim, spec.action_dim);
   const std::string task = config.string("task");
 
+  rl::Runner runner(*env, model, ppo, rc);
+  if (resuming) {
+    runner.load(rl::latest_checkpoint(run_dir));
+    std::printf("Resuming %s at iteration %d\n", run_dir.string().c_str(), runner.iteration());
+  } else if (!f.init_from.empty()) {
+    runner.load(rl::latest_checkpoint(f.init_from));
+    if (runner.iteration() >= ts.iterations) {
+      throw Error("--init-from " + f.init_from + ": that run is at iteration " + std::to_string(runner.iteration()) +
+                  " already; pass --iterations above it");
+    }
+    std::printf("Starting from %s at iteration %d (%lld env steps)\n", f.init_from.c_str(), runner.iteration(),
+                runner.env_steps());
+  }
   if (!resuming) {
     const std::string name = config.has("robot") ? task + "-" + config.string("robot") : task;
     run_dir = f.out.empty() ? fs::path("runs") / name / timestamp() : fs::path(f.out);
@@ -150,15 +163,6 @@ void train(const TrainFlags& f) {
   }
   const std::string config_toml = config.to_toml();
 
-  rl::Runner runner(*env, model, ppo, rc);
-  if (resuming) {
-    runner.load(rl::latest_checkpoint(run_dir));
-    std::printf("Resuming %s at iteration %d\n", run_dir.string().c_str(), runner.iteration());
-  } else if (!f.init_from.empty()) {
-    runner.load(rl::latest_checkpoint(f.init_from));
-    std::printf("Starting from %s at iteration %d (%lld env steps)\n", f.init_from.c_str(), runner.iteration(),
-                runner.env_steps());
-  }
   MetricsLog metrics(run_dir / "metrics.csv", spec, resuming);
   const std::string what = config.has("robot") ? task + " with " + config.string("robot") : task;
   std::printf("Training %s: %d envs x %d steps per iteration, %d iterations, %d threads, seed %llu -> %s\n",

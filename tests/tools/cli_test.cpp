@@ -179,6 +179,10 @@ TEST_CASE("train --init-from starts a new run from another run's checkpoint, wit
                    {"env.num_envs", "must stay", "100"});
   check_fails_with("train --init-from " + source.string() + " --envs 50 --out " + scratch("x").string(),
                    {"--init-from keeps"});
+  const fs::path not_made = scratch("init_not_made");
+  check_fails_with("train --init-from " + source.string() + " --iterations 2 --out " + not_made.string(),
+                   {"at iteration 2 already", "pass --iterations above it"});
+  CHECK_FALSE(fs::exists(not_made));
   check_fails_with("train --init-from " + scratch("missing").string() + " --out " + scratch("x").string(),
                    {"ogmp_cli_test_missing", "not a run directory"});
   check_fails_with("train --set train.init_from=" + source.string() + " --out " + scratch("x").string(),
