@@ -8,17 +8,50 @@
 
 namespace ogmp::tools {
 
-MetricsLog::MetricsLog(const std::filesystem::path& file, const rl::EnvSpec& spec, bool append) {
-  const bool header = !append || !std::filesystem::exists(file);
-  out_.open(file, append ? std::ios::app : std::ios::trunc);
+namespace {
+
+std::string header_line(const rl::EnvSpec& spec) {
+  std::string h = "iteration,env_steps,steps_per_s,mean_return,mean_length,episodes";
+  for (const auto& m : spec.episode_metrics) h += ",episode/" + m;
+  for (const auto& t : spec.reward_terms) h += ",reward/" + t;
+  h += ",learning_rate,kl,surrogate_loss,value_loss,entropy,clip_fraction,grad_norm";
+  h += ",seconds_env,seconds_physics,seconds_task,seconds_inference,seconds_learner,seconds_total";
+  return h;
+}
+
+}  // namespace
+
+MetricsLog::MetricsLog(const std::filesystem::path& file, const rl::EnvSpec& spec, int resumed_at) {
+  const std::string header = header_line(spec);
+  if (resumed_at >= 0 && std::filesystem::exists(file)) {
+    std::istringstream in(read_file(file));
+    std::string line, kept;
+    std::getline(in, line);
+    if (line != header) {
+      throw Error("'" + file.string() + "': its header is not the one this run writes (another task or an older " +
+                  "build?); move the file aside to resume");
+    }
+    kept = header + "\n";
+    for (int line_no = 2; std::getline(in, line); ++line_no) {
+      if (line.empty()) continue;
+      char* end = nullptr;
+      const long iteration = std::strtol(line.c_str(), &end, 10);
+      if (end == line.c_str() || *end != ',') {
+        throw Error("'" + file.string() + "':" + std::to_string(line_no) + ": no iteration number at the start");
+      }
+      if (iteration <= resumed_at) kept += line + "\n";
+      else ++dropped_;
+    }
+    if (dropped_ > 0) write_file_atomic(file, kept);
+    out_.open(file, std::ios::app);
+    if (!out_) throw Error("cannot write '" + file.string() + "'");
+    out_.precision(9);
+    return;
+  }
+  out_.open(file, std::ios::trunc);
   if (!out_) throw Error("cannot write '" + file.string() + "'");
   out_.precision(9);
-  if (!header) return;
-  out_ << "iteration,env_steps,steps_per_s,mean_return,mean_length,episodes";
-  for (const auto& m : spec.episode_metrics) out_ << ",episode/" << m;
-  for (const auto& t : spec.reward_terms) out_ << ",reward/" << t;
-  out_ << ",learning_rate,kl,surrogate_loss,value_loss,entropy,clip_fraction,grad_norm"
-       << ",seconds_env,seconds_physics,seconds_task,seconds_inference,seconds_learner,seconds_total\n";
+  out_ << header << '\n';
   out_.flush();
 }
 

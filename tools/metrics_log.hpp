@@ -14,12 +14,17 @@ namespace ogmp::tools {
 
 class MetricsLog {
  public:
-  // append = true keeps existing rows (resume) and writes no header.
-  MetricsLog(const std::filesystem::path& file, const rl::EnvSpec& spec, bool append);
+  // A new file (resumed_at < 0), or a resumed run's file: its rows up to the checkpoint's
+  // iteration `resumed_at` are kept and later ones dropped (a run stopped between checkpoints
+  // trains those iterations again), after checking that the header is the one this run writes.
+  MetricsLog(const std::filesystem::path& file, const rl::EnvSpec& spec, int resumed_at);
+  // Rows dropped when resuming.
+  int dropped_rows() const { return dropped_; }
   void append(const rl::IterationLog& log);
 
  private:
   std::ofstream out_;
+  int dropped_ = 0;
 };
 
 // metrics.csv as columns, one value per iteration each, names in the header's order.

@@ -163,7 +163,11 @@ void train(const TrainFlags& f) {
   }
   const std::string config_toml = config.to_toml();
 
-  MetricsLog metrics(run_dir / "metrics.csv", spec, resuming);
+  MetricsLog metrics(run_dir / "metrics.csv", spec, resuming ? runner.iteration() : -1);
+  if (metrics.dropped_rows() > 0) {
+    std::printf("metrics.csv: dropped %d rows past the checkpoint's iteration %d (they are trained again)\n",
+                metrics.dropped_rows(), runner.iteration());
+  }
   const std::string what = config.has("robot") ? task + " with " + config.string("robot") : task;
   std::printf("Training %s: %d envs x %d steps per iteration, %d iterations, %d threads, seed %llu -> %s\n",
               what.c_str(), spec.num_envs, rc.steps_per_env, ts.iterations, threads,

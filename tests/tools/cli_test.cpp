@@ -143,6 +143,28 @@ TEST_CASE("the same seed gives the same metrics on 1 and 2 threads, and after a 
   fs::remove_all(c);
 }
 
+TEST_CASE("a resume after a stop between checkpoints drops the rows it trains again", "[cli][integration][determinism]") {
+  const fs::path straight = scratch("stop_straight"), stopped = scratch("stop_stopped");
+  const std::string common = " --envs 100 --seed 11 --threads 1 --no-eval --set train.checkpoint_every=2";
+  REQUIRE(run_ogmp("train --iterations 4 --out " + straight.string() + common).status == 0);
+  // Stopped after iteration 3: its metrics have three rows, its newest checkpoint is iteration 2's.
+  REQUIRE(run_ogmp("train --iterations 3 --out " + stopped.string() + common).status == 0);
+  fs::copy_file(stopped / "checkpoints" / "iter_000002.ckpt", stopped / "checkpoints" / "latest.ckpt",
+                fs::copy_options::overwrite_existing);
+  const Result r = run_ogmp("train --resume " + stopped.string() + " --iterations 4 --no-eval");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Contains("dropped 1 rows past the checkpoint's iteration 2"));
+  CHECK(metrics_without_timing(stopped / "metrics.csv") == metrics_without_timing(straight / "metrics.csv"));
+
+  // A metrics file this run did not write is refused, not appended to.
+  std::ofstream(stopped / "metrics.csv") << "iteration,something_else\n1,2\n";
+  check_fails_with("train --resume " + stopped.string() + " --iterations 5 --no-eval",
+                   {"stop_stopped/metrics.csv", "header is not the one this run writes"});
+  fs::remove_all(straight);
+  fs::remove_all(stopped);
+}
+
 TEST_CASE("train --init-from starts a new run from another run's checkpoint, with the changes it names", "[cli][integration]") {
   const fs::path source = scratch("init_source"), same = scratch("init_same"), changed = scratch("init_changed"),
                  resumed = scratch("init_resumed");
