@@ -37,6 +37,7 @@ const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int b
   ws.gates.colwise() = (b_ih + b_hh);  // the GEMM accumulates onto the bias: no zero-fill pass
   ws.gates.noalias() += w_ih * ws.x;
 
+  ws.w_hh.pack(w_hh, false, batch);
   const bool given = state.cols() != 0;
   const MatRef h0 = state.topRows(given ? h : 0);
   const MatRef c0 = state.bottomRows(given ? h : 0);
@@ -48,7 +49,7 @@ const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int b
     detail::enter_step(hp, t, h0, ws.out.middleCols(last, batch), r);
     detail::enter_step(cp, t, c0, ws.cell.middleCols(last, batch), r);
     auto g = ws.gates.middleCols(col, batch);
-    g.noalias() += w_hh * hp;
+    ws.w_hh.add_product(hp, g);
     g.topRows(2 * h) = g.topRows(2 * h).array().logistic();  // i, f
     g.middleRows(2 * h, h) = g.middleRows(2 * h, h).array().tanh();
     g.bottomRows(h) = g.bottomRows(h).array().logistic();  // o
@@ -78,6 +79,7 @@ void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, floa
   ws.dgates.resize(4 * h, tb);
   ws.dh.setZero(h, batch);  // gradient arriving at h_t from step t + 1
   ws.dc.setZero(h, batch);  // ... and at c_t
+  ws.w_hh_t.pack(w_hh, true, batch);
   for (int t = ws.steps - 1; t >= 0; --t) {
     const Eigen::Index col = static_cast<Eigen::Index>(t) * batch;
     const auto g = ws.gates.middleCols(col, batch).array();
@@ -94,7 +96,7 @@ void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, floa
     dg.bottomRows(h) = ws.dh.array() * tc * o * (1.0f - o);         // through sigmoid(o)
     // To the state entering step t; a reset there cut it off.
     ws.dc.array() *= f;
-    ws.dh.noalias() = w_hh.transpose() * ws.dgates.middleCols(col, batch);
+    ws.w_hh_t.set_product(ws.dgates.middleCols(col, batch), ws.dh);
     detail::cut_at_resets(ws.dh, t, r);
     detail::cut_at_resets(ws.dc, t, r);
   }
