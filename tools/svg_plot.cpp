@@ -71,21 +71,44 @@ void axes(std::ostringstream& os, const Box& b, const std::string& xlabel, const
      << b.x0 - 42 << " " << b.y0 + b.h / 2 << ")'>" << escape(ylabel) << "</text>\n";
 }
 
+// 14 px, or smaller so that a long title fits the figure's width (~0.56 em per character).
+double title_font_size(double w, const std::string& title) {
+  const double fit = (w - 20) / (0.56 * std::max<size_t>(1, title.size()));
+  return std::max(8.0, std::min(14.0, std::floor(fit)));
+}
+
 std::string header(double w, double h, const std::string& title) {
   std::ostringstream os;
   os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h << "' viewBox='0 0 " << w << " " << h
      << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n"
-     << "<text x='" << w / 2 << "' y='20' font-size='14' text-anchor='middle'>" << escape(title) << "</text>\n";
+     << "<text x='" << w / 2 << "' y='20' font-size='" << title_font_size(w, title) << "' text-anchor='middle'>"
+     << escape(title) << "</text>\n";
   return os.str();
 }
 
 }  // namespace
 
 std::string line_plot_svg(const std::string& title, const std::string& xlabel, const std::vector<LinePanel>& panels) {
-  const double width = 640, panel_h = 180, top = 34, gap = 46;
+  // When every panel shows the same series (runs), their names go once under the title, outside
+  // the plots, so that no name covers a line; otherwise each panel carries its own legend.
+  std::vector<std::string> names;
+  bool shared = !panels.empty();
+  for (const auto& s : panels.empty() ? std::vector<Series>{} : panels.front().series) names.push_back(s.name);
+  for (const auto& panel : panels) {
+    if (panel.series.size() != names.size()) shared = false;
+    for (size_t k = 0; shared && k < names.size(); ++k) shared = panel.series[k].name == names[k];
+  }
+  const bool named = names.size() > 1 || (names.size() == 1 && !names.front().empty());
+  const bool legend_on_top = shared && named;
+  const double width = 640, panel_h = 180, gap = 46;
+  const double top = 34 + (legend_on_top ? 13.0 * names.size() + 6 : 0.0);
   const double height = top + panels.size() * (panel_h + gap) + 10;
   std::ostringstream os;
   os << header(width, height, title);
+  for (size_t k = 0; legend_on_top && k < names.size(); ++k) {
+    os << "<text x='70' y='" << 40 + 13 * k << "' font-size='11' fill='" << kPalette[k % 6] << "'>&#9644; "
+       << escape(names[k]) << "</text>\n";
+  }
   for (size_t p = 0; p < panels.size(); ++p) {
     const LinePanel& panel = panels[p];
     double lx = std::numeric_limits<double>::infinity(), hx = -lx, ly = lx, hy = -lx;
@@ -107,7 +130,7 @@ std::string line_plot_svg(const std::string& title, const std::string& xlabel, c
       os << "'/>\n";
     }
     // Legend after every line, each name on a white halo, so that no line crosses out a name.
-    for (size_t k = 0; k < panel.series.size(); ++k) {
+    for (size_t k = 0; !legend_on_top && k < panel.series.size(); ++k) {
       const Series& s = panel.series[k];
       if (panel.series.size() > 1 || !s.name.empty()) {
         os << "<text x='" << b.x0 + b.w - 4 << "' y='" << b.y0 + 14 + 13 * k

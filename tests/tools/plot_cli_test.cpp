@@ -47,7 +47,9 @@ TEST_CASE("ogmp plot draws one line per run in each metric's panel", "[cli][plot
   CHECK_THAT(r.output, Contains("2 runs, 3 panels against env_steps"));
   const std::string svg = ogmp::read_file(out);
   CHECK(count(svg, "<polyline") == 6);  // 3 panels (return, length, episode/success) x 2 runs
-  CHECK_THAT(svg, Contains("ogmp_cli_test_plot_run_a") && Contains("ogmp_cli_test_plot_run_b"));
+  // The runs are named once, above the panels, where no name covers a line.
+  CHECK(count(svg, "ogmp_cli_test_plot_run_a") == 1);
+  CHECK(count(svg, "ogmp_cli_test_plot_run_b") == 1);
   CHECK_THAT(svg, Contains("episode/success") && Contains("env_steps"));
 
   r = run_ogmp("plot " + a.string() + " " + b.string() + " --out " + out.string() +
