@@ -33,6 +33,7 @@ struct TrainFlags {
   std::string out, config_file, resume, init_from;
   std::vector<std::string> sets;
   std::string envs, threads, iterations, seed, robot;
+  bool task_given = false;  // --task was on the command line (its default cannot tell)
   bool no_eval = false;
 };
 
@@ -62,7 +63,7 @@ double metric_or_nan(const rl::EnvSpec& spec, const rl::IterationLog& log, const
 // the source run's config, then --config and --set, then --iterations and --threads. Whatever
 // decides the checkpoint's shapes and streams (task, robot, env count, seed) stays the source's.
 Config init_from_config(const TrainFlags& f) {
-  if (!f.envs.empty() || !f.seed.empty() || !f.robot.empty() || f.task != "reach-avoid") {
+  if (!f.envs.empty() || !f.seed.empty() || !f.robot.empty() || f.task_given) {
     throw Error("--init-from keeps the source run's task, robot, env count and seed; change other keys with --set");
   }
   Config config = load_run_config(f.init_from);
@@ -94,7 +95,8 @@ void train(const TrainFlags& f) {
     throw Error("--init-from starts a new run and --resume continues one; pass only one");
   }
   if (resuming) {
-    if (!f.config_file.empty() || !f.sets.empty() || !f.envs.empty() || !f.seed.empty() || !f.robot.empty()) {
+    if (f.task_given || !f.config_file.empty() || !f.sets.empty() || !f.envs.empty() || !f.seed.empty() ||
+        !f.robot.empty()) {
       throw Error("--resume continues a run exactly as configured; only --iterations and --threads may change");
     }
     run_dir = f.resume;
@@ -216,7 +218,8 @@ void train(const TrainFlags& f) {
 void add_train_command(CLI::App& app) {
   auto flags = std::make_shared<TrainFlags>();
   CLI::App* cmd = app.add_subcommand("train", "Train a policy on a task, then evaluate it");
-  cmd->add_option("--task", flags->task, "Task to train (its defaults: assets/tasks/<task>.toml)")->capture_default_str();
+  CLI::Option* task = cmd->add_option("--task", flags->task, "Task to train (its defaults: assets/tasks/<task>.toml)")
+                          ->capture_default_str();
   cmd->add_option("--robot", flags->robot, "Robot for a loco-manipulation task (robot): hector_v1, berkeley_humanoid, unitree_g1, unitree_h1");
   cmd->add_option("--envs", flags->envs, "Parallel environments (env.num_envs)");
   cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores (train.threads)");
@@ -229,7 +232,10 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--init-from", flags->init_from,
                   "Start a new run (--out) from this run's latest checkpoint, with its config and your --set changes");
   cmd->add_flag("--no-eval", flags->no_eval, "Skip the evaluation after training");
-  cmd->callback([flags] { train(*flags); });
+  cmd->callback([flags, task] {
+    flags->task_given = task->count() > 0;
+    train(*flags);
+  });
 }
 
 }  // namespace ogmp::tools

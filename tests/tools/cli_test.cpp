@@ -201,6 +201,10 @@ TEST_CASE("train --init-from starts a new run from another run's checkpoint, wit
                    {"env.num_envs", "must stay", "100"});
   check_fails_with("train --init-from " + source.string() + " --envs 50 --out " + scratch("x").string(),
                    {"--init-from keeps"});
+  // Even the default task named outright: the source decides the task.
+  check_fails_with("train --init-from " + source.string() + " --task reach-avoid --out " + scratch("x").string(),
+                   {"--init-from keeps"});
+  check_fails_with("train --resume " + resumed.string() + " --task reach-avoid --iterations 5", {"only --iterations"});
   const fs::path not_made = scratch("init_not_made");
   check_fails_with("train --init-from " + source.string() + " --iterations 2 --out " + not_made.string(),
                    {"at iteration 2 already", "pass --iterations above it"});
