@@ -6,6 +6,7 @@
 
 #include "rl/actor_critic.hpp"
 #include "rl/normalizer.hpp"
+#include "tests/support/scripted_env.hpp"
 
 using namespace ogmp::rl;
 
@@ -14,25 +15,9 @@ namespace {
 // Two envs with three modes. Env 0: reach for steps 0-1, jumps to manipulate during step 1,
 // to detach during step 3, and ends (terminated) after step 5. Env 1: reach throughout,
 // truncated after step 3; its second episode is not counted.
-class ScriptedModesEnv final : public VecEnv {
+class ScriptedModesEnv final : public ogmp::test::ScriptedEnv {
  public:
-  ScriptedModesEnv() {
-    spec_.num_envs = 2;
-    spec_.obs_dim = 1;
-    spec_.action_dim = 1;
-    spec_.max_episode_steps = 6;
-    spec_.reward_terms = {"one"};
-    spec_.episode_metrics = {"success"};
-    spec_.mode_names = {"reach", "manipulate", "detach"};
-    batch_.obs = Eigen::MatrixXf::Zero(1, 2);
-    batch_.reward = Eigen::VectorXf::Ones(2);
-    batch_.reward_terms = Eigen::MatrixXf::Ones(1, 2);
-    batch_.terminated = batch_.truncated = Mask::Zero(2);
-    batch_.mode_from = batch_.mode_to = Eigen::ArrayXi::Zero(2);
-    batch_.episode_metrics = Eigen::MatrixXf::Zero(1, 2);
-  }
-  const EnvSpec& spec() const override { return spec_; }
-  void reset(uint64_t) override { t_ = 0; }
+  ScriptedModesEnv() : ScriptedEnv(2, 6, {"success"}, {"reach", "manipulate", "detach"}) {}
   void step(const Eigen::MatrixXf&) override {
     static const int from0[] = {0, 0, 1, 1, 2, 2}, to0[] = {0, 1, 1, 2, 2, 2};
     const int t = t_ % 6;
@@ -44,15 +29,6 @@ class ScriptedModesEnv final : public VecEnv {
     batch_.episode_metrics(0, 1) = 0.0f;
     ++t_;
   }
-  const StepBatch& batch() const override { return batch_; }
-  void set_evaluation(bool) override {}
-  std::string save_state() const override { return {}; }
-  void load_state(std::string_view) override {}
-
- private:
-  EnvSpec spec_;
-  StepBatch batch_;
-  int t_ = 0;
 };
 
 }  // namespace

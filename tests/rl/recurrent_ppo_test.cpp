@@ -11,6 +11,7 @@
 #include "rl/runner.hpp"
 #include "tests/rl/gradient_check.hpp"
 #include "tests/rl/recurrent_check.hpp"
+#include "tests/support/scripted_env.hpp"
 
 using namespace ogmp;
 using namespace ogmp::rl;
@@ -121,25 +122,11 @@ TEST_CASE("a recurrent update needs at least one env per minibatch", "[rl][ppo][
 namespace {
 
 // Two envs whose observation is the step count; env 0 ends its episode every 3 steps, env 1 never.
-class CountingEnv final : public VecEnv {
+class CountingEnv final : public ogmp::test::ScriptedEnv {
  public:
-  CountingEnv() {
-    spec_.num_envs = 2;
-    spec_.obs_dim = 1;
-    spec_.action_dim = 1;
-    spec_.max_episode_steps = 100;
-    spec_.reward_terms = {"constant"};
-    batch_.obs = Eigen::MatrixXf::Zero(1, 2);
-    batch_.reward = Eigen::VectorXf::Ones(2);
-    batch_.reward_terms = Eigen::MatrixXf::Ones(1, 2);
-    batch_.terminated = Mask::Zero(2);
-    batch_.truncated = Mask::Zero(2);
-    batch_.mode_from = batch_.mode_to = Eigen::ArrayXi::Zero(2);
-    batch_.episode_metrics = Eigen::MatrixXf::Zero(0, 2);
-  }
-  const EnvSpec& spec() const override { return spec_; }
-  void reset(uint64_t) override {
-    t_ = 0;
+  CountingEnv() : ScriptedEnv(2, 100) {}
+  void reset(uint64_t seed) override {
+    ScriptedEnv::reset(seed);
     batch_.obs.setConstant(0.1f);
   }
   void step(const Eigen::MatrixXf&) override {
@@ -147,15 +134,6 @@ class CountingEnv final : public VecEnv {
     batch_.terminated[0] = t_ % 3 == 0;
     batch_.obs.setConstant(0.1f * static_cast<float>(t_ % 5 + 1));
   }
-  const StepBatch& batch() const override { return batch_; }
-  void set_evaluation(bool) override {}
-  std::string save_state() const override { return std::to_string(t_); }
-  void load_state(std::string_view s) override { t_ = std::stoi(std::string(s)); }
-
- private:
-  EnvSpec spec_;
-  StepBatch batch_;
-  int t_ = 0;
 };
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "common/config.hpp"
 #include "rl/runner.hpp"
 #include "tasks/reach_avoid/reach_avoid_env.hpp"
+#include "tests/support/scripted_env.hpp"
 
 using namespace ogmp;
 
@@ -121,36 +122,13 @@ TEST_CASE("a recurrent run stopped and resumed continues bit-exactly", "[integra
 namespace {
 
 // One env, constant reward 1, truncated every second step: checks the time-out bootstrap.
-class TwoStepEnv final : public rl::VecEnv {
+class TwoStepEnv final : public ogmp::test::ScriptedEnv {
  public:
-  TwoStepEnv() {
-    spec_.num_envs = 1;
-    spec_.obs_dim = 1;
-    spec_.action_dim = 1;
-    spec_.max_episode_steps = 2;
-    spec_.reward_terms = {"constant"};
-    batch_.obs = Eigen::MatrixXf::Zero(1, 1);
-    batch_.reward = Eigen::VectorXf::Ones(1);
-    batch_.reward_terms = Eigen::MatrixXf::Ones(1, 1);
-    batch_.terminated = rl::Mask::Zero(1);
-    batch_.truncated = rl::Mask::Zero(1);
-    batch_.mode_from = batch_.mode_to = Eigen::ArrayXi::Zero(1);
-  }
-  const rl::EnvSpec& spec() const override { return spec_; }
-  void reset(uint64_t) override { t_ = 0; }
+  TwoStepEnv() : ScriptedEnv(1, 2) {}
   void step(const Eigen::MatrixXf&) override {
     ++t_;
     batch_.truncated[0] = t_ % 2 == 0;
   }
-  const rl::StepBatch& batch() const override { return batch_; }
-  void set_evaluation(bool) override {}
-  std::string save_state() const override { return {}; }
-  void load_state(std::string_view) override {}
-
- private:
-  rl::EnvSpec spec_;
-  rl::StepBatch batch_;
-  int t_ = 0;
 };
 
 }  // namespace
