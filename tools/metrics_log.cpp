@@ -23,36 +23,39 @@ std::string header_line(const rl::EnvSpec& spec) {
 
 MetricsLog::MetricsLog(const std::filesystem::path& file, const rl::EnvSpec& spec, int resumed_at) {
   const std::string header = header_line(spec);
-  if (resumed_at >= 0 && std::filesystem::exists(file)) {
-    std::istringstream in(read_file(file));
-    std::string line, kept;
-    std::getline(in, line);
-    if (line != header) {
-      throw Error("'" + file.string() + "': its header is not the one this run writes (another task or an older " +
-                  "build?); move the file aside to resume");
-    }
-    kept = header + "\n";
-    for (int line_no = 2; std::getline(in, line); ++line_no) {
-      if (line.empty()) continue;
-      char* end = nullptr;
-      const long iteration = std::strtol(line.c_str(), &end, 10);
-      if (end == line.c_str() || *end != ',') {
-        throw Error("'" + file.string() + "':" + std::to_string(line_no) + ": no iteration number at the start");
-      }
-      if (iteration <= resumed_at) kept += line + "\n";
-      else ++dropped_;
-    }
-    if (dropped_ > 0) write_file_atomic(file, kept);
-    out_.open(file, std::ios::app);
-    if (!out_) throw Error("cannot write '" + file.string() + "'");
-    out_.precision(9);
-    return;
-  }
-  out_.open(file, std::ios::trunc);
+  const bool appending = resumed_at >= 0 && std::filesystem::exists(file);
+  if (appending) keep_rows_up_to(file, header, resumed_at);
+  out_.open(file, appending ? std::ios::app : std::ios::trunc);
   if (!out_) throw Error("cannot write '" + file.string() + "'");
   out_.precision(9);
-  out_ << header << '\n';
-  out_.flush();
+  if (!appending) {
+    out_ << header << '\n';
+    out_.flush();
+  }
+}
+
+// A run stopped between checkpoints logged rows past the checkpoint it resumes from; it trains
+// those iterations again, so their rows go (counted in dropped_).
+void MetricsLog::keep_rows_up_to(const std::filesystem::path& file, const std::string& header, int iteration_limit) {
+  std::istringstream in(read_file(file));
+  std::string line, kept;
+  std::getline(in, line);
+  if (line != header) {
+    throw Error("'" + file.string() + "': its header is not the one this run writes (another task or an older " +
+                "build?); move the file aside to resume");
+  }
+  kept = header + "\n";
+  for (int line_no = 2; std::getline(in, line); ++line_no) {
+    if (line.empty()) continue;
+    char* end = nullptr;
+    const long iteration = std::strtol(line.c_str(), &end, 10);
+    if (end == line.c_str() || *end != ',') {
+      throw Error("'" + file.string() + "':" + std::to_string(line_no) + ": no iteration number at the start");
+    }
+    if (iteration <= iteration_limit) kept += line + "\n";
+    else ++dropped_;
+  }
+  if (dropped_ > 0) write_file_atomic(file, kept);
 }
 
 void MetricsLog::append(const rl::IterationLog& l) {

@@ -23,6 +23,8 @@ class MetricsLog {
   void append(const rl::IterationLog& log);
 
  private:
+  void keep_rows_up_to(const std::filesystem::path& file, const std::string& header, int iteration_limit);
+
   std::ofstream out_;
   int dropped_ = 0;
 };
