@@ -5,6 +5,7 @@ add_executable(ogmp
   eval_command.cpp
   play_command.cpp
   plot_command.cpp
+  compare_command.cpp
   bench_command.cpp
   bench_ppo_command.cpp
   learner_settings.cpp

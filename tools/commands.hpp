@@ -8,6 +8,7 @@ void add_train_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_play_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
 // `ogmp bench <what>`: returns the bench app so each benchmark file can add its sub-verb.
 CLI::App& add_bench_command(CLI::App& app);
 void add_bench_ppo_command(CLI::App& bench);
