@@ -13,19 +13,9 @@ namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using ogmp::test::Result;
 using ogmp::test::check_fails_with;
+using ogmp::test::fake_run;
 using ogmp::test::run_ogmp;
 using ogmp::test::scratch;
-
-namespace {
-
-fs::path fake_run(const std::string& name, const std::string& csv) {
-  const fs::path dir = scratch(name);
-  fs::create_directories(dir);
-  std::ofstream(dir / "metrics.csv") << csv;
-  return dir;
-}
-
-}  // namespace
 
 TEST_CASE("ogmp compare averages each run's rows up to the budget's nearest row", "[cli][compare]") {
   // Run a: 100 env steps per iteration; run b: 150, and it has no episode/fall column.

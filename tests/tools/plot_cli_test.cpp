@@ -13,6 +13,7 @@ namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using ogmp::test::Result;
 using ogmp::test::check_fails_with;
+using ogmp::test::fake_run;
 using ogmp::test::run_ogmp;
 using ogmp::test::scratch;
 
@@ -22,13 +23,6 @@ size_t count(const std::string& text, const std::string& what) {
   size_t n = 0;
   for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
-}
-
-fs::path fake_run(const std::string& name, const std::string& csv) {
-  const fs::path dir = scratch(name);
-  fs::create_directories(dir);
-  std::ofstream(dir / "metrics.csv") << csv;
-  return dir;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // Runs the built `ogmp` command as a user would, for the CLI tests.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,14 @@ inline std::filesystem::path scratch(const std::string& name) {
   const std::filesystem::path p = std::filesystem::temp_directory_path() / ("ogmp_cli_test_" + name);
   std::filesystem::remove_all(p);
   return p;
+}
+
+// A scratch run directory holding only the given metrics.csv, for the plot and compare tests.
+inline std::filesystem::path fake_run(const std::string& name, const std::string& metrics_csv) {
+  const std::filesystem::path dir = scratch(name);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "metrics.csv") << metrics_csv;
+  return dir;
 }
 
 }  // namespace ogmp::test
