@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -16,8 +15,6 @@
 #include "common/files.hpp"
 #include "tools/commands.hpp"
 #include "tools/metrics_log.hpp"
-
-namespace fs = std::filesystem;
 
 namespace ogmp::tools {
 namespace {
@@ -53,8 +50,7 @@ std::string number(double v) {
 Cell cell_at(const MetricColumns& data, const std::string& x_name, double at, int window,
              const std::vector<std::string>& metrics) {
   Cell c;
-  const std::vector<double>& xs = data.at(x_name);
-  if (xs.empty()) return c;
+  const std::vector<double>& xs = data.at(x_name);  // not empty: compare() checks
   const double step = xs.size() > 1 ? xs[xs.size() - 1] - xs[xs.size() - 2] : 0.0;
   const double slack = std::max(0.5 * step, 0.01 * std::abs(at));
   if (at > xs.back() + slack || at < xs.front() - slack) return c;
@@ -84,19 +80,10 @@ void compare(const CompareFlags& f) {
   if (f.window < 1) throw Error("compare: --window must be at least 1 (got " + std::to_string(f.window) + ")");
   std::vector<MetricColumns> data;
   for (const auto& run : f.runs) {
-    if (!fs::is_directory(run)) throw Error("compare: '" + run + "' is not a run directory");
-    data.push_back(read_metrics_csv(fs::path(run) / "metrics.csv"));
-    if (!data.back().has(f.x)) {
-      throw Error("compare: '" + run + "/metrics.csv' has no column '" + f.x + "' for --x (try env_steps or iteration)");
-    }
+    data.push_back(read_run_metrics(run, f.x, "compare"));
     if (data.back().at(f.x).empty()) throw Error("compare: '" + run + "/metrics.csv' has no rows yet");
   }
-  std::vector<std::string> metrics = f.metrics;
-  if (metrics.empty()) {
-    for (const auto& name : data.front().names) {
-      if (name == "mean_return" || name == "mean_length" || name.rfind("episode/", 0) == 0) metrics.push_back(name);
-    }
-  }
+  const std::vector<std::string> metrics = f.metrics.empty() ? default_metric_columns(data.front()) : f.metrics;
   for (const auto& m : metrics) {
     if (std::none_of(data.begin(), data.end(), [&](const MetricColumns& d) { return d.has(m); })) {
       throw Error("compare: no run has the metric '" + m + "'");

@@ -103,4 +103,21 @@ MetricColumns read_metrics_csv(const std::filesystem::path& file) {
   return data;
 }
 
+MetricColumns read_run_metrics(const std::string& run, const std::string& x, const std::string& verb) {
+  if (!std::filesystem::is_directory(run)) throw Error(verb + ": '" + run + "' is not a run directory");
+  MetricColumns data = read_metrics_csv(std::filesystem::path(run) / "metrics.csv");
+  if (!data.has(x)) {
+    throw Error(verb + ": '" + run + "/metrics.csv' has no column '" + x + "' for --x (try env_steps or iteration)");
+  }
+  return data;
+}
+
+std::vector<std::string> default_metric_columns(const MetricColumns& data) {
+  std::vector<std::string> metrics;
+  for (const auto& name : data.names) {
+    if (name == "mean_return" || name == "mean_length" || name.rfind("episode/", 0) == 0) metrics.push_back(name);
+  }
+  return metrics;
+}
+
 }  // namespace ogmp::tools

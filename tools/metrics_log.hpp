@@ -1,7 +1,7 @@
 #pragma once
 // metrics.csv: one row per iteration, every episode metric and reward term by name, the PPO
 // statistics and where the iteration's time went. Written by MetricsLog, read back by
-// read_metrics_csv (learning curves, `ogmp plot`).
+// read_metrics_csv (learning curves, `ogmp plot`, `ogmp compare`).
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -38,5 +38,10 @@ struct MetricColumns {
 };
 // A missing file or a malformed row throws ogmp::Error naming the file and line.
 MetricColumns read_metrics_csv(const std::filesystem::path& file);
+// A run directory's metrics.csv for the verbs that read several runs: it must have the column
+// `x` of their x axis; errors start with `verb`.
+MetricColumns read_run_metrics(const std::string& run, const std::string& x, const std::string& verb);
+// The columns shown when none are named: mean_return, mean_length and every episode/* metric.
+std::vector<std::string> default_metric_columns(const MetricColumns& data);
 
 }  // namespace ogmp::tools

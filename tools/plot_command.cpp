@@ -95,20 +95,8 @@ void plot(const PlotFlags& f) {
   if (f.out.empty()) throw Error("plot: --out FILE.svg is required");
   if (f.transitions) return plot_transitions(f, legend_names(f.runs));
   std::vector<MetricColumns> data;
-  for (const auto& run : f.runs) {
-    if (!fs::is_directory(run)) throw Error("plot: '" + run + "' is not a run directory");
-    data.push_back(read_metrics_csv(fs::path(run) / "metrics.csv"));
-    if (!data.back().has(f.x)) {
-      throw Error("plot: '" + run + "/metrics.csv' has no column '" + f.x + "' for --x (try env_steps or iteration)");
-    }
-  }
-  std::vector<std::string> metrics = f.metrics;
-  if (metrics.empty()) {
-    metrics = {"mean_return", "mean_length"};
-    for (const auto& name : data.front().names) {
-      if (name.rfind("episode/", 0) == 0) metrics.push_back(name);
-    }
-  }
+  for (const auto& run : f.runs) data.push_back(read_run_metrics(run, f.x, "plot"));
+  const std::vector<std::string> metrics = f.metrics.empty() ? default_metric_columns(data.front()) : f.metrics;
   const std::vector<std::string> names = legend_names(f.runs);
   std::vector<LinePanel> panels;
   for (const auto& metric : metrics) {
