@@ -37,6 +37,11 @@ std::vector<EvalResult::ModeEntry> EvalResult::mode_entries() const {
 }
 
 EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserver& observer) {
+  PolicyController controller(policy);
+  return evaluate(env, controller, seed, observer);
+}
+
+EvalResult evaluate(VecEnv& env, Controller& policy, uint64_t seed, const StepObserver& observer) {
   const EnvSpec& s = env.spec();
   const int n = s.num_envs;
   env.set_evaluation(true);
@@ -54,7 +59,7 @@ EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserv
   Mask ended(n);
   // An episode cannot outlast the time limit; the margin guards against an env that never ends.
   for (int step = 0; remaining > 0 && step <= s.max_episode_steps + 1; ++step) {
-    policy.act(env.batch().obs, actions);
+    policy.act(env.batch(), actions);
     env.step(actions);
     const StepBatch& b = env.batch();
     // A recurrent policy starts each env's next episode from a zero memory.

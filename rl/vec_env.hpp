@@ -36,6 +36,7 @@ struct StepBatch {
   Mask truncated;                   // episode ended by the time limit (N)
   Eigen::ArrayXi mode_from;         // oracle mode during the step (N)
   Eigen::ArrayXi mode_to;           // oracle mode after the step's transition (N)
+  Eigen::ArrayXi mode;              // mode the next step starts in, after any reset (N)
   Eigen::MatrixXf episode_metrics;  // finished episode's metrics where done (E x N)
   Eigen::MatrixXf trace;            // named state for plots, before any reset (spec().trace_names x N)
 };

@@ -31,6 +31,7 @@ inline void clear_step_outcome(rl::StepBatch& batch, const Eigen::ArrayXi& mode)
   batch.truncated.setZero();
   batch.mode_from = mode;
   batch.mode_to = mode;
+  batch.mode = mode;
 }
 
 }  // namespace ogmp::tasks

@@ -12,6 +12,7 @@ add_executable(ogmp
   run_config.cpp
   metrics_log.cpp
   eval_report.cpp
+  mode_policies.cpp
   plots.cpp
   svg_plot.cpp
 )

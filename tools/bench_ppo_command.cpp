@@ -66,7 +66,7 @@ class SyntheticEnv final : public rl::VecEnv {
     batch_.reward_terms.resize(1, envs);
     batch_.terminated = rl::Mask::Zero(envs);
     batch_.truncated = rl::Mask::Zero(envs);
-    batch_.mode_from = batch_.mode_to = Eigen::ArrayXi::Zero(envs);
+    batch_.mode_from = batch_.mode_to = batch_.mode = Eigen::ArrayXi::Zero(envs);
     batch_.episode_metrics.resize(0, envs);
   }
   const rl::EnvSpec& spec() const override { return spec_; }

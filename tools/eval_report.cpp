@@ -15,6 +15,12 @@ bool is_count(const std::string& metric) { return metric == "contacts"; }
 
 rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request,
                               const std::filesystem::path& plots_dir) {
+  rl::PolicyController controller(policy);
+  return run_evaluation(config, controller, request, plots_dir);
+}
+
+rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy, const EvalRequest& request,
+                              const std::filesystem::path& plots_dir) {
   auto env = tasks::make_env(config, request.episodes);
   EvalTraces traces;
   const rl::EvalResult r = rl::evaluate(*env, policy, request.seed, [&](const rl::StepBatch& b, const rl::Mask& counted) {

@@ -17,6 +17,8 @@ struct EvalRequest {
 
 // Runs the evaluation (envs = episodes, reference terminations off).
 // `plots_dir` non-empty: also writes the evaluation's plots there.
+rl::EvalResult run_evaluation(const Config& config, rl::Controller& controller, const EvalRequest& request,
+                              const std::filesystem::path& plots_dir = {});
 rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request,
                               const std::filesystem::path& plots_dir = {});
 // JSON keys: episodes, success_rate (and <metric>_rate for every 0/1 metric), mean_return,

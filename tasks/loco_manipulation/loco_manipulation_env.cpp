@@ -10,6 +10,7 @@
 #include "engine/scene.hpp"
 #include "tasks/episode_start.hpp"
 #include "tasks/loco_manipulation/reward_terms.hpp"
+#include "tasks/loco_manipulation/single_mode.hpp"
 
 namespace ogmp::tasks {
 namespace {
@@ -64,7 +65,7 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s)
   batch_.reward_terms = Eigen::MatrixXf::Zero(kNumTerms, n);
   batch_.terminated = rl::Mask::Zero(n);
   batch_.truncated = rl::Mask::Zero(n);
-  batch_.mode_from = batch_.mode_to = Eigen::ArrayXi::Zero(n);
+  batch_.mode_from = batch_.mode_to = batch_.mode = Eigen::ArrayXi::Zero(n);
   batch_.episode_metrics = Eigen::MatrixXf::Zero(kNumMetrics, n);
   batch_.trace = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.trace_names.size()), n);
   rng_.resize(static_cast<size_t>(n));
@@ -77,7 +78,7 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s)
   default_pos_ = robot_->default_joint_pos.cast<float>().array();
   episode_step_ = contacts_in_manipulate_ = Eigen::ArrayXi::Zero(n);
   done_ = engine::EnvMask::Zero(n);
-  rho_violated_ = fell_ = rl::Mask::Zero(n);
+  rho_violated_ = fell_ = handed_over_ = rl::Mask::Zero(n);
 }
 
 LocoManipulationEnv::~LocoManipulationEnv() = default;
@@ -91,7 +92,10 @@ void LocoManipulationEnv::build_pool() {
   engine::SceneSpec scene = engine::make_scene(s_.robot, s_.object, s_.terrain);
   scene.physics_dt = s_.physics_dt;
   scene.decimation = s_.decimation;
-  scene.joint_offset_range = evaluation_ ? s_.eval_joint_offset : s_.train_joint_offset;
+  const bool randomised_start = s_.single_mode == Rmd::kManipulate || s_.single_mode == Rmd::kDetach;
+  scene.joint_offset_range = evaluation_         ? s_.eval_joint_offset
+                             : randomised_start ? s_.single_mode_joint_offset
+                                                : s_.train_joint_offset;
   pool_ = std::make_unique<engine::WorldPool>(std::move(scene), s_.num_envs, seed_);
 }
 
@@ -119,6 +123,7 @@ void LocoManipulationEnv::begin_episodes(const engine::EnvMask& envs) {
     auto& p = placements_[static_cast<size_t>(e)];
     p.position << s_.object_start * dir.x(), s_.object_start * dir.y(), s_.object_spawn_height;
     p.yaw = h;
+    if (s_.single_mode > Rmd::kReach) place_for_single_mode(e, r, h);
     episode_step_[e] = 0;
     contacts_in_manipulate_[e] = 0;
     torque_prev_.col(e).setZero();
@@ -128,6 +133,46 @@ void LocoManipulationEnv::begin_episodes(const engine::EnvMask& envs) {
   rl::Mask mask = envs.cast<uint8_t>();
   oracle_.begin(mask, feedback());
   ++resets_;
+}
+
+// The robot always starts at the origin facing +x (engine/world_pool.hpp), so its floating base
+// is randomised relative to the task instead: the heading turns by U(-yaw, yaw) and object and
+// target shift by U(-a, a) per axis. Manipulate: the object within the reach threshold ahead,
+// the target as far beyond it as in the whole task. Detach: the robot on the target (soccer) or
+// the box on it, the object within reach.
+void LocoManipulationEnv::place_for_single_mode(int e, Rng& r, float heading) {
+  const float yaw = static_cast<float>(r.uniform(-s_.single_mode_yaw_offset, s_.single_mode_yaw_offset));
+  const float dx = static_cast<float>(r.uniform(-s_.single_mode_position_offset, s_.single_mode_position_offset));
+  const float dy = static_cast<float>(r.uniform(-s_.single_mode_position_offset, s_.single_mode_position_offset));
+  const float h = heading + yaw;
+  heading_[e] = h;
+  const Eigen::Vector2f dir(std::cos(h), std::sin(h)), shift(dx, dy);
+  const Eigen::Vector2f object = 0.75f * s_.oracle.reach_threshold * dir + shift;
+  auto& p = placements_[static_cast<size_t>(e)];
+  p.position.head<2>() = object;
+  p.yaw = h;
+  if (s_.single_mode == Rmd::kManipulate) {
+    target_.col(e) = object + (s_.target_distance - s_.object_start) * dir;
+  } else if (s_.oracle.variant == oracle::DetachVariant::kBox) {
+    target_.col(e) = object;
+  } else {
+    target_.col(e) = shift;
+  }
+}
+
+// A single mode's episode ends when the oracle leaves the mode. A handoff is cut off like a
+// time-out (its value bootstrapped), not failed; a drop to a lower rank is a termination.
+void LocoManipulationEnv::end_single_mode_episodes(const Eigen::ArrayXi& mode_before) {
+  const Eigen::ArrayXi& mode = oracle_.automaton().mode();
+  for (int e = 0; e < s_.num_envs; ++e) {
+    handed_over_[e] = 0;
+    if (done_[e]) continue;
+    const SingleModeEnd end = single_mode_end(s_.single_mode, s_.oracle.ranks, mode_before[e], mode[e]);
+    if (end == SingleModeEnd::kStays) continue;
+    handed_over_[e] = end == SingleModeEnd::kHandoff;
+    (end == SingleModeEnd::kHandoff ? batch_.truncated : batch_.terminated)[e] = 1;
+    done_[e] = true;
+  }
 }
 
 void LocoManipulationEnv::reset(uint64_t seed) {
@@ -232,6 +277,7 @@ void LocoManipulationEnv::step(const Eigen::MatrixXf& actions) {
   batch_.mode_from = mode;
   oracle_.update(feedback());
   batch_.mode_to = oracle_.automaton().mode();
+  if (s_.single_mode >= 0) end_single_mode_episodes(batch_.mode_from);
 
   if (done_.any()) {
     for (int e = 0; e < n; ++e) {
@@ -241,8 +287,11 @@ void LocoManipulationEnv::step(const Eigen::MatrixXf& actions) {
       const Eigen::Vector2f target = target_.col(e);
       const Eigen::Vector2f dir(std::cos(heading_[e]), std::sin(heading_[e]));
       const bool completed = batch_.truncated[e] != 0;
-      const bool success = episode_success(s_.oracle.variant, s_.success, robot, obj,
-                                           st.object_lin_vel.row(e).matrix().norm(), target, dir);
+      // A reach or manipulate policy of the multi-policy baseline succeeds by handing over.
+      const bool success = s_.single_mode == Rmd::kReach || s_.single_mode == Rmd::kManipulate
+                               ? handed_over_[e] != 0
+                               : episode_success(s_.oracle.variant, s_.success, robot, obj,
+                                                 st.object_lin_vel.row(e).matrix().norm(), target, dir);
       auto m = batch_.episode_metrics.col(e);
       m[kSuccess] = completed && success ? 1.0f : 0.0f;
       m[kFall] = fell_[e] ? 1.0f : 0.0f;
@@ -253,6 +302,7 @@ void LocoManipulationEnv::step(const Eigen::MatrixXf& actions) {
     }
     begin_episodes(done_);
   }
+  batch_.mode = oracle_.automaton().mode();
   write_observations();
   task_seconds_ += since(t0);
 }

@@ -65,6 +65,9 @@ class LocoManipulationEnv final : public rl::VecEnv {
  private:
   void build_pool();
   void begin_episodes(const engine::EnvMask& envs);
+  // Multi-policy baseline: where an episode of a single mode's policy starts, and how it ends.
+  void place_for_single_mode(int e, Rng& r, float heading);
+  void end_single_mode_episodes(const Eigen::ArrayXi& mode_before);
   void write_observations();
   void compute_robot_yaw();
   oracle::RmdFeedback feedback() const;
@@ -90,7 +93,7 @@ class LocoManipulationEnv final : public rl::VecEnv {
   Eigen::ArrayXi episode_step_, contacts_in_manipulate_;
   Eigen::ArrayXf preference_;
   engine::EnvMask done_;
-  rl::Mask rho_violated_, fell_;
+  rl::Mask rho_violated_, fell_, handed_over_;
   double physics_seconds_ = 0, task_seconds_ = 0;
 };
 

@@ -61,6 +61,16 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   s.train_joint_offset = c.real("env.train_joint_offset", 0.0, 1.0);
   s.eval_joint_offset = c.real("env.eval_joint_offset", 0.0, 1.0);
   s.random_initial_episode_length = c.boolean("env.random_initial_episode_length");
+  const std::string single = c.choice("env.single_mode", {"none", "reach", "manipulate", "detach"});
+  s.single_mode = single == "none" ? -1 : single == "reach" ? 0 : single == "manipulate" ? 1 : 2;
+  s.single_mode_joint_offset = c.real("env.single_mode_joint_offset", 0.0, 1.0);
+  const auto base_offset = c.reals("env.single_mode_base_offset");
+  if (base_offset.size() != 2 || base_offset[0] < 0 || base_offset[0] > 1 || base_offset[1] < 0 || base_offset[1] > M_PI) {
+    throw Error("config key 'env.single_mode_base_offset' (from " + c.origin("env.single_mode_base_offset") +
+                ") must be [position in m, 0..1, yaw in rad, 0..pi]");
+  }
+  s.single_mode_position_offset = static_cast<float>(base_offset[0]);
+  s.single_mode_yaw_offset = static_cast<float>(base_offset[1]);
 
   s.object = c.string(r + "object");
   s.object_start = f(c, r + "object_start", 0.0);

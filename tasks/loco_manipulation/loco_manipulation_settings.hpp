@@ -43,6 +43,13 @@ struct LocoManipulationSettings {
   Eigen::Vector3f base_rho{0.4f, 0.4f, 0.2f};  // 0 = axis unchecked
   Eigen::Vector2f object_rho{0.4f, 0.0f};      // checked in detach only
   SuccessCriteria success;  // [success], with the oracle's detach threshold as the target region
+  // The multi-policy baseline (docs/multi-policy.md): -1 trains the single multi-mode policy;
+  // a mode (0 reach, 1 manipulate, 2 detach) trains that mode's policy alone: episodes start in
+  // it and end when the oracle leaves it (a handoff to a higher rank counts as success).
+  int single_mode = -1;
+  double single_mode_joint_offset = 0;   // joint randomisation at reset in manipulate and detach (rad)
+  float single_mode_position_offset = 0; // base position relative to object and target, U(-a, a) per axis (m)
+  float single_mode_yaw_offset = 0;      // base yaw relative to the task heading, U(-a, a) (rad)
 
   // Reads and checks the config; `robot` must have a [robots.<robot>] section.
   static LocoManipulationSettings from_config(const Config& c);

@@ -96,6 +96,7 @@ ReachAvoidEnv::ReachAvoidEnv(const ReachAvoidSettings& s) : s_(s), oracle_(s.ora
   batch_.truncated = rl::Mask::Zero(n);
   batch_.mode_from = Eigen::ArrayXi::Zero(n);
   batch_.mode_to = Eigen::ArrayXi::Zero(n);
+  batch_.mode = Eigen::ArrayXi::Zero(n);
   batch_.episode_metrics = Eigen::MatrixXf::Zero(kNumMetrics, n);
   pos_ = vel_ = obstacle_ = goal_ = Eigen::MatrixXf::Zero(2, n);
   episode_step_ = Eigen::ArrayXi::Zero(n);
@@ -218,6 +219,7 @@ void ReachAvoidEnv::step(const Eigen::MatrixXf& actions) {
   oracle_.update({pos_, obstacle_, goal_});
   batch_.mode_to = oracle_.automaton().mode();
   if (done_.any()) begin_episodes(done_);
+  batch_.mode = oracle_.automaton().mode();
   write_observations();
   timing_.task += std::chrono::duration<double>(Clock::now() - t0).count();
 }

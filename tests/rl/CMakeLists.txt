@@ -10,6 +10,7 @@ ogmp_test(rl_tests SOURCES
   ppo_test.cpp
   gae_test.cpp
   evaluation_test.cpp
+  mode_switched_policy_test.cpp
   prepacked_gemm_test.cpp
   normalizer_test.cpp
   checkpoint_test.cpp

@@ -6,6 +6,7 @@
 
 #include "common/error.hpp"
 #include "tasks/loco_manipulation/reward_terms.hpp"
+#include "tasks/loco_manipulation/single_mode.hpp"
 #include "tasks/task_factory.hpp"
 
 using namespace ogmp;
@@ -22,6 +23,9 @@ LocoManipulationSettings settings(const std::string& task, const std::string& ro
   LocoManipulationSettings s = LocoManipulationSettings::from_config(c);
   s.num_envs = envs;
   s.random_initial_episode_length = false;
+  // These tests speak in absolute joint targets (the task default is targets around the pose).
+  s.action_offset_default = false;
+  s.action_scale = 1.0f;
   return s;
 }
 
@@ -155,4 +159,75 @@ TEST_CASE("every task and robot pair builds and steps", "[loco][integration]") {
       CHECK(env.batch().reward.allFinite());
     }
   }
+}
+
+TEST_CASE("the default action holds the default pose: targets = pose + 0.5 a", "[loco]") {
+  Config c = tasks::load_task_config("soccer-kick");
+  LocoManipulationSettings s = LocoManipulationSettings::from_config(c);
+  s.num_envs = 1;
+  REQUIRE(s.action_offset_default);
+  REQUIRE(s.action_scale == 0.5f);
+  LocoManipulationEnv env(s);
+  env.reset(2);
+  for (int t = 0; t < 30; ++t) env.step(Eigen::MatrixXf::Zero(env.spec().action_dim, 1));
+  const Eigen::ArrayXf q = env.pool().state().joint_pos.row(0).transpose();
+  const Eigen::ArrayXf q0 = env.pool().robot().default_joint_pos.cast<float>().array();
+  CHECK((q - q0).abs().maxCoeff() < 0.1f);
+  CHECK(env.batch().terminated[0] == 0);
+}
+
+TEST_CASE("multi-policy baseline: each mode's training starts its episodes in that mode", "[loco][multi_policy]") {
+  for (const int mode : {Rmd::kReach, Rmd::kManipulate, Rmd::kDetach}) {
+    INFO("mode " << mode);
+    LocoManipulationSettings s = settings("soccer-kick", "berkeley_humanoid", 8);
+    s.single_mode = mode;
+    s.single_mode_joint_offset = 0.1;
+    s.single_mode_position_offset = 0.05f;
+    s.single_mode_yaw_offset = 0.26f;
+    LocoManipulationEnv env(s);
+    env.reset(4);
+    const auto& st = env.pool().state();
+    const Eigen::ArrayXf q0 = env.pool().robot().default_joint_pos.cast<float>().array();
+    float max_offset = 0;
+    for (int e = 0; e < 8; ++e) {
+      CHECK(env.oracle().automaton().mode()[e] == mode);
+      CHECK(env.batch().mode[e] == mode);
+      const Eigen::Vector2f robot = st.base_pos.row(e).head<2>().transpose();
+      const Eigen::Vector2f ball = st.object_pos.row(e).head<2>().transpose();
+      const float to_ball = (ball - robot).norm();
+      if (mode == Rmd::kReach) {
+        CHECK(to_ball == Approx(1.0f).margin(0.01));  // the whole task's start
+      } else {
+        CHECK(to_ball < s.oracle.reach_threshold);
+        CHECK(to_ball > 0.2f);
+      }
+      max_offset = std::max(max_offset, (Eigen::ArrayXf(st.joint_pos.row(e).transpose()) - q0).abs().maxCoeff());
+    }
+    // The manipulate and kick policies start from randomised joints, reach from the pose.
+    if (mode == Rmd::kReach) CHECK(max_offset < 1e-3f);
+    else CHECK((max_offset > 0.02f && max_offset <= 0.1001f));
+  }
+}
+
+TEST_CASE("multi-policy baseline: leaving the mode hands over upwards and fails downwards", "[loco][multi_policy]") {
+  using tasks::single_mode_end;
+  using tasks::SingleModeEnd;
+  const int ranks[3] = {0, 1, 2};
+  CHECK(single_mode_end(Rmd::kReach, ranks, Rmd::kReach, Rmd::kReach) == SingleModeEnd::kStays);
+  CHECK(single_mode_end(Rmd::kReach, ranks, Rmd::kReach, Rmd::kManipulate) == SingleModeEnd::kHandoff);
+  CHECK(single_mode_end(Rmd::kManipulate, ranks, Rmd::kManipulate, Rmd::kDetach) == SingleModeEnd::kHandoff);
+  CHECK(single_mode_end(Rmd::kManipulate, ranks, Rmd::kManipulate, Rmd::kReach) == SingleModeEnd::kFailed);
+  CHECK(single_mode_end(Rmd::kDetach, ranks, Rmd::kDetach, Rmd::kManipulate) == SingleModeEnd::kFailed);
+  // Ranks decide, not mode numbers: with reach ranked above manipulate, that drop is a handoff.
+  const int swapped[3] = {1, 0, 2};
+  CHECK(single_mode_end(Rmd::kManipulate, swapped, Rmd::kManipulate, Rmd::kReach) == SingleModeEnd::kHandoff);
+}
+
+TEST_CASE("multi-policy baseline: a bad single mode is named", "[loco][multi_policy][bad_input]") {
+  Config c = tasks::load_task_config("soccer-kick");
+  c.set("env.single_mode=kick");
+  CHECK_THROWS_WITH(LocoManipulationSettings::from_config(c), Contains("env.single_mode") && Contains("kick"));
+  Config d = tasks::load_task_config("soccer-kick");
+  d.set("env.single_mode_base_offset=[0.05]");
+  CHECK_THROWS_WITH(LocoManipulationSettings::from_config(d), Contains("env.single_mode_base_offset"));
 }
