@@ -25,7 +25,10 @@ class MetricsLog {
  private:
   void keep_rows_up_to(const std::filesystem::path& file, const std::string& header, int iteration_limit);
 
+  void check_written();
+
   std::ofstream out_;
+  std::filesystem::path file_;
   int dropped_ = 0;
 };
 

@@ -11,8 +11,14 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include <csignal>
+
+#include "common/dir_lock.hpp"
 #include "common/error.hpp"
+#include "common/stop_request.hpp"
 #include "common/files.hpp"
+#include "rl/checkpoint.hpp"
+#include "rl/checkpoint_files.hpp"
 #include "rl/policy.hpp"
 #include "rl/runner.hpp"
 #include "tasks/task_factory.hpp"
@@ -87,6 +93,31 @@ Config init_from_config(const TrainFlags& f) {
   return config;
 }
 
+// A checkpoint resumed into a run must be that run's: the config it was written with must be the
+// run's (only the iteration count and thread count may change between sittings), and its
+// iteration must lie within the run.
+void check_checkpoint_belongs(const fs::path& ckpt, const Config& run_config, const fs::path& run_dir) {
+  const rl::Checkpoint ck = rl::Checkpoint::read(ckpt);
+  if (ck.has("config")) {
+    Config stored = Config::from_string(ck.get("config"), "checkpoint " + ckpt.string());
+    Config expected = run_config;
+    for (const char* key : {"train.iterations=0", "train.threads=0"}) {
+      stored.set(key, "ignored");
+      expected.set(key, "ignored");
+    }
+    if (stored.to_toml() != expected.to_toml()) {
+      throw Error("checkpoint '" + ckpt.string() + "' was written with another configuration than the run in '" +
+                  run_dir.string() + "' (config.toml); resume only a run's own checkpoints, or start a new run from it with --init-from");
+    }
+  }
+  Eigen::Matrix<long long, 3, 1> counters;
+  ck.get_array("counters", counters);
+  const long long iteration = counters[2];
+  if (iteration < 0 || iteration > run_config.integer("train.iterations") + 1000000000LL || iteration > (1LL << 30)) {
+    throw Error("checkpoint '" + ckpt.string() + "' claims iteration " + std::to_string(iteration) + ", which no run reaches");
+  }
+}
+
 void train(const TrainFlags& f) {
   Config config;
   fs::path run_dir;
@@ -141,9 +172,18 @@ void train(const TrainFlags& f) {
   const std::string task = config.string("task");
 
   rl::Runner runner(*env, model, ppo, rc);
+  std::unique_ptr<DirLock> lock;
   if (resuming) {
-    runner.load(rl::latest_checkpoint(run_dir));
-    std::printf("Resuming %s at iteration %d\n", run_dir.string().c_str(), runner.iteration());
+    lock = std::make_unique<DirLock>(run_dir, "resume");
+    if (!rl::find_intact_checkpoint(run_dir)) {
+      // Killed before its first checkpoint: nothing was learned that could be kept.
+      std::printf("%s has no checkpoint yet: starting it again from iteration 0 with its config.toml\n", run_dir.string().c_str());
+    } else {
+      const fs::path ckpt = rl::latest_checkpoint(run_dir);
+      check_checkpoint_belongs(ckpt, config, run_dir);
+      runner.load(ckpt);
+      std::printf("Resuming %s at iteration %d\n", run_dir.string().c_str(), runner.iteration());
+    }
   } else if (!f.init_from.empty()) {
     runner.load(rl::latest_checkpoint(f.init_from));
     if (runner.iteration() >= ts.iterations) {
@@ -161,11 +201,13 @@ void train(const TrainFlags& f) {
                   " to continue it or choose another --out");
     }
     fs::create_directories(run_dir / "checkpoints");
+    lock = std::make_unique<DirLock>(run_dir, "train in");
     write_file_atomic(run_dir / "config.toml", config.to_toml());
   }
   const std::string config_toml = config.to_toml();
 
   MetricsLog metrics(run_dir / "metrics.csv", spec, resuming ? runner.iteration() : -1);
+  install_stop_request_handlers();
   if (metrics.dropped_rows() > 0) {
     std::printf("metrics.csv: dropped %d rows past the checkpoint's iteration %d (they are trained again)\n",
                 metrics.dropped_rows(), runner.iteration());
@@ -192,11 +234,20 @@ void train(const TrainFlags& f) {
         format_duration(eta).c_str());
     std::fflush(stdout);
     if (log.iteration % ts.checkpoint_every == 0 || log.iteration == ts.iterations) {
-      char name[32];
-      std::snprintf(name, sizeof(name), "iter_%06d.ckpt", log.iteration);
-      runner.save(run_dir / "checkpoints" / name, config_toml);
-      fs::copy_file(run_dir / "checkpoints" / name, run_dir / "checkpoints" / "latest.ckpt",
-                    fs::copy_options::overwrite_existing);
+      const fs::path ckpt = rl::iteration_checkpoint(run_dir, log.iteration);
+      runner.save(ckpt, config_toml);
+      rl::publish_latest(run_dir, ckpt);
+    }
+    if (const int sig = stop_requested()) {
+      // SIGINT/SIGTERM: keep this iteration, then stop with a non-zero status.
+      const fs::path ckpt = rl::iteration_checkpoint(run_dir, log.iteration);
+      if (!fs::exists(ckpt)) {
+        runner.save(ckpt, config_toml);
+        rl::publish_latest(run_dir, ckpt);
+      }
+      throw Error(std::string(sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)") + " after iteration " +
+                  std::to_string(log.iteration) + ": checkpoint " + ckpt.string() + " written; continue with ogmp train --resume " +
+                  run_dir.string());
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
