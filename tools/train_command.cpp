@@ -99,7 +99,10 @@ Config init_from_config(const TrainFlags& f) {
 void check_checkpoint_belongs(const fs::path& ckpt, const Config& run_config, const fs::path& run_dir) {
   const rl::Checkpoint ck = rl::Checkpoint::read(ckpt);
   if (ck.has("config")) {
-    Config stored = Config::from_string(ck.get("config"), "checkpoint " + ckpt.string());
+    // On the current defaults, as the run's own config.toml is read (keys added since it was
+    // written take their defaults in both).
+    Config stored = tasks::load_task_config(run_config.string("task"));
+    stored.overlay_string(ck.get("config"), "checkpoint " + ckpt.string());
     Config expected = run_config;
     for (const char* key : {"train.iterations=0", "train.threads=0"}) {
       stored.set(key, "ignored");

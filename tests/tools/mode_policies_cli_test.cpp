@@ -57,7 +57,10 @@ TEST_CASE("ogmp eval --mode-policies switches three single-mode runs and refuses
   const auto as_dir = run_ogmp("eval --run " + mp.string() + " --episodes 2 --threads 1");
   INFO(as_dir.output);
   REQUIRE(as_dir.status == 0);
-  const auto table = [](const std::string& out) { return out.substr(out.find("success")); };
+  const auto table = [](const std::string& out) {
+    const size_t from = out.find("success"), to = out.find("\nWrote");
+    return out.substr(from, to == std::string::npos ? std::string::npos : to - from);
+  };
   CHECK(table(as_dir.output) == table(ok.output));
 
   check_fails_with("eval --mode-policies " + reach + "," + manipulate, {"no policy for mode 'detach'"});
