@@ -261,6 +261,14 @@ btTransform EnvWorld::base_link_pose() const {
   return robot_->getBaseWorldTransform() * base_com_from_link_;
 }
 
+btTransform EnvWorld::body_pose(int b) const {
+  if (b == 0) return base_link_pose();
+  // Every link has a collider (a placeholder where it does not collide), which Bullet moves to
+  // the link's COM principal frame at each step and teleport.
+  const btMultiBodyLinkCollider* collider = robot_->getLink(b - 1).m_collider;
+  return collider->getWorldTransform() * to_bt(model_.urdf.bodies[b].inertial_frame).inverse();
+}
+
 void EnvWorld::base_velocity(btVector3& linear, btVector3& angular) const {
   angular = robot_->getBaseOmega();
   const btTransform com = robot_->getBaseWorldTransform();

@@ -48,6 +48,9 @@ class EnvWorld {
 
   // Base link frame (URDF base link), world.
   btTransform base_link_pose() const;
+  // Frame of robot body b (UrdfModel::bodies[b], its top link's URDF frame), world, as Bullet
+  // placed it after the last substep or teleport (the colliders' transforms, COM -> link frame).
+  btTransform body_pose(int b) const;
   // Velocity of the base link origin and the base angular velocity, world.
   void base_velocity(btVector3& linear, btVector3& angular) const;
 

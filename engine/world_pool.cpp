@@ -204,6 +204,16 @@ void WorldPool::reset_env(int i, const ObjectPlacement& placement) {
   state_.engine_reset(i) = 0;
 }
 
+void WorldPool::body_poses(int i, std::vector<FramePose>& out) const {
+  const EnvWorld& world = *worlds_[i];
+  out.resize(scene_.robot->urdf.bodies.size());
+  for (size_t b = 0; b < out.size(); ++b) {
+    const btTransform pose = world.body_pose(int(b));
+    put(out[b].position, pose.getOrigin());
+    put_quat(out[b].quat, pose.getRotation());
+  }
+}
+
 void WorldPool::write_state(int i) {
   const EnvWorld& world = *worlds_[i];
   const btMultiBody& mb = world.robot();

@@ -44,6 +44,12 @@ struct ObjectPlacement {
   }
 };
 
+// A frame in an env's world frame: position and quaternion (w, x, y, z), as PoolState stores them.
+struct FramePose {
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();
+  Eigen::Vector4f quat = Eigen::Vector4f(1, 0, 0, 0);
+};
+
 class WorldPool {
  public:
   // Builds num_envs worlds (in parallel) and resets them all. Env i draws its reset
@@ -77,6 +83,12 @@ class WorldPool {
   const SceneSpec& scene() const { return scene_; }
   const RobotModel& robot() const { return *scene_.robot; }
   int num_envs() const { return num_envs_; }
+  // The world pose of every robot body of env i (UrdfModel::bodies order, each body's top-link
+  // frame) as the last step or reset left it; `out` is resized to the body count. Read-only:
+  // for recordings and replays, off the hot path.
+  void body_poses(int i, std::vector<FramePose>& out) const;
+  // The collision shapes every world shares (the terrain pieces, for replays).
+  const SceneShapes& shapes() const { return *shapes_; }
   int num_joints() const { return num_joints_; }
   int num_feet() const { return static_cast<int>(scene_.robot->foot_bodies.size()); }
   double env_dt() const { return scene_.physics_dt * scene_.decimation; }

@@ -12,7 +12,12 @@ ogmp_packages=(
   libbullet-dev liburdfdom-dev libtinyxml-dev libassimp-dev valgrind
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libmujoco-dev  # the MuJoCo peer of `ogmp bench mujoco` (optional: ogmp builds without it)
+  zlib1g-dev     # the replay viewer's PNG writer
+  chromium       # headless, for keyframe pictures and the replay page's tests (ctest -L viewer)
 )
+# npm fetches three.js for the replay pages (optional: only `--html`/`--png`/`--video` need it).
+# A machine whose Node.js comes with its own npm keeps it; Debian's is a package of its own.
+command -v npm >/dev/null 2>&1 || ogmp_packages+=(npm)
 
 ogmp_install_packages() {
   local missing=()
@@ -34,5 +39,22 @@ ogmp_build() {
   cmake --build "$OGMP_BUILD" -j "$(nproc)" >&2
 }
 
+# three.js (npm package `three`) into the build folder, where ogmp inlines it into replay pages;
+# no copy of it is in the repository. A failure leaves ogmp without --html, not broken.
+ogmp_three_version="0.187.0"
+ogmp_install_three() {
+  local dir="$OGMP_BUILD/viewer"
+  if [[ -f "$dir/node_modules/three/package.json" ]] &&
+     grep -q "\"version\": \"$ogmp_three_version\"" "$dir/node_modules/three/package.json"; then
+    return 0
+  fi
+  command -v npm >/dev/null 2>&1 || { echo "ogmp: npm missing: replay pages (--html) unavailable" >&2; return 0; }
+  echo "ogmp: installing three@$ogmp_three_version into $dir (for replay pages)" >&2
+  mkdir -p "$dir"
+  npm install --prefix "$dir" --no-audit --no-fund --loglevel=error "three@$ogmp_three_version" >&2 ||
+    echo "ogmp: npm could not install three; replay pages (--html) unavailable" >&2
+}
+
 ogmp_install_packages
+ogmp_install_three
 ogmp_build

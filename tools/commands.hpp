@@ -19,5 +19,8 @@ void add_bench_task_command(CLI::App& bench);
 void add_bench_mujoco_command(CLI::App& bench);
 void add_bench_all_command(CLI::App& bench);
 #endif
+#ifdef OGMP_HAVE_VIEWER
+void add_view_command(CLI::App& app);
+#endif
 
 }  // namespace ogmp::tools

@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
   ogmp::tools::add_bench_mujoco_command(bench);
   ogmp::tools::add_bench_all_command(bench);
 #endif
+#ifdef OGMP_HAVE_VIEWER
+  ogmp::tools::add_view_command(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,7 @@
 // `ogmp play`: run one episode of a trained policy (inference only, no oracle in the policy)
-// and record the robot's and the object's states, step by step, as JSON for replay.
+// and record the robot's and the object's states, step by step, as JSON for replay; on the
+// loco-manipulation tasks with every robot body's pose and the scene's geometry
+// (docs/replay-format.md), and as a 3-D replay page, keyframe strip or video.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -12,6 +14,12 @@
 #include "rl/policy.hpp"
 #include "tasks/task_factory.hpp"
 #include "tools/commands.hpp"
+#ifdef OGMP_HAVE_VIEWER
+#include "tasks/loco_manipulation/loco_manipulation_env.hpp"
+#include "tools/replay_outputs.hpp"
+#include "viewer/replay_file.hpp"
+#include "viewer/replay_recording.hpp"
+#endif
 
 namespace ogmp::tools {
 namespace {
@@ -20,10 +28,17 @@ struct PlayFlags {
   std::string checkpoint, record;
   long long seed = 1;
   int threads = 1;
+#ifdef OGMP_HAVE_VIEWER
+  ReplayOutputs outputs;
+#endif
 };
 
 void play(const PlayFlags& f) {
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(std::max(1, f.threads)));
+  if (!std::filesystem::exists(f.checkpoint)) throw Error("checkpoint '" + f.checkpoint + "' does not exist");
+#ifdef OGMP_HAVE_VIEWER
+  check_replay_outputs(f.outputs);
+#endif
   rl::Policy policy(f.checkpoint);
   if (policy.config_toml().empty()) throw Error("checkpoint '" + f.checkpoint + "' holds no run configuration");
   // The stored configuration, read against its task's defaults so the schema still applies.
@@ -36,6 +51,24 @@ void play(const PlayFlags& f) {
   env->reset(static_cast<uint64_t>(f.seed));
   policy.reset_all();
 
+  // The 3-D replay: the scene once, then every step's body poses as the engine left them.
+  nlohmann::json replay;
+#ifdef OGMP_HAVE_VIEWER
+  const auto* loco = dynamic_cast<const tasks::LocoManipulationEnv*>(env.get());
+  if (loco) {
+    replay["format"] = viewer::kReplayFormat;
+    replay["format_version"] = viewer::kReplayFormatVersion;
+    replay["geometry"] = viewer::scene_json(loco->pool());
+    replay["target"] = viewer::target_json(loco->target().col(0), loco->settings().success.detach_threshold);
+    nlohmann::json initial = viewer::frame_poses(loco->pool(), 0);
+    initial["t"] = 0.0;
+    initial["mode"] = env->batch().mode_to[0];
+    replay["initial"] = initial;
+  } else if (f.outputs.any()) {
+    throw Error("the replay viewer draws the loco-manipulation tasks; '" + config.string("task") + "' has no 3-D scene");
+  }
+#endif
+
   nlohmann::json frames = nlohmann::json::array();
   Eigen::MatrixXf actions;
   double ret = 0;
@@ -46,8 +79,15 @@ void play(const PlayFlags& f) {
     const rl::StepBatch& b = env->batch();
     ret += b.reward[0];
     std::vector<float> row(b.trace.col(0).data(), b.trace.col(0).data() + b.trace.rows());
-    frames.push_back({{"t", (steps + 1) * spec.control_dt}, {"mode_from", b.mode_from[0]}, {"mode_to", b.mode_to[0]}, {"state", row}});
-    if (b.terminated[0] || b.truncated[0]) break;
+    frames.push_back({{"t", (steps + 1) * spec.control_dt}, {"mode_from", b.mode_from[0]}, {"mode_to", b.mode_to[0]},
+                      {"mode", b.mode_to[0]}, {"state", row}});
+    const bool done = b.terminated[0] || b.truncated[0];
+#ifdef OGMP_HAVE_VIEWER
+    // A finished env has already begun its next episode (same-step reset): its poses are no
+    // longer this episode's, so the last frame carries the trace only.
+    if (loco && !done) frames.back().update(viewer::frame_poses(loco->pool(), 0));
+#endif
+    if (done) break;
   }
   const rl::StepBatch& b = env->batch();
   nlohmann::json metrics = nlohmann::json::object();
@@ -55,7 +95,13 @@ void play(const PlayFlags& f) {
   std::printf("Played %s: %d steps (%.1f s), return %.2f, %s\n", config.string("task").c_str(), steps + 1,
               (steps + 1) * spec.control_dt, ret, b.terminated[0] ? "terminated" : "time limit");
   for (auto it = metrics.begin(); it != metrics.end(); ++it) std::printf("  %-16s %g\n", it.key().c_str(), it.value().get<double>());
-  if (!f.record.empty()) {
+  const bool wants_replay =
+#ifdef OGMP_HAVE_VIEWER
+      f.outputs.any();
+#else
+      false;
+#endif
+  if (!f.record.empty() || wants_replay) {
     nlohmann::json j;
     j["task"] = config.string("task");
     if (config.has("robot")) j["robot"] = config.string("robot");
@@ -67,8 +113,18 @@ void play(const PlayFlags& f) {
     j["frames"] = frames;
     j["episode_metrics"] = metrics;
     j["return"] = ret;
-    write_file_atomic(f.record, j.dump() + "\n");
-    std::printf("Wrote %s (%zu frames)\n", f.record.c_str(), frames.size());
+    j["outcome"] = b.terminated[0] ? "terminated" : "time limit";
+    if (!replay.is_null()) j.update(replay);
+    if (!f.record.empty()) {
+      write_file_atomic(f.record, j.dump() + "\n");
+      std::printf("Wrote %s (%zu frames)\n", f.record.c_str(), frames.size());
+    }
+#ifdef OGMP_HAVE_VIEWER
+    if (wants_replay) {
+      viewer::check_replay(j, "the episode just played");
+      write_replay_outputs(j, f.outputs);
+    }
+#endif
   }
 }
 
@@ -81,6 +137,9 @@ void add_play_command(CLI::App& app) {
   cmd->add_option("--record", flags->record, "Write the episode's states as JSON to this file");
   cmd->add_option("--seed", flags->seed, "Scene seed")->capture_default_str();
   cmd->add_option("--threads", flags->threads, "Worker threads")->capture_default_str();
+#ifdef OGMP_HAVE_VIEWER
+  add_replay_output_flags(*cmd, flags->outputs, /*html_flag=*/true);
+#endif
   cmd->callback([flags] { play(*flags); });
 }
 
