@@ -48,9 +48,13 @@ if(OGMP_WITH_ENGINE AND EXISTS ${CMAKE_SOURCE_DIR}/engine/CMakeLists.txt)
   add_subdirectory(engine)
 endif()
 add_subdirectory(tasks)
-# The replay viewer draws engine scenes, so it exists where the engine does.
-if(TARGET ogmp_engine AND EXISTS ${CMAKE_SOURCE_DIR}/viewer/CMakeLists.txt)
+# The replay viewer draws engine scenes, so it exists where the engine does (and zlib, for its
+# PNG writer); without it ogmp has no `view` verb and no --html/--png/--video on `play`.
+find_package(ZLIB)
+if(TARGET ogmp_engine AND ZLIB_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/viewer/CMakeLists.txt)
   add_subdirectory(viewer)
+elseif(TARGET ogmp_engine)
+  message(STATUS "Replay viewer: off (zlib not found; apt-get install zlib1g-dev)")
 endif()
 add_subdirectory(tools)
 if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)

@@ -1,8 +1,6 @@
 # The replay viewer: recordings of what the engine computed (link poses per step, the scene's
 # geometry), self-contained three.js pages of them, and pictures taken in headless Chromium.
 # Uses common and engine types; knows nothing of rl.
-find_package(ZLIB REQUIRED)
-
 # The page (viewer/page/replay.html) is compiled in, so `ogmp` writes pages from any folder.
 set(OGMP_VIEWER_PAGE ${CMAKE_CURRENT_SOURCE_DIR}/page/replay.html)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${OGMP_VIEWER_PAGE})
