@@ -21,7 +21,11 @@ set(OGMP_ARCH "native" CACHE STRING "Instruction set: -march=<value>; empty for 
 option(OGMP_BUILD_TESTS "Build the Catch2 tests" ON)
 option(OGMP_WITH_ENGINE "Build the Bullet engine and the tasks on it" ON)
 
+option(OGMP_WERROR "Treat warnings in ogmp's own code as errors (CI turns it on)" OFF)
 add_compile_options(-Wall -Wextra)
+if(OGMP_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(OGMP_ARCH)
   add_compile_options(-march=${OGMP_ARCH})
 endif()

@@ -7,7 +7,7 @@ OGMP_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OGMP_BUILD="${OGMP_BUILD:-$OGMP_ROOT/build}"
 
 ogmp_packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ccache
   libeigen3-dev libtbb-dev catch2
   libbullet-dev liburdfdom-dev libtinyxml-dev libassimp-dev valgrind
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
@@ -34,7 +34,11 @@ ogmp_install_packages() {
 
 ogmp_build() {
   if [[ ! -f "$OGMP_BUILD/CMakeCache.txt" ]]; then
-    cmake -S "$OGMP_ROOT" -B "$OGMP_BUILD" -DCMAKE_BUILD_TYPE=Release >&2
+    local launcher=()
+    # A compiler cache, where installed, makes a rebuild of an unchanged file free.
+    command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+    # shellcheck disable=SC2086  # OGMP_CMAKE_ARGS is a list of flags (CI: -DOGMP_WERROR=ON)
+    cmake -S "$OGMP_ROOT" -B "$OGMP_BUILD" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" ${OGMP_CMAKE_ARGS:-} >&2
   fi
   cmake --build "$OGMP_BUILD" -j "$(nproc)" >&2
 }

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Fails when a library includes a layer it must not (README, "Layout"): the dependency
+# direction is common <- {engine, oracle} ; common <- rl ; {engine, oracle, rl} <- tasks ;
+# everything below <- app, bench, tools. A folder not listed here may include anything.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+declare -A allowed=(
+  [common]="common"
+  [engine]="common engine"
+  [oracle]="common oracle"
+  [rl]="common rl"
+  [report]="common report"
+  [interop]="common rl interop"
+  [viewer]="common engine viewer"
+  [tasks]="common engine oracle rl tasks"
+)
+layers="common engine oracle rl report interop viewer tasks app bench tools"
+
+status=0
+for dir in "${!allowed[@]}"; do
+  [[ -d "$dir" ]] || continue
+  while IFS= read -r line; do
+    file="${line%%:*}"
+    rest="${line#*:}"
+    lineno="${rest%%:*}"
+    inc="$(sed -E 's/.*#include +"([^/"]+)\/.*/\1/' <<<"$rest")"
+    [[ " $layers " == *" $inc "* ]] || continue        # not one of ours (e.g. a system header)
+    if [[ " ${allowed[$dir]} " != *" $inc "* ]]; then
+      echo "layer check: $file:$lineno: $dir/ must not include $inc/ (allowed: ${allowed[$dir]})" >&2
+      status=1
+    fi
+  done < <(grep -rnE '^[[:space:]]*#include +"[a-z_]+/' "$dir" --include='*.hpp' --include='*.cpp' --include='*.h' || true)
+done
+((status == 0)) && echo "layer check: every library includes only the layers below it"
+exit $status
