@@ -58,14 +58,4 @@ void HybridAutomaton::preference(Eigen::ArrayXf& out) const {
   }
 }
 
-void rho_violated(const Eigen::MatrixXf& state, const Eigen::MatrixXf& ref, const Eigen::VectorXf& rho,
-                  const Mask* applies, Mask& out) {
-  const Eigen::Index n = state.cols();
-  for (Eigen::Index e = 0; e < n; ++e) {
-    if (applies != nullptr && !(*applies)[e]) continue;
-    const bool outside = ((state.col(e) - ref.col(e)).cwiseAbs().array() > rho.array()).any();
-    if (outside) out[e] = 1;
-  }
-}
-
 }  // namespace ogmp::oracle

@@ -55,9 +55,4 @@ class HybridAutomaton {
   Mask switched_, replan_;
 };
 
-// rho-bound termination (paper eq. 2): out[e] |= any axis a with |x - x_ref| > rho[a],
-// for envs where `applies` is set (pass nullptr for all). state, ref: A x N; rho: A.
-void rho_violated(const Eigen::MatrixXf& state, const Eigen::MatrixXf& ref, const Eigen::VectorXf& rho,
-                  const Mask* applies, Mask& out);
-
 }  // namespace ogmp::oracle

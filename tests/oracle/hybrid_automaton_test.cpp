@@ -96,23 +96,3 @@ TEST_CASE("equal ranks are never penalised", "[oracle][preference]") {
   ha.preference(p);
   CHECK(p[0] == 0.0f);
 }
-
-TEST_CASE("rho bounds flag any axis outside its bound", "[oracle][rho]") {
-  Eigen::MatrixXf x(3, 3), ref = Eigen::MatrixXf::Zero(3, 3);
-  x << 0.39f, 0.41f, 0.0f,   // x axis: env 1 outside 0.4
-      0.0f, 0.0f, -0.5f,     // y axis: env 2 outside 0.4
-      0.19f, 0.0f, 0.0f;     // z axis within 0.2
-  Eigen::VectorXf rho(3);
-  rho << 0.4f, 0.4f, 0.2f;
-  Mask out = Mask::Zero(3);
-  rho_violated(x, ref, rho, nullptr, out);
-  CHECK(out[0] == 0);
-  CHECK(out[1] == 1);
-  CHECK(out[2] == 1);
-  Mask applies = Mask::Zero(3);
-  applies[2] = 1;
-  Mask only = Mask::Zero(3);
-  rho_violated(x, ref, rho, &applies, only);
-  CHECK(only[1] == 0);
-  CHECK(only[2] == 1);
-}
