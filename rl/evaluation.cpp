@@ -16,6 +16,13 @@ double EvalResult::metric(const std::string& name) const {
   throw Error("evaluation has no metric '" + name + "'");
 }
 
+int EvalResult::success_metric() const {
+  for (size_t k = 0; k < metric_kinds.size(); ++k) {
+    if (metric_kinds[k] == MetricKind::kSuccess) return static_cast<int>(k);
+  }
+  return -1;
+}
+
 std::vector<EvalResult::ModeEntry> EvalResult::mode_entries() const {
   std::vector<ModeEntry> out(modes.size());
   for (const EpisodeRecord& rec : episodes) {
@@ -43,6 +50,7 @@ EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserv
   env.reset(seed);
   EvalResult r;
   r.metric_names = s.episode_metrics;
+  for (size_t k = 0; k < s.episode_metrics.size(); ++k) r.metric_kinds.push_back(s.metric_kind(k));
   r.modes = s.mode_names;
   const auto m = static_cast<Eigen::Index>(std::max<size_t>(1, s.mode_names.size()));
   r.transition_counts = Eigen::MatrixXd::Zero(m, m);

@@ -25,12 +25,14 @@ struct EpisodeRecord {
 struct EvalResult {
   std::vector<EpisodeRecord> episodes;  // in env order
   std::vector<std::string> metric_names;
+  std::vector<MetricKind> metric_kinds;  // one per metric_names entry, from the env's spec
   std::vector<double> metric_means;
   double mean_return = 0, mean_length = 0;
   std::vector<std::string> modes;
   Eigen::MatrixXd transition_counts;  // M x M, row = from, col = to
   Eigen::MatrixXd transition_probabilities() const;
   double metric(const std::string& name) const;  // mean of a named metric; throws if unknown
+  int success_metric() const;                    // index of the kSuccess metric, -1 if none
 
   // Per mode, over the episodes that entered it: how many did, the mean first step in it and the
   // mean number of steps from then to the episode's end (e.g. how long a robot stood after a kick).

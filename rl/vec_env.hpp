@@ -16,6 +16,20 @@ namespace ogmp::rl {
 
 using Mask = Eigen::Array<uint8_t, Eigen::Dynamic, 1>;
 
+// What an episode metric counts, so that logs and reports format it without knowing the task.
+enum class MetricKind {
+  kSuccess,  // 0 or 1 per episode: the task's success, its headline figure (at most one per task)
+  kRate,     // 0 or 1 per episode: shown as a percentage of episodes
+  kCount,    // events per episode: shown as a mean
+};
+
+// One named slice of the observation vector.
+struct ObservationRange {
+  std::string name;
+  int offset = 0;
+  int size = 0;
+};
+
 struct EnvSpec {
   int num_envs = 0;
   int obs_dim = 0;
@@ -24,8 +38,20 @@ struct EnvSpec {
   float control_dt = 0.0f;                   // seconds per env step
   std::vector<std::string> reward_terms;     // rows of StepBatch::reward_terms
   std::vector<std::string> episode_metrics;  // rows of StepBatch::episode_metrics
+  std::vector<MetricKind> episode_metric_kinds;  // one per episode_metrics entry
+  std::vector<ObservationRange> observation_segments;  // the rows of StepBatch::obs, in order (may be empty)
   std::vector<std::string> mode_names;       // oracle modes (empty if none)
   std::vector<std::string> trace_names;      // rows of StepBatch::trace (for plots)
+
+  // Index of the kSuccess metric, -1 if the task has none.
+  int success_metric() const {
+    for (size_t k = 0; k < episode_metric_kinds.size(); ++k) {
+      if (episode_metric_kinds[k] == MetricKind::kSuccess) return static_cast<int>(k);
+    }
+    return -1;
+  }
+  // The kind of episode metric k; a metric without a declared kind is a rate.
+  MetricKind metric_kind(size_t k) const { return k < episode_metric_kinds.size() ? episode_metric_kinds[k] : MetricKind::kRate; }
 };
 
 struct StepBatch {

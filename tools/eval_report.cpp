@@ -8,8 +8,10 @@
 namespace ogmp::tools {
 namespace {
 
-// Episode metrics that count events; every other metric is a 0/1 rate.
-bool is_count(const std::string& metric) { return metric == "contacts"; }
+// Episode metrics that count events are shown as means; every other metric is a 0/1 rate.
+bool is_count(const rl::EvalResult& r, size_t k) {
+  return k < r.metric_kinds.size() && r.metric_kinds[k] == rl::MetricKind::kCount;
+}
 
 }  // namespace
 
@@ -34,7 +36,7 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
   nlohmann::json metrics = nlohmann::json::object();
   for (size_t k = 0; k < r.metric_names.size(); ++k) {
     metrics[r.metric_names[k]] = r.metric_means[k];
-    j[is_count(r.metric_names[k]) ? "avg_" + r.metric_names[k] : r.metric_names[k] + "_rate"] = r.metric_means[k];
+    j[is_count(r, k) ? "avg_" + r.metric_names[k] : r.metric_names[k] + "_rate"] = r.metric_means[k];
   }
   j["metrics"] = metrics;
   j["modes"] = r.modes;
@@ -86,7 +88,7 @@ void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t
               r.episodes.size(), static_cast<unsigned long long>(seed));
   std::printf("  %-20s %10s\n", "metric", "value");
   for (size_t k = 0; k < r.metric_names.size(); ++k) {
-    if (is_count(r.metric_names[k])) {
+    if (is_count(r, k)) {
       std::printf("  %-20s %10.2f\n", ("avg " + r.metric_names[k]).c_str(), r.metric_means[k]);
     } else {
       std::printf("  %-20s %9.1f%%\n", r.metric_names[k].c_str(), 100.0 * r.metric_means[k]);

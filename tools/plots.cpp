@@ -70,10 +70,7 @@ void write_eval_plots(const fs::path& dir, const Config& config, const rl::EnvSp
   const int bz = row_of(spec, "base_z");
   auto radius = [&](const char* key, double fallback) { return config.has(key) ? config.real(key) : fallback; };
   // The first eight episodes, then up to four failures: what went wrong is worth a look.
-  int success_row = -1;
-  for (size_t k = 0; k < result.metric_names.size(); ++k) {
-    if (result.metric_names[k] == "success") success_row = static_cast<int>(k);
-  }
+  const int success_row = result.success_metric();
   auto failed = [&](size_t e) { return success_row >= 0 && result.episodes[e].metrics[static_cast<size_t>(success_row)] < 0.5; };
   std::vector<size_t> chosen;
   for (size_t e = 0; e < traces.traces().size() && chosen.size() < 8; ++e) chosen.push_back(e);

@@ -52,11 +52,10 @@ std::string format_duration(double s) {
   return buf;
 }
 
-double metric_or_nan(const rl::EnvSpec& spec, const rl::IterationLog& log, const std::string& name) {
-  for (size_t k = 0; k < spec.episode_metrics.size(); ++k) {
-    if (spec.episode_metrics[k] == name) return log.episode_metrics[k];
-  }
-  return std::nan("");
+// The task's success rate over the episode window; NaN for a task without one.
+double success_or_nan(const rl::EnvSpec& spec, const rl::IterationLog& log) {
+  const int k = spec.success_metric();
+  return k < 0 ? std::nan("") : log.episode_metrics[static_cast<size_t>(k)];
 }
 
 // A run that starts from another run's latest checkpoint (fine-tuning with a changed setting):
@@ -187,7 +186,7 @@ void train(const TrainFlags& f) {
         "[%*d/%d] %8.0f steps/s | return %8.3f | length %6.1f | success %5.1f%% | lr %.2e | kl %.4f | "
         "physics %.2fs task %.2fs infer %.2fs learn %.2fs | ETA %s\n",
         static_cast<int>(std::to_string(ts.iterations).size()), log.iteration, ts.iterations, log.steps_per_s,
-        log.mean_return, log.mean_length, 100.0 * metric_or_nan(spec, log, "success"), log.update.learning_rate,
+        log.mean_return, log.mean_length, 100.0 * success_or_nan(spec, log), log.update.learning_rate,
         log.update.mean.kl, log.seconds_physics, log.seconds_task, log.seconds_inference, log.seconds_learner,
         format_duration(eta).c_str());
     std::fflush(stdout);

@@ -8,11 +8,12 @@
 
 namespace ogmp::tasks {
 
+// From the task's [success] section and the oracle's detach threshold (no defaults here).
 struct SuccessCriteria {
-  float detach_threshold = 0.4f;  // the detach region's radius around the target (m)
-  float kick_distance = 1.0f;     // kick: the ball ends at least this far past the target
-  float stop_radius = 0.5f;       // stop: the ball rests within this of the target...
-  float stop_speed = 0.1f;        // ...no faster than this (m/s)
+  float detach_threshold{};  // the detach region's radius around the target (m)
+  float kick_distance{};     // kick: the ball ends at least this far past the target
+  float stop_radius{};       // stop: the ball rests within this of the target...
+  float stop_speed{};        // ...no faster than this (m/s)
 };
 
 // robot, object, target: xy in the world frame; heading: the task direction (unit vector).

@@ -2,33 +2,18 @@
 
 #include <cmath>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "common/bytes.hpp"
 #include "common/error.hpp"
 #include "engine/scene.hpp"
+#include "oracle/rho_bound.hpp"
 #include "tasks/episode_start.hpp"
-#include "tasks/loco_manipulation/reward_terms.hpp"
 
 namespace ogmp::tasks {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using Rmd = oracle::ReachManipulateDetachOracle;
+namespace lm = loco_manipulation;
 constexpr int kChunk = 128;
-
-template <typename F>
-void for_each_env(int n, F&& f) {
-  tbb::parallel_for(
-      tbb::blocked_range<int>(0, n, kChunk),
-      [&](const tbb::blocked_range<int>& r) {
-        for (int e = r.begin(); e < r.end(); ++e) f(e);
-      },
-      tbb::simple_partitioner());
-}
-
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Column view (k x N) of a row-major (N x k) pool array: the same memory, env-major.
 template <typename RowArr>
@@ -39,19 +24,18 @@ Eigen::Map<const Eigen::MatrixXf> cols(const RowArr& a) {
 }  // namespace
 
 LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s)
-    : s_(s), robot_(engine::load_robot(s.robot)), oracle_(s.oracle, s.num_envs) {
+    : s_(s),
+      robot_(engine::load_robot(s.robot)),
+      oracle_(s.oracle, s.num_envs),
+      driver_(s.task, s.num_envs, robot_->num_joints(), s.max_episode_steps, kChunk) {
   const int n = s.num_envs;
   num_joints_ = robot_->num_joints();
   const int j = num_joints_;
   spec_.num_envs = n;
-  spec_.obs_dim = 17 + 2 * j;
   spec_.action_dim = j;
   spec_.max_episode_steps = s.max_episode_steps;
   spec_.control_dt = static_cast<float>(s.physics_dt * s.decimation);
-  spec_.reward_terms = {"base_position", "base_orientation", "base_linear_velocity", "base_angular_velocity",
-                        "torque_magnitude", "torque_rate", "joint_velocity", "default_joint_position",
-                        "preference", "object_proximity", "object_position", "object_velocity", "object_rest"};
-  spec_.episode_metrics = {"success", "fall", "contacts", "reached_detach", "rho_terminated", "unstable"};
+  describe_tables(spec_, lm::kRewardTerms, lm::kObservationSegments, lm::kEpisodeMetrics, j);
   spec_.mode_names = oracle_.automaton().graph().names();
   // Trace: what plots and `ogmp play` recordings show (the full pose, for replay).
   spec_.trace_names = {"robot_x", "robot_y", "base_z", "object_x", "object_y", "target_x", "target_y", "mode",
@@ -61,11 +45,11 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s)
 
   batch_.obs = Eigen::MatrixXf::Zero(spec_.obs_dim, n);
   batch_.reward = Eigen::VectorXf::Zero(n);
-  batch_.reward_terms = Eigen::MatrixXf::Zero(kNumTerms, n);
+  batch_.reward_terms = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.reward_terms.size()), n);
   batch_.terminated = rl::Mask::Zero(n);
   batch_.truncated = rl::Mask::Zero(n);
   batch_.mode_from = batch_.mode_to = Eigen::ArrayXi::Zero(n);
-  batch_.episode_metrics = Eigen::MatrixXf::Zero(kNumMetrics, n);
+  batch_.episode_metrics = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.episode_metrics.size()), n);
   batch_.trace = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.trace_names.size()), n);
   rng_.resize(static_cast<size_t>(n));
   placements_.resize(static_cast<size_t>(n));
@@ -75,8 +59,7 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s)
   robot_yaw_ = Eigen::ArrayXf::Zero(n);
   torque_prev_ = Eigen::MatrixXf::Zero(j, n);
   default_pos_ = robot_->default_joint_pos.cast<float>().array();
-  episode_step_ = contacts_in_manipulate_ = Eigen::ArrayXi::Zero(n);
-  done_ = engine::EnvMask::Zero(n);
+  contacts_in_manipulate_ = Eigen::ArrayXi::Zero(n);
   rho_violated_ = fell_ = rl::Mask::Zero(n);
 }
 
@@ -108,7 +91,7 @@ void LocoManipulationEnv::compute_robot_yaw() {
   }
 }
 
-void LocoManipulationEnv::begin_episodes(const engine::EnvMask& envs) {
+void LocoManipulationEnv::begin_episodes(const rl::Mask& envs) {
   for (int e = 0; e < s_.num_envs; ++e) {
     if (!envs[e]) continue;
     Rng& r = rng_[static_cast<size_t>(e)];
@@ -119,14 +102,13 @@ void LocoManipulationEnv::begin_episodes(const engine::EnvMask& envs) {
     auto& p = placements_[static_cast<size_t>(e)];
     p.position << s_.object_start * dir.x(), s_.object_start * dir.y(), s_.object_spawn_height;
     p.yaw = h;
-    episode_step_[e] = 0;
+    driver_.episode_step[e] = 0;
     contacts_in_manipulate_[e] = 0;
     torque_prev_.col(e).setZero();
   }
-  pool_->reset(envs, placements_);
+  pool_->reset(envs.cast<bool>(), placements_);
   compute_robot_yaw();
-  rl::Mask mask = envs.cast<uint8_t>();
-  oracle_.begin(mask, feedback());
+  oracle_.begin(envs, feedback());
   ++resets_;
 }
 
@@ -136,145 +118,93 @@ void LocoManipulationEnv::reset(uint64_t seed) {
     build_pool();
   }
   seed_reset_streams(seed, rng_);
-  begin_episodes(engine::EnvMask::Ones(s_.num_envs));
+  begin_episodes(rl::Mask::Ones(s_.num_envs));
   if (s_.random_initial_episode_length && !evaluation_) {
-    spread_first_timeouts(rng_, episode_step_, s_.max_episode_steps);
+    spread_first_timeouts(rng_, driver_.episode_step, s_.max_episode_steps);
   }
   clear_step_outcome(batch_, oracle_.automaton().mode());
   write_observations();
 }
 
-void LocoManipulationEnv::step(const Eigen::MatrixXf& actions) {
-  const int n = s_.num_envs;
-  if (actions.rows() != num_joints_ || actions.cols() != n) {
-    throw Error(s_.task + ": actions must be " + std::to_string(num_joints_) + " x " + std::to_string(n));
-  }
-  // Joint targets; non-finite ones are refused by the pool with the env and joint named.
+void LocoManipulationEnv::simulate(const Eigen::MatrixXf& actions) {
+  // Joint targets; the pool clamps them to the robot's action clamp.
   targets_ = actions * s_.action_scale;
   if (s_.action_offset_default) targets_.colwise() += default_pos_.matrix();
-  auto t0 = Clock::now();
   pool_->step(targets_.data());
-  physics_seconds_ += since(t0);
+}
 
-  t0 = Clock::now();
+bool LocoManipulationEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int mode, float preference) {
   const engine::PoolState& st = pool_->state();
-  compute_robot_yaw();
-  oracle_.advance_phase();
-  const Eigen::MatrixXf& ref = oracle_.current_reference();
-  const Eigen::ArrayXi& mode = oracle_.automaton().mode();
-  oracle_.automaton().preference(preference_);
-  const RewardWeights& w = s_.weights;
-  const float tau_max = static_cast<float>(robot_->tau_max), qdot_max = static_cast<float>(robot_->qdot_max);
-  const float reg = s_.regularize ? 1.0f : 0.0f;
-
-  for_each_env(n, [&](int e) {
-    const Eigen::Vector3f p = st.base_pos.row(e).transpose();
-    const Eigen::Vector4f q = st.base_quat.row(e).transpose();
-    const Eigen::Vector3f v = st.base_lin_vel.row(e).transpose();
-    const Eigen::Vector3f omega = st.base_ang_vel.row(e).transpose();
-    const Eigen::Vector3f obj = st.object_pos.row(e).transpose();
-    const Eigen::Vector3f obj_v = st.object_lin_vel.row(e).transpose();
-    const auto r = ref.col(e);
-    const bool manipulating = mode[e] == Rmd::kManipulate, detaching = mode[e] >= Rmd::kDetach;
-    Eigen::Vector4f q_ref = r.segment<4>(Rmd::kBaseQuat);
-    if (s_.free_yaw_in_detach && detaching) {
-      q_ref << std::cos(0.5f * robot_yaw_[e]), 0.0f, 0.0f, std::sin(0.5f * robot_yaw_[e]);
-    }
-    const auto tau = st.joint_torque.row(e).transpose();
-    const auto qdot = st.joint_vel.row(e).transpose();
-    const auto qpos = st.joint_pos.row(e).transpose();
-
-    auto t = batch_.reward_terms.col(e);
-    t[kBasePosition] = w.base_position * rewards::base_position(p, r.segment<3>(Rmd::kBasePos));
-    t[kBaseOrientation] = w.base_orientation * rewards::base_orientation(q, q_ref);
-    t[kBaseLinearVelocity] = w.base_linear_velocity * rewards::base_linear_velocity(v, r.segment<3>(Rmd::kBaseLinVel));
-    t[kBaseAngularVelocity] = w.base_angular_velocity * rewards::base_angular_velocity(omega);
-    t[kTorqueMagnitude] = reg * w.torque_magnitude * rewards::torque_magnitude(tau, tau_max);
-    t[kTorqueRate] = reg * w.torque_rate * rewards::torque_rate(tau, torque_prev_.col(e).array(), tau_max);
-    t[kJointVelocity] = reg * w.joint_velocity * rewards::joint_velocity(qdot, qdot_max);
-    t[kDefaultJointPosition] = reg * w.default_joint_position * rewards::default_joint_deviation(qpos, default_pos_);
-    t[kPreference] = w.preference * (preference_[e] < 0.0f ? 1.0f : 0.0f);  // the weight (-5) carries the sign
-    t[kObjectProximity] = w.object_proximity * rewards::object_proximity(obj, p, s_.proximity_radius, manipulating);
-    t[kObjectPosition] = w.object_position * rewards::object_position(obj, r.segment<3>(Rmd::kObjectPos), detaching);
-    t[kObjectVelocity] = w.object_velocity * rewards::object_velocity(obj_v, r.segment<3>(Rmd::kObjectVel), detaching);
-    t[kObjectRest] = w.object_rest * rewards::object_at_rest(obj_v, manipulating);
-    batch_.reward[e] = t.sum();
-    torque_prev_.col(e) = tau.matrix();
-
-    // Terminations. rho bounds (paper eq. 2) per world axis; an axis with rho 0 is unchecked.
-    bool outside = false;
-    if (!evaluation_) {
-      const Eigen::Vector3f base_err = (p - r.segment<3>(Rmd::kBasePos)).cwiseAbs();
-      for (int a = 0; a < 3; ++a) outside |= s_.base_rho[a] > 0 && base_err[a] > s_.base_rho[a];
-      if (detaching) {
-        const Eigen::Vector2f obj_err = (obj.head<2>() - r.segment<2>(Rmd::kObjectPos)).cwiseAbs();
-        for (int a = 0; a < 2; ++a) outside |= s_.object_rho[a] > 0 && obj_err[a] > s_.object_rho[a];
-      }
-    }
-    const bool fell = p.z() < s_.fall_height;
-    const bool unstable = st.engine_reset[e] != 0;
-    if (manipulating) contacts_in_manipulate_[e] += st.contact_onsets[e];
-    episode_step_[e] += 1;
-    const bool terminated = outside || fell || unstable;
-    const bool truncated = !terminated && episode_step_[e] >= s_.max_episode_steps;
-    batch_.terminated[e] = terminated;
-    batch_.truncated[e] = truncated;
-    rho_violated_[e] = outside;
-    fell_[e] = fell;
-    done_[e] = terminated || truncated;
-
-    auto tr = batch_.trace.col(e);
-    tr.head<17>() << p.x(), p.y(), p.z(), obj.x(), obj.y(), target_(0, e), target_(1, e), static_cast<float>(mode[e]), q[0],
-        q[1], q[2], q[3], obj.z(), st.object_quat(e, 0), st.object_quat(e, 1), st.object_quat(e, 2), st.object_quat(e, 3);
-    tr.tail(num_joints_) = qpos.matrix();
-  });
-
-  batch_.mode_from = mode;
-  oracle_.update(feedback());
-  batch_.mode_to = oracle_.automaton().mode();
-
-  if (done_.any()) {
-    for (int e = 0; e < n; ++e) {
-      if (!done_[e]) continue;
-      const Eigen::Vector2f robot = st.base_pos.row(e).head<2>().transpose();
-      const Eigen::Vector2f obj = st.object_pos.row(e).head<2>().transpose();
-      const Eigen::Vector2f target = target_.col(e);
-      const Eigen::Vector2f dir(std::cos(heading_[e]), std::sin(heading_[e]));
-      const bool completed = batch_.truncated[e] != 0;
-      const bool success = episode_success(s_.oracle.variant, s_.success, robot, obj,
-                                           st.object_lin_vel.row(e).matrix().norm(), target, dir);
-      auto m = batch_.episode_metrics.col(e);
-      m[kSuccess] = completed && success ? 1.0f : 0.0f;
-      m[kFall] = fell_[e] ? 1.0f : 0.0f;
-      m[kContacts] = static_cast<float>(contacts_in_manipulate_[e]);
-      m[kReachedDetach] = oracle_.automaton().max_rank()[e] >= s_.oracle.ranks[Rmd::kDetach] ? 1.0f : 0.0f;
-      m[kRhoTerminated] = rho_violated_[e] ? 1.0f : 0.0f;
-      m[kUnstable] = st.engine_reset[e] ? 1.0f : 0.0f;
-    }
-    begin_episodes(done_);
+  const bool manipulating = mode == Rmd::kManipulate, detaching = mode >= Rmd::kDetach;
+  const Eigen::Vector3f p = st.base_pos.row(e).transpose();
+  const Eigen::Vector3f obj = st.object_pos.row(e).transpose();
+  Eigen::Vector4f q_ref = ref.segment<4>(Rmd::kBaseQuat);
+  if (s_.free_yaw_in_detach && detaching) {
+    q_ref << std::cos(0.5f * robot_yaw_[e]), 0.0f, 0.0f, std::sin(0.5f * robot_yaw_[e]);
   }
-  write_observations();
-  task_seconds_ += since(t0);
+  const lm::StepInputs in{p,
+                          st.base_lin_vel.row(e).transpose(),
+                          st.base_ang_vel.row(e).transpose(),
+                          st.base_quat.row(e).transpose(),
+                          q_ref,
+                          obj,
+                          st.object_lin_vel.row(e).transpose(),
+                          ref,
+                          st.joint_torque.row(e).transpose(),
+                          st.joint_vel.row(e).transpose(),
+                          st.joint_pos.row(e).transpose(),
+                          torque_prev_.col(e).array(),
+                          default_pos_,
+                          static_cast<float>(robot_->tau_max),
+                          static_cast<float>(robot_->qdot_max),
+                          s_.proximity_radius,
+                          preference,
+                          manipulating,
+                          detaching};
+  auto t = batch_.reward_terms.col(e);
+  write_reward_terms<lm::kRewardTerms>(s_.weights, in, t);
+  batch_.reward[e] = t.sum();
+  torque_prev_.col(e) = in.torque.matrix();
+
+  // Terminations: the rho bounds (paper eq. 2) in training only, the object's in detach only.
+  const bool outside = !evaluation_ && (oracle::rho_violated(p, ref.segment<3>(Rmd::kBasePos), s_.base_rho) ||
+                                        (detaching && oracle::rho_violated(obj.head<2>(), ref.segment<2>(Rmd::kObjectPos),
+                                                                           s_.object_rho)));
+  const bool fell = p.z() < s_.fall_height;
+  const bool unstable = st.engine_reset[e] != 0;
+  if (manipulating) contacts_in_manipulate_[e] += st.contact_onsets[e];
+  rho_violated_[e] = outside;
+  fell_[e] = fell;
+
+  auto tr = batch_.trace.col(e);
+  tr.head<17>() << p.x(), p.y(), p.z(), obj.x(), obj.y(), target_(0, e), target_(1, e), static_cast<float>(mode), in.base_quat[0],
+      in.base_quat[1], in.base_quat[2], in.base_quat[3], obj.z(), st.object_quat(e, 0), st.object_quat(e, 1), st.object_quat(e, 2),
+      st.object_quat(e, 3);
+  tr.tail(num_joints_) = in.joint_pos.matrix();
+  return outside || fell || unstable;
+}
+
+void LocoManipulationEnv::end_episode(int e, Eigen::MatrixXf::ColXpr metrics) const {
+  const engine::PoolState& st = pool_->state();
+  const Eigen::Vector2f robot = st.base_pos.row(e).head<2>().transpose();
+  const Eigen::Vector2f obj = st.object_pos.row(e).head<2>().transpose();
+  const Eigen::Vector2f target = target_.col(e);
+  const Eigen::Vector2f dir(std::cos(heading_[e]), std::sin(heading_[e]));
+  const lm::EpisodeInputs in{
+      batch_.truncated[e] != 0,
+      episode_success(s_.oracle.variant, s_.success, robot, obj, st.object_lin_vel.row(e).matrix().norm(), target, dir),
+      fell_[e] != 0,
+      rho_violated_[e] != 0,
+      st.engine_reset[e] != 0,
+      oracle_.automaton().max_rank()[e] >= s_.oracle.ranks[Rmd::kDetach],
+      contacts_in_manipulate_[e]};
+  write_episode_metrics<lm::kEpisodeMetrics>(in, metrics);
 }
 
 void LocoManipulationEnv::write_observations() {
-  const engine::PoolState& st = pool_->state();
-  const int j = num_joints_;
-  const int h = s_.oracle.horizon_steps;
-  const Eigen::ArrayXi& phase = oracle_.automaton().phase();
-  for_each_env(s_.num_envs, [&](int e) {
-    auto o = batch_.obs.col(e);
-    o[0] = st.base_pos(e, 2);
-    o.segment<4>(1) = st.base_quat.row(e).transpose();
-    o.segment(5, j) = st.joint_pos.row(e).transpose();
-    o.segment<3>(5 + j) = st.base_lin_vel.row(e).transpose();
-    o.segment<3>(8 + j) = st.base_ang_vel.row(e).transpose();
-    o.segment(11 + j, j) = st.joint_vel.row(e).transpose();
-    o.segment<2>(11 + 2 * j) = (st.object_pos.row(e).head<2>() - st.base_pos.row(e).head<2>()).transpose();
-    o.segment<2>(13 + 2 * j) = target_.col(e) - st.base_pos.row(e).head<2>().transpose().matrix();
-    const float angle = 2.0f * static_cast<float>(M_PI) * static_cast<float>(phase[e]) / static_cast<float>(h);
-    o[15 + 2 * j] = std::sin(angle);
-    o[16 + 2 * j] = std::cos(angle);
+  const lm::ObservationInputs in{pool_->state(), target_, oracle_.automaton().phase(), s_.oracle.horizon_steps};
+  for_each_env(s_.num_envs, kChunk, [&](int e) {
+    write_observation<lm::kObservationSegments>(in, e, spec_.observation_segments, batch_.obs.col(e));
   });
 }
 

@@ -2,13 +2,11 @@
 // Soccer (kick, stop) and move-box on the Bullet world pool, guided by the
 // reach-manipulate-detach oracle (paper §IV; reference-implementation.md §2-§5).
 //
-// Observation (17 + 2J, reference §4): base z (1), base quaternion w x y z (4), joint
-//   positions (J), base linear velocity, world (3), base angular velocity, world (3), joint
-//   velocities (J), object - robot xy (2), target - robot xy (2), sin and cos of 2 pi phase / H (2).
+// Observation (17 + 2J, reference §4), rewards (paper Table II) and metrics: the tables in
+//   tasks/loco_manipulation/loco_manipulation_terms.hpp.
 // Action (J): joint position targets q* = action_scale * a (+ default pose if
 //   action_offset_default), clamped by the engine to the robot's action clamp.
-// Rewards: every term of the paper's Table II (tasks/loco_manipulation/reward_terms.hpp),
-//   weighted by [reward]; the regularisation terms only where the robot's section says so.
+// Rewards: weighted by [reward]; the regularisation terms only where the robot's section says so.
 // Terminations: rho bounds per world axis against the current-phase reference (training only;
 //   the object's only in detach), a fall (base below fall_height), an engine reset (unstable
 //   world); truncation at the episode length.
@@ -18,7 +16,6 @@
 //   stop  the robot stands within the detach threshold of the target and the ball rests
 //         (speed <= success.stop_speed) within success.stop_radius of it;
 //   box   the box's centre is within the detach threshold of the target.
-#include <chrono>
 #include <memory>
 #include <vector>
 
@@ -27,24 +24,18 @@
 #include "oracle/reach_manipulate_detach.hpp"
 #include "rl/vec_env.hpp"
 #include "tasks/loco_manipulation/loco_manipulation_settings.hpp"
+#include "tasks/step_driver.hpp"
 
 namespace ogmp::tasks {
 
 class LocoManipulationEnv final : public rl::VecEnv {
  public:
-  enum Term {
-    kBasePosition = 0, kBaseOrientation, kBaseLinearVelocity, kBaseAngularVelocity,
-    kTorqueMagnitude, kTorqueRate, kJointVelocity, kDefaultJointPosition,
-    kPreference, kObjectProximity, kObjectPosition, kObjectVelocity, kObjectRest, kNumTerms
-  };
-  enum Metric { kSuccess = 0, kFall, kContacts, kReachedDetach, kRhoTerminated, kUnstable, kNumMetrics };
-
   explicit LocoManipulationEnv(const LocoManipulationSettings& s);
   ~LocoManipulationEnv() override;
 
   const rl::EnvSpec& spec() const override { return spec_; }
   void reset(uint64_t seed) override;
-  void step(const Eigen::MatrixXf& actions) override;
+  void step(const Eigen::MatrixXf& actions) override { driver_.step(*this, actions, batch_); }
   const rl::StepBatch& batch() const override { return batch_; }
   void set_evaluation(bool on) override;
   // Bullet's contact caches cannot be restored, so a resumed run restarts its episodes from
@@ -52,20 +43,28 @@ class LocoManipulationEnv final : public rl::VecEnv {
   std::string save_state() const override;
   void load_state(std::string_view bytes) override;
 
-  rl::EnvTiming timing() const override { return {physics_seconds_, task_seconds_}; }
+  rl::EnvTiming timing() const override { return driver_.timing; }
 
   const engine::WorldPool& pool() const { return *pool_; }
   const oracle::ReachManipulateDetachOracle& oracle() const { return oracle_; }
   const Eigen::MatrixXf& target() const { return target_; }
   const LocoManipulationSettings& settings() const { return s_; }
   // Seconds spent so far in physics and in the oracle, observation and reward code.
-  double physics_seconds() const { return physics_seconds_; }
-  double task_seconds() const { return task_seconds_; }
+  double physics_seconds() const { return driver_.timing.physics; }
+  double task_seconds() const { return driver_.timing.task; }
 
  private:
-  void build_pool();
-  void begin_episodes(const engine::EnvMask& envs);
+  friend class StepDriver;
+  // The step driver's hooks (tasks/step_driver.hpp).
+  void simulate(const Eigen::MatrixXf& actions);
+  void prepare() { compute_robot_yaw(); }
+  oracle::ReachManipulateDetachOracle& oracle_for_step() { return oracle_; }
+  bool kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int mode, float preference);
+  void end_episode(int e, Eigen::MatrixXf::ColXpr metrics) const;
+  void begin_episodes(const rl::Mask& envs);
   void write_observations();
+
+  void build_pool();
   void compute_robot_yaw();
   oracle::RmdFeedback feedback() const;
 
@@ -75,6 +74,7 @@ class LocoManipulationEnv final : public rl::VecEnv {
   std::shared_ptr<const engine::RobotModel> robot_;
   std::unique_ptr<engine::WorldPool> pool_;
   oracle::ReachManipulateDetachOracle oracle_;
+  StepDriver driver_;
   bool evaluation_ = false;
   uint64_t seed_ = 0;
   uint64_t resets_ = 0;
@@ -87,11 +87,8 @@ class LocoManipulationEnv final : public rl::VecEnv {
   Eigen::ArrayXf robot_yaw_;       // (N)
   Eigen::MatrixXf torque_prev_;    // torques of the previous step (J x N)
   Eigen::ArrayXf default_pos_;     // (J)
-  Eigen::ArrayXi episode_step_, contacts_in_manipulate_;
-  Eigen::ArrayXf preference_;
-  engine::EnvMask done_;
+  Eigen::ArrayXi contacts_in_manipulate_;
   rl::Mask rho_violated_, fell_;
-  double physics_seconds_ = 0, task_seconds_ = 0;
 };
 
 }  // namespace ogmp::tasks

@@ -90,20 +90,7 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   if (ranks.size() != 3) throw Error("config key 'oracle.ranks' (from " + c.origin("oracle.ranks") + ") must hold 3 ranks");
   for (int i = 0; i < 3; ++i) o.ranks[i] = static_cast<int>(ranks[static_cast<size_t>(i)]);
 
-  RewardWeights& w = s.weights;
-  w.base_position = f(c, "reward.base_position");
-  w.base_orientation = f(c, "reward.base_orientation");
-  w.base_linear_velocity = f(c, "reward.base_linear_velocity");
-  w.base_angular_velocity = f(c, "reward.base_angular_velocity");
-  w.torque_magnitude = f(c, "reward.torque_magnitude");
-  w.torque_rate = f(c, "reward.torque_rate");
-  w.joint_velocity = f(c, "reward.joint_velocity");
-  w.default_joint_position = f(c, "reward.default_joint_position");
-  w.preference = f(c, "reward.preference");
-  w.object_proximity = f(c, "reward.object_proximity");
-  w.object_position = f(c, "reward.object_position");
-  w.object_velocity = f(c, "reward.object_velocity");
-  w.object_rest = f(c, "reward.object_rest");
+  s.weights = read_weights(c, loco_manipulation::kRewardTerms, s.regularize);
 
   s.base_rho = bounds<3>(c, "termination.base_rho");
   s.object_rho = bounds<2>(c, "termination.object_rho");

@@ -2,6 +2,7 @@
 // Everything a loco-manipulation task reads from assets/tasks/<task>.toml: shared sections
 // ([env], [oracle], [reward], [termination], [success]) plus the chosen robot's section
 // ([robots.<robot>]: speed, episode length, start and target distances, object, ...).
+#include <array>
 #include <string>
 #include <vector>
 
@@ -10,38 +11,36 @@
 #include "common/config.hpp"
 #include "oracle/reach_manipulate_detach.hpp"
 #include "tasks/loco_manipulation/episode_success.hpp"
+#include "tasks/loco_manipulation/loco_manipulation_terms.hpp"
 
 namespace ogmp::tasks {
 
-struct RewardWeights {
-  float base_position = 0.3f, base_orientation = 0.3f, base_linear_velocity = 0.15f, base_angular_velocity = 0.15f;
-  float torque_magnitude = 0.1f, torque_rate = 0.1f, joint_velocity = 0.1f, default_joint_position = -0.1f;
-  float preference = -5.0f;
-  float object_proximity = 0.5f, object_position = 1.0f, object_velocity = 1.0f, object_rest = -0.5f;
-};
-
+// Every value comes from the task's TOML (assets/tasks/loco_manipulation.toml and the task's
+// file on top of it); the defaults live there only.
 struct LocoManipulationSettings {
   std::string task, robot, object, terrain;
-  int num_envs = 4096;
-  double physics_dt = 1.0 / 120.0;
-  int decimation = 4;
-  int max_episode_steps = 450;
-  float heading_min = 0.0f, heading_max = 0.0f;  // rad, drawn per episode
-  float object_start = 1.0f;                      // object distance along the heading (m)
-  float target_distance = 3.0f;                   // target distance along the heading (m)
-  float object_spawn_height = 0.07f;              // object z at reset (m)
-  float action_scale = 1.0f;
-  bool action_offset_default = false;
-  double train_joint_offset = 0.0, eval_joint_offset = 0.05;
-  bool random_initial_episode_length = true;
-  bool regularize = true;
-  bool free_yaw_in_detach = false;  // box: the orientation reward ignores yaw in detach
-  float fall_height = 0.3f;
-  float proximity_radius = 0.5f;
+  int num_envs{};
+  double physics_dt{};
+  int decimation{};
+  int max_episode_steps{};
+  float heading_min{}, heading_max{};  // rad, drawn per episode
+  float object_start{};                // object distance along the heading (m)
+  float target_distance{};             // target distance along the heading (m)
+  float object_spawn_height{};         // object z at reset (m)
+  float action_scale{};
+  bool action_offset_default{};
+  double train_joint_offset{}, eval_joint_offset{};
+  bool random_initial_episode_length{};
+  bool regularize{};
+  bool free_yaw_in_detach{};  // box: the orientation reward ignores yaw in detach
+  float fall_height{};
+  float proximity_radius{};
   oracle::RmdParams oracle;
-  RewardWeights weights;
-  Eigen::Vector3f base_rho{0.4f, 0.4f, 0.2f};  // 0 = axis unchecked
-  Eigen::Vector2f object_rho{0.4f, 0.0f};      // checked in detach only
+  // [reward] in loco_manipulation::kRewardTerms order; the regularisation terms' weights are
+  // already multiplied by 0 where the robot's section says regularize = false.
+  std::array<float, loco_manipulation::kRewardTerms.size()> weights{};
+  Eigen::Vector3f base_rho = Eigen::Vector3f::Zero();    // 0 = axis unchecked
+  Eigen::Vector2f object_rho = Eigen::Vector2f::Zero();  // checked in detach only
   SuccessCriteria success;  // [success], with the oracle's detach threshold as the target region
 
   // Reads and checks the config; `robot` must have a [robots.<robot>] section.

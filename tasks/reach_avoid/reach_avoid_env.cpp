@@ -1,29 +1,16 @@
 #include "tasks/reach_avoid/reach_avoid_env.hpp"
 
-#include <chrono>
 #include <cmath>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include "common/bytes.hpp"
 #include "common/error.hpp"
+#include "oracle/rho_bound.hpp"
 #include "tasks/episode_start.hpp"
 
 namespace ogmp::tasks {
 namespace {
 
 constexpr int kChunk = 256;
-
-template <typename F>
-void for_each_env(int n, F&& f) {
-  tbb::parallel_for(
-      tbb::blocked_range<int>(0, n, kChunk),
-      [&](const tbb::blocked_range<int>& r) {
-        for (int e = r.begin(); e < r.end(); ++e) f(e);
-      },
-      tbb::simple_partitioner());
-}
 
 }  // namespace
 
@@ -61,12 +48,9 @@ ReachAvoidSettings ReachAvoidSettings::from_config(const Config& c) {
   s.oracle.reach_rank = static_cast<int>(c.integer("oracle.reach_rank"));
   s.oracle.avoid_rank = static_cast<int>(c.integer("oracle.avoid_rank"));
 
-  s.position_weight = static_cast<float>(c.real("reward.position_weight"));
+  s.weights = read_weights(c, reach_avoid::kRewardTerms);
   s.position_scale = static_cast<float>(c.real("reward.position_scale", 0.0));
-  s.velocity_weight = static_cast<float>(c.real("reward.velocity_weight"));
   s.velocity_scale = static_cast<float>(c.real("reward.velocity_scale", 0.0));
-  s.preference_weight = static_cast<float>(c.real("reward.preference_weight", 0.0));
-  s.termination_weight = static_cast<float>(c.real("reward.termination_weight", 0.0));
 
   const auto rho = c.reals("termination.rho");
   if (rho.size() != 2 || !(rho[0] > 0) || !(rho[1] > 0)) {
@@ -76,31 +60,28 @@ ReachAvoidSettings ReachAvoidSettings::from_config(const Config& c) {
   return s;
 }
 
-ReachAvoidEnv::ReachAvoidEnv(const ReachAvoidSettings& s) : s_(s), oracle_(s.oracle, s.num_envs) {
+ReachAvoidEnv::ReachAvoidEnv(const ReachAvoidSettings& s)
+    : s_(s), oracle_(s.oracle, s.num_envs), driver_("reach-avoid", s.num_envs, kActionDim, s.max_episode_steps, kChunk) {
   const int n = s.num_envs;
   spec_.num_envs = n;
-  spec_.obs_dim = kObsDim;
   spec_.action_dim = kActionDim;
   spec_.max_episode_steps = s.max_episode_steps;
   spec_.control_dt = s.control_dt;
-  spec_.reward_terms = {"tracking_position", "tracking_velocity", "preference", "termination"};
-  spec_.episode_metrics = {"success", "collision", "goal_reached", "rho_terminated"};
+  describe_tables(spec_, reach_avoid::kRewardTerms, reach_avoid::kObservationSegments, reach_avoid::kEpisodeMetrics, 0);
   spec_.mode_names = oracle_.automaton().graph().names();
   spec_.trace_names = {"robot_x", "robot_y", "obstacle_x", "obstacle_y", "goal_x", "goal_y"};
   batch_.trace = Eigen::MatrixXf::Zero(6, n);
 
-  batch_.obs = Eigen::MatrixXf::Zero(kObsDim, n);
+  batch_.obs = Eigen::MatrixXf::Zero(spec_.obs_dim, n);
   batch_.reward = Eigen::VectorXf::Zero(n);
-  batch_.reward_terms = Eigen::MatrixXf::Zero(kNumTerms, n);
+  batch_.reward_terms = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.reward_terms.size()), n);
   batch_.terminated = rl::Mask::Zero(n);
   batch_.truncated = rl::Mask::Zero(n);
   batch_.mode_from = Eigen::ArrayXi::Zero(n);
   batch_.mode_to = Eigen::ArrayXi::Zero(n);
-  batch_.episode_metrics = Eigen::MatrixXf::Zero(kNumMetrics, n);
+  batch_.episode_metrics = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.episode_metrics.size()), n);
   pos_ = vel_ = obstacle_ = goal_ = Eigen::MatrixXf::Zero(2, n);
-  episode_step_ = Eigen::ArrayXi::Zero(n);
-  reached_goal_ = rl::Mask::Zero(n);
-  done_ = rl::Mask::Zero(n);
+  reached_goal_ = collided_ = rho_violated_ = rl::Mask::Zero(n);
   rng_.resize(static_cast<size_t>(n));
 }
 
@@ -124,7 +105,7 @@ void ReachAvoidEnv::begin_episodes(const rl::Mask& envs) {
   for (int e = 0; e < spec_.num_envs; ++e) {
     if (!envs[e]) continue;
     sample_scene(e);
-    episode_step_[e] = 0;
+    driver_.episode_step[e] = 0;
     reached_goal_[e] = 0;
   }
   oracle_.begin(envs, {pos_, obstacle_, goal_});
@@ -136,7 +117,7 @@ void ReachAvoidEnv::place(int e, const Eigen::Vector2f& start, const Eigen::Vect
   vel_.col(e).setZero();
   obstacle_.col(e) = obstacle;
   goal_.col(e) = goal;
-  episode_step_[e] = 0;
+  driver_.episode_step[e] = 0;
   reached_goal_[e] = 0;
   rl::Mask one = rl::Mask::Zero(spec_.num_envs);
   one[e] = 1;
@@ -148,92 +129,52 @@ void ReachAvoidEnv::reset(uint64_t seed) {
   seed_reset_streams(seed, rng_);
   begin_episodes(rl::Mask::Ones(spec_.num_envs));
   if (s_.random_initial_episode_length && !evaluation_) {
-    spread_first_timeouts(rng_, episode_step_, s_.max_episode_steps);
+    spread_first_timeouts(rng_, driver_.episode_step, s_.max_episode_steps);
   }
   clear_step_outcome(batch_, oracle_.automaton().mode());
   write_observations();
 }
 
-void ReachAvoidEnv::step(const Eigen::MatrixXf& actions) {
-  const int n = spec_.num_envs;
-  if (actions.rows() != kActionDim || actions.cols() != n) {
-    throw Error("reach-avoid: actions must be " + std::to_string(kActionDim) + " x " + std::to_string(n));
-  }
-  if (!actions.allFinite()) {
-    for (int e = 0; e < n; ++e) {
-      if (!actions.col(e).allFinite()) {
-        throw Error("reach-avoid: env " + std::to_string(e) + " received a non-finite action; refusing to step");
-      }
-    }
-  }
+void ReachAvoidEnv::simulate(const Eigen::MatrixXf& actions) {
   const float dt = s_.control_dt;
-  using Clock = std::chrono::steady_clock;
-  auto t0 = Clock::now();
   // Exact double-integrator update under a constant, bounded acceleration.
-  for_each_env(n, [&](int e) {
+  for_each_env(spec_.num_envs, kChunk, [&](int e) {
     const Eigen::Vector2f u = actions.col(e).cwiseMax(-1.0f).cwiseMin(1.0f) * s_.max_accel;
     pos_.col(e) += vel_.col(e) * dt + 0.5f * u * dt * dt;
     vel_.col(e) += u * dt;
   });
+}
 
-  timing_.physics += std::chrono::duration<double>(Clock::now() - t0).count();
-  t0 = Clock::now();
-  oracle_.advance_phase();
-  const Eigen::MatrixXf& ref = oracle_.current_reference();
-  oracle_.automaton().preference(preference_);
-  for_each_env(n, [&](int e) {
-    const float pos_err = (pos_.col(e) - ref.col(e).head<2>()).norm();
-    const float vel_err = (vel_.col(e) - ref.col(e).tail<2>()).norm();
-    auto terms = batch_.reward_terms.col(e);
-    terms[kPosition] = s_.position_weight * std::exp(-s_.position_scale * pos_err);
-    terms[kVelocity] = s_.velocity_weight * std::exp(-s_.velocity_scale * vel_err);
-    terms[kPreference] = s_.preference_weight * preference_[e];
+bool ReachAvoidEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int /*mode*/, float preference) {
+  const bool collided = (pos_.col(e) - obstacle_.col(e)).norm() < s_.collision_radius;
+  const bool outside = !evaluation_ && oracle::rho_violated(pos_.col(e), ref.head<2>(), s_.rho);
+  if ((pos_.col(e) - goal_.col(e)).norm() < s_.goal_radius) reached_goal_[e] = 1;
+  const bool terminated = collided || outside;
+  collided_[e] = collided ? 1 : 0;
+  rho_violated_[e] = outside ? 1 : 0;
 
-    const bool collided = (pos_.col(e) - obstacle_.col(e)).norm() < s_.collision_radius;
-    const bool outside =
-        ((pos_.col(e) - ref.col(e).head<2>()).cwiseAbs().array() > s_.rho.array()).any() && !evaluation_;
-    if ((pos_.col(e) - goal_.col(e)).norm() < s_.goal_radius) reached_goal_[e] = 1;
-    auto trace = batch_.trace.col(e);
-    trace.segment<2>(0) = pos_.col(e);
-    trace.segment<2>(2) = obstacle_.col(e);
-    trace.segment<2>(4) = goal_.col(e);
-    episode_step_[e] += 1;
-    const bool terminated = collided || outside;
-    terms[kTermination] = terminated ? -s_.termination_weight : 0.0f;
-    batch_.reward[e] = terms.sum();
-    const bool truncated = !terminated && episode_step_[e] >= s_.max_episode_steps;
-    batch_.terminated[e] = terminated ? 1 : 0;
-    batch_.truncated[e] = truncated ? 1 : 0;
-    done_[e] = (terminated || truncated) ? 1 : 0;
-    if (done_[e]) {
-      auto m = batch_.episode_metrics.col(e);
-      m[kSuccess] = (reached_goal_[e] && !collided) ? 1.0f : 0.0f;
-      m[kCollision] = collided ? 1.0f : 0.0f;
-      m[kGoalReached] = reached_goal_[e] ? 1.0f : 0.0f;
-      m[kBoundViolation] = outside ? 1.0f : 0.0f;
-    }
-  });
+  const reach_avoid::StepInputs in{(pos_.col(e) - ref.head<2>()).norm(), (vel_.col(e) - ref.tail<2>()).norm(),
+                                   s_.position_scale, s_.velocity_scale, preference, terminated};
+  auto terms = batch_.reward_terms.col(e);
+  write_reward_terms<reach_avoid::kRewardTerms>(s_.weights, in, terms);
+  batch_.reward[e] = terms.sum();
 
-  batch_.mode_from = oracle_.automaton().mode();
-  oracle_.update({pos_, obstacle_, goal_});
-  batch_.mode_to = oracle_.automaton().mode();
-  if (done_.any()) begin_episodes(done_);
-  write_observations();
-  timing_.task += std::chrono::duration<double>(Clock::now() - t0).count();
+  auto trace = batch_.trace.col(e);
+  trace.segment<2>(0) = pos_.col(e);
+  trace.segment<2>(2) = obstacle_.col(e);
+  trace.segment<2>(4) = goal_.col(e);
+  return terminated;
+}
+
+void ReachAvoidEnv::end_episode(int e, Eigen::MatrixXf::ColXpr metrics) const {
+  write_episode_metrics<reach_avoid::kEpisodeMetrics>(
+      reach_avoid::EpisodeInputs{reached_goal_[e] != 0, collided_[e] != 0, rho_violated_[e] != 0}, metrics);
 }
 
 void ReachAvoidEnv::write_observations() {
-  const int h = s_.oracle.horizon_steps;
-  const Eigen::ArrayXi& phase = oracle_.automaton().phase();
-  for_each_env(spec_.num_envs, [&](int e) {
-    auto o = batch_.obs.col(e);
-    o.segment<2>(0) = pos_.col(e);
-    o.segment<2>(2) = vel_.col(e);
-    o.segment<2>(4) = obstacle_.col(e) - pos_.col(e);
-    o.segment<2>(6) = goal_.col(e) - pos_.col(e);
-    const float angle = 2.0f * static_cast<float>(M_PI) * static_cast<float>(phase[e]) / static_cast<float>(h);
-    o[8] = std::sin(angle);
-    o[9] = std::cos(angle);
+  const reach_avoid::ObservationInputs in{pos_, vel_, obstacle_, goal_, oracle_.automaton().phase(), s_.oracle.horizon_steps};
+  for_each_env(spec_.num_envs, kChunk, [&](int e) {
+    write_observation<reach_avoid::kObservationSegments>(in, e, spec_.observation_segments, batch_.obs.col(e));
   });
 }
 
@@ -245,7 +186,7 @@ std::string ReachAvoidEnv::save_state() const {
     rng[static_cast<Eigen::Index>(2 * e + 1)] = rng_[e].increment();
   }
   const auto& a = oracle_.automaton();
-  w.array(rng).array(pos_).array(vel_).array(obstacle_).array(goal_).array(episode_step_).array(reached_goal_);
+  w.array(rng).array(pos_).array(vel_).array(obstacle_).array(goal_).array(driver_.episode_step).array(reached_goal_);
   w.array(a.mode()).array(a.phase()).array(a.max_rank()).array(batch_.obs);
   // The reference windows, env by env.
   for (int e = 0; e < spec_.num_envs; ++e) w.array(oracle_.window().window(e));
@@ -257,7 +198,7 @@ void ReachAvoidEnv::load_state(std::string_view bytes) {
   ByteReader r(bytes, "reach-avoid env state");
   Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
   auto& a = oracle_.automaton();
-  r.array(rng).array(pos_).array(vel_).array(obstacle_).array(goal_).array(episode_step_).array(reached_goal_);
+  r.array(rng).array(pos_).array(vel_).array(obstacle_).array(goal_).array(driver_.episode_step).array(reached_goal_);
   r.array(a.mutable_mode()).array(a.mutable_phase()).array(a.mutable_max_rank()).array(batch_.obs);
   for (size_t e = 0; e < rng_.size(); ++e) rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)], rng[static_cast<Eigen::Index>(2 * e + 1)]);
   const int samples = oracle_.window().samples();

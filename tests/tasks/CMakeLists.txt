@@ -2,7 +2,9 @@ set(tasks_test_sources
   reach_avoid_env_test.cpp
   task_factory_test.cpp
   training_test.cpp
-  reward_terms_test.cpp)
+  reward_terms_test.cpp
+  step_driver_test.cpp
+  term_table_test.cpp)
 if(TARGET ogmp_engine)
   list(APPEND tasks_test_sources loco_manipulation_env_test.cpp)
 endif()

@@ -16,6 +16,9 @@ using Rmd = oracle::ReachManipulateDetachOracle;
 
 namespace {
 
+int term(const char* name) { return tasks::term_index(tasks::loco_manipulation::kRewardTerms, name); }
+int metric(const char* name) { return tasks::term_index(tasks::loco_manipulation::kEpisodeMetrics, name); }
+
 LocoManipulationSettings settings(const std::string& task, const std::string& robot, int envs) {
   Config c = tasks::load_task_config(task);
   c.set("robot=" + robot);
@@ -38,12 +41,19 @@ TEST_CASE("soccer-kick: observation layout and initial scene", "[loco]") {
   REQUIRE(env.spec().action_dim == 12);
   env.reset(3);
   const auto& o = env.batch().obs;
-  CHECK(o(0, 0) == Approx(env.pool().robot().spawn_height).margin(0.02));  // base z
-  CHECK(o(1, 0) == Approx(1.0f).margin(1e-3));                             // facing +x
-  CHECK(o(11 + 24, 0) == Approx(1.0f).margin(0.05));                       // ball 1 m ahead
-  CHECK(o(13 + 24, 0) == Approx(3.0f).margin(0.05));                       // target 3 m ahead
-  CHECK(o(15 + 24, 0) == Approx(0.0f));                                    // phase 0: sin 0
-  CHECK(o(16 + 24, 0) == Approx(1.0f));
+  const auto at = [&](const std::string& segment) {
+    for (const auto& r : env.spec().observation_segments) {
+      if (r.name == segment) return r.offset;
+    }
+    FAIL("no observation segment " << segment);
+    return -1;
+  };
+  CHECK(o(at("base_z"), 0) == Approx(env.pool().robot().spawn_height).margin(0.02));
+  CHECK(o(at("base_quat"), 0) == Approx(1.0f).margin(1e-3));          // facing +x
+  CHECK(o(at("object_relative_xy"), 0) == Approx(1.0f).margin(0.05));  // ball 1 m ahead
+  CHECK(o(at("target_relative_xy"), 0) == Approx(3.0f).margin(0.05));  // target 3 m ahead
+  CHECK(o(at("phase"), 0) == Approx(0.0f));                            // phase 0: sin 0
+  CHECK(o(at("phase") + 1, 0) == Approx(1.0f));
   CHECK(env.oracle().automaton().mode()[0] == Rmd::kReach);
   CHECK(env.spec().max_episode_steps == 450);  // 15 s at 30 Hz
 }
@@ -57,26 +67,26 @@ TEST_CASE("soccer-kick: every reward term matches the state it was computed from
   const Eigen::VectorXf ref = env.oracle().window().at(0, 1);  // phase 1 after one step
   const Eigen::Vector3f p = st.base_pos.row(0).transpose();
   using namespace tasks::rewards;
-  CHECK(b.reward_terms(LocoManipulationEnv::kBasePosition, 0) == Approx(0.3f * base_position(p, ref.segment<3>(Rmd::kBasePos))));
-  CHECK(b.reward_terms(LocoManipulationEnv::kBaseOrientation, 0) ==
+  CHECK(b.reward_terms(term("base_position"), 0) == Approx(0.3f * base_position(p, ref.segment<3>(Rmd::kBasePos))));
+  CHECK(b.reward_terms(term("base_orientation"), 0) ==
         Approx(0.3f * base_orientation(st.base_quat.row(0).transpose(), ref.segment<4>(Rmd::kBaseQuat))));
-  CHECK(b.reward_terms(LocoManipulationEnv::kBaseLinearVelocity, 0) ==
+  CHECK(b.reward_terms(term("base_linear_velocity"), 0) ==
         Approx(0.15f * base_linear_velocity(st.base_lin_vel.row(0).transpose(), ref.segment<3>(Rmd::kBaseLinVel))));
-  CHECK(b.reward_terms(LocoManipulationEnv::kBaseAngularVelocity, 0) ==
+  CHECK(b.reward_terms(term("base_angular_velocity"), 0) ==
         Approx(0.15f * base_angular_velocity(st.base_ang_vel.row(0).transpose())));
   // The first step's torque rate is against zero torques.
   const Eigen::ArrayXf tau = st.joint_torque.row(0).transpose();
-  CHECK(b.reward_terms(LocoManipulationEnv::kTorqueMagnitude, 0) == Approx(0.1f * torque_magnitude(tau, 100.0f)));
-  CHECK(b.reward_terms(LocoManipulationEnv::kTorqueRate, 0) ==
+  CHECK(b.reward_terms(term("torque_magnitude"), 0) == Approx(0.1f * torque_magnitude(tau, 100.0f)));
+  CHECK(b.reward_terms(term("torque_rate"), 0) ==
         Approx(0.1f * torque_rate(tau, Eigen::ArrayXf::Zero(12), 100.0f)));
-  CHECK(b.reward_terms(LocoManipulationEnv::kJointVelocity, 0) ==
+  CHECK(b.reward_terms(term("joint_velocity"), 0) ==
         Approx(0.1f * joint_velocity(Eigen::ArrayXf(st.joint_vel.row(0).transpose()), 84.85f)));
   const Eigen::ArrayXf q0 = env.pool().robot().default_joint_pos.cast<float>().array();
-  CHECK(b.reward_terms(LocoManipulationEnv::kDefaultJointPosition, 0) ==
+  CHECK(b.reward_terms(term("default_joint_position"), 0) ==
         Approx(-0.1f * default_joint_deviation(Eigen::ArrayXf(st.joint_pos.row(0).transpose()), q0)));
   // In reach: no preference penalty, no object terms, and the ball at rest is not penalised.
-  for (int t : {LocoManipulationEnv::kPreference, LocoManipulationEnv::kObjectProximity, LocoManipulationEnv::kObjectPosition,
-                LocoManipulationEnv::kObjectVelocity, LocoManipulationEnv::kObjectRest}) {
+  for (const int t : {term("preference"), term("object_proximity"), term("object_position"),
+                term("object_velocity"), term("object_rest")}) {
     CHECK(b.reward_terms(t, 0) == 0.0f);
   }
   CHECK(b.reward[0] == Approx(b.reward_terms.col(0).sum()));
@@ -87,8 +97,8 @@ TEST_CASE("regularisation follows the robot's section (paper Table I)", "[loco][
   CHECK_FALSE(env.settings().regularize);
   env.reset(1);
   env.step(default_pose(env));
-  for (int t : {LocoManipulationEnv::kTorqueMagnitude, LocoManipulationEnv::kTorqueRate, LocoManipulationEnv::kJointVelocity,
-                LocoManipulationEnv::kDefaultJointPosition}) {
+  for (const int t : {term("torque_magnitude"), term("torque_rate"), term("joint_velocity"),
+                term("default_joint_position")}) {
     CHECK(env.batch().reward_terms(t, 0) == 0.0f);
   }
 }
@@ -101,7 +111,7 @@ TEST_CASE("rho bounds terminate in training only, falls always", "[loco][termina
     env.reset(1);
     env.step(default_pose(env));
     CHECK(env.batch().terminated[0] == 1);
-    CHECK(env.batch().episode_metrics(LocoManipulationEnv::kRhoTerminated, 0) == 1.0f);
+    CHECK(env.batch().episode_metrics(metric("rho_terminated"), 0) == 1.0f);
   }
   {
     LocoManipulationEnv env(s);
@@ -115,8 +125,8 @@ TEST_CASE("rho bounds terminate in training only, falls always", "[loco][termina
     int steps = 0;
     while (!env.batch().terminated[0] && steps++ < 300) env.step(zero);
     CHECK(env.batch().terminated[0] == 1);
-    CHECK(env.batch().episode_metrics(LocoManipulationEnv::kFall, 0) == 1.0f);
-    CHECK(env.batch().episode_metrics(LocoManipulationEnv::kSuccess, 0) == 0.0f);
+    CHECK(env.batch().episode_metrics(metric("fall"), 0) == 1.0f);
+    CHECK(env.batch().episode_metrics(metric("success"), 0) == 0.0f);
   }
 }
 
@@ -153,6 +163,57 @@ TEST_CASE("every task and robot pair builds and steps", "[loco][integration]") {
       for (int t = 0; t < 3; ++t) env.step(default_pose(env));
       CHECK(env.batch().obs.allFinite());
       CHECK(env.batch().reward.allFinite());
+    }
+  }
+}
+
+TEST_CASE("loco-manipulation tables: names, sizes, kinds and the spec that follows", "[loco][tables]") {
+  namespace lm = tasks::loco_manipulation;
+  CHECK(tasks::term_names(lm::kRewardTerms) ==
+        std::vector<std::string>{"base_position", "base_orientation", "base_linear_velocity", "base_angular_velocity",
+                                 "torque_magnitude", "torque_rate", "joint_velocity", "default_joint_position",
+                                 "preference", "object_proximity", "object_position", "object_velocity", "object_rest"});
+  CHECK(tasks::term_names(lm::kEpisodeMetrics) ==
+        std::vector<std::string>{"success", "fall", "contacts", "reached_detach", "rho_terminated", "unstable"});
+  CHECK(tasks::metric_kinds(lm::kEpisodeMetrics) ==
+        std::vector<rl::MetricKind>{rl::MetricKind::kSuccess, rl::MetricKind::kRate, rl::MetricKind::kCount,
+                                    rl::MetricKind::kRate, rl::MetricKind::kRate, rl::MetricKind::kRate});
+  // Reference §4 for a 12-joint robot: 17 + 2 * 12 entries.
+  const auto layout = tasks::observation_layout(lm::kObservationSegments, 12);
+  std::vector<std::pair<int, int>> ranges;
+  for (const auto& r : layout) ranges.emplace_back(r.offset, r.size);
+  CHECK(ranges == std::vector<std::pair<int, int>>{{0, 1}, {1, 4}, {5, 12}, {17, 3}, {20, 3}, {23, 12}, {35, 2}, {37, 2}, {39, 2}});
+  CHECK(tasks::observation_size(lm::kObservationSegments, 10) == 37);
+  // The regularisation terms are the four the robot's `regularize` switches.
+  int regularisation = 0;
+  for (const auto& t : lm::kRewardTerms) regularisation += t.regularisation ? 1 : 0;
+  CHECK(regularisation == 4);
+
+  for (const std::string task : {"soccer-kick", "soccer-stop", "move-box", "move-box-slope"}) {
+    INFO(task);
+    const Config c = tasks::load_task_config(task);
+    for (const auto& t : lm::kRewardTerms) CHECK(c.has(t.weight_key));
+  }
+  LocoManipulationEnv env(settings("soccer-kick", "berkeley_humanoid", 2));
+  const rl::EnvSpec& spec = env.spec();
+  CHECK(spec.reward_terms == tasks::term_names(lm::kRewardTerms));
+  CHECK(spec.episode_metrics == tasks::term_names(lm::kEpisodeMetrics));
+  CHECK(spec.episode_metric_kinds == tasks::metric_kinds(lm::kEpisodeMetrics));
+  CHECK(spec.obs_dim == tasks::observation_size(spec.observation_segments));
+  CHECK(spec.observation_segments.size() == lm::kObservationSegments.size());
+  CHECK(env.settings().weights[static_cast<size_t>(term("preference"))] == -5.0f);
+}
+
+TEST_CASE("regularisation weights are zero where the robot is not regularised", "[loco][tables][config]") {
+  const LocoManipulationSettings hector = settings("soccer-stop", "hector_v1", 1);
+  const LocoManipulationSettings berkeley = settings("soccer-stop", "berkeley_humanoid", 1);
+  for (size_t k = 0; k < tasks::loco_manipulation::kRewardTerms.size(); ++k) {
+    INFO(tasks::loco_manipulation::kRewardTerms[k].name);
+    if (tasks::loco_manipulation::kRewardTerms[k].regularisation) {
+      CHECK(hector.weights[k] == 0.0f);
+      CHECK(berkeley.weights[k] != 0.0f);
+    } else {
+      CHECK(hector.weights[k] == berkeley.weights[k]);
     }
   }
 }

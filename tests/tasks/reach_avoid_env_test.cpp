@@ -11,6 +11,9 @@ using tasks::ReachAvoidSettings;
 
 namespace {
 
+int term(const char* name) { return tasks::term_index(tasks::reach_avoid::kRewardTerms, name); }
+int metric(const char* name) { return tasks::term_index(tasks::reach_avoid::kEpisodeMetrics, name); }
+
 ReachAvoidSettings default_settings(int envs) {
   const Config c = Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
   ReachAvoidSettings s = ReachAvoidSettings::from_config(c);
@@ -54,8 +57,8 @@ TEST_CASE("reach-avoid: a controller tracking the oracle solves the task", "[rea
       avoid_steps += b.mode_from[e] == 1;
       if (b.terminated[e] || b.truncated[e]) {
         done[e] = 1;
-        successes += b.episode_metrics(ReachAvoidEnv::kSuccess, e) > 0.5f;
-        collisions += b.episode_metrics(ReachAvoidEnv::kCollision, e) > 0.5f;
+        successes += b.episode_metrics(metric("success"), e) > 0.5f;
+        collisions += b.episode_metrics(metric("collision"), e) > 0.5f;
       }
     }
   }
@@ -79,18 +82,18 @@ TEST_CASE("reach-avoid: rewards, terminations and metrics by hand", "[reach_avoi
   env.step(a);
   const auto& b = env.batch();
   // env 0 stayed at the origin; the reference moved 0.1 m toward the goal at 1 m/s.
-  CHECK(b.reward_terms(ReachAvoidEnv::kPosition, 0) == Approx(s.position_weight * std::exp(-s.position_scale * 0.1)));
-  CHECK(s.position_weight == 0.5f);
+  CHECK(b.reward_terms(term("tracking_position"), 0) == Approx(s.weights[term("tracking_position")] * std::exp(-s.position_scale * 0.1)));
+  CHECK(s.weights[term("tracking_position")] == 0.5f);
   CHECK(s.position_scale == 5.0f);
-  CHECK(b.reward_terms(ReachAvoidEnv::kVelocity, 0) == Approx(0.5 * std::exp(-1.0 * 1.0)));
-  CHECK(b.reward_terms(ReachAvoidEnv::kPreference, 0) == 0.0f);
+  CHECK(b.reward_terms(term("tracking_velocity"), 0) == Approx(0.5 * std::exp(-1.0 * 1.0)));
+  CHECK(b.reward_terms(term("preference"), 0) == 0.0f);
   CHECK(b.reward[0] == Approx(b.reward_terms.col(0).sum()));
   CHECK(b.terminated[0] == 0);
   CHECK(b.truncated[0] == 0);
   // env 1 is 0.2 m from the obstacle: a collision, episode over, metrics written, env reset.
   CHECK(b.terminated[1] == 1);
-  CHECK(b.episode_metrics(ReachAvoidEnv::kCollision, 1) == 1.0f);
-  CHECK(b.episode_metrics(ReachAvoidEnv::kSuccess, 1) == 0.0f);
+  CHECK(b.episode_metrics(metric("collision"), 1) == 1.0f);
+  CHECK(b.episode_metrics(metric("success"), 1) == 0.0f);
   // env 2 moved 0.015 m sideways: inside the bound, still running.
   CHECK(b.terminated[2] == 0);
   CHECK(env.position()(1, 2) == Approx(0.5 * 3.0 * 0.01));
@@ -107,7 +110,7 @@ TEST_CASE("reach-avoid: rewards, terminations and metrics by hand", "[reach_avoi
     ++steps;
   }
   CHECK(env.batch().terminated[2] == 1);
-  CHECK(env.batch().episode_metrics(ReachAvoidEnv::kBoundViolation, 2) == 1.0f);
+  CHECK(env.batch().episode_metrics(metric("rho_terminated"), 2) == 1.0f);
 }
 
 TEST_CASE("reach-avoid: preference penalty after falling back to avoid", "[reach_avoid][preference]") {
@@ -119,13 +122,13 @@ TEST_CASE("reach-avoid: preference penalty after falling back to avoid", "[reach
   Eigen::MatrixXf a = Eigen::MatrixXf::Zero(2, 1);
   a(0, 0) = 1.0f;
   env.step(a);  // moves 0.015 m closer: still reach
-  CHECK(env.batch().reward_terms(ReachAvoidEnv::kPreference, 0) == 0.0f);
+  CHECK(env.batch().reward_terms(term("preference"), 0) == 0.0f);
   int guard = 0;
   while (env.batch().mode_to[0] != 1 && guard++ < 10) env.step(a);
   REQUIRE(env.batch().mode_to[0] == 1);  // switched to avoid
   env.step(Eigen::MatrixXf::Zero(2, 1));
   CHECK(env.batch().mode_from[0] == 1);
-  CHECK(env.batch().reward_terms(ReachAvoidEnv::kPreference, 0) == Approx(-5.0f));
+  CHECK(env.batch().reward_terms(term("preference"), 0) == Approx(-5.0f));
 }
 
 TEST_CASE("reach-avoid: a non-finite action is refused with the env named", "[reach_avoid][bad_input]") {

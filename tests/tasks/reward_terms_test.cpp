@@ -53,7 +53,8 @@ TEST_CASE("object terms are gated by the mode", "[rewards]") {
 TEST_CASE("success on synthetic final states", "[metrics]") {
   using ogmp::oracle::DetachVariant;
   using ogmp::tasks::episode_success;
-  const ogmp::tasks::SuccessCriteria c;
+  // The [success] values of assets/tasks/loco_manipulation.toml, detach threshold 0.4 m.
+  const ogmp::tasks::SuccessCriteria c{0.4f, 1.0f, 0.5f, 0.1f};
   const Eigen::Vector2f target(3, 0), heading(1, 0);
   // Kick: robot at the target, ball 1.5 m past it along the heading.
   CHECK(episode_success(DetachVariant::kKick, c, {2.8f, 0.1f}, {4.5f, 0.3f}, 0.5f, target, heading));
