@@ -34,11 +34,37 @@ std::string join(const std::string& prefix, std::string_view key) {
 }  // namespace
 
 Config Config::from_file(const std::filesystem::path& file) {
+  std::vector<std::filesystem::path> chain;
+  return from_file_with_bases(file, chain);
+}
+
+// `chain`: the files being loaded, outermost first, to name a cycle of bases.
+Config Config::from_file_with_bases(const std::filesystem::path& file, std::vector<std::filesystem::path>& chain) {
   std::ifstream in(file);
-  if (!in) throw Error("cannot open config file '" + file.string() + "'");
+  if (!in) {
+    if (chain.empty()) throw Error("cannot open config file '" + file.string() + "'");
+    throw Error(chain.back().string() + ": cannot open its base file '" + file.string() + "'");
+  }
   std::stringstream ss;
   ss << in.rdbuf();
-  return from_string(ss.str(), file.string());
+  Config own = from_string(ss.str(), file.string());
+  const toml::node* base = own.table_.get("base");
+  if (base == nullptr) return own;
+  if (!base->is_string()) throw Error(file.string() + ": 'base' must be a string naming a TOML file");
+  const std::filesystem::path here = std::filesystem::weakly_canonical(file);
+  for (const auto& f : chain) {
+    if (f == here) {
+      std::string cycle;
+      for (const auto& g : chain) cycle += g.string() + " -> ";
+      throw Error(file.string() + ": its base files form a cycle: " + cycle + here.string());
+    }
+  }
+  chain.push_back(here);
+  Config c = from_file_with_bases(file.parent_path() / *base->value<std::string>(), chain);
+  chain.pop_back();
+  own.table_.erase("base");
+  c.overlay_table(own.table_, c.table_, "", file.string(), true);
+  return c;
 }
 
 Config Config::from_string(std::string_view text, const std::string& origin) {
@@ -83,12 +109,19 @@ void Config::overlay_string(std::string_view text, const std::string& origin) {
 }
 
 void Config::overlay_table(const toml::table& user, toml::table& into, const std::string& prefix,
-                           const std::string& origin) {
+                           const std::string& origin, bool allow_new_keys) {
   for (auto&& [k, v] : user) {
     const std::string key = join(prefix, k.str());
     toml::node* existing = into.get(k.str());
     if (existing == nullptr) {
-      throw Error(origin + ": unknown config key '" + key + "'");
+      if (!allow_new_keys) throw Error(origin + ": unknown config key '" + key + "'");
+      v.visit([&](auto&& node) { into.insert(k.str(), node); });
+      if (const auto* sub = v.as_table()) {
+        record_origins(*sub, key, origin);
+      } else {
+        origins_[key] = origin;
+      }
+      continue;
     }
     if (const auto* sub = v.as_table()) {
       auto* existing_table = existing->as_table();
@@ -96,7 +129,7 @@ void Config::overlay_table(const toml::table& user, toml::table& into, const std
         throw Error(origin + ": config key '" + key + "' must be " + type_name(*existing) +
                     ", not a table");
       }
-      overlay_table(*sub, *existing_table, key, origin);
+      overlay_table(*sub, *existing_table, key, origin, allow_new_keys);
       continue;
     }
     const bool numeric_widening = existing->is_floating_point() && v.is_integer();

@@ -21,6 +21,9 @@ class Config {
   Config() = default;
 
   // Loads the defaults (and schema). Throws ogmp::Error naming the file on any problem.
+  // A file may start from another: `base = "other.toml"` (relative to the file's folder) loads
+  // that file first and lays this one over it; this file may change the base's values (same
+  // type) and add keys of its own. The resolved table holds every key and no `base`.
   static Config from_file(const std::filesystem::path& file);
   // Parses TOML text; `origin` names it in messages.
   static Config from_string(std::string_view text, const std::string& origin);
@@ -56,8 +59,10 @@ class Config {
  private:
   const toml::node& node(std::string_view key) const;
   [[noreturn]] void fail(std::string_view key, const std::string& what) const;
+  // Schema rule: with allow_new_keys false, `user` may only name keys `into` already has.
   void overlay_table(const toml::table& user, toml::table& into, const std::string& prefix,
-                     const std::string& origin);
+                     const std::string& origin, bool allow_new_keys = false);
+  static Config from_file_with_bases(const std::filesystem::path& file, std::vector<std::filesystem::path>& chain);
   void record_origins(const toml::table& t, const std::string& prefix, const std::string& origin);
 
   toml::table table_;

@@ -1,5 +1,9 @@
 #include "common/config.hpp"
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
 #include <catch2/catch.hpp>
 
 #include "common/error.hpp"
@@ -77,4 +81,72 @@ TEST_CASE("config round-trips through its TOML text", "[config]") {
   Config back = Config::from_string(c.to_toml(), "resolved.toml");
   CHECK(back.integer("env.num_envs") == 7);
   CHECK(back.integers("env.hidden") == std::vector<int64_t>{64, 64});
+}
+
+namespace {
+
+// A fresh directory of its own per test (ctest -j runs tests side by side).
+struct TempDir {
+  std::filesystem::path path;
+  TempDir() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "ogmp_config_test_XXXXXX").string();
+    REQUIRE(mkdtemp(tmpl.data()) != nullptr);
+    path = tmpl;
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(path / name) << text;
+    return path / name;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("config base files: the base first, the file laid over it", "[config][base]") {
+  const TempDir dir;
+  dir.write("shared.toml", "robot = \"r1\"\n[env]\nnum_envs = 64\ndt = 0.1\n[robots.r1]\nspeed = 0.8\nheight = 0.5\n");
+  dir.write("middle.toml", "base = \"shared.toml\"\n[env]\nnum_envs = 16\n[robots.r1]\nspeed = 1.0\n");
+  const auto task = dir.write("task.toml", "base = \"middle.toml\"\ntask = \"t\"\n[env]\ndt = 0.05\n[robots.r2]\nspeed = 2.0\n");
+  Config c = Config::from_file(task);
+  CHECK(c.string("task") == "t");                 // a key of the file's own
+  CHECK(c.string("robot") == "r1");               // the base's
+  CHECK(c.integer("env.num_envs") == 16);         // the middle file's change
+  CHECK(c.real("env.dt") == 0.05);                // the task's change
+  CHECK(c.real("robots.r1.speed") == 1.0);
+  CHECK(c.real("robots.r1.height") == 0.5);
+  CHECK(c.real("robots.r2.speed") == 2.0);        // a table of the file's own
+  CHECK_FALSE(c.has("base"));                     // resolved: no `base` left
+  CHECK(c.origin("env.num_envs") == (dir.path / "middle.toml").string());
+  CHECK(c.origin("robots.r1.height") == (dir.path / "shared.toml").string());
+  // The resolved text holds every key and loads back to the same table without its bases.
+  const Config back = Config::from_string(c.to_toml(), "config.toml");
+  CHECK(back.to_toml() == c.to_toml());
+  // The resolved defaults are the schema: overlays may only name their keys.
+  CHECK_THROWS_WITH(c.set("env.threads=2"), Contains("unknown config key 'env.threads'"));
+  CHECK_THROWS_WITH(c.overlay_string("base = \"shared.toml\"\n", "user.toml"), Contains("unknown config key 'base'"));
+  c.set("robots.r1.height=0.7");
+  CHECK(c.real("robots.r1.height") == 0.7);
+}
+
+TEST_CASE("config base files: a wrong type against the base is named with the file", "[config][base][bad_input]") {
+  const TempDir dir;
+  dir.write("shared.toml", "[env]\nnum_envs = 64\n");
+  const auto task = dir.write("task.toml", "base = \"shared.toml\"\n[env]\nnum_envs = \"many\"\n");
+  CHECK_THROWS_WITH(Config::from_file(task), Contains("task.toml") && Contains("env.num_envs") && Contains("an integer"));
+  const auto table = dir.write("table.toml", "base = \"shared.toml\"\nenv = 3\n");
+  CHECK_THROWS_WITH(Config::from_file(table), Contains("table.toml") && Contains("'env'"));
+}
+
+TEST_CASE("config base files: a missing base or a cycle is named", "[config][base][bad_input]") {
+  const TempDir dir;
+  const auto missing = dir.write("task.toml", "base = \"nowhere.toml\"\n");
+  CHECK_THROWS_WITH(Config::from_file(missing), Contains("task.toml") && Contains("nowhere.toml") && Contains("base file"));
+  dir.write("a.toml", "base = \"b.toml\"\nx = 1\n");
+  dir.write("b.toml", "base = \"c.toml\"\n");
+  const auto c = dir.write("c.toml", "base = \"a.toml\"\n");
+  CHECK_THROWS_WITH(Config::from_file(c), Contains("cycle") && Contains("a.toml") && Contains("b.toml"));
+  const auto self = dir.write("self.toml", "base = \"self.toml\"\n");
+  CHECK_THROWS_WITH(Config::from_file(self), Contains("self.toml") && Contains("cycle"));
+  const auto bad = dir.write("bad.toml", "base = 3\n");
+  CHECK_THROWS_WITH(Config::from_file(bad), Contains("bad.toml") && Contains("'base' must be a string"));
 }

@@ -10,3 +10,20 @@ TEST_CASE("unknown tasks are named with the known ones", "[tasks]") {
   CHECK_THROWS_WITH(ogmp::tasks::task_defaults_path("soccer-dribble"),
                     Contains("unknown task 'soccer-dribble'") && Contains("reach-avoid"));
 }
+
+TEST_CASE("task files on a shared base resolve to every key of the task", "[tasks][config]") {
+  // soccer-kick.toml holds only what differs from loco_manipulation.toml.
+  const ogmp::Config kick = ogmp::tasks::load_task_config("soccer-kick");
+  CHECK(kick.string("task") == "soccer-kick");
+  CHECK(kick.string("oracle.variant") == "kick");
+  CHECK(kick.real("reward.base_position") == 0.3);          // from the base
+  CHECK(kick.string("robots.unitree_h1.object") == "soccer_ball");
+  const ogmp::Config slope = ogmp::tasks::load_task_config("move-box-slope");  // on move-box.toml
+  CHECK(slope.string("env.terrain") == "slope");
+  CHECK(slope.string("oracle.variant") == "box");
+  CHECK(slope.string("robots.unitree_h1.object") == "box_1p5m");
+  CHECK(slope.reals("env.heading_range_deg") == std::vector<double>{0.0, 0.0});
+  CHECK_FALSE(slope.has("base"));
+  // The base is not a task of its own.
+  CHECK_THROWS_WITH(ogmp::tasks::task_defaults_path("loco_manipulation"), Contains("unknown task"));
+}
