@@ -14,6 +14,7 @@ add_library(ogmp_rl
   ppo.cpp
   checkpoint.cpp
   policy.cpp
+  episode_statistics.cpp
   runner.cpp
   evaluation.cpp
 )

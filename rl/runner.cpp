@@ -1,7 +1,5 @@
 #include "rl/runner.hpp"
 
-#include <sstream>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -25,7 +23,8 @@ Runner::Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& 
       model_(model_spec, cfg.seed),
       ppo_(model_, ppo, cfg.seed),
       normalizer_(model_spec.obs_dim),
-      buffer_(cfg.steps_per_env, env.spec().num_envs, model_spec.obs_dim, model_spec.action_dim) {
+      buffer_(cfg.steps_per_env, env.spec().num_envs, model_spec.obs_dim, model_spec.action_dim),
+      episodes_(env.spec(), cfg.episode_window) {
   const EnvSpec& s = env.spec();
   if (s.obs_dim != model_spec.obs_dim || s.action_dim != model_spec.action_dim) {
     throw Error("policy dimensions do not match the task's observation/action sizes");
@@ -41,9 +40,6 @@ Runner::Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& 
   const int chunks = (s.num_envs + cfg.inference_chunk - 1) / cfg.inference_chunk;
   workspaces_.resize(static_cast<size_t>(chunks));
   actions_.resize(s.action_dim, s.num_envs);
-  running_return_ = Eigen::VectorXd::Zero(s.num_envs);
-  running_length_ = Eigen::VectorXi::Zero(s.num_envs);
-  term_sums_.assign(s.reward_terms.size(), 0.0);
   if (model_.recurrent()) {
     actor_state_.setZero(model_.actor_state_rows(), s.num_envs);
     critic_state_.setZero(model_.critic_state_rows(), s.num_envs);
@@ -105,62 +101,28 @@ void Runner::act(const Eigen::MatrixXf& obs_norm, int t) {
       tbb::simple_partitioner());
 }
 
-void Runner::collect() {
-  const EnvSpec& s = env_.spec();
-  const int n = s.num_envs;
+// What the algorithm keeps of a step: the reward with the time-out bootstrap, the episode ends,
+// and a zero memory for every env whose episode ended.
+void Runner::store_step(const StepBatch& b, int t) {
   const float gamma = ppo_.config().gamma;
-  buffer_.log_std = model_.log_std(model_.params().data());
-  std::fill(term_sums_.begin(), term_sums_.end(), 0.0);
-  episodes_this_iteration_ = 0;
-  for (int t = 0; t < cfg_.steps_per_env; ++t) {
-    auto t0 = Clock::now();
-    const Eigen::MatrixXf& obs = env_.batch().obs;
-    if (cfg_.empirical_normalization) normalizer_.update(obs);
-    normalizer_.normalize(obs, obs_norm_);
-    act(obs_norm_, t);
-    seconds_inference_ += seconds_since(t0);
-
-    t0 = Clock::now();
-    env_.step(actions_);
-    seconds_env_ += seconds_since(t0);
-
-    const StepBatch& b = env_.batch();
-    for (int e = 0; e < n; ++e) {
-      const Eigen::Index i = buffer_.index(t, e);
-      float r = b.reward[e];
-      // Time-out bootstrapping (rsl_rl): a truncated episode still had value left.
-      if (b.truncated[e]) r += gamma * buffer_.values[i];
-      buffer_.rewards[i] = r;
-      buffer_.dones[i] = (b.terminated[e] || b.truncated[e]) ? 1 : 0;
-      // A new episode starts from a zero memory (rsl_rl's reset(dones)).
-      if (buffer_.dones[i] && model_.recurrent()) {
-        actor_state_.col(e).setZero();
-        critic_state_.col(e).setZero();
-      }
-      running_return_[e] += b.reward[e];
-      running_length_[e] += 1;
-      if (buffer_.dones[i]) {
-        window_return_.push_back(running_return_[e]);
-        window_length_.push_back(running_length_[e]);
-        std::vector<double> m(static_cast<size_t>(b.episode_metrics.rows()));
-        for (size_t k = 0; k < m.size(); ++k) m[k] = b.episode_metrics(static_cast<Eigen::Index>(k), e);
-        window_metrics_.push_back(std::move(m));
-        if (static_cast<int>(window_return_.size()) > cfg_.episode_window) {
-          window_return_.pop_front();
-          window_length_.pop_front();
-          window_metrics_.pop_front();
-        }
-        running_return_[e] = 0;
-        running_length_[e] = 0;
-        ++episodes_this_iteration_;
-      }
-    }
-    for (size_t k = 0; k < term_sums_.size(); ++k) {
-      term_sums_[k] += b.reward_terms.row(static_cast<Eigen::Index>(k)).cast<double>().sum();
+  for (int e = 0; e < env_.spec().num_envs; ++e) {
+    const Eigen::Index i = buffer_.index(t, e);
+    float r = b.reward[e];
+    // Time-out bootstrapping (rsl_rl): a truncated episode still had value left.
+    if (b.truncated[e]) r += gamma * buffer_.values[i];
+    buffer_.rewards[i] = r;
+    buffer_.dones[i] = (b.terminated[e] || b.truncated[e]) ? 1 : 0;
+    // A new episode starts from a zero memory (rsl_rl's reset(dones)).
+    if (buffer_.dones[i] && model_.recurrent()) {
+      actor_state_.col(e).setZero();
+      critic_state_.col(e).setZero();
     }
   }
-  // Values of the states after the last step, for bootstrapping.
-  auto t0 = Clock::now();
+}
+
+// Values of the states after the last step, for bootstrapping the advantages.
+void Runner::bootstrap_values() {
+  const int n = env_.spec().num_envs;
   const Eigen::MatrixXf& obs = env_.batch().obs;
   normalizer_.normalize(obs, obs_norm_);
   const float* p = model_.params().data();
@@ -178,8 +140,30 @@ void Runner::collect() {
         }
       },
       tbb::simple_partitioner());
+}
+
+void Runner::collect() {
+  buffer_.log_std = model_.log_std(model_.params().data());
+  episodes_.begin_iteration();
+  for (int t = 0; t < cfg_.steps_per_env; ++t) {
+    auto t0 = Clock::now();
+    const Eigen::MatrixXf& obs = env_.batch().obs;
+    if (cfg_.empirical_normalization) normalizer_.update(obs);
+    normalizer_.normalize(obs, obs_norm_);
+    act(obs_norm_, t);
+    seconds_inference_ += seconds_since(t0);
+
+    t0 = Clock::now();
+    env_.step(actions_);
+    seconds_env_ += seconds_since(t0);
+
+    store_step(env_.batch(), t);
+    episodes_.record(env_.batch());
+  }
+  const auto t0 = Clock::now();
+  bootstrap_values();
   seconds_inference_ += seconds_since(t0);
-  env_steps_ += static_cast<long long>(n) * cfg_.steps_per_env;
+  env_steps_ += static_cast<long long>(env_.spec().num_envs) * cfg_.steps_per_env;
 }
 
 IterationLog Runner::iterate() {
@@ -204,16 +188,12 @@ IterationLog Runner::iterate() {
   log.seconds_inference = seconds_inference_;
   log.seconds_total = seconds_since(t_start);
   log.steps_per_s = static_cast<double>(s.num_envs) * cfg_.steps_per_env / std::max(1e-9, log.seconds_total);
-  log.episodes_finished = episodes_this_iteration_;
-  const double w = static_cast<double>(window_return_.size());
-  log.episode_metrics.assign(s.episode_metrics.size(), 0.0);
-  for (size_t i = 0; i < window_return_.size(); ++i) {
-    log.mean_return += window_return_[i] / w;
-    log.mean_length += window_length_[i] / w;
-    for (size_t k = 0; k < log.episode_metrics.size(); ++k) log.episode_metrics[k] += window_metrics_[i][k] / w;
-  }
-  const double samples = static_cast<double>(s.num_envs) * cfg_.steps_per_env;
-  for (double v : term_sums_) log.reward_terms.push_back(v / samples);
+  EpisodeSummary episodes = episodes_.summary(static_cast<long long>(s.num_envs) * cfg_.steps_per_env);
+  log.mean_return = episodes.mean_return;
+  log.mean_length = episodes.mean_length;
+  log.episodes_finished = episodes.episodes_finished;
+  log.episode_metrics = std::move(episodes.episode_metrics);
+  log.reward_terms = std::move(episodes.reward_terms);
   return log;
 }
 
@@ -238,16 +218,7 @@ void Runner::save(const std::filesystem::path& file, const std::string& config_t
     rng[static_cast<Eigen::Index>(2 * e + 1)] = action_rng_[e].increment();
   }
   ck.put_array("action_rng", rng);
-  ck.put_array("running_return", running_return_);
-  ck.put_array("running_length", running_length_);
-  std::ostringstream win;
-  win.precision(17);
-  for (size_t i = 0; i < window_return_.size(); ++i) {
-    win << window_return_[i] << ' ' << window_length_[i];
-    for (double v : window_metrics_[i]) win << ' ' << v;
-    win << '\n';
-  }
-  ck.put("episode_window", win.str());
+  episodes_.save(ck);
   if (model_.recurrent()) {
     ck.put_array("memory.actor_state", actor_state_);
     ck.put_array("memory.critic_state", critic_state_);
@@ -277,24 +248,7 @@ void Runner::load(const std::filesystem::path& file) {
   for (size_t e = 0; e < action_rng_.size(); ++e) {
     action_rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)], rng[static_cast<Eigen::Index>(2 * e + 1)]);
   }
-  ck.get_array("running_return", running_return_);
-  ck.get_array("running_length", running_length_);
-  window_return_.clear();
-  window_length_.clear();
-  window_metrics_.clear();
-  std::istringstream win(ck.get("episode_window"));
-  std::string line;
-  const size_t metrics = env_.spec().episode_metrics.size();
-  while (std::getline(win, line)) {
-    std::istringstream ls(line);
-    double ret = 0, len = 0;
-    ls >> ret >> len;
-    std::vector<double> m(metrics);
-    for (double& v : m) ls >> v;
-    window_return_.push_back(ret);
-    window_length_.push_back(len);
-    window_metrics_.push_back(std::move(m));
-  }
+  episodes_.load(ck);
   if (model_.recurrent()) {
     ck.get_array("memory.actor_state", actor_state_);
     ck.get_array("memory.critic_state", critic_state_);

@@ -2,14 +2,17 @@
 // The on-policy training loop: collect T steps from every env, compute advantages, run PPO.
 // Owns the model, optimiser, observation normaliser, rollout buffer and action-noise streams,
 // and saves/loads all of them (plus the env's state) so a resumed run continues bit-exactly.
+// Three jobs in three places, as in rsl_rl: the loop (collect, iterate), the algorithm's side of
+// a step (act: sample actions; store_step: time-out bootstrap, dones, memory resets) and the
+// episode bookkeeping of the logs (rl/episode_statistics.hpp).
 #include <chrono>
-#include <deque>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "common/rng.hpp"
 #include "rl/actor_critic.hpp"
+#include "rl/episode_statistics.hpp"
 #include "rl/normalizer.hpp"
 #include "rl/ppo.hpp"
 #include "rl/rollout_buffer.hpp"
@@ -61,6 +64,8 @@ class Runner {
  private:
   void collect();
   void act(const Eigen::MatrixXf& obs_norm, int t);
+  void store_step(const StepBatch& b, int t);
+  void bootstrap_values();
 
   VecEnv& env_;
   RunnerConfig cfg_;
@@ -74,12 +79,7 @@ class Runner {
   // episode ended; empty for feedforward policies.
   Eigen::MatrixXf actor_state_, critic_state_;
   std::vector<ActorCritic::Workspace> workspaces_;
-  Eigen::VectorXd running_return_;
-  Eigen::VectorXi running_length_;
-  std::deque<double> window_return_, window_length_;
-  std::deque<std::vector<double>> window_metrics_;
-  std::vector<double> term_sums_;
-  int episodes_this_iteration_ = 0;
+  EpisodeStatistics episodes_;
   int iteration_ = 0;
   long long env_steps_ = 0;
   double seconds_env_ = 0, seconds_inference_ = 0;

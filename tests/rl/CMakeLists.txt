@@ -13,4 +13,5 @@ ogmp_test(rl_tests SOURCES
   prepacked_gemm_test.cpp
   normalizer_test.cpp
   checkpoint_test.cpp
+  episode_statistics_test.cpp
   LIBS ogmp::rl)
