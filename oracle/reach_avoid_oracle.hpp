@@ -11,15 +11,16 @@
 
 namespace ogmp::oracle {
 
+// The task's [oracle] section sets every field (assets/tasks/reach-avoid.toml holds the defaults).
 struct ReachAvoidParams {
-  float speed = 1.0f;             // reference speed (m/s)
-  float avoid_distance = 0.6f;    // delta: switch to avoid when the obstacle is closer (m)
-  float goal_slow_radius = 0.5f;  // reach field slows down linearly inside this radius (m)
-  float avoid_outward = 0.3f;     // weight of the outward direction in the avoid field
-  float horizon_s = 1.0f;         // t_H
-  int horizon_steps = 10;         // H
-  int reach_rank = 1;
-  int avoid_rank = 0;
+  float speed{};             // reference speed (m/s)
+  float avoid_distance{};    // delta: switch to avoid when the obstacle is closer (m)
+  float goal_slow_radius{};  // reach field slows down linearly inside this radius (m)
+  float avoid_outward{};     // weight of the outward direction in the avoid field
+  float horizon_s{};         // t_H
+  int horizon_steps{};       // H
+  int reach_rank{};
+  int avoid_rank{};
 };
 
 // Environment feedback lambda_t (2 x N each, world frame).

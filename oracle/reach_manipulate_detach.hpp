@@ -21,17 +21,18 @@ namespace ogmp::oracle {
 
 enum class DetachVariant { kKick, kStop, kBox };
 
+// The task's config sets every field (assets/tasks/loco_manipulation.toml holds the defaults).
 struct RmdParams {
   DetachVariant variant = DetachVariant::kKick;
-  float reach_threshold = 0.4f;   // r_t (m)
-  float detach_threshold = 0.4f;  // d_t (m)
-  float speed = 0.8f;             // base reference speed in reach and manipulate (m/s)
-  float kick_speed = 1.5f;        // ball reference speed after a kick (m/s)
-  float nominal_height = 0.5f;    // base z reference (m)
-  float object_height = 0.07f;    // object COM z reference in detach (ball radius, box h/2)
-  float horizon_s = 1.0f;         // t_H
-  int horizon_steps = 30;         // H (30 Hz control)
-  int ranks[3] = {0, 1, 2};
+  float reach_threshold{};   // r_t (m)
+  float detach_threshold{};  // d_t (m)
+  float speed{};             // base reference speed in reach and manipulate (m/s)
+  float kick_speed{};        // ball reference speed after a kick (m/s)
+  float nominal_height{};    // base z reference (m)
+  float object_height{};     // object COM z reference in detach (ball radius, box h/2)
+  float horizon_s{};         // t_H
+  int horizon_steps{};       // H (30 Hz control)
+  int ranks[3] = {};         // reach, manipulate, detach
 };
 
 // Environment feedback, world frame, one column (or entry) per env.

@@ -50,7 +50,19 @@ void engine_workload(const std::string& robot) {
 // The loco-manipulation oracle kernel on 4096 envs for 60 steps of scripted feedback.
 void oracle_workload() {
   const int n = 4096;
+  // Berkeley Humanoid soccer-kick's values (assets/tasks/loco_manipulation.toml).
   oracle::RmdParams params;
+  params.variant = oracle::DetachVariant::kKick;
+  params.reach_threshold = params.detach_threshold = 0.4f;
+  params.speed = 0.8f;
+  params.kick_speed = 1.5f;
+  params.nominal_height = 0.5f;
+  params.object_height = 0.07f;
+  params.horizon_s = 1.0f;
+  params.horizon_steps = 30;
+  params.ranks[0] = 0;
+  params.ranks[1] = 1;
+  params.ranks[2] = 2;
   oracle::ReachManipulateDetachOracle o(params, n);
   Eigen::MatrixXf robot = Eigen::MatrixXf::Zero(3, n), object = Eigen::MatrixXf::Zero(3, n), target(2, n);
   Eigen::ArrayXf yaw = Eigen::ArrayXf::Zero(n), heading = Eigen::ArrayXf::Zero(n);

@@ -20,6 +20,8 @@ ReachAvoidParams params() {
   p.avoid_outward = 0.0f;
   p.horizon_s = 1.0f;
   p.horizon_steps = 10;
+  p.reach_rank = 1;
+  p.avoid_rank = 0;
   return p;
 }
 

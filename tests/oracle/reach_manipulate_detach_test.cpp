@@ -23,8 +23,17 @@ struct Scene {
 RmdParams soccer() {
   RmdParams p;
   p.variant = DetachVariant::kKick;
+  p.reach_threshold = 0.4f;
+  p.detach_threshold = 0.4f;
   p.speed = 0.8f;
+  p.kick_speed = 1.5f;
   p.nominal_height = 0.5f;
+  p.object_height = 0.07f;
+  p.horizon_s = 1.0f;
+  p.horizon_steps = 30;
+  p.ranks[0] = 0;
+  p.ranks[1] = 1;
+  p.ranks[2] = 2;
   return p;
 }
 
