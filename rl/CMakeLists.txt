@@ -16,6 +16,7 @@ add_library(ogmp_rl
   policy.cpp
   checkpoint_files.cpp
   mode_switched_policy.cpp
+  episode_statistics.cpp
   runner.cpp
   evaluation.cpp
 )

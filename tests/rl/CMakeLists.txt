@@ -15,4 +15,5 @@ ogmp_test(rl_tests SOURCES
   normalizer_test.cpp
   checkpoint_test.cpp
   checkpoint_files_test.cpp
+  episode_statistics_test.cpp
   LIBS ogmp::rl)
