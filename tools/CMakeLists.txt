@@ -1,4 +1,5 @@
-# The `ogmp` executable: one file per verb, joined in main.cpp.
+# The `ogmp` executable: one file per verb, each parsing its flags and calling app/, report/
+# and bench/; joined in main.cpp.
 add_executable(ogmp
   main.cpp
   train_command.cpp
@@ -8,22 +9,13 @@ add_executable(ogmp
   compare_command.cpp
   bench_command.cpp
   bench_ppo_command.cpp
-  learner_settings.cpp
-  run_config.cpp
-  metrics_log.cpp
-  eval_report.cpp
-  plots.cpp
-  svg_plot.cpp
 )
 target_include_directories(ogmp PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(ogmp PRIVATE ogmp::tasks ogmp::rl ogmp::oracle ogmp::common
+target_link_libraries(ogmp PRIVATE ogmp::app ogmp::report ogmp::bench ogmp::tasks ogmp::rl ogmp::oracle ogmp::common
   CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 if(TARGET ogmp_engine)
   target_sources(ogmp PRIVATE inspect_command.cpp bench_engine_command.cpp bench_task_command.cpp
     bench_mujoco_command.cpp bench_all_command.cpp)
   target_link_libraries(ogmp PRIVATE ogmp::engine)
   target_compile_definitions(ogmp PRIVATE OGMP_HAVE_ENGINE=1)
-  # The MuJoCo peer (bench/mujoco, added after tools/) exists only where libmujoco-dev does.
-  target_link_libraries(ogmp PRIVATE $<TARGET_NAME_IF_EXISTS:ogmp_bench_mujoco>)
-  target_compile_definitions(ogmp PRIVATE $<$<TARGET_EXISTS:ogmp_bench_mujoco>:OGMP_HAVE_MUJOCO=1>)
 endif()

@@ -10,289 +10,28 @@
 // an Eigen sgemm peak (200x128 * 128x4096 on every thread at once), and rollout-inference
 // samples/s. --peer runs bench/peers/ppo_torch.py (the same network and update in PyTorch) on
 // the same sizes and thread count and prints ours over theirs.
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <memory>
 #include <string>
-#include <vector>
 
-#include <unistd.h>
-
-#include <nlohmann/json.hpp>
-#include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
-#include <tbb/info.h>
-#include <tbb/parallel_for.h>
-
+#include "bench/runs/ppo_bench.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
-#include "common/rng.hpp"
-#include "rl/runner.hpp"
-#include "tools/bench_runs.hpp"
 #include "tools/commands.hpp"
 
 namespace ogmp::tools {
 namespace {
+
+using bench::PpoBenchOptions;
 
 struct BenchPpoFlags {
   PpoBenchOptions options;
   std::string json;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-// Random observations and rewards, each env from its own stream; episodes end at random.
-class SyntheticEnv final : public rl::VecEnv {
- public:
-  SyntheticEnv(int envs, int obs, int actions, int episode_steps) : done_probability_(1.0f / static_cast<float>(episode_steps)) {
-    spec_.num_envs = envs;
-    spec_.obs_dim = obs;
-    spec_.action_dim = actions;
-    spec_.max_episode_steps = episode_steps;
-    spec_.reward_terms = {"synthetic"};
-    batch_.obs.resize(obs, envs);
-    batch_.reward.resize(envs);
-    batch_.reward_terms.resize(1, envs);
-    batch_.terminated = rl::Mask::Zero(envs);
-    batch_.truncated = rl::Mask::Zero(envs);
-    batch_.mode_from = batch_.mode_to = Eigen::ArrayXi::Zero(envs);
-    batch_.episode_metrics.resize(0, envs);
-  }
-  const rl::EnvSpec& spec() const override { return spec_; }
-  void reset(uint64_t seed) override {
-    rng_.clear();
-    for (int e = 0; e < spec_.num_envs; ++e) rng_.push_back(Rng::stream(seed, StreamFamily::kEnvReset, static_cast<uint64_t>(e)));
-    fill(false);
-  }
-  void step(const Eigen::MatrixXf&) override { fill(true); }
-  const rl::StepBatch& batch() const override { return batch_; }
-  void set_evaluation(bool) override {}
-  std::string save_state() const override { return {}; }
-  void load_state(std::string_view) override {}
-
- private:
-  void fill(bool dones) {
-    tbb::parallel_for(tbb::blocked_range<int>(0, spec_.num_envs, 256), [&](const tbb::blocked_range<int>& r) {
-      for (int e = r.begin(); e < r.end(); ++e) {
-        Rng& rng = rng_[static_cast<size_t>(e)];
-        for (int i = 0; i < spec_.obs_dim; ++i) batch_.obs(i, e) = rng.normal();
-        batch_.reward[e] = batch_.reward_terms(0, e) = 0.1f * rng.normal();
-        batch_.terminated[e] = dones && rng.uniform() < done_probability_;
-      }
-    });
-  }
-  rl::EnvSpec spec_;
-  rl::StepBatch batch_;
-  std::vector<Rng> rng_;
-  float done_probability_;
-};
-
-// GEMM FLOPs (2 per multiply-add) of one sample through one network in one epoch of the update:
-// forward, then backward (weight gradients of every layer, input gradients of every layer but
-// the memory's input projection, whose input is the observation). Elementwise work (gates,
-// ELU, losses) is not counted: it is a few percent and counting it would flatter the figure.
-double update_flops_per_sample(const rl::ActorCriticSpec& s, const std::vector<int>& hidden, int out) {
-  const double gates = s.memory == rl::MemoryKind::kLstm ? 4.0 * s.memory_hidden : 3.0 * s.memory_hidden;
-  const double input_proj = 2.0 * gates * s.obs_dim, recurrent = 2.0 * gates * s.memory_hidden;
-  double mlp = 0;
-  int in = s.memory_hidden;
-  for (int h : hidden) {
-    mlp += 2.0 * in * h;
-    in = h;
-  }
-  mlp += 2.0 * in * out;
-  const double forward = input_proj + recurrent + mlp;
-  const double backward = input_proj + 2.0 * recurrent + 2.0 * mlp;
-  return forward + backward;
-}
-
-// Aggregate sgemm rate with every thread multiplying its own 200x128 * 128x4096.
-double gemm_peak_gflops(int threads) {
-  struct Job {
-    Eigen::MatrixXf a, b, c;
-  };
-  std::vector<Job> jobs(static_cast<size_t>(threads));
-  for (auto& j : jobs) {
-    j.a = Eigen::MatrixXf::Random(200, 128);
-    j.b = Eigen::MatrixXf::Random(128, 4096);
-    j.c.resize(200, 4096);
-  }
-  constexpr int kReps = 8;
-  double best = 1e300;
-  for (int round = 0; round < 5; ++round) {
-    const auto t0 = std::chrono::steady_clock::now();
-    tbb::parallel_for(tbb::blocked_range<int>(0, threads, 1), [&](const tbb::blocked_range<int>& r) {
-      for (int k = r.begin(); k < r.end(); ++k) {
-        Job& j = jobs[static_cast<size_t>(k)];
-        for (int rep = 0; rep < kReps; ++rep) j.c.noalias() = j.a * j.b;
-      }
-    }, tbb::simple_partitioner());
-    best = std::min(best, seconds_since(t0));
-  }
-  return 2.0 * 200 * 128 * 4096 * kReps * threads / best / 1e9;
-}
-
-std::filesystem::path peer_script(const PpoBenchOptions& f) {
-  const std::filesystem::path script = f.peer_script.empty() ? asset_dir().parent_path() / "bench" / "peers" / "ppo_torch.py"
-                                                             : std::filesystem::path(f.peer_script);
-  if (!std::filesystem::exists(script)) throw Error("bench ppo --peer: peer script '" + script.string() + "' not found");
-  return script;
-}
-
-nlohmann::json run_peer(const PpoBenchOptions& f, int threads) {
-  const std::filesystem::path script = peer_script(f);
-  const auto out = std::filesystem::temp_directory_path() / ("ogmp_ppo_peer_" + std::to_string(::getpid()) + ".json");
-  // perf-anchors §7: Debian's torch.set_num_threads does not reach OpenBLAS; K torch threads
-  // over 1 BLAS thread was the fastest setting on these machines. OMP_WAIT_POLICY=PASSIVE:
-  // on a shared machine spinning OpenMP workers made torch's 2-thread update ~20x slower.
-  const std::string cmd = "OPENBLAS_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=" + std::to_string(threads) + " " +
-                          f.peer_python + " '" +
-                          script.string() + "' --envs " + std::to_string(f.envs) + " --steps " + std::to_string(f.steps) +
-                          " --obs " + std::to_string(f.obs) + " --actions " + std::to_string(f.actions) + " --threads " +
-                          std::to_string(threads) + " --memory " + f.memory + " --hidden " + std::to_string(f.hidden) +
-                          " --epochs " + std::to_string(f.epochs) + " --minibatches " + std::to_string(f.minibatches) +
-                          " --episode-steps " + std::to_string(f.episode_steps) + " --rounds " + std::to_string(f.rounds) +
-                          " --json '" + out.string() + "'";
-  std::fprintf(stderr, "bench ppo: running the PyTorch peer: %s\n", cmd.c_str());
-  if (std::system(cmd.c_str()) != 0) {
-    throw Error("bench ppo --peer: the peer failed (needs python3-torch; see bench/peers/README.md)");
-  }
-  nlohmann::json j = nlohmann::json::parse(read_file(out));
-  std::filesystem::remove(out);
-  return j;
-}
-
-}  // namespace
-
-nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
-  if (f.envs < 1 || f.steps < 1 || f.obs < 1 || f.actions < 1 || f.rounds < 1 || f.epochs < 1 || f.minibatches < 1 ||
-      f.chunk_envs < 1 || f.episode_steps < 1 || f.hidden < 1) {
-    throw Error("bench ppo: --envs, --steps, --obs, --actions, --hidden, --epochs, --minibatches, --chunk-envs, "
-                "--episode-steps and --rounds must be positive");
-  }
-  if (f.envs < f.minibatches) throw Error("bench ppo: --envs must be at least --minibatches (minibatches are whole envs)");
-  if (f.peer) peer_script(f);  // fail before the minutes of our own run
-  const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
-
-  rl::ActorCriticSpec spec;
-  spec.obs_dim = f.obs;
-  spec.action_dim = f.actions;
-  spec.actor_hidden = {200, 100};
-  spec.critic_hidden = {200, 100};
-  spec.memory = rl::memory_kind_from_name(f.memory);
-  if (spec.memory == rl::MemoryKind::kNone) throw Error("bench ppo: --memory must be lstm or gru");
-  spec.memory_hidden = f.hidden;
-  rl::PpoConfig ppo;  // reference-implementation.md §6
-  ppo.learning_rate = 1e-4f;
-  ppo.desired_kl = 0.008f;
-  ppo.entropy_coef = 0.0f;
-  ppo.num_learning_epochs = f.epochs;
-  ppo.num_mini_batches = f.minibatches;
-  ppo.chunk_size = f.chunk_envs * f.steps;
-  rl::RunnerConfig rc;
-  rc.steps_per_env = f.steps;
-
-  SyntheticEnv env(f.envs, f.obs, f.actions, f.episode_steps);
-  rl::Runner runner(env, spec, ppo, rc);
-  // The GEMM peak is measured next to every timed iteration, so that the fraction compares
-  // two figures taken under the same load (these machines are shared).
-  std::vector<double> learn, infer, peaks;
-  for (int r = 0; r <= f.rounds; ++r) {
-    std::fprintf(stderr, "bench ppo: iteration %d/%d%s\n", r + 1, f.rounds + 1, r == 0 ? " (warm-up)" : "");
-    if (r > 0) peaks.push_back(gemm_peak_gflops(threads));
-    const rl::IterationLog log = runner.iterate();
-    if (r == 0) continue;
-    learn.push_back(log.seconds_learner);
-    infer.push_back(log.seconds_inference);
-  }
-  const double samples = static_cast<double>(f.envs) * f.steps;
-  const double used = static_cast<double>(f.envs / f.minibatches) * f.minibatches * f.steps;  // remainder envs left out
-  const double flops = f.epochs * used *
-                       (update_flops_per_sample(spec, spec.actor_hidden, f.actions) + update_flops_per_sample(spec, spec.critic_hidden, 1));
-  const double t_learn = median(learn), t_infer = median(infer), peak = median(peaks);
-  std::vector<double> fractions;
-  for (size_t r = 0; r < learn.size(); ++r) fractions.push_back(flops / learn[r] / 1e9 / peaks[r]);
-  const double fraction = median(fractions);
-  nlohmann::json j;
-  j["envs"] = f.envs;
-  j["steps"] = f.steps;
-  j["obs"] = f.obs;
-  j["actions"] = f.actions;
-  j["threads"] = threads;
-  j["memory"] = f.memory;
-  j["memory_hidden"] = f.hidden;
-  j["mlp_hidden"] = spec.actor_hidden;
-  j["epochs"] = f.epochs;
-  j["minibatches"] = f.minibatches;
-  j["chunk_envs"] = f.chunk_envs;
-  j["episode_steps"] = f.episode_steps;
-  j["rounds"] = f.rounds;
-  j["update_seconds_median"] = t_learn;
-  j["update_seconds_min"] = *std::min_element(learn.begin(), learn.end());
-  j["update_samples_per_s"] = samples / t_learn;
-  j["update_gflop"] = flops / 1e9;
-  j["gflops"] = flops / t_learn / 1e9;
-  j["gemm_peak_gflops"] = peak;
-  j["fraction_of_peak"] = fraction;  // median over rounds of (update GFLOP/s / that round's peak)
-  j["update_seconds_all"] = learn;
-  j["gemm_peak_gflops_all"] = peaks;
-  j["inference_seconds_median"] = t_infer;
-  j["inference_samples_per_s"] = samples / t_infer;
-
-  if (f.peer) {
-    const nlohmann::json peer = run_peer(f, threads);
-    j["peer"] = peer;
-    j["peer_update_ratio"] = samples / t_learn / peer.at("update_samples_per_s").get<double>();
-    j["peer_inference_ratio"] = samples / t_infer / peer.at("inference_samples_per_s").get<double>();
-  }
-  return j;
-}
-
-void print_ppo_bench(const nlohmann::json& j) {
-  const double samples = j.at("envs").get<double>() * j.at("steps").get<double>();
-  const double t_learn = j.at("update_seconds_median"), t_infer = j.at("inference_seconds_median");
-  std::printf("ogmp bench ppo: %s-%d + MLP [200, 100], %d envs x %d steps, obs %d, actions %d, %d threads, "
-              "%d epochs x %d minibatches, median of %d\n",
-              j.at("memory").get<std::string>().c_str(), j.at("memory_hidden").get<int>(), j.at("envs").get<int>(),
-              j.at("steps").get<int>(), j.at("obs").get<int>(), j.at("actions").get<int>(), j.at("threads").get<int>(),
-              j.at("epochs").get<int>(), j.at("minibatches").get<int>(), j.at("rounds").get<int>());
-  std::printf("  update                 %8.3f s   %10.0f samples/s\n", t_learn, samples / t_learn);
-  std::printf("  update GFLOP/s         %8.1f     (%.1f GFLOP per update, GEMM FLOPs only)\n", j.at("gflops").get<double>(),
-              j.at("update_gflop").get<double>());
-  std::printf("  Eigen sgemm peak       %8.1f     (200x128 * 128x4096 on %d threads)\n", j.at("gemm_peak_gflops").get<double>(),
-              j.at("threads").get<int>());
-  std::printf("  fraction of peak       %8.3f     target >= 0.5 (median over rounds)\n", j.at("fraction_of_peak").get<double>());
-  std::printf("  rollout inference      %8.3f s   %10.0f samples/s\n", t_infer, samples / t_infer);
-  if (j.contains("peer")) {
-    const nlohmann::json& peer = j["peer"];
-    std::printf("  PyTorch %s (BLAS: %s, torch threads %d, BLAS threads %s)\n", peer.value("torch_version", "?").c_str(),
-                peer.value("blas", "?").c_str(), peer.value("torch_threads", 0), peer.value("blas_threads", "?").c_str());
-    std::printf("  peer update            %8.3f s   %10.0f samples/s\n", peer.at("update_seconds_median").get<double>(),
-                peer.at("update_samples_per_s").get<double>());
-    std::printf("  peer rollout inference %8.3f s   %10.0f samples/s\n", peer.at("inference_seconds_median").get<double>(),
-                peer.at("inference_samples_per_s").get<double>());
-    std::printf("  ours / peer: update    %8.2fx    target >= 2\n", j["peer_update_ratio"].get<double>());
-    std::printf("  ours / peer: inference %8.2fx\n", j["peer_inference_ratio"].get<double>());
-  }
-}
-
-namespace {
-
-void bench(const BenchPpoFlags& flags) {
-  const nlohmann::json j = run_ppo_bench(flags.options);
-  print_ppo_bench(j);
+void bench_ppo(const BenchPpoFlags& flags) {
+  const nlohmann::json j = bench::run_ppo_bench(flags.options);
+  bench::print_ppo_bench(j);
   if (!flags.json.empty()) {
     write_file_atomic(flags.json, j.dump(2) + "\n");
     std::printf("Wrote %s\n", flags.json.c_str());
@@ -320,7 +59,7 @@ void add_bench_ppo_command(CLI::App& bench_app) {
   cmd->add_flag("--peer", flags->options.peer, "Also run the PyTorch peer (bench/peers/ppo_torch.py) and print ours over theirs");
   cmd->add_option("--peer-script", flags->options.peer_script, "Peer script (default: bench/peers/ppo_torch.py of this checkout)");
   cmd->add_option("--peer-python", flags->options.peer_python, "Python with Debian's python3-torch")->capture_default_str();
-  cmd->callback([flags] { bench(*flags); });
+  cmd->callback([flags] { bench_ppo(*flags); });
 }
 
 }  // namespace ogmp::tools

@@ -6,12 +6,12 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include "app/eval_report.hpp"
+#include "app/run_config.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "rl/policy.hpp"
 #include "tools/commands.hpp"
-#include "tools/eval_report.hpp"
-#include "tools/run_config.hpp"
 
 namespace ogmp::tools {
 namespace {
@@ -24,8 +24,8 @@ struct EvalFlags {
 };
 
 void eval(const EvalFlags& f) {
-  const Config config = load_run_config(f.run);
-  EvalRequest req;
+  const Config config = app::load_run_config(f.run);
+  app::EvalRequest req;
   req.episodes = f.episodes > 0 ? f.episodes : static_cast<int>(config.integer("eval.episodes", 1));
   if (f.episodes < 0) throw Error("--episodes must be positive, got " + std::to_string(f.episodes));
   req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed) : static_cast<uint64_t>(config.integer("eval.seed", 0));
@@ -34,10 +34,10 @@ void eval(const EvalFlags& f) {
   const std::filesystem::path ckpt = f.checkpoint.empty() ? rl::latest_checkpoint(f.run) : std::filesystem::path(f.checkpoint);
   rl::Policy policy(ckpt);
   const std::string task = config.string("task");
-  const rl::EvalResult r = run_evaluation(config, policy, req, f.plots);
-  print_eval_table(r, task, req.seed);
+  const rl::EvalResult r = app::run_evaluation(config, policy, req, f.plots);
+  app::print_eval_table(r, task, req.seed);
   if (!f.json.empty()) {
-    nlohmann::json j = eval_json(r, task, req.seed);
+    nlohmann::json j = app::eval_json(r, task, req.seed);
     j["checkpoint"] = ckpt.string();
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("\nWrote %s\n", f.json.c_str());

@@ -1,16 +1,14 @@
 // `ogmp play`: run one episode of a trained policy (inference only, no oracle in the policy)
 // and record the robot's and the object's states, step by step, as JSON for replay.
+#include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 
-#include "common/error.hpp"
+#include "app/play_episode.hpp"
 #include "common/files.hpp"
-#include "rl/policy.hpp"
-#include "tasks/task_factory.hpp"
 #include "tools/commands.hpp"
 
 namespace ogmp::tools {
@@ -24,51 +22,14 @@ struct PlayFlags {
 
 void play(const PlayFlags& f) {
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(std::max(1, f.threads)));
-  rl::Policy policy(f.checkpoint);
-  if (policy.config_toml().empty()) throw Error("checkpoint '" + f.checkpoint + "' holds no run configuration");
-  // The stored configuration, read against its task's defaults so the schema still applies.
-  const Config stored = Config::from_string(policy.config_toml(), f.checkpoint + " (stored config)");
-  Config config = tasks::load_task_config(stored.string("task"));
-  config.overlay_string(policy.config_toml(), f.checkpoint + " (stored config)");
-  auto env = tasks::make_env(config, 1);
-  const rl::EnvSpec& spec = env->spec();
-  env->set_evaluation(true);
-  env->reset(static_cast<uint64_t>(f.seed));
-  policy.reset_all();
-
-  nlohmann::json frames = nlohmann::json::array();
-  Eigen::MatrixXf actions;
-  double ret = 0;
-  int steps = 0;
-  for (; steps <= spec.max_episode_steps; ++steps) {
-    policy.act(env->batch().obs, actions);
-    env->step(actions);
-    const rl::StepBatch& b = env->batch();
-    ret += b.reward[0];
-    std::vector<float> row(b.trace.col(0).data(), b.trace.col(0).data() + b.trace.rows());
-    frames.push_back({{"t", (steps + 1) * spec.control_dt}, {"mode_from", b.mode_from[0]}, {"mode_to", b.mode_to[0]}, {"state", row}});
-    if (b.terminated[0] || b.truncated[0]) break;
-  }
-  const rl::StepBatch& b = env->batch();
-  nlohmann::json metrics = nlohmann::json::object();
-  for (size_t k = 0; k < spec.episode_metrics.size(); ++k) metrics[spec.episode_metrics[k]] = b.episode_metrics(static_cast<Eigen::Index>(k), 0);
-  std::printf("Played %s: %d steps (%.1f s), return %.2f, %s\n", config.string("task").c_str(), steps + 1,
-              (steps + 1) * spec.control_dt, ret, b.terminated[0] ? "terminated" : "time limit");
+  const app::PlayedEpisode p = app::play_episode(f.checkpoint, f.seed);
+  std::printf("Played %s: %d steps (%.1f s), return %.2f, %s\n", p.task.c_str(), p.steps, p.seconds, p.ret,
+              p.terminated ? "terminated" : "time limit");
+  const nlohmann::json& metrics = p.record["episode_metrics"];
   for (auto it = metrics.begin(); it != metrics.end(); ++it) std::printf("  %-16s %g\n", it.key().c_str(), it.value().get<double>());
   if (!f.record.empty()) {
-    nlohmann::json j;
-    j["task"] = config.string("task");
-    if (config.has("robot")) j["robot"] = config.string("robot");
-    j["checkpoint"] = f.checkpoint;
-    j["seed"] = f.seed;
-    j["dt"] = spec.control_dt;
-    j["modes"] = spec.mode_names;
-    j["state_names"] = spec.trace_names;
-    j["frames"] = frames;
-    j["episode_metrics"] = metrics;
-    j["return"] = ret;
-    write_file_atomic(f.record, j.dump() + "\n");
-    std::printf("Wrote %s (%zu frames)\n", f.record.c_str(), frames.size());
+    write_file_atomic(f.record, p.record.dump() + "\n");
+    std::printf("Wrote %s (%zu frames)\n", f.record.c_str(), p.record["frames"].size());
   }
 }
 

@@ -1,27 +1,16 @@
 // `ogmp train`: train a policy on a task, checkpoint it, then evaluate it.
-#include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
-#include <tbb/global_control.h>
-#include <tbb/info.h>
-
-#include "common/error.hpp"
+#include "app/eval_report.hpp"
+#include "app/run_directory.hpp"
+#include "app/trainer.hpp"
+#include "app/training_progress.hpp"
 #include "common/files.hpp"
+#include "report/learning_curves.hpp"
 #include "rl/policy.hpp"
-#include "rl/runner.hpp"
-#include "tasks/task_factory.hpp"
 #include "tools/commands.hpp"
-#include "tools/eval_report.hpp"
-#include "tools/learner_settings.hpp"
-#include "tools/metrics_log.hpp"
-#include "tools/plots.hpp"
-#include "tools/run_config.hpp"
 
 namespace fs = std::filesystem;
 
@@ -29,211 +18,72 @@ namespace ogmp::tools {
 namespace {
 
 struct TrainFlags {
-  std::string task = "reach-avoid";
-  std::string out, config_file, resume, init_from;
-  std::vector<std::string> sets;
-  std::string envs, threads, iterations, seed, robot;
-  bool task_given = false;  // --task was on the command line (its default cannot tell)
+  app::RunRequest request;
   bool no_eval = false;
 };
 
-std::string timestamp() {
-  const std::time_t now = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof(buf), "%Y%m%d-%H%M%S", std::gmtime(&now));
-  return buf;
-}
-
-std::string format_duration(double s) {
-  const long long t = std::llround(std::max(0.0, s));
-  char buf[32];
-  if (t >= 3600) std::snprintf(buf, sizeof(buf), "%lldh%02lldm", t / 3600, (t / 60) % 60);
-  else std::snprintf(buf, sizeof(buf), "%lldm%02llds", t / 60, t % 60);
-  return buf;
-}
-
-double metric_or_nan(const rl::EnvSpec& spec, const rl::IterationLog& log, const std::string& name) {
-  for (size_t k = 0; k < spec.episode_metrics.size(); ++k) {
-    if (spec.episode_metrics[k] == name) return log.episode_metrics[k];
-  }
-  return std::nan("");
-}
-
-// A run that starts from another run's latest checkpoint (fine-tuning with a changed setting):
-// the source run's config, then --config and --set, then --iterations and --threads. Whatever
-// decides the checkpoint's shapes and streams (task, robot, env count, seed) stays the source's.
-Config init_from_config(const TrainFlags& f) {
-  if (!f.envs.empty() || !f.seed.empty() || !f.robot.empty() || f.task_given) {
-    throw Error("--init-from keeps the source run's task, robot, env count and seed; change other keys with --set");
-  }
-  Config config = load_run_config(f.init_from);
-  const Config source = config;
-  if (!f.config_file.empty()) config.overlay_file(f.config_file);
-  for (const std::string& s : f.sets) config.set(s);
-  auto text = [](const Config& c, const char* key) {
-    std::ostringstream out;
-    out << c.table().at_path(key);
-    return out.str();
-  };
-  for (const char* key : {"task", "robot", "env.num_envs", "train.seed"}) {
-    if (source.has(key) && text(config, key) != text(source, key)) {
-      throw Error(std::string("--init-from ") + f.init_from + ": '" + key + "' must stay the source run's (" +
-                  text(source, key) + "); the checkpoint's shapes and random streams depend on it");
-    }
-  }
-  config.set("train.init_from=\"" + f.init_from + "\"", "--init-from " + f.init_from);
-  if (!f.iterations.empty()) config.set("train.iterations=" + f.iterations, "--iterations " + f.iterations);
-  if (!f.threads.empty()) config.set("train.threads=" + f.threads, "--threads " + f.threads);
-  return config;
-}
-
 void train(const TrainFlags& f) {
-  Config config;
-  fs::path run_dir;
-  const bool resuming = !f.resume.empty();
-  if (resuming && !f.init_from.empty()) {
-    throw Error("--init-from starts a new run and --resume continues one; pass only one");
+  app::Trainer trainer(app::plan_run(f.request));
+  const app::RunSetup& run = trainer.setup();
+  const Config& config = trainer.config();
+  if (run.start == app::RunStart::kResume) {
+    std::printf("Resuming %s at iteration %d\n", run.dir.string().c_str(), trainer.iteration());
+  } else if (run.start == app::RunStart::kInitFrom) {
+    std::printf("Starting from %s at iteration %d (%lld env steps)\n", run.source.string().c_str(), trainer.iteration(),
+                trainer.env_steps());
   }
-  if (resuming) {
-    if (f.task_given || !f.config_file.empty() || !f.sets.empty() || !f.envs.empty() || !f.seed.empty() ||
-        !f.robot.empty()) {
-      throw Error("--resume continues a run exactly as configured; only --iterations and --threads may change");
-    }
-    run_dir = f.resume;
-    config = load_run_config(f.resume);
-    if (!f.iterations.empty()) config.set("train.iterations=" + f.iterations, "--iterations " + f.iterations);
-    if (!f.threads.empty()) config.set("train.threads=" + f.threads, "--threads " + f.threads);
-  } else if (!f.init_from.empty()) {
-    config = init_from_config(f);
-  } else {
-    ConfigSources src;
-    src.task = f.task;
-    src.config_file = f.config_file;
-    src.sets = f.sets;
-    auto shortcut = [&](const std::string& key, const std::string& flag, const std::string& value) {
-      if (value.empty()) return;
-      src.shortcuts.emplace_back(key, flag + " " + value);
-      src.shortcut_values.push_back(value);
-    };
-    shortcut("robot", "--robot", f.robot);
-    shortcut("env.num_envs", "--envs", f.envs);
-    shortcut("train.threads", "--threads", f.threads);
-    shortcut("train.iterations", "--iterations", f.iterations);
-    shortcut("train.seed", "--seed", f.seed);
-    config = resolve_config(src);
-    if (!config.string("train.init_from").empty()) {
-      throw Error("train.init_from is recorded by --init-from; pass --init-from " + config.string("train.init_from") +
-                  " to start from that run");
-    }
+  const int dropped = trainer.open_run_directory();
+  if (dropped > 0) {
+    std::printf("metrics.csv: dropped %d rows past the checkpoint's iteration %d (they are trained again)\n", dropped,
+                trainer.iteration());
   }
-
-  // Validate everything before anything is written.
-  const TrainSettings ts = train_settings_from(config);
-  const rl::PpoConfig ppo = ppo_config_from(config);
-  const rl::RunnerConfig rc = runner_config_from(config);
-  const EvalRequest eval{static_cast<int>(config.integer("eval.episodes", 1, 1 << 20)),
-                         static_cast<uint64_t>(config.integer("eval.seed", 0))};
-  const int threads = ts.threads > 0 ? ts.threads : tbb::info::default_concurrency();
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
-  std::unique_ptr<rl::VecEnv> env = tasks::make_env(config);
-  const rl::EnvSpec& spec = env->spec();
-  const rl::ActorCriticSpec model = policy_spec_from(config, spec.obs_dim, spec.action_dim);
   const std::string task = config.string("task");
-
-  rl::Runner runner(*env, model, ppo, rc);
-  if (resuming) {
-    runner.load(rl::latest_checkpoint(run_dir));
-    std::printf("Resuming %s at iteration %d\n", run_dir.string().c_str(), runner.iteration());
-  } else if (!f.init_from.empty()) {
-    runner.load(rl::latest_checkpoint(f.init_from));
-    if (runner.iteration() >= ts.iterations) {
-      throw Error("--init-from " + f.init_from + ": that run is at iteration " + std::to_string(runner.iteration()) +
-                  " already; pass --iterations above it");
-    }
-    std::printf("Starting from %s at iteration %d (%lld env steps)\n", f.init_from.c_str(), runner.iteration(),
-                runner.env_steps());
-  }
-  if (!resuming) {
-    const std::string name = config.has("robot") ? task + "-" + config.string("robot") : task;
-    run_dir = f.out.empty() ? fs::path("runs") / name / timestamp() : fs::path(f.out);
-    if (fs::exists(run_dir / "config.toml")) {
-      throw Error("'" + run_dir.string() + "' already holds a run; pass --resume " + run_dir.string() +
-                  " to continue it or choose another --out");
-    }
-    fs::create_directories(run_dir / "checkpoints");
-    write_file_atomic(run_dir / "config.toml", config.to_toml());
-  }
-  const std::string config_toml = config.to_toml();
-
-  MetricsLog metrics(run_dir / "metrics.csv", spec, resuming ? runner.iteration() : -1);
-  if (metrics.dropped_rows() > 0) {
-    std::printf("metrics.csv: dropped %d rows past the checkpoint's iteration %d (they are trained again)\n",
-                metrics.dropped_rows(), runner.iteration());
-  }
   const std::string what = config.has("robot") ? task + " with " + config.string("robot") : task;
   std::printf("Training %s: %d envs x %d steps per iteration, %d iterations, %d threads, seed %llu -> %s\n",
-              what.c_str(), spec.num_envs, rc.steps_per_env, ts.iterations, threads,
-              static_cast<unsigned long long>(rc.seed), run_dir.string().c_str());
+              what.c_str(), trainer.spec().num_envs, trainer.runner_config().steps_per_env, trainer.settings().iterations,
+              trainer.threads(), static_cast<unsigned long long>(trainer.runner_config().seed), run.dir.string().c_str());
   std::fflush(stdout);
 
-  const auto t_start = std::chrono::steady_clock::now();
-  const int first = runner.iteration();
-  while (runner.iteration() < ts.iterations) {
-    const rl::IterationLog log = runner.iterate();
-    metrics.append(log);
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-    const double eta = elapsed / (log.iteration - first) * (ts.iterations - log.iteration);
-    std::printf(
-        "[%*d/%d] %8.0f steps/s | return %8.3f | length %6.1f | success %5.1f%% | lr %.2e | kl %.4f | "
-        "physics %.2fs task %.2fs infer %.2fs learn %.2fs | ETA %s\n",
-        static_cast<int>(std::to_string(ts.iterations).size()), log.iteration, ts.iterations, log.steps_per_s,
-        log.mean_return, log.mean_length, 100.0 * metric_or_nan(spec, log, "success"), log.update.learning_rate,
-        log.update.mean.kl, log.seconds_physics, log.seconds_task, log.seconds_inference, log.seconds_learner,
-        format_duration(eta).c_str());
+  const app::Trainer::Summary done = trainer.train([&](const app::Trainer::Progress& p) {
+    std::printf("%s\n", app::progress_line(trainer.spec(), p).c_str());
     std::fflush(stdout);
-    if (log.iteration % ts.checkpoint_every == 0 || log.iteration == ts.iterations) {
-      char name[32];
-      std::snprintf(name, sizeof(name), "iter_%06d.ckpt", log.iteration);
-      runner.save(run_dir / "checkpoints" / name, config_toml);
-      fs::copy_file(run_dir / "checkpoints" / name, run_dir / "checkpoints" / "latest.ckpt",
-                    fs::copy_options::overwrite_existing);
-    }
-  }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  std::printf("Trained %d iterations (%lld env steps) in %s\n", runner.iteration() - first, runner.env_steps(),
-              format_duration(seconds).c_str());
+  });
+  std::printf("Trained %d iterations (%lld env steps) in %s\n", done.iterations_trained, done.env_steps,
+              app::format_duration(done.seconds).c_str());
 
-  write_learning_curves(run_dir);
+  report::write_learning_curves(run.dir);
   if (f.no_eval) return;
-  rl::Policy policy(rl::latest_checkpoint(run_dir));
-  const rl::EvalResult r = run_evaluation(config, policy, eval, run_dir / "plots");
-  print_eval_table(r, task, eval.seed);
-  const nlohmann::json j = eval_json(r, task, eval.seed);
-  write_file_atomic(run_dir / "eval.json", j.dump(2) + "\n");
-  std::printf("\nWrote %s, learning_curves.svg and plots/\n", (run_dir / "eval.json").string().c_str());
+  rl::Policy policy(rl::latest_checkpoint(run.dir));
+  const app::EvalRequest& eval = trainer.eval_request();
+  const rl::EvalResult r = app::run_evaluation(config, policy, eval, run.dir / "plots");
+  app::print_eval_table(r, task, eval.seed);
+  const nlohmann::json j = app::eval_json(r, task, eval.seed);
+  write_file_atomic(run.dir / "eval.json", j.dump(2) + "\n");
+  std::printf("\nWrote %s, learning_curves.svg and plots/\n", (run.dir / "eval.json").string().c_str());
 }
 
 }  // namespace
 
 void add_train_command(CLI::App& app) {
   auto flags = std::make_shared<TrainFlags>();
+  flags->request.task = "reach-avoid";
   CLI::App* cmd = app.add_subcommand("train", "Train a policy on a task, then evaluate it");
-  CLI::Option* task = cmd->add_option("--task", flags->task, "Task to train (its defaults: assets/tasks/<task>.toml)")
+  CLI::Option* task = cmd->add_option("--task", flags->request.task, "Task to train (its defaults: assets/tasks/<task>.toml)")
                           ->capture_default_str();
-  cmd->add_option("--robot", flags->robot, "Robot for a loco-manipulation task (robot): hector_v1, berkeley_humanoid, unitree_g1, unitree_h1");
-  cmd->add_option("--envs", flags->envs, "Parallel environments (env.num_envs)");
-  cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores (train.threads)");
-  cmd->add_option("--iterations", flags->iterations, "PPO iterations (train.iterations)");
-  cmd->add_option("--seed", flags->seed, "Random seed (train.seed)");
-  cmd->add_option("--out", flags->out, "Run directory (default runs/<task>/<UTC time>)");
-  cmd->add_option("--config", flags->config_file, "TOML file overriding the task defaults");
-  cmd->add_option("--set", flags->sets, "Override one key, e.g. --set ppo.learning_rate=3e-4 (repeatable)");
-  cmd->add_option("--resume", flags->resume, "Continue the run in this directory from its latest checkpoint");
-  cmd->add_option("--init-from", flags->init_from,
+  cmd->add_option("--robot", flags->request.robot, "Robot for a loco-manipulation task (robot): hector_v1, berkeley_humanoid, unitree_g1, unitree_h1");
+  cmd->add_option("--envs", flags->request.envs, "Parallel environments (env.num_envs)");
+  cmd->add_option("--threads", flags->request.threads, "Worker threads, 0 = all cores (train.threads)");
+  cmd->add_option("--iterations", flags->request.iterations, "PPO iterations (train.iterations)");
+  cmd->add_option("--seed", flags->request.seed, "Random seed (train.seed)");
+  cmd->add_option("--out", flags->request.out, "Run directory (default runs/<task>/<UTC time>)");
+  cmd->add_option("--config", flags->request.config_file, "TOML file overriding the task defaults");
+  cmd->add_option("--set", flags->request.sets, "Override one key, e.g. --set ppo.learning_rate=3e-4 (repeatable)");
+  cmd->add_option("--resume", flags->request.resume, "Continue the run in this directory from its latest checkpoint");
+  cmd->add_option("--init-from", flags->request.init_from,
                   "Start a new run (--out) from this run's latest checkpoint, with its config and your --set changes");
   cmd->add_flag("--no-eval", flags->no_eval, "Skip the evaluation after training");
   cmd->callback([flags, task] {
-    flags->task_given = task->count() > 0;
+    flags->request.task_given = task->count() > 0;
     train(*flags);
   });
 }

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/svg_plot.hpp"
+#include "report/svg_plot.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 3) {
@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   };
   const int c_robot = column("robot"), c_envs = column("envs"), c_threads = column("threads"),
             c_rate = column("env_steps_per_s");
-  std::map<std::string, std::map<int, ogmp::tools::Series>> panels;  // robot -> threads -> series
+  std::map<std::string, std::map<int, ogmp::report::Series>> panels;  // robot -> threads -> series
   std::vector<std::string> order;
   int row = 1;
   while (std::getline(in, line)) {
@@ -54,20 +54,20 @@ int main(int argc, char** argv) {
     const std::string& robot = cells[static_cast<size_t>(c_robot)];
     if (!panels.count(robot)) order.push_back(robot);
     const int threads = std::stoi(cells[static_cast<size_t>(c_threads)]);
-    ogmp::tools::Series& s = panels[robot][threads];
+    ogmp::report::Series& s = panels[robot][threads];
     s.name = std::to_string(threads) + (threads == 1 ? " thread" : " threads");
     s.x.push_back(std::log2(std::stod(cells[static_cast<size_t>(c_envs)])));
     s.y.push_back(std::stod(cells[static_cast<size_t>(c_rate)]));
   }
-  std::vector<ogmp::tools::LinePanel> out;
+  std::vector<ogmp::report::LinePanel> out;
   for (const std::string& robot : order) {
-    ogmp::tools::LinePanel p;
+    ogmp::report::LinePanel p;
     p.ylabel = robot + ": env steps/s";
     for (auto& [threads, s] : panels[robot]) p.series.push_back(s);
     out.push_back(p);
   }
   std::ofstream svg(argv[2]);
-  svg << ogmp::tools::line_plot_svg(
+  svg << ogmp::report::line_plot_svg(
       "WorldPool throughput against env count and threads (2-core EPYC)", "log2(env count)", out);
   if (!svg) {
     std::fprintf(stderr, "ogmp_plot_scaling: cannot write '%s'\n", argv[2]);

@@ -1,12 +1,12 @@
 #pragma once
-// The pictures of a run: learning curves from metrics.csv, and from an evaluation the
-// transition-matrix heatmap and trajectory panels.
+// The pictures of an evaluation: the transition-matrix heatmap, trajectory panels and base
+// heights, from the per-step traces of the evaluated episodes.
 #include <filesystem>
 
 #include "common/config.hpp"
 #include "rl/evaluation.hpp"
 
-namespace ogmp::tools {
+namespace ogmp::app {
 
 // Per-step traces of the evaluated episodes, collected by observe().
 class EvalTraces {
@@ -21,10 +21,8 @@ class EvalTraces {
   std::vector<std::vector<Eigen::VectorXf>> traces_;
 };
 
-// Writes learning_curves.svg next to metrics.csv.
-void write_learning_curves(const std::filesystem::path& run_dir);
 // Writes transition_matrix.svg and, where the task traces positions, trajectories.svg.
 void write_eval_plots(const std::filesystem::path& dir, const Config& config, const rl::EnvSpec& spec,
                       const rl::EvalResult& result, const EvalTraces& traces);
 
-}  // namespace ogmp::tools
+}  // namespace ogmp::app

@@ -8,12 +8,14 @@
 #include "common/config.hpp"
 #include "rl/evaluation.hpp"
 
-namespace ogmp::tools {
+namespace ogmp::app {
 
 struct EvalRequest {
   int episodes = 0;
   uint64_t seed = 0;
 };
+// The run's [eval] section: eval.episodes and eval.seed.
+EvalRequest eval_request_from(const Config& config);
 
 // Runs the evaluation (envs = episodes, reference terminations off).
 // `plots_dir` non-empty: also writes the evaluation's plots there.
@@ -28,4 +30,4 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
 // The human-readable table and transition matrix.
 void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t seed);
 
-}  // namespace ogmp::tools
+}  // namespace ogmp::app

@@ -1,17 +1,21 @@
-#include "tools/eval_report.hpp"
+#include "app/eval_report.hpp"
 
 #include <cstdio>
 
+#include "app/eval_plots.hpp"
 #include "tasks/task_factory.hpp"
-#include "tools/plots.hpp"
 
-namespace ogmp::tools {
+namespace ogmp::app {
 namespace {
 
 // Episode metrics that count events; every other metric is a 0/1 rate.
 bool is_count(const std::string& metric) { return metric == "contacts"; }
 
 }  // namespace
+
+EvalRequest eval_request_from(const Config& config) {
+  return {static_cast<int>(config.integer("eval.episodes", 1, 1 << 20)), static_cast<uint64_t>(config.integer("eval.seed", 0))};
+}
 
 rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request,
                               const std::filesystem::path& plots_dir) {
@@ -114,4 +118,4 @@ void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t
   }
 }
 
-}  // namespace ogmp::tools
+}  // namespace ogmp::app

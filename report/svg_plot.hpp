@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-namespace ogmp::tools {
+namespace ogmp::report {
 
 struct Series {
   std::string name;
@@ -48,4 +48,4 @@ struct TrajectoryPanel {
 };
 std::string trajectory_panels_svg(const std::string& title, const std::vector<TrajectoryPanel>& panels);
 
-}  // namespace ogmp::tools
+}  // namespace ogmp::report

@@ -5,7 +5,7 @@
 #include "rl/ppo.hpp"
 #include "rl/runner.hpp"
 
-namespace ogmp::tools {
+namespace ogmp::app {
 
 struct TrainSettings {
   int iterations = 0;
@@ -18,4 +18,4 @@ rl::PpoConfig ppo_config_from(const Config& c);
 rl::RunnerConfig runner_config_from(const Config& c);
 TrainSettings train_settings_from(const Config& c);
 
-}  // namespace ogmp::tools
+}  // namespace ogmp::app

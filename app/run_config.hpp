@@ -7,7 +7,7 @@
 
 #include "common/config.hpp"
 
-namespace ogmp::tools {
+namespace ogmp::app {
 
 struct ConfigSources {
   std::string task;
@@ -22,4 +22,4 @@ Config resolve_config(const ConfigSources& sources);
 // A run directory's config.toml read against its task's defaults (so the schema still applies).
 Config load_run_config(const std::string& run_dir);
 
-}  // namespace ogmp::tools
+}  // namespace ogmp::app

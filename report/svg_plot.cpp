@@ -1,4 +1,4 @@
-#include "tools/svg_plot.hpp"
+#include "report/svg_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <sstream>
 
-namespace ogmp::tools {
+namespace ogmp::report {
 namespace {
 
 const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
@@ -230,4 +230,4 @@ std::string trajectory_panels_svg(const std::string& title, const std::vector<Tr
   return os.str();
 }
 
-}  // namespace ogmp::tools
+}  // namespace ogmp::report

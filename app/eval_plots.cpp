@@ -1,15 +1,21 @@
-#include "tools/plots.hpp"
+#include "app/eval_plots.hpp"
 
 #include <sstream>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
-#include "tools/metrics_log.hpp"
-#include "tools/svg_plot.hpp"
+#include "report/svg_plot.hpp"
 
 namespace fs = std::filesystem;
 
-namespace ogmp::tools {
+namespace ogmp::app {
+
+using report::Circle;
+using report::LinePanel;
+using report::Path;
+using report::Series;
+using report::TrajectoryPanel;
+
 namespace {
 
 int row_of(const rl::EnvSpec& spec, const std::string& name) {
@@ -29,36 +35,12 @@ void EvalTraces::observe(const rl::StepBatch& b, const rl::Mask& counted) {
   }
 }
 
-void write_learning_curves(const fs::path& run_dir) {
-  const fs::path file = run_dir / "metrics.csv";
-  const MetricColumns m = read_metrics_csv(file);
-  const auto column = [&](const std::string& name) -> const std::vector<double>& {
-    if (!m.has(name)) throw Error("'" + file.string() + "' has no column '" + name + "'");
-    return m.at(name);
-  };
-  const auto& it = column("iteration");
-  std::vector<LinePanel> panels;
-  panels.push_back({"mean return", {{"", it, column("mean_return")}}});
-  LinePanel episodes{"rate", {}};
-  for (const auto& c : m.names) {
-    if (c.rfind("episode/", 0) == 0) episodes.series.push_back({c.substr(8), it, m.at(c)});
-  }
-  if (!episodes.series.empty()) panels.push_back(episodes);
-  panels.push_back({"episode length (steps)", {{"", it, column("mean_length")}}});
-  LinePanel terms{"reward per step", {}};
-  for (const auto& c : m.names) {
-    if (c.rfind("reward/", 0) == 0) terms.series.push_back({c.substr(7), it, m.at(c)});
-  }
-  panels.push_back(terms);
-  write_file_atomic(run_dir / "learning_curves.svg", line_plot_svg("Training: " + run_dir.filename().string(), "iteration", panels));
-}
-
 void write_eval_plots(const fs::path& dir, const Config& config, const rl::EnvSpec& spec, const rl::EvalResult& result,
                       const EvalTraces& traces) {
   fs::create_directories(dir);
   if (!result.modes.empty()) {
     write_file_atomic(dir / "transition_matrix.svg",
-                      heatmap_svg("Mode-transition probabilities (" + std::to_string(result.episodes.size()) + " episodes)",
+                      report::heatmap_svg("Mode-transition probabilities (" + std::to_string(result.episodes.size()) + " episodes)",
                                   result.modes, result.transition_probabilities()));
   }
   const int rx = row_of(spec, "robot_x"), ry = row_of(spec, "robot_y");
@@ -124,11 +106,11 @@ void write_eval_plots(const fs::path& dir, const Config& config, const rl::EnvSp
     panels.push_back(std::move(p));
   }
   if (!heights.series.empty()) {
-    write_file_atomic(dir / "base_height.svg", line_plot_svg("Base height over the evaluated episodes", "time (s)", {heights}));
+    write_file_atomic(dir / "base_height.svg", report::line_plot_svg("Base height over the evaluated episodes", "time (s)", {heights}));
   }
   const std::string legend = ox >= 0 ? "Evaluated episodes (blue: robot; red: obstacle and avoid radius; green: goal)"
                                      : "Evaluated episodes (blue: robot, orange: object path and end, green: target's detach region)";
-  write_file_atomic(dir / "trajectories.svg", trajectory_panels_svg(legend, panels));
+  write_file_atomic(dir / "trajectories.svg", report::trajectory_panels_svg(legend, panels));
 }
 
-}  // namespace ogmp::tools
+}  // namespace ogmp::app

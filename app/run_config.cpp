@@ -1,4 +1,4 @@
-#include "tools/run_config.hpp"
+#include "app/run_config.hpp"
 
 #include <filesystem>
 
@@ -6,7 +6,7 @@
 #include "common/files.hpp"
 #include "tasks/task_factory.hpp"
 
-namespace ogmp::tools {
+namespace ogmp::app {
 
 Config resolve_config(const ConfigSources& src) {
   Config c = tasks::load_task_config(src.task);
@@ -40,4 +40,4 @@ Config load_run_config(const std::string& run_dir) {
   return c;
 }
 
-}  // namespace ogmp::tools
+}  // namespace ogmp::app

@@ -1,6 +1,6 @@
-#include "tools/learner_settings.hpp"
+#include "app/learner_settings.hpp"
 
-namespace ogmp::tools {
+namespace ogmp::app {
 namespace {
 
 std::vector<int> to_int(const std::vector<int64_t>& v) { return {v.begin(), v.end()}; }
@@ -14,9 +14,8 @@ rl::ActorCriticSpec policy_spec_from(const Config& c, int obs_dim, int action_di
   s.actor_hidden = to_int(c.integers("policy.actor_hidden", 1));
   s.critic_hidden = to_int(c.integers("policy.critic_hidden", 1));
   s.init_noise_std = static_cast<float>(c.real("policy.init_noise_std", 1e-6));
-  // A task file written before recurrent policies existed has no memory keys: feedforward.
-  if (c.has("policy.memory")) s.memory = rl::memory_kind_from_name(c.choice("policy.memory", {"none", "lstm", "gru"}));
-  if (c.has("policy.memory_hidden")) s.memory_hidden = static_cast<int>(c.integer("policy.memory_hidden", 1, 4096));
+  s.memory = rl::memory_kind_from_name(c.choice("policy.memory", {"none", "lstm", "gru"}));
+  s.memory_hidden = static_cast<int>(c.integer("policy.memory_hidden", 1, 4096));
   return s;
 }
 
@@ -54,4 +53,4 @@ TrainSettings train_settings_from(const Config& c) {
   return t;
 }
 
-}  // namespace ogmp::tools
+}  // namespace ogmp::app

@@ -1,0 +1,18 @@
+# The application layer behind the `ogmp` verbs: run directories and their start rules, the
+# training loop and its checkpoint cadence, metrics.csv, the evaluation report, the run config
+# and the learner's settings. May use tasks, rl, engine, oracle, report and common.
+add_library(ogmp_app STATIC
+  run_config.cpp
+  run_directory.cpp
+  learner_settings.cpp
+  metrics_log.cpp
+  trainer.cpp
+  training_progress.cpp
+  play_episode.cpp
+  eval_report.cpp
+  eval_plots.cpp
+)
+add_library(ogmp::app ALIAS ogmp_app)
+target_include_directories(ogmp_app PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(ogmp_app PUBLIC ogmp::tasks ogmp::rl ogmp::oracle ogmp::report ogmp::common
+  nlohmann_json::nlohmann_json TBB::tbb)

@@ -1,0 +1,73 @@
+#pragma once
+// The training loop of a run: builds the task's envs and the learner from the resolved config,
+// continues from a checkpoint where the run resumes or starts from another run, then iterates
+// PPO, appends each iteration to metrics.csv and writes checkpoints at the configured cadence.
+// It prints nothing: the caller reports progress from the on_iteration callback.
+#include <filesystem>
+#include <functional>
+#include <memory>
+
+#include <tbb/global_control.h>
+
+#include "app/eval_report.hpp"
+#include "app/learner_settings.hpp"
+#include "app/metrics_log.hpp"
+#include "app/run_directory.hpp"
+#include "rl/runner.hpp"
+
+namespace ogmp::app {
+
+// iter_NNNNNN.ckpt every `every` iterations and at the last one; latest.ckpt is a copy of it.
+bool checkpoint_due(int iteration, int every, int last_iteration);
+std::string checkpoint_name(int iteration);
+
+class Trainer {
+ public:
+  // Validates every setting, limits the worker threads (train.threads, 0 = all cores) for the
+  // trainer's lifetime, builds envs and learner and, for kResume / kInitFrom, loads the latest
+  // checkpoint (of the run, or of the source run, which must be below train.iterations).
+  // Writes nothing.
+  explicit Trainer(RunSetup setup);
+
+  // Creates a new run's directory (create_run_directory) and opens metrics.csv; a resumed
+  // run's rows past its checkpoint are dropped. Returns how many.
+  int open_run_directory();
+
+  struct Progress {
+    const rl::IterationLog& log;
+    int first_iteration;  // the iteration this call of train() started from
+    int iterations;       // train.iterations
+    double elapsed_s;     // since train() started
+  };
+  struct Summary {
+    int iterations_trained = 0;
+    long long env_steps = 0;  // in total, from the run's start
+    double seconds = 0;
+  };
+  // Iterates up to train.iterations; open_run_directory() first.
+  Summary train(const std::function<void(const Progress&)>& on_iteration);
+
+  const RunSetup& setup() const { return setup_; }
+  const Config& config() const { return setup_.config; }
+  const TrainSettings& settings() const { return settings_; }
+  const rl::RunnerConfig& runner_config() const { return runner_config_; }
+  const EvalRequest& eval_request() const { return eval_; }
+  const rl::EnvSpec& spec() const { return env_->spec(); }
+  int threads() const { return threads_; }
+  int iteration() const { return runner_->iteration(); }
+  long long env_steps() const { return runner_->env_steps(); }
+
+ private:
+  RunSetup setup_;
+  TrainSettings settings_;
+  rl::PpoConfig ppo_;
+  rl::RunnerConfig runner_config_;
+  EvalRequest eval_;
+  int threads_ = 0;
+  std::unique_ptr<tbb::global_control> parallelism_;
+  std::unique_ptr<rl::VecEnv> env_;
+  std::unique_ptr<rl::Runner> runner_;
+  std::unique_ptr<MetricsLog> metrics_;
+};
+
+}  // namespace ogmp::app

@@ -1,0 +1,32 @@
+#pragma once
+// `ogmp bench all [--json FILE] [--robots R,...] [--threads K]`: every benchmark in one process
+// at modest sizes (a few minutes on 2 cores), each figure beside the ratio it is judged by,
+// all measured in this run:
+//   engine   per robot: pool / bare Bullet loop (overhead), pool 1 thread / K threads (scaling)
+//   task     oracle + observation + reward time / physics time (soccer-kick, Berkeley Humanoid)
+//   ppo      `ogmp bench ppo` itself (update and rollout inference; achieved / sgemm peak)
+//   mujoco   Bullet us per substep / MuJoCo's on the same robot (skipped without MuJoCo)
+//   end_to_end  training iterations of soccer-kick with the Berkeley Humanoid: env, inference
+//            and learner shares of the iteration, env steps/s per core
+// The 1-minute load average is recorded with every section.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace ogmp::bench {
+
+struct AllBenchOptions {
+  std::vector<std::string> robots = {"hector_v1", "berkeley_humanoid", "unitree_g1", "unitree_h1"};
+  int threads = 0;
+  // About 2 minutes in all on 2 cores.
+  int engine_envs = 256, engine_steps = 20, engine_rounds = 3;
+  int task_envs = 256, task_steps = 200;
+  int ppo_envs = 4096, ppo_steps = 32, ppo_rounds = 1;
+  int mujoco_envs = 64, mujoco_steps = 50, mujoco_rounds = 3;
+  int e2e_envs = 1024, e2e_iterations = 3;  // soccer-kick's own env.num_envs
+};
+// Runs every section, printing each as it finishes; returns them all as one JSON document.
+nlohmann::json run_all_bench(const AllBenchOptions& o);
+
+}  // namespace ogmp::bench

@@ -1,0 +1,224 @@
+#include "bench/runs/mujoco_bench.hpp"
+
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench/runs/load_average.hpp"
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/rng.hpp"
+#include "engine/world_pool.hpp"
+#ifdef OGMP_HAVE_MUJOCO
+#include "bench/mujoco/mujoco_peer.hpp"
+#endif
+
+namespace ogmp::bench {
+namespace {
+
+using engine::RowArrayXXf;
+
+#ifdef OGMP_HAVE_MUJOCO
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Targets for `steps` control steps of `envs` envs (N x J each): the default pose plus
+// wobble N(0, 1) from one fixed stream, clamped as WorldPool clamps them.
+std::vector<RowArrayXXf> wobble_targets(const engine::RobotModel& robot, int envs, int steps,
+                                        float wobble) {
+  Rng rng(7, 7);
+  const int J = robot.num_joints();
+  std::vector<RowArrayXXf> out(static_cast<size_t>(steps), RowArrayXXf(envs, J));
+  const float clamp = static_cast<float>(robot.action_clamp);
+  for (RowArrayXXf& t : out) {
+    for (int i = 0; i < envs; ++i) {
+      for (int j = 0; j < J; ++j) {
+        const float q = static_cast<float>(robot.default_joint_pos(j)) + wobble * rng.normal();
+        t(i, j) = std::clamp(q, -clamp, clamp);
+      }
+    }
+  }
+  return out;
+}
+
+struct Heights {
+  double bullet_min = 1e300, mujoco_min = 1e300, bullet_final = 0, mujoco_final = 0;
+};
+
+// 10 s of both engines on a few envs: the lowest base height over all envs and steps, and the
+// mean at the end.
+Heights stand_check(const engine::SceneSpec& scene, const std::filesystem::path& mjcf,
+                    float wobble) {
+  constexpr int kEnvs = 8;
+  const int steps = static_cast<int>(10.0 / (scene.physics_dt * scene.decimation) + 0.5);
+  engine::WorldPool pool(scene, kEnvs, /*seed=*/1);
+  MujocoPool peer(mjcf, pool.scene(), kEnvs);
+  const std::vector<RowArrayXXf> targets = wobble_targets(pool.robot(), kEnvs, steps, wobble);
+  Heights h;
+  tbb::task_arena arena(1);
+  for (int s = 0; s < steps; ++s) {
+    arena.execute([&] { pool.step(targets[static_cast<size_t>(s)]); });
+    peer.step(targets[static_cast<size_t>(s)].data());
+    for (int i = 0; i < kEnvs; ++i) {
+      h.bullet_min = std::min(h.bullet_min, double(pool.state().base_pos(i, 2)));
+      h.mujoco_min = std::min(h.mujoco_min, peer.base_height(i));
+    }
+  }
+  for (int i = 0; i < kEnvs; ++i) {
+    h.bullet_final += pool.state().base_pos(i, 2) / double(kEnvs);
+    h.mujoco_final += peer.base_height(i) / kEnvs;
+  }
+  if (pool.counters().unstable_resets > 0) h.bullet_min = 0;  // an engine reset hides a fall
+  return h;
+}
+#endif
+
+}  // namespace
+
+nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
+  if (o.envs < 1 || o.steps < 1 || o.rounds < 1)
+    throw Error("bench mujoco: --envs, --steps and --rounds must be positive");
+  if (!(o.wobble >= 0)) throw Error("bench mujoco: --wobble must be >= 0");
+  if (o.solver_iterations < 0) throw Error("bench mujoco: --solver-iterations must be >= 1");
+  if (o.contact_threshold && !(*o.contact_threshold >= 0))
+    throw Error("bench mujoco: --contact-threshold must be >= 0 (m)");
+  nlohmann::json j;
+  j["robot"] = o.robot;
+#ifndef OGMP_HAVE_MUJOCO
+  j["skipped"] =
+      "ogmp was built without MuJoCo: CMake found no libmujoco-dev (mujocoConfig.cmake) when it "
+      "configured this "
+      "build; install it (tools/bootstrap.sh installs it) and reconfigure";
+  return j;
+#else
+  engine::SceneSpec scene = engine::make_scene(o.robot, "soccer_ball");
+  if (o.solver_iterations > 0) scene.solver_iterations = o.solver_iterations;
+  scene.contact_processing_threshold = o.contact_threshold;
+  const std::filesystem::path mjcf = mujoco_model_path(o.robot);
+  if (!std::filesystem::exists(mjcf)) {
+    j["skipped"] =
+        "no MuJoCo model for robot '" + o.robot + "': " + mjcf.string() + " does not exist";
+    return j;
+  }
+  std::fprintf(stderr, "bench mujoco: building %d Bullet worlds and %d MuJoCo datas of %s ...\n",
+               o.envs, o.envs, o.robot.c_str());
+  engine::WorldPool pool(scene, o.envs, /*seed=*/1);
+  MujocoPool peer(mjcf, pool.scene(), o.envs);
+  const std::vector<RowArrayXXf> targets = wobble_targets(pool.robot(), o.envs, o.steps, o.wobble);
+  tbb::task_arena arena(1);
+  auto time_bullet = [&](int steps) {
+    pool.reset_all();
+    const auto t0 = std::chrono::steady_clock::now();
+    arena.execute([&] {
+      for (int s = 0; s < steps; ++s) pool.step(targets[static_cast<size_t>(s)]);
+    });
+    return seconds_since(t0);
+  };
+  auto time_mujoco = [&](int steps) {
+    peer.reset_all();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int s = 0; s < steps; ++s) peer.step(targets[static_cast<size_t>(s)].data());
+    return seconds_since(t0);
+  };
+  time_bullet(std::max(1, o.steps / 5));  // warm-up: lazily built manifolds, MuJoCo's arenas
+  time_mujoco(std::max(1, o.steps / 5));
+  double bullet = 1e300, mujoco = 1e300;
+  std::vector<double> loads;
+  for (int r = 0; r < o.rounds; ++r) {
+    std::fprintf(stderr, "bench mujoco: round %d/%d: Bullet pool x1 thread, MuJoCo x1 thread\n",
+                 r + 1, o.rounds);
+    loads.push_back(load_average_1min());
+    bullet = std::min(bullet, time_bullet(o.steps));
+    mujoco = std::min(mujoco, time_mujoco(o.steps));
+  }
+  double bullet_end = 0, mujoco_end = 0;  // mean base height after the last timed phase
+  for (int i = 0; i < o.envs; ++i) {
+    bullet_end += pool.state().base_pos(i, 2) / double(o.envs);
+    mujoco_end += peer.base_height(i) / o.envs;
+  }
+  std::fprintf(stderr, "bench mujoco: stand check (8 envs, 10 s, both engines) ...\n");
+  const Heights h = stand_check(scene, mjcf, o.wobble);
+  const double nominal = pool.robot().nominal_height;
+  const double stand_floor = 0.7 * nominal;  // a fallen robot's base is far below this
+
+  const double substeps = double(o.envs) * o.steps * scene.decimation;
+  j["object"] = "soccer_ball";
+  j["envs"] = o.envs;
+  j["steps"] = o.steps;
+  j["rounds"] = o.rounds;
+  j["wobble_rad"] = o.wobble;
+  j["decimation"] = scene.decimation;
+  j["physics_dt"] = scene.physics_dt;
+  j["bullet_solver_iterations"] = scene.solver_iterations;
+  j["bullet_contact_threshold"] =
+      o.contact_threshold ? nlohmann::json(*o.contact_threshold) : nlohmann::json("default");
+  j["mujoco_version"] = peer.facts().version;
+  j["mjcf"] = mjcf.string();
+  j["mjcf_robot_mass"] = peer.facts().robot_mass;
+  j["bullet_us_per_substep_per_env"] = bullet * 1e6 / substeps;
+  j["mujoco_us_per_substep_per_env"] = mujoco * 1e6 / substeps;
+  j["ours_over_mujoco"] = bullet / mujoco;
+  j["seconds"] = {{"bullet_pool_1_thread", bullet}, {"mujoco_1_thread", mujoco}};
+  j["load_average_1min"] = loads;
+  j["base_height"] = {{"nominal", nominal},
+                      {"bullet_mean_after_timing", bullet_end},
+                      {"mujoco_mean_after_timing", mujoco_end},
+                      {"stand_check_seconds", 10.0},
+                      {"bullet_min_10s", h.bullet_min},
+                      {"mujoco_min_10s", h.mujoco_min},
+                      {"bullet_mean_at_10s", h.bullet_final},
+                      {"mujoco_mean_at_10s", h.mujoco_final},
+                      {"stand_threshold", stand_floor}};
+  j["both_stand"] = h.bullet_min > stand_floor && h.mujoco_min > stand_floor;
+  j["unstable_resets"] = pool.counters().unstable_resets;
+  return j;
+#endif
+}
+
+void print_mujoco_bench(const nlohmann::json& j) {
+  if (j.contains("skipped")) {
+    std::printf("bench mujoco: %s: skipped: %s\n", j["robot"].get<std::string>().c_str(),
+                j["skipped"].get<std::string>().c_str());
+    return;
+  }
+  const nlohmann::json& h = j["base_height"];
+  std::printf(
+      "ogmp bench mujoco: %s + soccer ball, %d envs, %d steps x %d substeps (dt %.5f s), wobble "
+      "%.2f rad, "
+      "1 thread each, best of %d\n",
+      j["robot"].get<std::string>().c_str(), j["envs"].get<int>(), j["steps"].get<int>(),
+      j["decimation"].get<int>(), j["physics_dt"].get<double>(), j["wobble_rad"].get<double>(),
+      j["rounds"].get<int>());
+  std::printf("  MuJoCo %s, %s\n", j["mujoco_version"].get<std::string>().c_str(),
+              j["mjcf"].get<std::string>().c_str());
+  const nlohmann::json& threshold = j["bullet_contact_threshold"];
+  if (threshold.is_string()) {
+    std::printf("  Bullet: %d solver iterations, contact processing threshold Bullet's default\n",
+                j["bullet_solver_iterations"].get<int>());
+  } else {
+    std::printf("  Bullet: %d solver iterations, contact processing threshold %g m\n",
+                j["bullet_solver_iterations"].get<int>(), threshold.get<double>());
+  }
+  std::printf("  Bullet (WorldPool) us per substep per env %8.2f\n",
+              j["bullet_us_per_substep_per_env"].get<double>());
+  std::printf("  MuJoCo             us per substep per env %8.2f\n",
+              j["mujoco_us_per_substep_per_env"].get<double>());
+  std::printf("  ours / MuJoCo                             %8.3f   target <= 1.5\n",
+              j["ours_over_mujoco"].get<double>());
+  std::printf(
+      "  base height, 10 s stand check (nominal %.3f m): Bullet min %.3f, end %.3f; MuJoCo min "
+      "%.3f, end %.3f -> %s\n",
+      h["nominal"].get<double>(), h["bullet_min_10s"].get<double>(),
+      h["bullet_mean_at_10s"].get<double>(), h["mujoco_min_10s"].get<double>(),
+      h["mujoco_mean_at_10s"].get<double>(),
+      j["both_stand"].get<bool>() ? "both stand"
+                                  : "NOT BOTH STANDING: the comparison is not like for like");
+}
+
+}  // namespace ogmp::bench

@@ -1,0 +1,18 @@
+#pragma once
+// `ogmp bench task`: what the oracle, observation and reward code costs next to the physics,
+// measured in the same run on the same envs (target: at most 3% of the physics time).
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace ogmp::bench {
+
+// `ogmp bench task`: oracle + observation + reward time against the physics time.
+struct TaskBenchOptions {
+  std::string task = "soccer-kick", robot = "berkeley_humanoid";
+  int envs = 256, steps = 200, threads = 0;
+};
+nlohmann::json run_task_bench(const TaskBenchOptions& o);
+void print_task_bench(const nlohmann::json& j);
+
+}  // namespace ogmp::bench
