@@ -11,14 +11,16 @@
 
 namespace ogmp::rl {
 
+// The network's shape. Value-initialised on purpose: the defaults live in the task TOML's
+// [policy] section (app::policy_spec_from), and a test or benchmark sets what it uses.
 struct ActorCriticSpec {
   int obs_dim = 0;
   int action_dim = 0;
-  std::vector<int> actor_hidden{256, 128};
-  std::vector<int> critic_hidden{256, 128};
-  float init_noise_std = 1.0f;
+  std::vector<int> actor_hidden;
+  std::vector<int> critic_hidden;
+  float init_noise_std = 0.0f;
   MemoryKind memory = MemoryKind::kNone;  // kNone: plain MLPs
-  int memory_hidden = 128;
+  int memory_hidden = 0;                  // units of the recurrent layer (memory != kNone)
 };
 
 // How a batch of observations is laid out for a recurrent network: T blocks of `batch`

@@ -13,7 +13,13 @@
 namespace ogmp::rl {
 
 Ppo::Ppo(ActorCritic& model, const PpoConfig& cfg, uint64_t seed)
-    : model_(model), cfg_(cfg), seed_(seed), lr_(cfg.learning_rate), adam_(model.params().size()) {}
+    : model_(model), cfg_(cfg), seed_(seed), lr_(cfg.learning_rate), adam_(model.params().size()) {
+  // PpoConfig carries no defaults: a config left unset is refused here, not trained on.
+  if (!(cfg.learning_rate > 0.0f)) throw Error("ppo.learning_rate must be positive");
+  if (cfg.num_learning_epochs < 1) throw Error("ppo.num_learning_epochs must be >= 1");
+  if (cfg.num_mini_batches < 1) throw Error("ppo.num_mini_batches must be >= 1");
+  if (cfg.chunk_size < 1) throw Error("ppo.chunk_size must be >= 1");
+}
 
 float Ppo::adapt_learning_rate(float lr, double kl, const PpoConfig& cfg) {
   if (kl > 2.0 * cfg.desired_kl) return std::max(cfg.min_lr, lr / 1.5f);

@@ -23,22 +23,25 @@
 
 namespace ogmp::rl {
 
+// The PPO settings, rsl_rl's names. Value-initialised on purpose: the defaults live in the task
+// TOML's [ppo] section (app::ppo_config_from), and a test or benchmark sets what it uses. Only
+// the adaptive schedule's bounds, which no config names, keep rsl_rl's values.
 struct PpoConfig {
-  float clip_param = 0.2f;
-  float gamma = 0.99f;
-  float lam = 0.95f;
-  float value_loss_coef = 1.0f;
+  float clip_param = 0.0f;
+  float gamma = 0.0f;
+  float lam = 0.0f;
+  float value_loss_coef = 0.0f;
   float entropy_coef = 0.0f;
-  float learning_rate = 1e-3f;
-  bool adaptive_lr = true;  // rsl_rl schedule "adaptive"
-  float desired_kl = 0.01f;
+  float learning_rate = 0.0f;
+  bool adaptive_lr = false;  // rsl_rl schedule "adaptive"
+  float desired_kl = 0.0f;
   float min_lr = 1e-5f;
   float max_lr = 1e-2f;
-  float max_grad_norm = 1.0f;
-  bool use_clipped_value_loss = true;
-  int num_learning_epochs = 5;
-  int num_mini_batches = 4;
-  int chunk_size = 512;  // samples per thread task; recurrent: chunk_size / T whole envs
+  float max_grad_norm = 0.0f;
+  bool use_clipped_value_loss = false;
+  int num_learning_epochs = 0;
+  int num_mini_batches = 0;
+  int chunk_size = 0;  // samples per thread task; recurrent: chunk_size / T whole envs
 };
 
 struct PpoLosses {

@@ -70,6 +70,26 @@ void oracle_workload() {
   }
 }
 
+// The PPO settings of both PPO workloads (rl::PpoConfig carries no defaults); the counts in
+// baseline.json were measured with these.
+rl::PpoConfig workload_ppo_config() {
+  rl::PpoConfig cfg;
+  cfg.clip_param = 0.2f;
+  cfg.gamma = 0.99f;
+  cfg.lam = 0.95f;
+  cfg.value_loss_coef = 1.0f;
+  cfg.entropy_coef = 0.0f;
+  cfg.learning_rate = 1e-3f;
+  cfg.adaptive_lr = true;
+  cfg.desired_kl = 0.01f;
+  cfg.max_grad_norm = 1.0f;
+  cfg.use_clipped_value_loss = true;
+  cfg.num_learning_epochs = 5;
+  cfg.num_mini_batches = 4;
+  cfg.chunk_size = 512;
+  return cfg;
+}
+
 // One PPO minibatch (forward, losses, backward, fixed-order reduction) of 2048 samples on
 // the paper's MLP head sizes.
 void ppo_workload() {
@@ -78,6 +98,7 @@ void ppo_workload() {
   spec.action_dim = 12;
   spec.actor_hidden = {200, 100};
   spec.critic_hidden = {200, 100};
+  spec.init_noise_std = 1.0f;
   rl::ActorCritic model(spec, 1);
   rl::RolloutBuffer b(32, 64, 41, 12);
   Rng rng(9, 9);
@@ -91,7 +112,7 @@ void ppo_workload() {
     b.returns[i] = rng.normal();
     b.advantages[i] = rng.normal();
   }
-  rl::PpoConfig cfg;
+  const rl::PpoConfig cfg = workload_ppo_config();
   rl::Ppo ppo(model, cfg, 1);
   std::vector<Eigen::Index> idx(static_cast<size_t>(b.size()));
   for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<Eigen::Index>(i);
@@ -110,6 +131,7 @@ void recurrent_ppo_workload() {
   spec.critic_hidden = {200, 100};
   spec.memory = rl::MemoryKind::kLstm;
   spec.memory_hidden = 128;
+  spec.init_noise_std = 1.0f;
   rl::ActorCritic model(spec, 1);
   rl::RolloutBuffer b(32, 16, 41, 12);
   b.allocate_states(model.actor_state_rows(), model.critic_state_rows());
@@ -126,7 +148,7 @@ void recurrent_ppo_workload() {
     b.returns[i] = rng.normal();
     b.advantages[i] = rng.normal();
   }
-  rl::PpoConfig cfg;
+  rl::PpoConfig cfg = workload_ppo_config();
   cfg.chunk_size = 256;
   rl::Ppo ppo(model, cfg, 1);
   Eigen::VectorXf grad;

@@ -15,6 +15,7 @@
 #include "common/files.hpp"
 #include "engine/scene.hpp"
 #include "engine/world_pool.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -30,7 +31,7 @@ fs::path mutated_mjcf(const std::string& robot, const std::string& from, const s
   REQUIRE(at != std::string::npos);
   REQUIRE(text.find(from, at + 1) == std::string::npos);
   text.replace(at, from.size(), to);
-  const fs::path out = fs::temp_directory_path() / ("ogmp_mjcf_test_" + name + ".xml");
+  const fs::path out = ogmp::test::scratch("mjcf_test_" + name + ".xml");
   std::ofstream(out) << text;
   return out;
 }
@@ -90,7 +91,7 @@ TEST_CASE("an MJCF that is not the robot is refused, naming the file and the fac
        "name=\"LL_KFE\" axis=\"0 1 0\" range=\"0 2.5\"", "range [0.000000, 2.500000] differs"},
       {"mass", "mass=\"5.378\"", "mass=\"6.378\"", "robot mass"},
       {"ball", "<body name=\"ball\"", "<body name=\"sphere\"", "no body 'ball'"},
-      {"xml", "<worldbody>", "<worldbody", "ogmp_mjcf_test_xml.xml"},
+      {"xml", "<worldbody>", "<worldbody", "mjcf_test_xml.xml"},
   };
   for (const Case& c : cases) {
     INFO(c.name);

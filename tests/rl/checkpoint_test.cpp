@@ -7,12 +7,13 @@
 
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace ogmp;
 using Catch::Matchers::Contains;
 
 TEST_CASE("checkpoints round-trip and reject damage", "[rl][checkpoint]") {
-  const auto dir = std::filesystem::temp_directory_path() / "ogmp_checkpoint_test";
+  const auto dir = test::scratch("checkpoint_test");
   std::filesystem::create_directories(dir);
   const auto file = dir / "a.ckpt";
   rl::Checkpoint ck;

@@ -7,6 +7,7 @@
 #include "rl/actor_critic.hpp"
 #include "rl/normalizer.hpp"
 #include "tests/support/scripted_env.hpp"
+#include "tests/support/learner_settings.hpp"
 
 using namespace ogmp::rl;
 
@@ -40,6 +41,7 @@ TEST_CASE("evaluation records when each episode first entered each mode", "[rl][
   spec.action_dim = 1;
   spec.actor_hidden = {2};
   spec.critic_hidden = {2};
+  spec.init_noise_std = 1.0f;
   ActorCritic model(spec, 1);
   Policy policy(spec, model.params().values(), Normalizer(1));
   const EvalResult r = evaluate(env, policy, 7);

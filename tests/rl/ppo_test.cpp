@@ -5,6 +5,7 @@
 
 #include "rl/gaussian.hpp"
 #include "tests/rl/gradient_check.hpp"
+#include "tests/support/learner_settings.hpp"
 
 using namespace ogmp;
 using namespace ogmp::rl;
@@ -54,7 +55,7 @@ struct Fixture {
 
 TEST_CASE("PPO loss gradient matches finite differences", "[rl][ppo]") {
   Fixture f;
-  PpoConfig cfg;
+  PpoConfig cfg = test::test_ppo_config();
   cfg.entropy_coef = 0.01f;
   cfg.chunk_size = 5;  // several chunks, exercising the reduction
   Ppo ppo(*f.model, cfg, 1);
@@ -68,7 +69,7 @@ TEST_CASE("PPO loss gradient matches finite differences", "[rl][ppo]") {
 }
 
 TEST_CASE("PPO gradients do not depend on the thread count", "[rl][ppo][determinism]") {
-  PpoConfig cfg;
+  PpoConfig cfg = test::test_ppo_config();
   cfg.chunk_size = 2;
   Eigen::VectorXf g1, g2;
   {
@@ -88,7 +89,7 @@ TEST_CASE("PPO gradients do not depend on the thread count", "[rl][ppo][determin
 }
 
 TEST_CASE("adaptive learning rate follows rsl_rl's rule", "[rl][ppo]") {
-  PpoConfig cfg;
+  PpoConfig cfg = test::test_ppo_config();
   cfg.desired_kl = 0.01f;
   CHECK(Ppo::adapt_learning_rate(1e-3f, 0.03, cfg) == Approx(1e-3 / 1.5));
   CHECK(Ppo::adapt_learning_rate(1e-3f, 0.004, cfg) == Approx(1.5e-3));
@@ -121,7 +122,7 @@ TEST_CASE("an update moves the policy toward positive advantages", "[rl][ppo]") 
   Eigen::VectorXf lp;
   gaussian_log_prob(b.actions, b.mu, b.log_std, lp);
   b.log_prob = lp;
-  PpoConfig cfg;
+  PpoConfig cfg = test::test_ppo_config();
   cfg.adaptive_lr = false;
   cfg.learning_rate = 1e-2f;
   cfg.num_mini_batches = 2;

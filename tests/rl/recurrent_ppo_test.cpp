@@ -11,7 +11,9 @@
 #include "rl/runner.hpp"
 #include "tests/rl/gradient_check.hpp"
 #include "tests/rl/recurrent_check.hpp"
+#include "tests/support/learner_settings.hpp"
 #include "tests/support/scripted_env.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace ogmp;
 using namespace ogmp::rl;
@@ -78,7 +80,7 @@ TEST_CASE("recurrent PPO loss gradient matches finite differences", "[rl][ppo][r
   for (MemoryKind kind : {MemoryKind::kLstm, MemoryKind::kGru}) {
     INFO("memory " << memory_kind_name(kind));
     Fixture f(kind);
-    PpoConfig cfg;
+    PpoConfig cfg = test::test_ppo_config();
     cfg.entropy_coef = 0.01f;
     cfg.chunk_size = kT;  // one env per chunk: several chunks in the minibatch
     Ppo ppo(*f.model, cfg, 1);
@@ -92,7 +94,7 @@ TEST_CASE("recurrent PPO loss gradient matches finite differences", "[rl][ppo][r
 }
 
 TEST_CASE("recurrent PPO gradients do not depend on the thread count", "[rl][ppo][recurrent][determinism]") {
-  PpoConfig cfg;
+  PpoConfig cfg = test::test_ppo_config();
   cfg.chunk_size = kT;
   Eigen::VectorXf g1, g2;
   {
@@ -113,7 +115,7 @@ TEST_CASE("recurrent PPO gradients do not depend on the thread count", "[rl][ppo
 
 TEST_CASE("a recurrent update needs at least one env per minibatch", "[rl][ppo][recurrent][bad_input]") {
   Fixture f(MemoryKind::kGru);
-  PpoConfig cfg;
+  PpoConfig cfg = test::test_ppo_config();
   cfg.num_mini_batches = kN + 1;
   Ppo ppo(*f.model, cfg, 1);
   CHECK_THROWS_WITH(ppo.update(*f.buffer), Catch::Contains("num_mini_batches") && Catch::Contains("envs"));
@@ -143,7 +145,7 @@ TEST_CASE("rollouts store each step's memory state and zero it after a done", "[
   ActorCriticSpec m = recurrent_spec(MemoryKind::kLstm);
   m.obs_dim = 1;
   m.action_dim = 1;
-  PpoConfig ppo;
+  PpoConfig ppo = test::test_ppo_config();
   ppo.num_mini_batches = 1;
   RunnerConfig rc;
   rc.steps_per_env = 7;
@@ -214,7 +216,7 @@ TEST_CASE("a recurrent policy round-trips through a checkpoint", "[rl][recurrent
   Normalizer norm(kObs);
   Checkpoint ck;
   write_policy_sections(ck, model, norm);
-  const auto file = std::filesystem::temp_directory_path() / "ogmp_recurrent_policy.ckpt";
+  const auto file = test::scratch("recurrent_policy.ckpt");
   ck.write(file);
   Policy loaded(file);
   CHECK(loaded.spec().memory == MemoryKind::kLstm);

@@ -9,6 +9,8 @@
 #include "rl/runner.hpp"
 #include "tasks/reach_avoid/reach_avoid_env.hpp"
 #include "tests/support/scripted_env.hpp"
+#include "tests/support/learner_settings.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace ogmp;
 
@@ -17,7 +19,7 @@ namespace {
 struct Setup {
   tasks::ReachAvoidSettings env;
   rl::ActorCriticSpec model;
-  rl::PpoConfig ppo;
+  rl::PpoConfig ppo = test::test_ppo_config();
   rl::RunnerConfig runner;
 };
 
@@ -30,6 +32,7 @@ Setup small_setup() {
   s.model.action_dim = tasks::ReachAvoidEnv::kActionDim;
   s.model.actor_hidden = {32, 32};
   s.model.critic_hidden = {32, 32};
+  s.model.init_noise_std = 1.0f;
   s.ppo.chunk_size = 256;
   s.runner.steps_per_env = 8;
   s.runner.seed = 9;
@@ -72,7 +75,7 @@ TEST_CASE("training is bitwise identical on 1 and 2 threads", "[integration][det
 
 TEST_CASE("a run stopped and resumed continues bit-exactly", "[integration][checkpoint]") {
   const Setup s = small_setup();
-  const auto file = std::filesystem::temp_directory_path() / "ogmp_resume_test.ckpt";
+  const auto file = test::scratch("resume_test.ckpt");
   const Trace straight = train(s, 4, 2, &file);
   const Trace resumed = train(s, 4, 2, nullptr, &file);
   // The resumed run logs iterations 3 and 4: compare them with the second half of the straight run.
@@ -109,7 +112,7 @@ TEST_CASE("recurrent training is bitwise identical on 1 and 2 threads", "[integr
 TEST_CASE("a recurrent run stopped and resumed continues bit-exactly", "[integration][checkpoint][recurrent]") {
   // The memory states carried across the checkpoint are part of what is saved.
   const Setup s = recurrent_setup(rl::MemoryKind::kLstm);
-  const auto file = std::filesystem::temp_directory_path() / "ogmp_resume_recurrent_test.ckpt";
+  const auto file = test::scratch("resume_recurrent_test.ckpt");
   const Trace straight = train(s, 4, 2, &file);
   const Trace resumed = train(s, 4, 1, nullptr, &file);
   REQUIRE(resumed.numbers.size() * 2 == straight.numbers.size());
@@ -140,7 +143,8 @@ TEST_CASE("time-outs are bootstrapped with gamma * V(s_t)", "[rl][gae]") {
   m.action_dim = 1;
   m.actor_hidden = {4};
   m.critic_hidden = {4};
-  rl::PpoConfig ppo;
+  m.init_noise_std = 1.0f;
+  rl::PpoConfig ppo = test::test_ppo_config();
   ppo.num_mini_batches = 1;
   rl::RunnerConfig rc;
   rc.steps_per_env = 4;

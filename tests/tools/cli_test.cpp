@@ -209,8 +209,9 @@ TEST_CASE("train --init-from starts a new run from another run's checkpoint, wit
   check_fails_with("train --init-from " + source.string() + " --iterations 2 --out " + not_made.string(),
                    {"at iteration 2 already", "pass --iterations above it"});
   CHECK_FALSE(fs::exists(not_made));
-  check_fails_with("train --init-from " + scratch("missing").string() + " --out " + scratch("x").string(),
-                   {"ogmp_cli_test_missing", "not a run directory"});
+  const fs::path missing = scratch("missing");
+  check_fails_with("train --init-from " + missing.string() + " --out " + scratch("x").string(),
+                   {"'" + missing.string() + "' is not a run directory"});
   check_fails_with("train --set train.init_from=" + source.string() + " --out " + scratch("x").string(),
                    {"pass --init-from"});
   for (const fs::path& p : {source, same, changed, resumed}) fs::remove_all(p);

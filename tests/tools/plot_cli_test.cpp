@@ -42,8 +42,8 @@ TEST_CASE("ogmp plot draws one line per run in each metric's panel", "[cli][plot
   const std::string svg = ogmp::read_file(out);
   CHECK(count(svg, "<polyline") == 6);  // 3 panels (return, length, episode/success) x 2 runs
   // The runs are named once, above the panels, where no name covers a line.
-  CHECK(count(svg, "ogmp_cli_test_plot_run_a") == 1);
-  CHECK(count(svg, "ogmp_cli_test_plot_run_b") == 1);
+  CHECK(count(svg, "plot_run_a") == 1);
+  CHECK(count(svg, "plot_run_b") == 1);
   CHECK_THAT(svg, Contains("episode/success") && Contains("env_steps"));
 
   r = run_ogmp("plot " + a.string() + " " + b.string() + " --out " + out.string() +
@@ -87,7 +87,7 @@ TEST_CASE("ogmp plot --transitions puts the runs' transition matrices side by si
   const std::string svg = ogmp::read_file(out);
   CHECK(count(svg, "<rect x=") == 8);  // 2 runs x 2 x 2 cells (the background has no x)
   CHECK_THAT(svg, Contains(">0.9000<") && Contains(">0.1250<") && Contains(">0.0625<"));
-  CHECK_THAT(svg, Contains("ogmp_cli_test_plot_transitions_a") && Contains("ogmp_cli_test_plot_transitions_b"));
+  CHECK_THAT(svg, Contains("plot_transitions_a") && Contains("plot_transitions_b"));
   // One colour scale: the largest value of both runs is the darkest cell, the other run's 0.7
   // is lighter.
   CHECK(count(svg, "fill='rgb(55,55,255)'") == 1);

@@ -9,6 +9,8 @@
 #include <catch2/catch.hpp>
 #include <sys/wait.h>
 
+#include "tests/support/temp_dir.hpp"
+
 namespace ogmp::test {
 
 struct Result {
@@ -34,13 +36,6 @@ inline void check_fails_with(const std::string& args, const std::vector<std::str
   INFO("ogmp " << args << "\n" << r.output);
   CHECK(r.status > 0);
   for (const std::string& part : parts) CHECK_THAT(r.output, Catch::Matchers::Contains(part));
-}
-
-// A fresh path under the temp directory (removed if it exists).
-inline std::filesystem::path scratch(const std::string& name) {
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("ogmp_cli_test_" + name);
-  std::filesystem::remove_all(p);
-  return p;
 }
 
 // A scratch run directory holding only the given metrics.csv, for the plot and compare tests.
