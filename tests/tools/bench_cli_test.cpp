@@ -53,11 +53,15 @@ TEST_CASE("ogmp bench all writes every section, each ratio measured in the run",
     CHECK(positive_finite(e.at("bytes_per_env")));
   }
 
-  // Task terms against the physics of the same envs.
+  // Task terms against the physics of the same envs: the fields, not how fast (a busy
+  // neighbour on the machine changes any wall-time ratio).
   const json& task = j.at("task");
   CHECK(task.at("envs") == 8);
+  CHECK(task.at("steps") == 6);
+  CHECK(task.at("threads") == 2);
+  CHECK(positive_finite(task.at("physics_us_per_env_step")));
+  CHECK(positive_finite(task.at("task_us_per_env_step")));
   CHECK(positive_finite(task.at("task_over_physics")));
-  CHECK(task["task_over_physics"].get<double>() < 1.0);
 
   // PPO update against the GEMM peak measured in the same run.
   const json& ppo = j.at("ppo");

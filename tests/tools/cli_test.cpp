@@ -51,6 +51,14 @@ TEST_CASE("ogmp --help lists the verbs", "[cli]") {
   CHECK(run_ogmp("eval --help").status == 0);
 }
 
+TEST_CASE("an unknown verb is named, with the verbs there are", "[cli][bad_input]") {
+  check_fails_with("foo", {"'foo' is not a verb of `ogmp`", "train", "eval", "bench", "ogmp --help"});
+  check_fails_with("foo --help", {"'foo' is not a verb of `ogmp`"});
+  check_fails_with("bench foo", {"'foo' is not a verb of `ogmp bench`", "ppo"});
+  // No verb at all: CLI11's own message.
+  check_fails_with("", {"A subcommand is required"});
+}
+
 TEST_CASE("bad input is named and exits non-zero", "[cli][bad_input]") {
   check_fails_with("train --task soccer-dribble", {"unknown task 'soccer-dribble'", "reach-avoid"});
 

@@ -1,0 +1,100 @@
+// The evaluation's JSON document, from a result worked out by hand: two episodes, a 0/1 metric
+// and a count, two modes.
+#include "app/eval_report.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace ogmp;
+
+namespace {
+
+rl::EvalResult two_episodes() {
+  rl::EvalResult r;
+  r.metric_names = {"success", "contacts"};
+  r.modes = {"reach", "kick"};
+  rl::EpisodeRecord a;
+  a.env = 0;
+  a.length = 4;
+  a.ret = 2.5;
+  a.metrics = {1, 3};
+  a.first_step_in_mode = {0, 2};
+  a.final_mode = 1;
+  rl::EpisodeRecord b;
+  b.env = 1;
+  b.length = 2;
+  b.ret = 0.5;
+  b.metrics = {0, 1};
+  b.first_step_in_mode = {0, -1};
+  b.final_mode = 0;
+  r.episodes = {a, b};
+  r.metric_means = {0.5, 2.0};
+  r.mean_return = 1.5;
+  r.mean_length = 3.0;
+  r.transition_counts = Eigen::MatrixXd(2, 2);
+  r.transition_counts << 3, 1, 0, 2;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("the evaluation JSON holds rates, counts, transitions, mode entries and every episode", "[app][eval_report]") {
+  const nlohmann::json j = app::eval_json(two_episodes(), "soccer-kick", 42);
+  CHECK(j["task"] == "soccer-kick");
+  CHECK(j["seed"] == 42);
+  CHECK(j["episodes"] == 2);
+  CHECK(j["mean_return"].get<double>() == 1.5);
+  CHECK(j["mean_length"].get<double>() == 3.0);
+  // A 0/1 metric is a rate, "contacts" a count per episode.
+  CHECK(j["success_rate"].get<double>() == 0.5);
+  CHECK(j["avg_contacts"].get<double>() == 2.0);
+  CHECK_FALSE(j.contains("contacts_rate"));
+  CHECK(j["metrics"]["success"].get<double>() == 0.5);
+  CHECK(j["modes"] == nlohmann::json({"reach", "kick"}));
+  // Fractions of all 6 steps.
+  CHECK(j["transition_counts"] == nlohmann::json({{3.0, 1.0}, {0.0, 2.0}}));
+  CHECK(j["transition_matrix"][0][0].get<double>() == Approx(0.5));
+  CHECK(j["transition_matrix"][0][1].get<double>() == Approx(1.0 / 6));
+  CHECK(j["transition_matrix"][1][1].get<double>() == Approx(1.0 / 3));
+  // reach: both episodes from step 0, 4 and 2 steps after; kick: episode 0 from step 2, 2 after.
+  const nlohmann::json& reach = j["mode_entries"]["reach"];
+  CHECK(reach["episodes"] == 2);
+  CHECK(reach["mean_first_step"].get<double>() == 0.0);
+  CHECK(reach["mean_steps_after"].get<double>() == 3.0);
+  CHECK(reach["ended_in"] == 1);
+  const nlohmann::json& kick = j["mode_entries"]["kick"];
+  CHECK(kick["episodes"] == 1);
+  CHECK(kick["mean_first_step"].get<double>() == 2.0);
+  CHECK(kick["mean_steps_after"].get<double>() == 2.0);
+  CHECK(kick["ended_in"] == 1);
+  REQUIRE(j["per_episode"].size() == 2);
+  const nlohmann::json& second = j["per_episode"][1];
+  CHECK(second["env"] == 1);
+  CHECK(second["length"] == 2);
+  CHECK(second["return"].get<double>() == 0.5);
+  CHECK(second["success"].get<double>() == 0.0);
+  CHECK(second["contacts"].get<double>() == 1.0);
+  CHECK(second["first_step_in_mode"]["reach"] == 0);
+  CHECK(second["first_step_in_mode"]["kick"].is_null());
+  CHECK(second["final_mode"] == "reach");
+}
+
+TEST_CASE("a task without modes has no mode entries and empty matrices", "[app][eval_report]") {
+  rl::EvalResult r = two_episodes();
+  r.modes.clear();
+  r.transition_counts = Eigen::MatrixXd();
+  for (auto& e : r.episodes) {
+    e.first_step_in_mode.clear();
+    e.final_mode = -1;
+  }
+  const nlohmann::json j = app::eval_json(r, "reach-avoid", 1);
+  CHECK_FALSE(j.contains("mode_entries"));
+  CHECK(j["transition_matrix"].empty());
+  CHECK_FALSE(j["per_episode"][0].contains("final_mode"));
+}
+
+TEST_CASE("the evaluation request comes from [eval]", "[app][eval_report]") {
+  Config c = Config::from_string("[eval]\nepisodes = 12\nseed = 3\n", "test");
+  const app::EvalRequest req = app::eval_request_from(c);
+  CHECK(req.episodes == 12);
+  CHECK(req.seed == 3);
+}
