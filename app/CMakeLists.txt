@@ -1,6 +1,7 @@
 # The application layer behind the `ogmp` verbs: run directories and their start rules, the
 # training loop and its checkpoint cadence, metrics.csv, the evaluation report, the run config
-# and the learner's settings. May use tasks, rl, engine, oracle, report and common.
+# and the learner's settings, the multi-policy baseline's per-mode runs. May use tasks, rl,
+# engine, oracle, report and common.
 add_library(ogmp_app STATIC
   run_config.cpp
   run_directory.cpp
@@ -11,6 +12,7 @@ add_library(ogmp_app STATIC
   play_episode.cpp
   eval_report.cpp
   eval_plots.cpp
+  mode_policies.cpp
 )
 add_library(ogmp::app ALIAS ogmp_app)
 target_include_directories(ogmp_app PUBLIC ${CMAKE_SOURCE_DIR})

@@ -19,6 +19,12 @@ EvalRequest eval_request_from(const Config& config) {
 
 rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request,
                               const std::filesystem::path& plots_dir) {
+  rl::PolicyController controller(policy);
+  return run_evaluation(config, controller, request, plots_dir);
+}
+
+rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy, const EvalRequest& request,
+                              const std::filesystem::path& plots_dir) {
   auto env = tasks::make_env(config, request.episodes);
   EvalTraces traces;
   const rl::EvalResult r = rl::evaluate(*env, policy, request.seed, [&](const rl::StepBatch& b, const rl::Mask& counted) {
