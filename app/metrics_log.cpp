@@ -1,5 +1,8 @@
 #include "app/metrics_log.hpp"
 
+#include <cerrno>
+#include <cstring>
+
 #include <cstdlib>
 #include <sstream>
 
@@ -28,9 +31,11 @@ MetricsLog::MetricsLog(const std::filesystem::path& file, const rl::EnvSpec& spe
   out_.open(file, appending ? std::ios::app : std::ios::trunc);
   if (!out_) throw Error("cannot write '" + file.string() + "'");
   out_.precision(9);
+  file_ = file;
   if (!appending) {
     out_ << header << '\n';
     out_.flush();
+    check_written();
   }
 }
 
@@ -68,6 +73,15 @@ void MetricsLog::append(const rl::IterationLog& l) {
        << u.mean.entropy << ',' << u.mean.clip_fraction << ',' << u.grad_norm << ',' << l.seconds_env << ','
        << l.seconds_physics << ',' << l.seconds_task << ',' << l.seconds_inference << ',' << l.seconds_learner << ',' << l.seconds_total << '\n';
   out_.flush();
+  check_written();
+}
+
+// A stream that failed (a full disk, a removed directory) must stop the run with the reason,
+// not leave a silently truncated metrics.csv.
+void MetricsLog::check_written() {
+  if (out_) return;
+  const int err = errno;
+  throw Error("cannot write '" + file_.string() + "': " + (err != 0 ? std::strerror(err) : "write failed"));
 }
 
 }  // namespace ogmp::app

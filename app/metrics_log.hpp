@@ -22,7 +22,9 @@ class MetricsLog {
 
  private:
   void keep_rows_up_to(const std::filesystem::path& file, const std::string& header, int iteration_limit);
+  void check_written();
 
+  std::filesystem::path file_;
   std::ofstream out_;
   int dropped_ = 0;
 };

@@ -113,13 +113,15 @@ fs::path default_run_dir(const Config& config) {
   return fs::path("runs") / name / timestamp();
 }
 
-void create_run_directory(const fs::path& dir, const Config& config) {
+std::unique_ptr<DirLock> create_run_directory(const fs::path& dir, const Config& config) {
   if (fs::exists(dir / "config.toml")) {
     throw Error("'" + dir.string() + "' already holds a run; pass --resume " + dir.string() +
                 " to continue it or choose another --out");
   }
   fs::create_directories(dir / "checkpoints");
+  auto lock = std::make_unique<DirLock>(dir, "train in");
   write_file_atomic(dir / "config.toml", config.to_toml());
+  return lock;
 }
 
 }  // namespace ogmp::app

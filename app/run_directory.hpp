@@ -8,10 +8,12 @@
 //    robot, env count, seed) stays DIR's.
 // A run directory holds config.toml (the resolved configuration), metrics.csv and checkpoints/.
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "common/config.hpp"
+#include "common/dir_lock.hpp"
 
 namespace ogmp::app {
 
@@ -39,7 +41,8 @@ RunSetup plan_run(const RunRequest& request);
 // runs/<task>[-<robot>]/<UTC time>.
 std::filesystem::path default_run_dir(const Config& config);
 // A new run's directory: refuses one that already holds a run (its config.toml), then creates
-// checkpoints/ and writes config.toml.
-void create_run_directory(const std::filesystem::path& dir, const Config& config);
+// checkpoints/, locks the directory and writes config.toml. The lock holds while the returned
+// object lives.
+std::unique_ptr<DirLock> create_run_directory(const std::filesystem::path& dir, const Config& config);
 
 }  // namespace ogmp::app

@@ -1,11 +1,15 @@
 #include "app/trainer.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 
 #include <tbb/info.h>
 
 #include "common/error.hpp"
+#include "common/stop_request.hpp"
+#include "rl/checkpoint.hpp"
+#include "rl/checkpoint_files.hpp"
 #include "rl/policy.hpp"
 #include "tasks/task_factory.hpp"
 
@@ -17,10 +21,26 @@ bool checkpoint_due(int iteration, int every, int last_iteration) {
   return iteration % every == 0 || iteration == last_iteration;
 }
 
-std::string checkpoint_name(int iteration) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "iter_%06d.ckpt", iteration);
-  return name;
+void check_checkpoint_belongs(const fs::path& ckpt, const Config& run_config, const fs::path& run_dir) {
+  const rl::Checkpoint ck = rl::Checkpoint::read(ckpt);
+  if (ck.has("config")) {
+    Config stored = Config::from_string(ck.get("config"), "checkpoint " + ckpt.string());
+    Config expected = run_config;
+    for (const char* key : {"train.iterations=0", "train.threads=0"}) {
+      stored.set(key, "ignored");
+      expected.set(key, "ignored");
+    }
+    if (stored.to_toml() != expected.to_toml()) {
+      throw Error("checkpoint '" + ckpt.string() + "' was written with another configuration than the run in '" +
+                  run_dir.string() + "' (config.toml); resume only a run's own checkpoints, or start a new run from it with --init-from");
+    }
+  }
+  Eigen::Matrix<long long, 3, 1> counters;
+  ck.get_array("counters", counters);
+  const long long iteration = counters[2];
+  if (iteration < 0 || iteration > run_config.integer("train.iterations") + 1000000000LL || iteration > (1LL << 30)) {
+    throw Error("checkpoint '" + ckpt.string() + "' claims iteration " + std::to_string(iteration) + ", which no run reaches");
+  }
 }
 
 Trainer::Trainer(RunSetup setup) : setup_(std::move(setup)) {
@@ -36,7 +56,14 @@ Trainer::Trainer(RunSetup setup) : setup_(std::move(setup)) {
   const rl::ActorCriticSpec model = policy_spec_from(config, env_->spec().obs_dim, env_->spec().action_dim);
   runner_ = std::make_unique<rl::Runner>(*env_, model, ppo_, runner_config_);
   if (setup_.start == RunStart::kResume) {
-    runner_->load(rl::latest_checkpoint(setup_.dir));
+    lock_ = std::make_unique<DirLock>(setup_.dir, "resume");
+    if (!rl::find_intact_checkpoint(setup_.dir)) {
+      restarted_ = true;  // killed before its first checkpoint: nothing was learned that could be kept
+    } else {
+      const fs::path ckpt = rl::latest_checkpoint(setup_.dir);
+      check_checkpoint_belongs(ckpt, config, setup_.dir);
+      runner_->load(ckpt);
+    }
   } else if (setup_.start == RunStart::kInitFrom) {
     runner_->load(rl::latest_checkpoint(setup_.source));
     if (runner_->iteration() >= settings_.iterations) {
@@ -48,15 +75,15 @@ Trainer::Trainer(RunSetup setup) : setup_(std::move(setup)) {
 
 int Trainer::open_run_directory() {
   const bool resuming = setup_.start == RunStart::kResume;
-  if (!resuming) create_run_directory(setup_.dir, setup_.config);
+  if (!resuming) lock_ = create_run_directory(setup_.dir, setup_.config);
   metrics_ = std::make_unique<MetricsLog>(setup_.dir / "metrics.csv", env_->spec(), resuming ? runner_->iteration() : -1);
+  install_stop_request_handlers();
   return metrics_->dropped_rows();
 }
 
 Trainer::Summary Trainer::train(const std::function<void(const Progress&)>& on_iteration) {
   if (!metrics_) throw Error("Trainer::train: open_run_directory() first");
   const std::string config_toml = setup_.config.to_toml();
-  const fs::path checkpoints = setup_.dir / "checkpoints";
   const auto t_start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
   const int first = runner_->iteration();
@@ -65,9 +92,20 @@ Trainer::Summary Trainer::train(const std::function<void(const Progress&)>& on_i
     metrics_->append(log);
     if (on_iteration) on_iteration({log, first, settings_.iterations, elapsed()});
     if (checkpoint_due(log.iteration, settings_.checkpoint_every, settings_.iterations)) {
-      const std::string name = checkpoint_name(log.iteration);
-      runner_->save(checkpoints / name, config_toml);
-      fs::copy_file(checkpoints / name, checkpoints / "latest.ckpt", fs::copy_options::overwrite_existing);
+      const fs::path ckpt = rl::iteration_checkpoint(setup_.dir, log.iteration);
+      runner_->save(ckpt, config_toml);
+      rl::publish_latest(setup_.dir, ckpt);
+    }
+    if (const int sig = stop_requested()) {
+      // SIGINT/SIGTERM: keep this iteration, then stop with a non-zero status.
+      const fs::path ckpt = rl::iteration_checkpoint(setup_.dir, log.iteration);
+      if (!fs::exists(ckpt)) {
+        runner_->save(ckpt, config_toml);
+        rl::publish_latest(setup_.dir, ckpt);
+      }
+      throw Error(std::string(sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)") + " after iteration " +
+                  std::to_string(log.iteration) + ": checkpoint " + ckpt.string() +
+                  " written; continue with ogmp train --resume " + setup_.dir.string());
     }
   }
   return {runner_->iteration() - first, runner_->env_steps(), elapsed()};

@@ -13,24 +13,31 @@
 #include "app/learner_settings.hpp"
 #include "app/metrics_log.hpp"
 #include "app/run_directory.hpp"
+#include "common/dir_lock.hpp"
 #include "rl/runner.hpp"
 
 namespace ogmp::app {
 
-// iter_NNNNNN.ckpt every `every` iterations and at the last one; latest.ckpt is a copy of it.
+// iter_NNNNNN.ckpt every `every` iterations and at the last one (and on SIGINT/SIGTERM, after
+// the iteration in progress); latest.ckpt is swapped to it.
 bool checkpoint_due(int iteration, int every, int last_iteration);
-std::string checkpoint_name(int iteration);
+// A checkpoint resumed into a run must be that run's: written with the run's config (only the
+// iteration and thread counts may change between sittings), at an iteration a run can reach.
+void check_checkpoint_belongs(const std::filesystem::path& checkpoint, const Config& run_config,
+                              const std::filesystem::path& run_dir);
 
 class Trainer {
  public:
   // Validates every setting, limits the worker threads (train.threads, 0 = all cores) for the
   // trainer's lifetime, builds envs and learner and, for kResume / kInitFrom, loads the latest
-  // checkpoint (of the run, or of the source run, which must be below train.iterations).
+  // checkpoint (of the run, or of the source run, which must be below train.iterations). A
+  // resumed run is locked; one killed before its first checkpoint starts again (restarted()).
   // Writes nothing.
   explicit Trainer(RunSetup setup);
 
-  // Creates a new run's directory (create_run_directory) and opens metrics.csv; a resumed
-  // run's rows past its checkpoint are dropped. Returns how many.
+  // Creates and locks a new run's directory (create_run_directory), opens metrics.csv (a
+  // resumed run's rows past its checkpoint are dropped; returns how many) and installs the
+  // SIGINT/SIGTERM handlers that make train() stop after the iteration in progress.
   int open_run_directory();
 
   struct Progress {
@@ -54,6 +61,8 @@ class Trainer {
   const EvalRequest& eval_request() const { return eval_; }
   const rl::EnvSpec& spec() const { return env_->spec(); }
   int threads() const { return threads_; }
+  // A resumed run without an intact checkpoint, trained again from iteration 0.
+  bool restarted() const { return restarted_; }
   int iteration() const { return runner_->iteration(); }
   long long env_steps() const { return runner_->env_steps(); }
 
@@ -64,6 +73,8 @@ class Trainer {
   rl::RunnerConfig runner_config_;
   EvalRequest eval_;
   int threads_ = 0;
+  bool restarted_ = false;
+  std::unique_ptr<DirLock> lock_;
   std::unique_ptr<tbb::global_control> parallelism_;
   std::unique_ptr<rl::VecEnv> env_;
   std::unique_ptr<rl::Runner> runner_;

@@ -2,6 +2,8 @@
 add_library(ogmp_common
   config.cpp
   files.cpp
+  stop_request.cpp
+  dir_lock.cpp
 )
 add_library(ogmp::common ALIAS ogmp_common)
 target_include_directories(ogmp_common PUBLIC ${CMAKE_SOURCE_DIR})

@@ -14,6 +14,7 @@ add_library(ogmp_rl
   ppo.cpp
   checkpoint.cpp
   policy.cpp
+  checkpoint_files.cpp
   mode_switched_policy.cpp
   runner.cpp
   evaluation.cpp

@@ -1,11 +1,13 @@
 #include "rl/policy.hpp"
 
+#include <cstdio>
 #include <sstream>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "common/error.hpp"
+#include "rl/checkpoint_files.hpp"
 
 namespace ogmp::rl {
 namespace {
@@ -134,11 +136,14 @@ void Policy::reset(const Mask& dones) {
 }
 
 std::filesystem::path latest_checkpoint(const std::filesystem::path& run_dir) {
-  const auto p = run_dir / "checkpoints" / "latest.ckpt";
-  if (!std::filesystem::exists(p)) {
-    throw Error("run directory '" + run_dir.string() + "' has no checkpoint (expected " + p.string() + ")");
+  std::string warning;
+  const auto found = find_intact_checkpoint(run_dir, &warning);
+  if (!found) {
+    throw Error("run directory '" + run_dir.string() + "' has no intact checkpoint (expected " +
+                (run_dir / "checkpoints" / "latest.ckpt").string() + " or an iter_N.ckpt beside it)");
   }
-  return p;
+  if (!warning.empty()) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  return *found;
 }
 
 }  // namespace ogmp::rl

@@ -43,7 +43,8 @@ class Policy {
   std::vector<ActorCritic::Workspace> workspaces_;
 };
 
-// Where a run directory keeps its newest checkpoint.
+// A run directory's newest intact checkpoint: latest.ckpt, or (with a warning on stderr) the
+// newest iter_N.ckpt that reads when latest.ckpt is missing or damaged (rl/checkpoint_files.hpp).
 std::filesystem::path latest_checkpoint(const std::filesystem::path& run_dir);
 
 }  // namespace ogmp::rl

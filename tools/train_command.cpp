@@ -26,7 +26,10 @@ void train(const TrainFlags& f) {
   app::Trainer trainer(app::plan_run(f.request));
   const app::RunSetup& run = trainer.setup();
   const Config& config = trainer.config();
-  if (run.start == app::RunStart::kResume) {
+  if (run.start == app::RunStart::kResume && trainer.restarted()) {
+    std::printf("%s has no checkpoint yet: starting it again from iteration 0 with its config.toml\n",
+                run.dir.string().c_str());
+  } else if (run.start == app::RunStart::kResume) {
     std::printf("Resuming %s at iteration %d\n", run.dir.string().c_str(), trainer.iteration());
   } else if (run.start == app::RunStart::kInitFrom) {
     std::printf("Starting from %s at iteration %d (%lld env steps)\n", run.source.string().c_str(), trainer.iteration(),

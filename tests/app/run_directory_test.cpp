@@ -31,7 +31,7 @@ fs::path made_run(const std::string& name, const std::vector<std::string>& sets 
   app::RunRequest r = reach_avoid(dir);
   r.sets = sets;
   const app::RunSetup s = app::plan_run(r);
-  app::create_run_directory(s.dir, s.config);
+  app::create_run_directory(s.dir, s.config);  // the lock goes with the returned object
   return dir;
 }
 

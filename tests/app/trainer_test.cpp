@@ -42,7 +42,6 @@ TEST_CASE("checkpoints are due every N iterations and at the last one", "[app][t
   CHECK(app::checkpoint_due(2, 2, 5));
   CHECK_FALSE(app::checkpoint_due(3, 2, 5));
   CHECK(app::checkpoint_due(5, 2, 5));
-  CHECK(app::checkpoint_name(12) == "iter_000012.ckpt");
 }
 
 TEST_CASE("durations print as minutes and seconds, from an hour on as hours and minutes", "[app][trainer]") {

@@ -14,4 +14,5 @@ ogmp_test(rl_tests SOURCES
   prepacked_gemm_test.cpp
   normalizer_test.cpp
   checkpoint_test.cpp
+  checkpoint_files_test.cpp
   LIBS ogmp::rl)

@@ -1,49 +1,46 @@
-// A directory of its own under the system's temp directory for one test process, removed when
-// the process ends: ctest -j runs tests side by side, so no two may share a fixed /tmp name.
 #pragma once
-
-#include <stdlib.h>
-
+// A fresh, unique directory under the system's temp directory, removed when the object goes:
+// tests run side by side (ctest -j), so no two may share a fixed path.
+#include <cstdlib>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <system_error>
+
+#include <catch2/catch.hpp>
 
 namespace ogmp::test {
 
 class TempDir {
  public:
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "ogmp_test_XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + pattern);
-    path_ = pattern;
+  explicit TempDir(const std::string& tag = "test") {
+    std::string tmpl = (std::filesystem::temp_directory_path() / ("ogmp_" + tag + "_XXXXXX")).string();
+    REQUIRE(mkdtemp(tmpl.data()) != nullptr);
+    path_ = tmpl;
   }
   ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
   }
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
-
   const std::filesystem::path& path() const { return path_; }
-  // A fresh path inside it (removed if it exists).
-  std::filesystem::path operator/(const std::string& name) const {
-    const std::filesystem::path p = path_ / name;
-    std::filesystem::remove_all(p);
-    return p;
-  }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
 
  private:
   std::filesystem::path path_;
 };
 
-// The test process's own directory, made on first use.
+// The test process's own directory, made on first use and removed when the process ends.
 inline const TempDir& process_temp_dir() {
-  static const TempDir dir;
+  static const TempDir dir("test");
   return dir;
 }
 
-// A fresh path in the process's own directory.
-inline std::filesystem::path scratch(const std::string& name) { return process_temp_dir() / name; }
+// A fresh path in the process's own directory (removed if an earlier section left it).
+inline std::filesystem::path scratch(const std::string& name) {
+  const std::filesystem::path p = process_temp_dir() / name;
+  std::filesystem::remove_all(p);
+  return p;
+}
 
 }  // namespace ogmp::test

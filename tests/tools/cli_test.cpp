@@ -124,10 +124,17 @@ TEST_CASE("train then eval writes a complete run directory", "[cli][integration]
   CHECK(p["frames"][0]["state"].size() == p["state_names"].size());
   fs::remove(rec);
 
-  // A damaged checkpoint is reported, not loaded.
+  // A damaged latest.ckpt is reported and passed over for the newest intact iter_N.ckpt; with
+  // no intact checkpoint left, nothing is loaded.
   const std::string bytes = ogmp::read_file(run / "checkpoints" / "latest.ckpt");
+  fs::remove(run / "checkpoints" / "latest.ckpt");  // a hard link to iter_000003.ckpt
   ogmp::write_file_atomic(run / "checkpoints" / "latest.ckpt", bytes.substr(0, bytes.size() / 2));
-  check_fails_with("eval --run " + run.string(), {"latest.ckpt", "truncated"});
+  r = run_ogmp("eval --run " + run.string() + " --episodes 5");
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK_THAT(r.output, Contains("latest.ckpt") && Contains("truncated") && Contains("using iter_000003.ckpt"));
+  for (const auto& f : fs::directory_iterator(run / "checkpoints")) ogmp::write_file_atomic(f.path(), "junk");
+  check_fails_with("eval --run " + run.string(), {"no intact checkpoint"});
 
   // Refuses to overwrite a run.
   check_fails_with("train --iterations 1 --out " + run.string(), {"already holds a run"});

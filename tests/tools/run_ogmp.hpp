@@ -18,6 +18,22 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
+// Runs a shell command line (bash), stdout and stderr together.
+inline Result run_shell(const std::string& command) {
+  const std::string cmd = "bash -c '" + [&] {
+    std::string q;
+    for (char c : command) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q;
+  }() + "' 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof(buf), pipe)) out.append(buf, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
 inline Result run_ogmp(const std::string& args) {
   const std::string cmd = std::string(OGMP_BIN_DIR) + "/ogmp " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");

@@ -1,0 +1,24 @@
+#pragma once
+// A run directory's checkpoints on disk: checkpoints/iter_NNNNNN.ckpt written atomically, and
+// checkpoints/latest.ckpt made to point at the newest one by an atomic rename, so that a kill or
+// a full disk at any moment leaves either the old or the new latest, never a torn file. Readers
+// fall back to the newest intact iter_N.ckpt when latest.ckpt is missing or damaged.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace ogmp::rl {
+
+// The checkpoint file of an iteration inside a run directory.
+std::filesystem::path iteration_checkpoint(const std::filesystem::path& run_dir, int iteration);
+
+// Makes checkpoints/latest.ckpt the same file as `checkpoint` (a hard link, or a copy where the
+// file system has none), replacing the old one in one rename.
+void publish_latest(const std::filesystem::path& run_dir, const std::filesystem::path& checkpoint);
+
+// The run's newest intact checkpoint: latest.ckpt if it reads and checks, else the iter_N.ckpt
+// of the highest N that does (`warning`, if given, then says why latest.ckpt was passed over).
+// std::nullopt when the run has no intact checkpoint at all.
+std::optional<std::filesystem::path> find_intact_checkpoint(const std::filesystem::path& run_dir, std::string* warning = nullptr);
+
+}  // namespace ogmp::rl
