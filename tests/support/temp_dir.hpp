@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <system_error>
 
 #include <catch2/catch.hpp>
 
@@ -28,5 +29,18 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// The test process's own directory, made on first use and removed when the process ends.
+inline const TempDir& process_temp_dir() {
+  static const TempDir dir("test");
+  return dir;
+}
+
+// A fresh path in the process's own directory (removed if an earlier section left it).
+inline std::filesystem::path scratch(const std::string& name) {
+  const std::filesystem::path p = process_temp_dir() / name;
+  std::filesystem::remove_all(p);
+  return p;
+}
 
 }  // namespace ogmp::test

@@ -158,7 +158,7 @@ TEST_CASE("step driver: terminations, truncation and same-step reset", "[tasks][
   CHECK(task.driver_.done[0] == 0);
 }
 
-TEST_CASE("step driver: a task may end an episode on its mode change; batch.mode is after the resets", "[tasks][step_driver]") {
+TEST_CASE("step driver: a task may end an episode on its mode change, and batch.mode is after the resets", "[tasks][step_driver]") {
   CounterTask task(2, 100);
   task.end_env_on_transition = 0;
   Eigen::MatrixXf a(1, 2);

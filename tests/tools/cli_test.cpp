@@ -51,6 +51,14 @@ TEST_CASE("ogmp --help lists the verbs", "[cli]") {
   CHECK(run_ogmp("eval --help").status == 0);
 }
 
+TEST_CASE("an unknown verb is named, with the verbs there are", "[cli][bad_input]") {
+  check_fails_with("foo", {"'foo' is not a verb of `ogmp`", "train", "eval", "bench", "ogmp --help"});
+  check_fails_with("foo --help", {"'foo' is not a verb of `ogmp`"});
+  check_fails_with("bench foo", {"'foo' is not a verb of `ogmp bench`", "ppo"});
+  // No verb at all: CLI11's own message.
+  check_fails_with("", {"A subcommand is required"});
+}
+
 TEST_CASE("bad input is named and exits non-zero", "[cli][bad_input]") {
   check_fails_with("train --task soccer-dribble", {"unknown task 'soccer-dribble'", "reach-avoid"});
 
@@ -216,8 +224,9 @@ TEST_CASE("train --init-from starts a new run from another run's checkpoint, wit
   check_fails_with("train --init-from " + source.string() + " --iterations 2 --out " + not_made.string(),
                    {"at iteration 2 already", "pass --iterations above it"});
   CHECK_FALSE(fs::exists(not_made));
-  check_fails_with("train --init-from " + scratch("missing").string() + " --out " + scratch("x").string(),
-                   {"ogmp_cli_test_missing", "not a run directory"});
+  const fs::path missing = scratch("missing");
+  check_fails_with("train --init-from " + missing.string() + " --out " + scratch("x").string(),
+                   {"'" + missing.string() + "' is not a run directory"});
   check_fails_with("train --set train.init_from=" + source.string() + " --out " + scratch("x").string(),
                    {"pass --init-from"});
   for (const fs::path& p : {source, same, changed, resumed}) fs::remove_all(p);

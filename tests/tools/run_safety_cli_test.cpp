@@ -58,7 +58,7 @@ std::string slurp(const fs::path& p) {
 
 }  // namespace
 
-TEST_CASE("SIGTERM checkpoints the current iteration; a second trainer is refused meanwhile", "[tools][integration]") {
+TEST_CASE("SIGTERM checkpoints the current iteration, and a second trainer is refused meanwhile", "[tools][integration]") {
   TempDir dir("sigterm");
   const fs::path run = dir / "run";
   const pid_t pid = spawn_train("--task reach-avoid --iterations 100000 --threads 1 --no-eval --set train.checkpoint_every=100000 --out " +

@@ -17,7 +17,7 @@
 #include "common/config.hpp"
 #include "rl/mode_switched_policy.hpp"
 
-namespace ogmp::tools {
+namespace ogmp::app {
 
 struct ModePolicies {
   Config config;                              // the evaluation's: the runs' task with every mode
@@ -36,4 +36,4 @@ ModePolicies read_mode_policies_dir(const std::filesystem::path& dir);
 // Each run's latest checkpoint as a policy, switched by mode.
 std::unique_ptr<rl::ModeSwitchedPolicy> load_mode_policies(const ModePolicies& mp);
 
-}  // namespace ogmp::tools
+}  // namespace ogmp::app

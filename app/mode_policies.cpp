@@ -1,15 +1,15 @@
-#include "tools/mode_policies.hpp"
+#include "app/mode_policies.hpp"
 
 #include <algorithm>
 
+#include "app/run_config.hpp"
 #include "common/error.hpp"
 #include "rl/policy.hpp"
 #include "tasks/task_factory.hpp"
-#include "tools/run_config.hpp"
 
 namespace fs = std::filesystem;
 
-namespace ogmp::tools {
+namespace ogmp::app {
 namespace {
 
 constexpr const char* kFileName = "mode_policies.toml";
@@ -103,4 +103,4 @@ std::unique_ptr<rl::ModeSwitchedPolicy> load_mode_policies(const ModePolicies& m
   return std::make_unique<rl::ModeSwitchedPolicy>(std::move(policies));
 }
 
-}  // namespace ogmp::tools
+}  // namespace ogmp::app
