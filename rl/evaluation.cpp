@@ -36,7 +36,7 @@ std::vector<EvalResult::ModeEntry> EvalResult::mode_entries() const {
   return out;
 }
 
-EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserver& observer) {
+EvalResult evaluate(VecEnv& env, InferencePolicy& policy, uint64_t seed, const StepObserver& observer) {
   const EnvSpec& s = env.spec();
   const int n = s.num_envs;
   env.set_evaluation(true);

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "rl/policy.hpp"
+#include "rl/inference_policy.hpp"
 #include "rl/vec_env.hpp"
 
 namespace ogmp::rl {
@@ -46,6 +46,6 @@ struct EvalResult {
 using StepObserver = std::function<void(const StepBatch&, const Mask& counted)>;
 
 // The env is reset with `seed` and switched to evaluation mode; all of its envs are evaluated.
-EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserver& observer = {});
+EvalResult evaluate(VecEnv& env, InferencePolicy& policy, uint64_t seed, const StepObserver& observer = {});
 
 }  // namespace ogmp::rl

@@ -34,6 +34,9 @@ class Normalizer {
   const Eigen::VectorXd& mean() const { return mean_; }
   const Eigen::VectorXd& var() const { return var_; }
   double count() const { return count_; }
+  // The float constants normalize() applies: out = (x - applied_mean) * applied_inv_std.
+  const Eigen::VectorXf& applied_mean() const { return mean_f_; }
+  const Eigen::VectorXf& applied_inv_std() const { return inv_std_f_; }
   void restore(const Eigen::VectorXd& mean, const Eigen::VectorXd& var, double count) {
     mean_ = mean;
     var_ = var;

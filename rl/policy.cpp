@@ -10,8 +10,6 @@
 namespace ogmp::rl {
 namespace {
 
-constexpr int kChunk = 256;
-
 std::string join(const std::vector<int>& v) {
   std::ostringstream s;
   for (int x : v) s << ' ' << x;
@@ -104,7 +102,7 @@ void Policy::act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) {
   const int n = static_cast<int>(obs.cols());
   normalizer_.normalize(obs, obs_norm_);
   actions.resize(model_.spec().action_dim, n);
-  const int chunks = (n + kChunk - 1) / kChunk;
+  const int chunks = (n + kPolicyChunk - 1) / kPolicyChunk;
   if (static_cast<int>(workspaces_.size()) < chunks) workspaces_.resize(static_cast<size_t>(chunks));
   const float* p = model_.params().data();
   const bool recurrent = model_.recurrent();
@@ -113,8 +111,8 @@ void Policy::act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) {
       tbb::blocked_range<int>(0, chunks, 1),
       [&](const tbb::blocked_range<int>& r) {
         for (int k = r.begin(); k < r.end(); ++k) {
-          const int begin = k * kChunk;
-          const int count = std::min(kChunk, n - begin);
+          const int begin = k * kPolicyChunk;
+          const int count = std::min(kPolicyChunk, n - begin);
           ActorCritic::Workspace& ws = workspaces_[static_cast<size_t>(k)];
           const Recurrence rec{count, recurrent ? state_.col(begin).data() : nullptr, nullptr};
           actions.middleCols(begin, count) = model_.actor_forward(p, obs_norm_.middleCols(begin, count), ws, rec);

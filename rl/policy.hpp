@@ -7,6 +7,7 @@
 
 #include "rl/actor_critic.hpp"
 #include "rl/checkpoint.hpp"
+#include "rl/inference_policy.hpp"
 #include "rl/normalizer.hpp"
 #include "rl/vec_env.hpp"
 
@@ -17,18 +18,18 @@ void write_policy_sections(Checkpoint& ck, const ActorCritic& model, const Norma
 void read_policy_sections(const Checkpoint& ck, ActorCritic& model, Normalizer& normalizer);
 ActorCriticSpec read_policy_spec(const Checkpoint& ck);
 
-class Policy {
+class Policy : public InferencePolicy {
  public:
   explicit Policy(const std::filesystem::path& checkpoint);
   Policy(const ActorCriticSpec& spec, const Eigen::VectorXf& params, const Normalizer& normalizer);
 
   // Deterministic actions (the Gaussian means) for raw observations (O x N) -> (A x N).
   // Recurrent: advances each env's memory state (all zero on the first call, or when N changes).
-  void act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions);
+  void act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override;
   // Zeroes the memory state of the envs whose episode ended (no-op for feedforward policies).
-  void reset(const Mask& dones);
+  void reset(const Mask& dones) override;
   // Zeroes every env's memory state.
-  void reset_all() { state_.resize(0, 0); }
+  void reset_all() override { state_.resize(0, 0); }
   const Eigen::MatrixXf& memory_state() const { return state_; }  // (S x N), empty if feedforward
 
   const ActorCriticSpec& spec() const { return model_.spec(); }

@@ -26,6 +26,7 @@ struct EnvSpec {
   std::vector<std::string> episode_metrics;  // rows of StepBatch::episode_metrics
   std::vector<std::string> mode_names;       // oracle modes (empty if none)
   std::vector<std::string> trace_names;      // rows of StepBatch::trace (for plots)
+  std::vector<std::string> obs_names;        // rows of StepBatch::obs (for deployment; empty if unnamed)
 };
 
 struct StepBatch {

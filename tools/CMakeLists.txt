@@ -4,6 +4,7 @@ add_executable(ogmp
   train_command.cpp
   eval_command.cpp
   play_command.cpp
+  export_command.cpp
   plot_command.cpp
   compare_command.cpp
   bench_command.cpp
@@ -18,6 +19,10 @@ add_executable(ogmp
 target_include_directories(ogmp PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(ogmp PRIVATE ogmp::tasks ogmp::rl ogmp::oracle ogmp::common
   CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+# ONNX export and --policy FILE.onnx, where interop/ was built (libonnx-dev, libprotobuf-dev).
+if(TARGET ogmp_interop)
+  target_link_libraries(ogmp PRIVATE ogmp::interop)
+endif()
 if(TARGET ogmp_engine)
   target_sources(ogmp PRIVATE inspect_command.cpp bench_engine_command.cpp bench_task_command.cpp
     bench_mujoco_command.cpp bench_all_command.cpp)

@@ -12,6 +12,8 @@ ogmp_packages=(
   libbullet-dev liburdfdom-dev libtinyxml-dev libassimp-dev valgrind
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libmujoco-dev  # the MuJoCo peer of `ogmp bench mujoco` (optional: ogmp builds without it)
+  libonnx-dev libprotobuf-dev  # `ogmp export`, `--policy FILE.onnx` (optional: interop/)
+  python3-onnx  # the tests check exports with onnx.checker (skipped without it)
 )
 
 ogmp_install_packages() {

@@ -2,6 +2,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -12,6 +14,9 @@
 #include "tools/commands.hpp"
 #include "tools/eval_report.hpp"
 #include "tools/run_config.hpp"
+#ifdef OGMP_HAVE_ONNX
+#include "interop/run_deployment.hpp"
+#endif
 
 namespace ogmp::tools {
 namespace {
@@ -21,14 +26,56 @@ struct EvalFlags {
   int episodes = 0;
   long long seed = -1;
   int threads = 0;
+  // An external policy instead of a run: an ONNX file, evaluated on --task/--robot.
+  std::string policy, task, robot;
+  std::vector<std::string> sets;
 };
 
-void eval(const EvalFlags& f) {
-  const Config config = load_run_config(f.run);
+EvalRequest eval_request(const EvalFlags& f, const Config& config) {
   EvalRequest req;
   req.episodes = f.episodes > 0 ? f.episodes : static_cast<int>(config.integer("eval.episodes", 1));
   if (f.episodes < 0) throw Error("--episodes must be positive, got " + std::to_string(f.episodes));
   req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed) : static_cast<uint64_t>(config.integer("eval.seed", 0));
+  return req;
+}
+
+// `--policy FILE.onnx --task T [--robot R]`: the same evaluation and table as for a run.
+void eval_onnx(const EvalFlags& f) {
+  if (!f.run.empty() || !f.checkpoint.empty()) throw Error("--policy evaluates an ONNX file; give either --policy or --run/--checkpoint");
+  if (f.task.empty()) throw Error("--policy needs --task (and --robot for a loco-manipulation task)");
+#ifndef OGMP_HAVE_ONNX
+  throw Error(std::string("--policy: ") + kOnnxMissing);
+#else
+  ConfigSources src;
+  src.task = f.task;
+  src.sets = f.sets;
+  if (!f.robot.empty()) {
+    src.shortcuts.emplace_back("robot", "--robot " + f.robot);
+    src.shortcut_values.push_back(f.robot);
+  }
+  const Config config = resolve_config(src);
+  const EvalRequest req = eval_request(f, config);
+  const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+  const auto policy = interop::load_onnx_policy_for(f.policy, config);
+  const rl::EvalResult r = run_evaluation(config, *policy, req, f.plots);
+  print_eval_table(r, f.task, req.seed);
+  if (!f.json.empty()) {
+    nlohmann::json j = eval_json(r, f.task, req.seed);
+    j["policy"] = f.policy;
+    write_file_atomic(f.json, j.dump(2) + "\n");
+    std::printf("\nWrote %s\n", f.json.c_str());
+  }
+  if (!f.plots.empty()) std::printf("Wrote plots into %s\n", f.plots.c_str());
+#endif
+}
+
+void eval(const EvalFlags& f) {
+  if (!f.policy.empty()) return eval_onnx(f);
+  if (f.run.empty()) throw Error("eval needs --run DIR (or --policy FILE.onnx --task T)");
+  if (!f.task.empty() || !f.robot.empty() || !f.sets.empty()) throw Error("--task, --robot and --set go with --policy; a run keeps its own");
+  const Config config = load_run_config(f.run);
+  const EvalRequest req = eval_request(f, config);
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
   const std::filesystem::path ckpt = f.checkpoint.empty() ? rl::latest_checkpoint(f.run) : std::filesystem::path(f.checkpoint);
@@ -50,13 +97,17 @@ void eval(const EvalFlags& f) {
 void add_eval_command(CLI::App& app) {
   auto flags = std::make_shared<EvalFlags>();
   CLI::App* cmd = app.add_subcommand("eval", "Evaluate a trained run's policy");
-  cmd->add_option("--run", flags->run, "Run directory written by `ogmp train`")->required();
+  cmd->add_option("--run", flags->run, "Run directory written by `ogmp train`");
   cmd->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (default: the run's latest)");
   cmd->add_option("--episodes", flags->episodes, "Episodes to evaluate (default: eval.episodes)");
   cmd->add_option("--seed", flags->seed, "Evaluation seed (default: eval.seed)");
   cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores");
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->add_option("--plots", flags->plots, "Write SVG plots (transition heatmap, trajectories) into this directory");
+  cmd->add_option("--policy", flags->policy, "Evaluate an ONNX policy (Isaac Lab's export convention) instead of a run");
+  cmd->add_option("--task", flags->task, "With --policy: the task to evaluate it on");
+  cmd->add_option("--robot", flags->robot, "With --policy: the robot (loco-manipulation tasks)");
+  cmd->add_option("--set", flags->sets, "With --policy: override one task key, e.g. --set env.eval_joint_offset=0 (repeatable)");
   cmd->callback([flags] { eval(*flags); });
 }
 

@@ -13,7 +13,7 @@ bool is_count(const std::string& metric) { return metric == "contacts"; }
 
 }  // namespace
 
-rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request,
+rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy, const EvalRequest& request,
                               const std::filesystem::path& plots_dir) {
   auto env = tasks::make_env(config, request.episodes);
   EvalTraces traces;

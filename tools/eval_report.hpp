@@ -17,7 +17,7 @@ struct EvalRequest {
 
 // Runs the evaluation (envs = episodes, reference terminations off).
 // `plots_dir` non-empty: also writes the evaluation's plots there.
-rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request,
+rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy, const EvalRequest& request,
                               const std::filesystem::path& plots_dir = {});
 // JSON keys: episodes, success_rate (and <metric>_rate for every 0/1 metric), mean_return,
 // mean_length, metrics, modes, transition_matrix (probabilities), transition_counts,

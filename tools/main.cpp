@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   ogmp::tools::add_train_command(app);
   ogmp::tools::add_eval_command(app);
   ogmp::tools::add_play_command(app);
+  ogmp::tools::add_export_command(app);
   ogmp::tools::add_plot_command(app);
   ogmp::tools::add_compare_command(app);
   [[maybe_unused]] CLI::App& bench = ogmp::tools::add_bench_command(app);

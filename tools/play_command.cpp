@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
@@ -12,6 +14,10 @@
 #include "rl/policy.hpp"
 #include "tasks/task_factory.hpp"
 #include "tools/commands.hpp"
+#include "tools/run_config.hpp"
+#ifdef OGMP_HAVE_ONNX
+#include "interop/run_deployment.hpp"
+#endif
 
 namespace ogmp::tools {
 namespace {
@@ -20,16 +26,45 @@ struct PlayFlags {
   std::string checkpoint, record;
   long long seed = 1;
   int threads = 1;
+  // An external policy instead of a checkpoint: an ONNX file, played on --task/--robot.
+  std::string policy, task, robot;
+  std::vector<std::string> sets;
 };
+
+void play_episode(const PlayFlags& f, const Config& config, rl::InferencePolicy& policy, const std::string& source);
 
 void play(const PlayFlags& f) {
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(std::max(1, f.threads)));
+  if (!f.policy.empty()) {
+    if (!f.checkpoint.empty()) throw Error("give either --policy FILE.onnx or --checkpoint FILE");
+    if (f.task.empty()) throw Error("--policy needs --task (and --robot for a loco-manipulation task)");
+#ifndef OGMP_HAVE_ONNX
+    throw Error(std::string("--policy: ") + kOnnxMissing);
+#else
+    ConfigSources src;
+    src.task = f.task;
+    src.sets = f.sets;
+    if (!f.robot.empty()) {
+      src.shortcuts.emplace_back("robot", "--robot " + f.robot);
+      src.shortcut_values.push_back(f.robot);
+    }
+    const Config config = resolve_config(src);
+    const auto policy = interop::load_onnx_policy_for(f.policy, config);
+    return play_episode(f, config, *policy, f.policy);
+#endif
+  }
+  if (f.checkpoint.empty()) throw Error("play needs --checkpoint FILE (or --policy FILE.onnx --task T)");
+  if (!f.task.empty() || !f.robot.empty() || !f.sets.empty()) throw Error("--task, --robot and --set go with --policy; a checkpoint keeps its own");
   rl::Policy policy(f.checkpoint);
   if (policy.config_toml().empty()) throw Error("checkpoint '" + f.checkpoint + "' holds no run configuration");
   // The stored configuration, read against its task's defaults so the schema still applies.
   const Config stored = Config::from_string(policy.config_toml(), f.checkpoint + " (stored config)");
   Config config = tasks::load_task_config(stored.string("task"));
   config.overlay_string(policy.config_toml(), f.checkpoint + " (stored config)");
+  play_episode(f, config, policy, f.checkpoint);
+}
+
+void play_episode(const PlayFlags& f, const Config& config, rl::InferencePolicy& policy, const std::string& source) {
   auto env = tasks::make_env(config, 1);
   const rl::EnvSpec& spec = env->spec();
   env->set_evaluation(true);
@@ -59,7 +94,7 @@ void play(const PlayFlags& f) {
     nlohmann::json j;
     j["task"] = config.string("task");
     if (config.has("robot")) j["robot"] = config.string("robot");
-    j["checkpoint"] = f.checkpoint;
+    j[f.policy.empty() ? "checkpoint" : "policy"] = source;
     j["seed"] = f.seed;
     j["dt"] = spec.control_dt;
     j["modes"] = spec.mode_names;
@@ -77,7 +112,11 @@ void play(const PlayFlags& f) {
 void add_play_command(CLI::App& app) {
   auto flags = std::make_shared<PlayFlags>();
   CLI::App* cmd = app.add_subcommand("play", "Run one episode of a trained policy and record it for replay");
-  cmd->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (e.g. RUN/checkpoints/latest.ckpt)")->required();
+  cmd->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (e.g. RUN/checkpoints/latest.ckpt)");
+  cmd->add_option("--policy", flags->policy, "Play an ONNX policy (Isaac Lab's export convention) instead of a checkpoint");
+  cmd->add_option("--task", flags->task, "With --policy: the task to play it on");
+  cmd->add_option("--robot", flags->robot, "With --policy: the robot (loco-manipulation tasks)");
+  cmd->add_option("--set", flags->sets, "With --policy: override one task key (repeatable)");
   cmd->add_option("--record", flags->record, "Write the episode's states as JSON to this file");
   cmd->add_option("--seed", flags->seed, "Scene seed")->capture_default_str();
   cmd->add_option("--threads", flags->threads, "Worker threads")->capture_default_str();

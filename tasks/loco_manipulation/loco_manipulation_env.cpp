@@ -58,6 +58,15 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s)
                        "base_qw", "base_qx", "base_qy", "base_qz", "object_z", "object_qw", "object_qx", "object_qy",
                        "object_qz"};
   for (const auto& name : robot_->joint_names) spec_.trace_names.push_back("q/" + name);
+  // Observation rows by name, in write_observations()'s order.
+  spec_.obs_names = {"base_z", "base_qw", "base_qx", "base_qy", "base_qz"};
+  for (const auto& name : robot_->joint_names) spec_.obs_names.push_back("q/" + name);
+  for (const char* name : {"base_vx", "base_vy", "base_vz", "base_wx", "base_wy", "base_wz"}) spec_.obs_names.emplace_back(name);
+  for (const auto& name : robot_->joint_names) spec_.obs_names.push_back("qdot/" + name);
+  for (const char* name : {"object_minus_base_x", "object_minus_base_y", "target_minus_base_x", "target_minus_base_y",
+                           "phase_sin", "phase_cos"}) {
+    spec_.obs_names.emplace_back(name);
+  }
 
   batch_.obs = Eigen::MatrixXf::Zero(spec_.obs_dim, n);
   batch_.reward = Eigen::VectorXf::Zero(n);

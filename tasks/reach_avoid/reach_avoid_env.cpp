@@ -87,6 +87,8 @@ ReachAvoidEnv::ReachAvoidEnv(const ReachAvoidSettings& s) : s_(s), oracle_(s.ora
   spec_.episode_metrics = {"success", "collision", "goal_reached", "rho_terminated"};
   spec_.mode_names = oracle_.automaton().graph().names();
   spec_.trace_names = {"robot_x", "robot_y", "obstacle_x", "obstacle_y", "goal_x", "goal_y"};
+  spec_.obs_names = {"robot_x", "robot_y", "robot_vx", "robot_vy", "obstacle_minus_robot_x", "obstacle_minus_robot_y",
+                     "goal_minus_robot_x", "goal_minus_robot_y", "phase_sin", "phase_cos"};
   batch_.trace = Eigen::MatrixXf::Zero(6, n);
 
   batch_.obs = Eigen::MatrixXf::Zero(kObsDim, n);

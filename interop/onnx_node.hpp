@@ -1,0 +1,51 @@
+#pragma once
+// The prepared operators of an OnnxGraph (internal to interop/): each node checks its
+// attributes and constant inputs once on load and then runs on the graph's value table.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "interop/onnx_graph.hpp"
+
+namespace onnx {
+class NodeProto;
+class TensorProto;
+}
+
+namespace ogmp::interop {
+
+using TensorTable = std::map<std::string, Tensor>;
+
+struct NodeContext {
+  std::string origin;         // the file, for messages
+  int64_t opset = 0;
+  bool eigen_exp_elu = false;  // Elu through Eigen's SIMD exp (rl's recurrent networks), else std::exp
+  const TensorTable* initializers = nullptr;
+  const std::map<std::string, std::string>* metadata = nullptr;  // the model's metadata_props
+};
+
+struct OnnxGraph::Node {
+  std::string op, name, origin;
+  std::vector<std::string> inputs, outputs;  // "" = an omitted optional one
+
+  virtual ~Node() = default;
+  // Reads its inputs from `values` (or the initializers) and writes its outputs into `values`.
+  virtual void run(TensorTable& values, const TensorTable& initializers) const = 0;
+
+  // "FILE: node 'NAME' (OP)", the prefix of every message about this node.
+  std::string where() const;
+  const Tensor& input(size_t k, const TensorTable& values, const TensorTable& initializers) const;
+  bool has_input(size_t k) const { return k < inputs.size() && !inputs[k].empty(); }
+};
+
+// The operators this reader implements, in the order docs/interop.md lists them.
+const std::vector<std::string>& supported_ops();
+
+// Builds a node; throws ogmp::Error naming the node for an unsupported operator or attribute.
+std::unique_ptr<OnnxGraph::Node> make_node(const onnx::NodeProto& proto, int index, const NodeContext& ctx);
+
+// Reads a float initializer (or an int64 one as floats is refused); throws naming the tensor.
+Tensor read_float_tensor(const onnx::TensorProto& t, const std::string& origin);
+
+}  // namespace ogmp::interop

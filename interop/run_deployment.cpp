@@ -1,0 +1,75 @@
+#include "interop/run_deployment.hpp"
+
+#include "common/error.hpp"
+#include "interop/joint_order.hpp"
+#ifdef OGMP_HAVE_ENGINE
+#include "engine/robot_model.hpp"
+#endif
+#include "tasks/task_factory.hpp"
+
+namespace ogmp::interop {
+
+DeploymentInfo run_deployment_info(const Config& config, const rl::ActorCriticSpec& policy) {
+  DeploymentInfo d;
+  d.task = config.string("task");
+  d.memory = rl::memory_kind_name(policy.memory);
+  d.memory_hidden = policy.memory == rl::MemoryKind::kNone ? 0 : policy.memory_hidden;
+  d.obs_dim = policy.obs_dim;
+  d.action_dim = policy.action_dim;
+  const auto env = tasks::make_env(config, 1);
+  const rl::EnvSpec& spec = env->spec();
+  if (spec.obs_dim != policy.obs_dim || spec.action_dim != policy.action_dim) {
+    throw Error("export: the policy has " + std::to_string(policy.obs_dim) + " observations and " +
+                std::to_string(policy.action_dim) + " actions, but its run's task builds " + std::to_string(spec.obs_dim) +
+                " and " + std::to_string(spec.action_dim));
+  }
+  d.obs_names = spec.obs_names;
+  d.control_dt = spec.control_dt;
+  d.physics_dt = config.has("env.physics_dt") ? config.real("env.physics_dt") : spec.control_dt;
+  d.decimation = config.has("env.decimation") ? static_cast<int>(config.integer("env.decimation")) : 1;
+  if (config.has("env.action_scale")) d.action_scale = config.real("env.action_scale");
+  if (!config.has("robot")) return d;
+  d.robot = config.string("robot");
+#ifdef OGMP_HAVE_ENGINE
+  const auto robot = engine::load_robot(d.robot);
+  d.joint_names = robot->joint_names;
+  const bool offset = config.has("env.action_offset_default") && config.boolean("env.action_offset_default");
+  for (int j = 0; j < robot->num_joints(); ++j) {
+    const double q0 = robot->default_joint_pos[j];
+    const engine::JointActuator& a = robot->actuators[static_cast<size_t>(j)];
+    d.default_joint_pos.push_back(q0);
+    d.action_offset.push_back(offset ? q0 : 0.0);
+    d.kp.push_back(a.kp);
+    d.kd.push_back(a.kd);
+    d.effort_limit.push_back(a.effort);
+  }
+  d.target_clamp = robot->action_clamp;
+#endif
+  return d;
+}
+
+std::unique_ptr<OnnxPolicy> load_onnx_policy_for(const std::filesystem::path& file, const Config& config) {
+  auto policy = std::make_unique<OnnxPolicy>(file);
+  const auto env = tasks::make_env(config, 1);
+  std::string what = "task " + config.string("task");
+  if (config.has("robot")) what += " with robot " + config.string("robot");
+  policy->check_fits(env->spec().obs_dim, env->spec().action_dim, what);
+  return policy;
+}
+
+}  // namespace ogmp::interop
+
+#ifdef OGMP_HAVE_ENGINE
+namespace ogmp::interop {
+
+std::vector<std::string> breadth_first_joint_names(const std::string& robot_name) {
+  const auto robot = engine::load_robot(robot_name);
+  const engine::UrdfModel& urdf = robot->urdf;
+  // bodies[j + 1] hangs on actuated joint j; its parent body's joint is the parent joint.
+  std::vector<int> parent;
+  for (int j = 0; j < urdf.dof(); ++j) parent.push_back(urdf.bodies[static_cast<size_t>(j + 1)].parent - 1);
+  return breadth_first_order(robot->joint_names, parent);
+}
+
+}  // namespace ogmp::interop
+#endif
