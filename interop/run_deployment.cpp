@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 #include "interop/joint_order.hpp"
+#include "interop/reordered_policy.hpp"
 #ifdef OGMP_HAVE_ENGINE
 #include "engine/robot_model.hpp"
 #endif
@@ -57,6 +58,20 @@ std::unique_ptr<OnnxPolicy> load_onnx_policy_for(const std::filesystem::path& fi
   return policy;
 }
 
+std::unique_ptr<rl::InferencePolicy> load_external_policy(const std::filesystem::path& file, const Config& config,
+                                                          const std::string& joint_order) {
+  if (joint_order != "ours" && joint_order != "isaac_lab") {
+    throw Error("--joint-order must be 'ours' or 'isaac_lab', got '" + joint_order + "'");
+  }
+  std::unique_ptr<rl::InferencePolicy> policy = load_onnx_policy_for(file, config);
+  if (joint_order == "ours") return policy;
+#ifdef OGMP_HAVE_ENGINE
+  return in_isaac_lab_joint_order(std::move(policy), config);
+#else
+  throw Error("--joint-order isaac_lab needs the engine (a robot)");
+#endif
+}
+
 }  // namespace ogmp::interop
 
 #ifdef OGMP_HAVE_ENGINE
@@ -69,6 +84,25 @@ std::vector<std::string> breadth_first_joint_names(const std::string& robot_name
   std::vector<int> parent;
   for (int j = 0; j < urdf.dof(); ++j) parent.push_back(urdf.bodies[static_cast<size_t>(j + 1)].parent - 1);
   return breadth_first_order(robot->joint_names, parent);
+}
+
+std::unique_ptr<rl::InferencePolicy> in_isaac_lab_joint_order(std::unique_ptr<rl::InferencePolicy> policy, const Config& config) {
+  if (!config.has("robot")) throw Error("--joint-order isaac_lab needs a task with a robot");
+  const std::string robot = config.string("robot");
+  const std::vector<std::string> ours = engine::load_robot(robot)->joint_names;
+  const std::vector<std::string> isaac = breadth_first_joint_names(robot);
+  const std::vector<int> action_rows = joint_permutation(isaac, ours, robot);  // ours[k] = isaac[action_rows[k]]
+  // The policy's observation names: ours, with each per-joint block in Isaac Lab's order.
+  const std::vector<std::string> env_names = tasks::make_env(config, 1)->spec().obs_names;
+  std::vector<std::string> policy_names = env_names;
+  for (const std::string prefix : {"q/", "qdot/"}) {
+    size_t k = 0;
+    for (std::string& name : policy_names) {
+      if (name.starts_with(prefix)) name = prefix + isaac.at(k++);
+    }
+  }
+  const std::vector<int> obs_rows = joint_permutation(env_names, policy_names, robot + " observations");
+  return std::make_unique<ReorderedPolicy>(std::move(policy), obs_rows, action_rows);
 }
 
 }  // namespace ogmp::interop

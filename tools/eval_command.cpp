@@ -27,7 +27,7 @@ struct EvalFlags {
   long long seed = -1;
   int threads = 0;
   // An external policy instead of a run: an ONNX file, evaluated on --task/--robot.
-  std::string policy, task, robot;
+  std::string policy, task, robot, joint_order = "ours";
   std::vector<std::string> sets;
 };
 
@@ -57,7 +57,7 @@ void eval_onnx(const EvalFlags& f) {
   const EvalRequest req = eval_request(f, config);
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
-  const auto policy = interop::load_onnx_policy_for(f.policy, config);
+  const auto policy = interop::load_external_policy(f.policy, config, f.joint_order);
   const rl::EvalResult r = run_evaluation(config, *policy, req, f.plots);
   print_eval_table(r, f.task, req.seed);
   if (!f.json.empty()) {
@@ -107,6 +107,8 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--policy", flags->policy, "Evaluate an ONNX policy (Isaac Lab's export convention) instead of a run");
   cmd->add_option("--task", flags->task, "With --policy: the task to evaluate it on");
   cmd->add_option("--robot", flags->robot, "With --policy: the robot (loco-manipulation tasks)");
+  cmd->add_option("--joint-order", flags->joint_order, "With --policy: the policy's joint order, ours or isaac_lab (breadth-first)")
+      ->capture_default_str();
   cmd->add_option("--set", flags->sets, "With --policy: override one task key, e.g. --set env.eval_joint_offset=0 (repeatable)");
   cmd->callback([flags] { eval(*flags); });
 }

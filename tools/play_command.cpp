@@ -27,7 +27,7 @@ struct PlayFlags {
   long long seed = 1;
   int threads = 1;
   // An external policy instead of a checkpoint: an ONNX file, played on --task/--robot.
-  std::string policy, task, robot;
+  std::string policy, task, robot, joint_order = "ours";
   std::vector<std::string> sets;
 };
 
@@ -49,7 +49,7 @@ void play(const PlayFlags& f) {
       src.shortcut_values.push_back(f.robot);
     }
     const Config config = resolve_config(src);
-    const auto policy = interop::load_onnx_policy_for(f.policy, config);
+    const auto policy = interop::load_external_policy(f.policy, config, f.joint_order);
     return play_episode(f, config, *policy, f.policy);
 #endif
   }
@@ -116,6 +116,8 @@ void add_play_command(CLI::App& app) {
   cmd->add_option("--policy", flags->policy, "Play an ONNX policy (Isaac Lab's export convention) instead of a checkpoint");
   cmd->add_option("--task", flags->task, "With --policy: the task to play it on");
   cmd->add_option("--robot", flags->robot, "With --policy: the robot (loco-manipulation tasks)");
+  cmd->add_option("--joint-order", flags->joint_order, "With --policy: the policy's joint order, ours or isaac_lab (breadth-first)")
+      ->capture_default_str();
   cmd->add_option("--set", flags->sets, "With --policy: override one task key (repeatable)");
   cmd->add_option("--record", flags->record, "Write the episode's states as JSON to this file");
   cmd->add_option("--seed", flags->seed, "Scene seed")->capture_default_str();

@@ -6,6 +6,7 @@
 #include "common/error.hpp"
 #include "interop/joint_order.hpp"
 #include "interop/run_deployment.hpp"
+#include "tasks/task_factory.hpp"
 
 #ifdef OGMP_HAVE_ENGINE
 #include "engine/robot_model.hpp"
@@ -48,5 +49,45 @@ TEST_CASE("the authors' Berkeley Humanoid joint order maps onto ours, every join
   // Ours is depth-first: the left leg, then the right.
   CHECK(robot->joint_names[1] == "LL_HAA");
   CHECK(robot->joint_names[6] == "LR_HR");
+}
+#endif
+
+#ifdef OGMP_HAVE_ENGINE
+namespace {
+
+// Sees the observations it is given and answers with its joint-position rows (obs rows 5..16).
+class EchoJoints : public ogmp::rl::InferencePolicy {
+ public:
+  explicit EchoJoints(Eigen::MatrixXf* seen) : seen_(seen) {}
+  void act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
+    *seen_ = obs;
+    actions = obs.middleRows(5, 12);
+  }
+  void reset(const ogmp::rl::Mask&) override {}
+  void reset_all() override {}
+
+ private:
+  Eigen::MatrixXf* seen_;
+};
+
+}  // namespace
+
+TEST_CASE("a policy in Isaac Lab's joint order sees its joints in its order and drives ours", "[interop][joints]") {
+  ogmp::Config config = ogmp::tasks::load_task_config("soccer-kick");
+  config.set("robot=berkeley_humanoid");
+  Eigen::MatrixXf seen;
+  auto policy = in_isaac_lab_joint_order(std::make_unique<EchoJoints>(&seen), config);
+  Eigen::MatrixXf obs = Eigen::MatrixXf::Zero(41, 2), actions;
+  for (int i = 0; i < 41; ++i) obs.row(i).setConstant(static_cast<float>(100 + i));  // row i holds 100 + i
+  policy->act(obs, actions);
+  // Policy row 6 is Isaac Lab's second joint, LR_HR, our joint 6 (env row 5 + 6); its
+  // velocity row 11 + 12 + 1 is our qdot row 11 + 12 + 6. Non-joint rows stay.
+  CHECK(seen(0, 0) == 100.0f);
+  CHECK(seen(5, 0) == 105.0f);
+  CHECK(seen(6, 0) == 111.0f);
+  CHECK(seen(24, 1) == 100.0f + 23 + 6);
+  CHECK(seen(40, 0) == 140.0f);
+  // Echoed back through the inverse permutation, every joint gets its own position.
+  for (int k = 0; k < 12; ++k) CHECK(actions(k, 0) == static_cast<float>(105 + k));
 }
 #endif

@@ -6,6 +6,7 @@
 
 #include "rl/actor_critic.hpp"
 #include "rl/normalizer.hpp"
+#include "rl/policy.hpp"
 #include "tests/support/scripted_env.hpp"
 
 using namespace ogmp::rl;
