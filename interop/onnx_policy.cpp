@@ -91,6 +91,16 @@ void OnnxPolicy::act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) {
           if (hidden_ > 0) state("h_in", h_);
           if (cell_) state("c_in", c_);
           std::map<std::string, Tensor> out = graph_.run(feeds, count);
+          // The outputs the declared shapes promise, before they are copied out.
+          const auto check = [&](const char* name, int64_t rows) {
+            if (out.at(name).values.size() != rows * count) {
+              throw Error(graph_.origin() + ": output '" + name + "' came out with shape " + shape_string(out.at(name).shape) +
+                          " for " + std::to_string(count) + " envs, not " + std::to_string(rows) + " values per env");
+            }
+          };
+          check("actions", action_dim_);
+          if (hidden_ > 0) check("h_out", hidden_);
+          if (cell_) check("c_out", hidden_);
           actions.middleCols(begin, count) = Eigen::Map<const Eigen::MatrixXf>(out.at("actions").values.data(), action_dim_, count);
           if (hidden_ > 0) h_.middleCols(begin, count) = Eigen::Map<const Eigen::MatrixXf>(out.at("h_out").values.data(), hidden_, count);
           if (cell_) c_.middleCols(begin, count) = Eigen::Map<const Eigen::MatrixXf>(out.at("c_out").values.data(), hidden_, count);

@@ -127,3 +127,16 @@ TEST_CASE("a truncated or corrupt file is refused naming the file", "[interop][o
   CHECK_THROWS_WITH(OnnxPolicy(dir / "absent.onnx"), Contains("absent.onnx") && Contains("does not exist"));
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("a model whose actions do not have the declared size is refused naming the output", "[interop][onnx]") {
+  OnnxBuilder b;
+  b.input("obs", {1, 2}).output("actions", {1, 3});  // declared 3 actions, computes 2
+  b.init("B", {2, 2}, {1, 0, 0, 1});
+  OnnxBuilder::attr(b.node("Gemm", {"obs", "B"}, {"actions"}, "fc"), "transB", int64_t{1});
+  const auto dir = ogmp::test::unique_temp_dir("outsize");
+  ogmp::test::write_bytes(dir / "lie.onnx", b.bytes());
+  OnnxPolicy policy(dir / "lie.onnx");
+  Eigen::MatrixXf actions;
+  CHECK_THROWS_WITH(policy.act(Eigen::MatrixXf::Ones(2, 4), actions), Contains("lie.onnx") && Contains("'actions'"));
+  std::filesystem::remove_all(dir);
+}
