@@ -34,7 +34,7 @@ void check_same_table(const std::string& run, const std::string& task_flags, int
 
 }  // namespace
 
-TEST_CASE("ogmp export writes the model and its sidecar; eval --policy prints the run's table", "[interop][integration]") {
+TEST_CASE("ogmp export writes the model and its sidecar, and eval --policy prints the run's table", "[interop][integration]") {
   check_same_table("reach-avoid", "--task reach-avoid", 20, 3);
   const auto dir = ogmp::test::unique_temp_dir("sidecar");
   const ogmp::test::Result r = run_ogmp("export --run " + results("reach-avoid") + " --out " + (dir / "p.onnx").string());

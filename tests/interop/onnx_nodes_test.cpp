@@ -59,7 +59,7 @@ TEST_CASE("Elu is x for x > 0 and alpha (exp(x) - 1) otherwise", "[interop][onnx
   }
 }
 
-TEST_CASE("Sub and Div broadcast a [1, K] constant over the rows; Div also by a graph input", "[interop][onnx]") {
+TEST_CASE("Sub and Div broadcast a [1, K] constant over the rows, and Div divides by a graph input", "[interop][onnx]") {
   OnnxBuilder b;
   b.input("x", {2, 3}).input("d", {2, 3}).output("s", {2, 3}).output("q", {2, 3}).output("r", {2, 3});
   b.init("m", {1, 3}, {1, 2, 3}).init("k", {3}, {2, 4, 0.5f});
