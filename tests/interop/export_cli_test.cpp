@@ -61,7 +61,7 @@ TEST_CASE("export and --policy refuse bad requests with a clear message", "[inte
   ogmp::test::check_fails_with("eval --policy x.onnx", {"--policy needs --task"});
   ogmp::test::check_fails_with("eval --policy x.onnx --task reach-avoid --run " + results("reach-avoid"), {"either --policy or --run"});
   ogmp::test::check_fails_with("eval --policy " + (dir / "absent.onnx").string() + " --task reach-avoid", {"absent.onnx", "does not exist"});
-  ogmp::test::check_fails_with("eval", {"--run DIR"});
+  ogmp::test::check_fails_with("eval", {"--run is required", "--policy FILE.onnx"});
   ogmp::test::check_fails_with("play --policy x.onnx", {"--policy needs --task"});
   std::filesystem::remove_all(dir);
 }
