@@ -19,7 +19,7 @@ EvalRequest eval_request_from(const Config& config) {
   return {static_cast<int>(config.integer("eval.episodes", 1, 1 << 20)), static_cast<uint64_t>(config.integer("eval.seed", 0))};
 }
 
-rl::EvalResult run_evaluation(const Config& config, rl::Policy& policy, const EvalRequest& request,
+rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy, const EvalRequest& request,
                               const std::filesystem::path& plots_dir) {
   rl::PolicyController controller(policy);
   return run_evaluation(config, controller, request, plots_dir);

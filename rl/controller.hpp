@@ -20,16 +20,16 @@ class Controller {
   virtual void reset_all() = 0;
 };
 
-// A single policy, whatever the mode.
+// A single policy, whatever the mode (a checkpoint's, or one read from another format).
 class PolicyController final : public Controller {
  public:
-  explicit PolicyController(Policy& policy) : policy_(policy) {}
+  explicit PolicyController(InferencePolicy& policy) : policy_(policy) {}
   void act(const StepBatch& batch, Eigen::MatrixXf& actions) override { policy_.act(batch.obs, actions); }
   void reset(const Mask& dones) override { policy_.reset(dones); }
   void reset_all() override { policy_.reset_all(); }
 
  private:
-  Policy& policy_;
+  InferencePolicy& policy_;
 };
 
 }  // namespace ogmp::rl

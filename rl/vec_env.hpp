@@ -42,6 +42,7 @@ struct EnvSpec {
   std::vector<ObservationRange> observation_segments;  // the rows of StepBatch::obs, in order (may be empty)
   std::vector<std::string> mode_names;       // oracle modes (empty if none)
   std::vector<std::string> trace_names;      // rows of StepBatch::trace (for plots)
+  std::vector<std::string> obs_names;        // rows of StepBatch::obs (for deployment; empty if unnamed)
 
   // Index of the kSuccess metric, -1 if the task has none.
   int success_metric() const {

@@ -14,6 +14,8 @@ ogmp_packages=(
   libmujoco-dev  # the MuJoCo peer of `ogmp bench mujoco` (optional: ogmp builds without it)
   zlib1g-dev     # the replay viewer's PNG writer
   chromium       # headless, for keyframe pictures and the replay page's tests (ctest -L viewer)
+  libonnx-dev libprotobuf-dev  # `ogmp export`, `--policy FILE.onnx` (optional: interop/)
+  python3-onnx  # the tests check exports with onnx.checker (skipped without it)
 )
 # npm fetches three.js for the replay pages (optional: only `--html`/`--png`/`--video` need it).
 # A machine whose Node.js comes with its own npm keeps it; Debian's is a package of its own.

@@ -2,6 +2,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -13,6 +15,9 @@
 #include "common/files.hpp"
 #include "rl/policy.hpp"
 #include "tools/commands.hpp"
+#ifdef OGMP_HAVE_ONNX
+#include "interop/run_deployment.hpp"
+#endif
 
 namespace ogmp::tools {
 namespace {
@@ -23,7 +28,17 @@ struct EvalFlags {
   int episodes = 0;
   long long seed = -1;
   int threads = 0;
+  // An external policy instead of a run: an ONNX file, evaluated on --task/--robot.
+  std::string policy, task, robot, joint_order = "ours";
+  std::vector<std::string> sets;
 };
+
+app::EvalRequest eval_request(const EvalFlags& f, const Config& config) {
+  app::EvalRequest req;
+  req.episodes = f.episodes > 0 ? f.episodes : static_cast<int>(config.integer("eval.episodes", 1));
+  req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed) : static_cast<uint64_t>(config.integer("eval.seed", 0));
+  return req;
+}
 
 // The multi-policy baseline: one run per oracle mode, switched by the oracle.
 void eval_mode_policies(const EvalFlags& f) {
@@ -53,15 +68,50 @@ void eval_mode_policies(const EvalFlags& f) {
   if (!f.plots.empty()) std::printf("Wrote plots into %s\n", f.plots.c_str());
 }
 
+// `--policy FILE.onnx --task T [--robot R]`: the same evaluation and table as for a run.
+void eval_onnx(const EvalFlags& f) {
+  if (!f.run.empty() || !f.checkpoint.empty() || !f.mode_policies.empty()) {
+    throw Error("--policy evaluates an ONNX file; give either --policy or --run/--checkpoint/--mode-policies");
+  }
+  if (f.task.empty()) throw Error("--policy needs --task (and --robot for a loco-manipulation task)");
+#ifndef OGMP_HAVE_ONNX
+  throw Error(std::string("--policy: ") + kOnnxMissing);
+#else
+  app::ConfigSources src;
+  src.task = f.task;
+  src.sets = f.sets;
+  if (!f.robot.empty()) {
+    src.shortcuts.emplace_back("robot", "--robot " + f.robot);
+    src.shortcut_values.push_back(f.robot);
+  }
+  const Config config = app::resolve_config(src);
+  const app::EvalRequest req = eval_request(f, config);
+  const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+  const auto policy = interop::load_external_policy(f.policy, config, f.joint_order);
+  const rl::EvalResult r = app::run_evaluation(config, *policy, req, f.plots);
+  app::print_eval_table(r, f.task, req.seed);
+  if (!f.json.empty()) {
+    nlohmann::json j = app::eval_json(r, f.task, req.seed);
+    j["policy"] = f.policy;
+    write_file_atomic(f.json, j.dump(2) + "\n");
+    std::printf("\nWrote %s\n", f.json.c_str());
+  }
+  if (!f.plots.empty()) std::printf("Wrote plots into %s\n", f.plots.c_str());
+#endif
+}
+
 void eval(const EvalFlags& f) {
   if (f.episodes < 0) throw Error("--episodes must be positive, got " + std::to_string(f.episodes));
+  if (!f.policy.empty()) return eval_onnx(f);
+  if (!f.task.empty() || !f.robot.empty() || !f.sets.empty()) throw Error("--task, --robot and --set go with --policy; a run keeps its own");
   if (!f.mode_policies.empty() && !f.run.empty()) throw Error("pass either --run or --mode-policies, not both");
-  if (f.mode_policies.empty() && f.run.empty()) throw Error("--run is required (or --mode-policies for the multi-policy baseline)");
+  if (f.mode_policies.empty() && f.run.empty()) {
+    throw Error("--run is required (or --mode-policies for the multi-policy baseline, or --policy FILE.onnx --task T)");
+  }
   if (!f.mode_policies.empty() || app::is_mode_policies_dir(f.run)) return eval_mode_policies(f);
   const Config config = app::load_run_config(f.run);
-  app::EvalRequest req;
-  req.episodes = f.episodes > 0 ? f.episodes : static_cast<int>(config.integer("eval.episodes", 1));
-  req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed) : static_cast<uint64_t>(config.integer("eval.seed", 0));
+  const app::EvalRequest req = eval_request(f, config);
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
   const std::filesystem::path ckpt = f.checkpoint.empty() ? rl::latest_checkpoint(f.run) : std::filesystem::path(f.checkpoint);
@@ -94,6 +144,12 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores");
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->add_option("--plots", flags->plots, "Write SVG plots (transition heatmap, trajectories) into this directory");
+  cmd->add_option("--policy", flags->policy, "Evaluate an ONNX policy (Isaac Lab's export convention) instead of a run");
+  cmd->add_option("--task", flags->task, "With --policy: the task to evaluate it on");
+  cmd->add_option("--robot", flags->robot, "With --policy: the robot (loco-manipulation tasks)");
+  cmd->add_option("--joint-order", flags->joint_order, "With --policy: the policy's joint order, ours or isaac_lab (breadth-first)")
+      ->capture_default_str();
+  cmd->add_option("--set", flags->sets, "With --policy: override one task key, e.g. --set env.eval_joint_offset=0 (repeatable)");
   cmd->callback([flags] { eval(*flags); });
 }
 

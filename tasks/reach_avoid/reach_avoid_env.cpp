@@ -70,6 +70,8 @@ ReachAvoidEnv::ReachAvoidEnv(const ReachAvoidSettings& s)
   describe_tables(spec_, reach_avoid::kRewardTerms, reach_avoid::kObservationSegments, reach_avoid::kEpisodeMetrics, 0);
   spec_.mode_names = oracle_.automaton().graph().names();
   spec_.trace_names = {"robot_x", "robot_y", "obstacle_x", "obstacle_y", "goal_x", "goal_y"};
+  spec_.obs_names = {"robot_x", "robot_y", "robot_vx", "robot_vy", "obstacle_minus_robot_x", "obstacle_minus_robot_y",
+                     "goal_minus_robot_x", "goal_minus_robot_y", "phase_sin", "phase_cos"};
   batch_.trace = Eigen::MatrixXf::Zero(6, n);
 
   batch_.obs = Eigen::MatrixXf::Zero(spec_.obs_dim, n);
