@@ -2,6 +2,7 @@
 add_library(ogmp_common
   config.cpp
   files.cpp
+  file_checks.cpp
 )
 add_library(ogmp::common ALIAS ogmp_common)
 target_include_directories(ogmp_common PUBLIC ${CMAKE_SOURCE_DIR})

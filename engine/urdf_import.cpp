@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/file_checks.hpp"
 #include "common/files.hpp"
 #include "engine/mesh_hull.hpp"
 #include "engine/urdf_validate.hpp"
@@ -35,6 +36,9 @@ urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const s
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   console_bridge::restorePreviousOutputHandler();
   if (!model) throw Error(file + ": urdfdom could not parse it: " + capture.messages);
+  // urdfdom warns and still returns a model when it drops an element or defaults a value;
+  // validate_urdf catches the cases we know of, and anything else it reports is refused too.
+  if (!capture.messages.empty()) throw Error(file + ": urdfdom: " + capture.messages);
   return model;
 }
 
@@ -283,9 +287,9 @@ UrdfModel import_urdf_string(const std::string& xml, const std::filesystem::path
 }
 
 UrdfModel import_urdf(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file)) {
-    throw Error(file.string() + ": URDF file not found");
-  }
+  const std::string kind = file_kind(file);
+  if (kind == "missing") throw Error(file.string() + ": URDF file not found");
+  if (kind != "a regular file") throw Error(file.string() + ": URDF path is " + kind + ", not a file");
   return import_urdf_string(read_file(file), file);
 }
 

@@ -3,14 +3,33 @@
 #include <tinyxml.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/file_checks.hpp"
 
 namespace ogmp::engine {
 namespace {
+
+// One whitespace-separated token as a finite number, the whole token consumed ("1,5", "nan",
+// "inf", "1e999" and "" are not numbers here; urdfdom would default or drop them).
+bool parse_finite(const std::string& token, double& out) {
+  if (token.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(token.c_str(), &end);
+  return end == token.c_str() + token.size() && std::isfinite(out);
+}
+
+std::vector<std::string> split_whitespace(const std::string& text) {
+  std::vector<std::string> tokens;
+  std::istringstream in(text);
+  for (std::string t; in >> t;) tokens.push_back(t);
+  return tokens;
+}
 
 class Validator {
  public:
@@ -24,17 +43,112 @@ class Validator {
     throw Error(m.str());
   }
 
-  // A required numeric attribute; `what` names the element for the message.
-  double number(const TiXmlElement* e, const char* attribute, const std::string& what) const {
+  // The nesting depth of the raw text, measured without recursion before TinyXML (which
+  // recurses once per nested element) sees it. Comments, CDATA, processing instructions and
+  // declarations do not nest; quoted attribute values may hold '>'.
+  void check_depth(const std::string& xml) const {
+    int depth = 0, line = 1;
+    size_t i = 0;
+    const size_t n = xml.size();
+    auto skip_past = [&](const char* terminator) {
+      const size_t at = xml.find(terminator, i);
+      const size_t stop = at == std::string::npos ? n : at + std::strlen(terminator);
+      line += static_cast<int>(std::count(xml.begin() + static_cast<std::ptrdiff_t>(i),
+                                          xml.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
+      i = stop;
+    };
+    while (i < n) {
+      if (xml[i] != '<') {
+        if (xml[i] == '\n') ++line;
+        ++i;
+        continue;
+      }
+      if (xml.compare(i, 4, "<!--") == 0) {
+        skip_past("-->");
+      } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+        skip_past("]]>");
+      } else if (xml.compare(i, 2, "<?") == 0) {
+        skip_past("?>");
+      } else if (xml.compare(i, 2, "<!") == 0) {
+        skip_past(">");
+      } else if (xml.compare(i, 2, "</") == 0) {
+        depth = std::max(0, depth - 1);
+        skip_past(">");
+      } else {
+        const int tag_line = line;
+        char quote = 0;
+        size_t j = i + 1;
+        for (; j < n; ++j) {
+          if (xml[j] == '\n') ++line;
+          if (quote) {
+            if (xml[j] == quote) quote = 0;
+          } else if (xml[j] == '"' || xml[j] == '\'') {
+            quote = xml[j];
+          } else if (xml[j] == '>') {
+            break;
+          }
+        }
+        const bool self_closing = j < n && xml[j - 1] == '/';
+        i = j + 1;
+        if (!self_closing && ++depth > kMaxXmlDepth) {
+          fail(tag_line, "XML elements nested more than " + std::to_string(kMaxXmlDepth) +
+                             " deep (a URDF needs about 5; the limit keeps the parser's recursion bounded)");
+        }
+      }
+    }
+  }
+
+  // `count` finite numbers in attribute `attribute` of `e`; `what` names the element's owner.
+  std::vector<double> numbers(const TiXmlElement* e, const char* attribute, size_t count,
+                              const std::string& what) const {
     const char* text = e->Attribute(attribute);
     if (text == nullptr) fail(e->Row(), what + ": <" + e->Value() + "> has no '" + attribute + "'");
-    char* end = nullptr;
-    const double v = std::strtod(text, &end);
-    if (end == text || !std::isfinite(v)) {
-      fail(e->Row(), what + ": <" + e->Value() + " " + attribute + "=\"" + text +
-                         "\"> is not a finite number");
+    const std::vector<std::string> tokens = split_whitespace(text);
+    std::vector<double> out(tokens.size());
+    bool ok = tokens.size() == count;
+    for (size_t k = 0; ok && k < tokens.size(); ++k) ok = parse_finite(tokens[k], out[k]);
+    if (!ok) {
+      const std::string expected =
+          count == 1 ? "a finite number" : std::to_string(count) + " finite numbers";
+      fail(e->Row(), what + ": <" + e->Value() + " " + attribute + "=\"" + text + "\"> is not " +
+                         expected);
     }
-    return v;
+    return out;
+  }
+
+  // A required numeric attribute.
+  double number(const TiXmlElement* e, const char* attribute, const std::string& what) const {
+    return numbers(e, attribute, 1, what)[0];
+  }
+  // An optional one: checked where present.
+  void optional_numbers(const TiXmlElement* e, const char* attribute, size_t count,
+                        const std::string& what) const {
+    if (e->Attribute(attribute) != nullptr) numbers(e, attribute, count, what);
+  }
+  void positive(const TiXmlElement* e, const char* attribute, const std::string& what) const {
+    if (!(number(e, attribute, what) > 0)) {
+      fail(e->Row(), what + ": <" + e->Value() + " " + attribute + "=\"" +
+                         e->Attribute(attribute) + "\"> must be positive");
+    }
+  }
+
+  // <origin xyz="x y z" rpy="r p y">: both optional (zero), three finite numbers each.
+  void check_origin(const TiXmlElement* parent, const std::string& what) const {
+    for (const TiXmlElement* o = parent->FirstChildElement("origin"); o;
+         o = o->NextSiblingElement("origin")) {
+      optional_numbers(o, "xyz", 3, what);
+      optional_numbers(o, "rpy", 3, what);
+    }
+  }
+
+  void check_material(const TiXmlElement* parent, const std::string& what) const {
+    for (const TiXmlElement* m = parent->FirstChildElement("material"); m;
+         m = m->NextSiblingElement("material")) {
+      for (const TiXmlElement* c = m->FirstChildElement("color"); c;
+           c = c->NextSiblingElement("color")) {
+        numbers(c, "rgba", 4, what);
+      }
+    }
   }
 
   void check_inertial(const TiXmlElement* link, const std::string& name) const {
@@ -43,6 +157,7 @@ class Validator {
     if (inertial == nullptr) {
       fail(link->Row(), what + ": no <inertial> (every link needs a positive mass and inertia)");
     }
+    check_origin(inertial, what + " <inertial>");
     const TiXmlElement* mass = inertial->FirstChildElement("mass");
     if (mass == nullptr) fail(inertial->Row(), what + ": <inertial> has no <mass>");
     const double m = number(mass, "value", what);
@@ -67,18 +182,89 @@ class Validator {
     }
   }
 
-  void check_meshes(const TiXmlElement* link, const std::string& name) const {
-    for (const TiXmlElement* c = link->FirstChildElement("collision"); c;
-         c = c->NextSiblingElement("collision")) {
-      const TiXmlElement* geometry = c->FirstChildElement("geometry");
-      if (geometry == nullptr) fail(c->Row(), "link '" + name + "': <collision> has no <geometry>");
-      const TiXmlElement* mesh = geometry->FirstChildElement("mesh");
-      if (mesh == nullptr) continue;
-      const char* filename = mesh->Attribute("filename");
-      if (filename == nullptr) fail(mesh->Row(), "link '" + name + "': <mesh> has no 'filename'");
-      if (resolve_mesh_path(file_, filename).empty()) {
-        fail(mesh->Row(), "link '" + name + "': collision mesh '" + filename + "' not found");
+  // One <geometry>: its first child element is the shape (urdfdom reads only that one).
+  void check_geometry(const TiXmlElement* geometry, const std::string& what, bool collision) const {
+    const TiXmlElement* shape = geometry->FirstChildElement();
+    if (shape == nullptr) fail(geometry->Row(), what + ": <geometry> has no shape");
+    const std::string type = shape->Value();
+    if (type == "box") {
+      const std::vector<double> size = numbers(shape, "size", 3, what);
+      if (!(std::min({size[0], size[1], size[2]}) > 0)) {
+        fail(shape->Row(), what + ": <box size=\"" + shape->Attribute("size") +
+                               "\"> must be positive");
       }
+    } else if (type == "sphere") {
+      positive(shape, "radius", what);
+    } else if (type == "cylinder") {
+      positive(shape, "radius", what);
+      positive(shape, "length", what);
+    } else if (type == "mesh") {
+      optional_numbers(shape, "scale", 3, what);
+      const char* filename = shape->Attribute("filename");
+      if (filename == nullptr) fail(shape->Row(), what + ": <mesh> has no 'filename'");
+      if (!collision) return;  // visual meshes are never opened
+      const std::filesystem::path path = resolve_mesh_path(file_, filename);
+      if (path.empty()) fail(shape->Row(), what + ": collision mesh '" + filename + "' not found");
+      const std::string kind = file_kind(path);
+      if (kind != "a regular file") {
+        fail(shape->Row(), what + ": collision mesh '" + filename + "' (" + path.string() +
+                               ") is " + kind + ", not a mesh file");
+      }
+    } else {
+      fail(shape->Row(), what + ": unknown geometry <" + type +
+                             "> (expected box, cylinder, sphere or mesh)");
+    }
+  }
+
+  void check_shapes(const TiXmlElement* link, const std::string& name) const {
+    const std::string what = "link '" + name + "'";
+    for (const char* tag : {"collision", "visual"}) {
+      const bool collision = std::string(tag) == "collision";
+      for (const TiXmlElement* c = link->FirstChildElement(tag); c;
+           c = c->NextSiblingElement(tag)) {
+        const std::string in = what + " <" + tag + ">";
+        check_origin(c, in);
+        if (!collision) check_material(c, in);
+        const TiXmlElement* geometry = c->FirstChildElement("geometry");
+        if (geometry == nullptr) fail(c->Row(), what + ": <" + tag + "> has no <geometry>");
+        check_geometry(geometry, what, collision);
+      }
+    }
+  }
+
+  // The numeric parts of a joint besides its type and links.
+  void check_joint_numbers(const TiXmlElement* j, const std::string& what, const std::string& type) const {
+    check_origin(j, what);
+    if (const TiXmlElement* axis = j->FirstChildElement("axis")) optional_numbers(axis, "xyz", 3, what);
+    if (const TiXmlElement* limit = j->FirstChildElement("limit")) {
+      for (const char* a : {"lower", "upper"}) optional_numbers(limit, a, 1, what);
+      // urdfdom refuses a <limit> without effort or velocity; both are bounds, so not negative.
+      for (const char* a : {"effort", "velocity"}) {
+        if (number(limit, a, what) < 0) {
+          fail(limit->Row(), what + ": <limit " + a + "=\"" + limit->Attribute(a) +
+                                 "\"> must not be negative");
+        }
+      }
+    } else if (type == "revolute" || type == "prismatic") {
+      fail(j->Row(), what + ": a " + type + " joint needs <limit>");
+    }
+    if (const TiXmlElement* dynamics = j->FirstChildElement("dynamics")) {
+      for (const char* a : {"damping", "friction"}) {
+        if (dynamics->Attribute(a) != nullptr && number(dynamics, a, what) < 0) {
+          fail(dynamics->Row(), what + ": <dynamics " + a + "=\"" + dynamics->Attribute(a) +
+                                    "\"> must not be negative");
+        }
+      }
+    }
+    if (const TiXmlElement* safety = j->FirstChildElement("safety_controller")) {
+      for (const char* a : {"soft_lower_limit", "soft_upper_limit", "k_position", "k_velocity"})
+        optional_numbers(safety, a, 1, what);
+    }
+    if (const TiXmlElement* calibration = j->FirstChildElement("calibration")) {
+      for (const char* a : {"rising", "falling"}) optional_numbers(calibration, a, 1, what);
+    }
+    if (const TiXmlElement* mimic = j->FirstChildElement("mimic")) {
+      for (const char* a : {"multiplier", "offset"}) optional_numbers(mimic, a, 1, what);
     }
   }
 
@@ -91,27 +277,30 @@ class Validator {
 std::filesystem::path resolve_mesh_path(const std::filesystem::path& urdf_file,
                                         const std::string& filename) {
   namespace fs = std::filesystem;
+  std::error_code ec;
+  auto exists = [&](const fs::path& p) { return fs::exists(p, ec); };
   std::string rest = filename;
   const std::string package = "package://", file_scheme = "file://";
   if (rest.rfind(file_scheme, 0) == 0) {
     const fs::path p = rest.substr(file_scheme.size());
-    return fs::is_regular_file(p) ? p : fs::path();
+    return exists(p) ? p : fs::path();
   }
   if (rest.rfind(package, 0) == 0) {
     rest = rest.substr(package.size());
     const size_t slash = rest.find('/');
     rest = slash == std::string::npos ? rest : rest.substr(slash + 1);
   }
-  if (fs::path(rest).is_absolute()) return fs::is_regular_file(rest) ? fs::path(rest) : fs::path();
+  if (fs::path(rest).is_absolute()) return exists(rest) ? fs::path(rest) : fs::path();
   const fs::path dir = urdf_file.parent_path();
   for (const fs::path& candidate : {dir / rest, dir / ".." / rest}) {
-    if (fs::is_regular_file(candidate)) return candidate;
+    if (exists(candidate)) return candidate;
   }
   return {};
 }
 
 UrdfOutline validate_urdf(const std::string& xml, const std::filesystem::path& file) {
   Validator v(file);
+  v.check_depth(xml);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {
@@ -119,6 +308,7 @@ UrdfOutline validate_urdf(const std::string& xml, const std::filesystem::path& f
   }
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (robot == nullptr) v.fail(0, "no <robot> root element");
+  v.check_material(robot, "robot material");
 
   UrdfOutline outline;
   std::set<std::string> links;
@@ -130,7 +320,7 @@ UrdfOutline validate_urdf(const std::string& xml, const std::filesystem::path& f
     outline.links.push_back(name);
     outline.line["link:" + std::string(name)] = l->Row();
     v.check_inertial(l, name);
-    v.check_meshes(l, name);
+    v.check_shapes(l, name);
   }
   if (links.empty()) v.fail(robot->Row(), "<robot> has no <link>");
 
@@ -158,9 +348,9 @@ UrdfOutline validate_urdf(const std::string& xml, const std::filesystem::path& f
                            "' (expected revolute, continuous, prismatic or fixed)");
     }
     const std::string t = type;
+    v.check_joint_numbers(j, what, t);
     if (t == "revolute" || t == "prismatic") {
       const TiXmlElement* limit = j->FirstChildElement("limit");
-      if (limit == nullptr) v.fail(j->Row(), what + ": a " + t + " joint needs <limit>");
       const double lower = v.number(limit, "lower", what), upper = v.number(limit, "upper", what);
       if (lower > upper) v.fail(limit->Row(), what + ": <limit> lower > upper");
     }
@@ -197,13 +387,19 @@ UrdfOutline validate_urdf(const std::string& xml, const std::filesystem::path& f
            "more than one root link ('" + roots[0] + "' and '" + roots[1] +
                "'): every link but the root needs a parent joint");
   }
+  // Depth first without recursion, with each link's depth (the root is 1).
   std::set<std::string> reached;
-  std::vector<std::string> stack = {roots[0]};
+  std::vector<std::pair<std::string, int>> stack = {{roots[0], 1}};
   while (!stack.empty()) {
-    const std::string l = stack.back();
+    const auto [l, depth] = stack.back();
     stack.pop_back();
     reached.insert(l);
-    for (const std::string& c : children[l]) stack.push_back(c);
+    if (depth > kMaxTreeDepth) {
+      v.fail(outline.line["link:" + l],
+             "link '" + l + "' is " + std::to_string(depth) + " links from the root '" + roots[0] +
+                 "', more than the " + std::to_string(kMaxTreeDepth) + " supported");
+    }
+    for (const std::string& c : children[l]) stack.emplace_back(c, depth + 1);
   }
   for (const std::string& l : outline.links) {
     if (!reached.count(l)) {

@@ -4,6 +4,7 @@ ogmp_test(engine_tests
   SOURCES
     urdf_import_test.cpp
     urdf_errors_test.cpp
+    urdf_strict_test.cpp
     robot_assets_test.cpp
     kinematics_test.cpp
     physics_test.cpp
