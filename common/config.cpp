@@ -1,5 +1,7 @@
 #include "common/config.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -116,6 +118,13 @@ void Config::overlay_table(const toml::table& user, toml::table& into, const std
 void Config::set(std::string_view assignment) { set(assignment, "--set " + std::string(assignment)); }
 
 void Config::set(std::string_view assignment, const std::string& origin) {
+  // A newline would start another TOML line: `--set "a=1\nb=2"` set b too, and wrote both into
+  // the run's resolved config.toml. NUL and carriage returns have no use in a value either.
+  const size_t control = assignment.find_first_of(std::string_view("\n\r\0", 3));
+  if (control != std::string_view::npos) {
+    const std::string key(assignment.substr(0, std::min(assignment.find('='), control)));
+    throw Error("--set " + key + "=...: a value cannot contain a newline, carriage return or NUL character");
+  }
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0) {
     throw Error(origin + ": expected key=value");
@@ -128,13 +137,18 @@ void Config::set(std::string_view assignment, const std::string& origin) {
 
   // Build a one-key document "a.b.c = value" and overlay it, reusing the type checks.
   std::string doc = key + " = " + value;
-  bool parsed = true;
+  std::string parse_error;
   try {
     (void)toml::parse(doc, origin);
-  } catch (const toml::parse_error&) {
-    parsed = false;
+  } catch (const toml::parse_error& e) {
+    parse_error = std::string(e.description());
   }
-  if (!parsed || (current.is_string() && value.find('"') == std::string::npos)) {
+  if (!parse_error.empty() && !current.is_string()) {
+    // Not TOML, for a number, boolean or array key: say why ("integer overflow" for one).
+    throw Error(origin + ": config key '" + key + "' must be " + type_name(current) + ", got '" + value +
+                "' (" + parse_error + ")");
+  }
+  if (!parse_error.empty() || (current.is_string() && value.find('"') == std::string::npos)) {
     // A bare word such as `--set task=soccer-kick`: treat it as a string.
     std::ostringstream quoted;
     quoted << key << " = " << toml::value<std::string>(value);
@@ -181,6 +195,9 @@ double Config::real(std::string_view key, double min, double max) const {
     os << x;
     return os.str();
   };
+  // NaN and inf pass no meaningful range check and surface much later (a non-finite joint
+  // target, a loss of inf): refused here, naming the key.
+  if (!std::isfinite(v)) fail(key, "= " + show(v) + " is not a finite number");
   if (!(v >= min)) fail(key, "= " + show(v) + " must be at least " + show(min));
   if (!(v <= max)) fail(key, "= " + show(v) + " must be at most " + show(max));
   return v;
@@ -215,12 +232,18 @@ std::vector<double> Config::reals(std::string_view key) const {
   std::vector<double> out;
   for (const auto& e : *arr) {
     if (!e.is_number()) fail(key, "must contain only numbers");
-    out.push_back(*e.value<double>());
+    const double v = *e.value<double>();
+    if (!std::isfinite(v)) {
+      std::ostringstream os;
+      os << "entry " << out.size() + 1 << " = " << v << " is not a finite number";
+      fail(key, os.str());
+    }
+    out.push_back(v);
   }
   return out;
 }
 
-std::vector<int64_t> Config::integers(std::string_view key, int64_t min) const {
+std::vector<int64_t> Config::integers(std::string_view key, int64_t min, int64_t max) const {
   const auto& n = node(key);
   const auto* arr = n.as_array();
   if (arr == nullptr) fail(key, "must be an array of integers, got " + type_name(n));
@@ -228,7 +251,9 @@ std::vector<int64_t> Config::integers(std::string_view key, int64_t min) const {
   for (const auto& e : *arr) {
     if (!e.is_integer()) fail(key, "must contain only integers");
     const int64_t v = *e.value<int64_t>();
-    if (v < min) fail(key, "entries must be at least " + std::to_string(min));
+    const std::string entry = "entry " + std::to_string(out.size() + 1) + " = " + std::to_string(v);
+    if (v < min) fail(key, entry + ": entries must be at least " + std::to_string(min));
+    if (v > max) fail(key, entry + ": entries must be at most " + std::to_string(max));
     out.push_back(v);
   }
   return out;

@@ -29,6 +29,7 @@ class Config {
   void overlay_file(const std::filesystem::path& file);
   void overlay_string(std::string_view text, const std::string& origin);
   // Applies "dotted.key=value"; value is TOML (1, 2.5, true, "s", [1, 2]) or a bare string.
+  // A value holding a newline, carriage return or NUL is refused (it would inject keys).
   void set(std::string_view assignment);
   // Same, with `origin` (e.g. "--envs") named in later messages instead of the assignment.
   void set(std::string_view assignment, const std::string& origin);
@@ -36,14 +37,19 @@ class Config {
   bool has(std::string_view key) const;
   int64_t integer(std::string_view key, int64_t min = std::numeric_limits<int64_t>::min(),
                   int64_t max = std::numeric_limits<int64_t>::max()) const;
+  // Refuses nan and inf whatever the bounds.
   double real(std::string_view key, double min = -std::numeric_limits<double>::infinity(),
               double max = std::numeric_limits<double>::infinity()) const;
   bool boolean(std::string_view key) const;
   std::string string(std::string_view key) const;
   // A string that must be one of `allowed`.
   std::string choice(std::string_view key, const std::vector<std::string>& allowed) const;
+  // Numbers are refused when not finite (nan, inf), naming the key and its origin.
   std::vector<double> reals(std::string_view key) const;
-  std::vector<int64_t> integers(std::string_view key, int64_t min = std::numeric_limits<int64_t>::min()) const;
+  // Integer lists hold sizes, counts and ranks that readers keep in an int: entries beyond
+  // int's range are refused rather than truncated.
+  std::vector<int64_t> integers(std::string_view key, int64_t min = std::numeric_limits<int32_t>::min(),
+                                int64_t max = std::numeric_limits<int32_t>::max()) const;
   // Names of the sub-tables of a table (e.g. the robots a task defines).
   std::vector<std::string> table_keys(std::string_view key) const;
 

@@ -66,7 +66,7 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   s.object_start = f(c, r + "object_start", 0.0);
   s.target_distance = f(c, r + "target_distance", 0.0);
   s.object_spawn_height = f(c, r + "object_spawn_height", 0.0);
-  const double episode_s = c.real(r + "episode_length_s", 0.1);
+  const double episode_s = c.real(r + "episode_length_s", 0.1, 3600.0);  // an hour: far above any task, far below int steps
   s.max_episode_steps = static_cast<int>(std::lround(episode_s / (s.physics_dt * s.decimation)));
   s.regularize = c.boolean(r + "regularize");
   s.fall_height = f(c, r + "fall_height", 0.0);

@@ -78,3 +78,52 @@ TEST_CASE("config round-trips through its TOML text", "[config]") {
   CHECK(back.integer("env.num_envs") == 7);
   CHECK(back.integers("env.hidden") == std::vector<int64_t>{64, 64});
 }
+
+TEST_CASE("config refuses nan and inf at read time, naming the key and its origin", "[config]") {
+  Config c = Config::from_string(R"(
+[ppo]
+entropy_coef = 0.01
+desired_kl = 0.01
+[termination]
+base_rho = [0.1, 0.2, 0.3]
+)",
+                                 "defaults.toml");
+  c.set("ppo.entropy_coef=inf");
+  CHECK_THROWS_WITH(c.real("ppo.entropy_coef", 0.0),
+                    Contains("'ppo.entropy_coef' (from --set ppo.entropy_coef=inf) = inf is not a finite number"));
+  c.set("ppo.desired_kl=inf");
+  CHECK_THROWS_WITH(c.real("ppo.desired_kl", 1e-8), Contains("'ppo.desired_kl'") && Contains("is not a finite number"));
+  c.set("ppo.desired_kl=nan");
+  CHECK_THROWS_WITH(c.real("ppo.desired_kl", 1e-8, 1.0), Contains("= nan is not a finite number"));
+  c.set("termination.base_rho=[nan,nan,nan]");
+  CHECK_THROWS_WITH(c.reals("termination.base_rho"),
+                    Contains("'termination.base_rho' (from --set termination.base_rho=[nan,nan,nan]) entry 1 = nan "
+                             "is not a finite number"));
+  c.overlay_string("[termination]\nbase_rho = [0.1, -inf, 0.3]\n", "user.toml");
+  CHECK_THROWS_WITH(c.reals("termination.base_rho"), Contains("(from user.toml) entry 2 = -inf is not a finite number"));
+}
+
+TEST_CASE("config integers beyond their range are refused, not truncated", "[config]") {
+  Config c = Config::from_string("[oracle]\nranks = [1, 2, 3]\nsteps = 5\n", "defaults.toml");
+  c.set("oracle.ranks=[1, 4294967297, 3]");  // 2^32 + 1 would be 1 as an int
+  CHECK_THROWS_WITH(c.integers("oracle.ranks"),
+                    Contains("'oracle.ranks'") && Contains("entry 2 = 4294967297: entries must be at most 2147483647"));
+  c.set("oracle.ranks=[1, -4294967297, 3]");
+  CHECK_THROWS_WITH(c.integers("oracle.ranks"), Contains("entries must be at least -2147483648"));
+  // Beyond 64 bits the value is not TOML: the message says so instead of "got a string".
+  CHECK_THROWS_WITH(c.set("oracle.steps=99999999999999999999"),
+                    Contains("config key 'oracle.steps' must be an integer, got '99999999999999999999'"));
+  c.set("oracle.steps=9223372036854775807");
+  CHECK_THROWS_WITH(c.integer("oracle.steps", 1, 1000), Contains("must be at most 1000"));
+}
+
+TEST_CASE("--set values cannot hold a newline or NUL", "[config]") {
+  Config c = defaults();
+  // The newline used to inject a second key into the resolved config.
+  CHECK_THROWS_WITH(c.set("task=soccer-kick\nenv.num_envs=1"),
+                    Contains("--set task=...: a value cannot contain a newline"));
+  CHECK_THROWS_WITH(c.set("task=soccer-kick\r"), Contains("cannot contain a newline, carriage return or NUL"));
+  CHECK_THROWS_WITH(c.set(std::string("task=a\0b", 8)), Contains("NUL"));
+  CHECK(c.string("task") == "reach-avoid");
+  CHECK(c.integer("env.num_envs") == 64);
+}

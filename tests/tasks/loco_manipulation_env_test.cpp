@@ -156,3 +156,20 @@ TEST_CASE("every task and robot pair builds and steps", "[loco][integration]") {
     }
   }
 }
+
+TEST_CASE("non-finite, overflowing and out-of-range task values are refused with the key", "[loco][bad_input]") {
+  const auto refused = [](const std::string& assignment, const std::string& what) {
+    Config c = tasks::load_task_config("soccer-kick");
+    c.set(assignment);
+    CHECK_THROWS_WITH(LocoManipulationSettings::from_config(c), Contains(what));
+  };
+  // 1e300 s overflowed the step count into 1-step episodes.
+  refused("robots.berkeley_humanoid.episode_length_s=1e300",
+          "'robots.berkeley_humanoid.episode_length_s' (from --set robots.berkeley_humanoid.episode_length_s=1e300) = "
+          "1e+300 must be at most 3600");
+  refused("termination.base_rho=[nan,nan,nan]", "'termination.base_rho'");
+  refused("termination.base_rho=[nan,nan,nan]", "entry 1 = nan is not a finite number");
+  refused("reward.base_position=inf", "'reward.base_position' (from --set reward.base_position=inf) = inf is not a finite number");
+  refused("oracle.ranks=[0, 1, 4294967298]", "'oracle.ranks'");
+  refused("oracle.ranks=[0, 1, 4294967298]", "entry 3 = 4294967298: entries must be at most 2147483647");
+}
