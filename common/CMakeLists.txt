@@ -3,6 +3,7 @@ add_library(ogmp_common
   config.cpp
   files.cpp
   file_checks.cpp
+  memory_budget.cpp
 )
 add_library(ogmp::common ALIAS ogmp_common)
 target_include_directories(ogmp_common PUBLIC ${CMAKE_SOURCE_DIR})

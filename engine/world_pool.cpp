@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/memory_budget.hpp"
 #include "engine/bullet_globals.hpp"
 #include "engine/bullet_world.hpp"
 #include "engine/collision_shapes.hpp"
@@ -72,6 +73,11 @@ WorldPool::WorldPool(SceneSpec scene, int num_envs, uint64_t seed)
                 std::to_string(scene_.solver_iterations));
   if (scene_.contact_processing_threshold && !(*scene_.contact_processing_threshold >= 0))
     throw Error("WorldPool: contact_processing_threshold must be >= 0 (m)");
+  // A Bullet world with one of the shipped robots takes 129-167 kB (docs/performance.md,
+  // "Memory at 4096 envs"); 100 kB is a floor, so only a pool that surely cannot fit is refused.
+  constexpr double kMinBytesPerEnv = 100e3;
+  check_memory_estimate(kMinBytesPerEnv * num_envs, "the world pool (env.num_envs)",
+                        std::to_string(num_envs) + " envs x at least 100 kB per Bullet world");
   configure_bullet_globals();  // before any worker steps a world
   num_joints_ = scene_.robot->num_joints();
   shapes_ = std::make_unique<SceneShapes>(scene_);

@@ -1,8 +1,10 @@
 #include "rl/actor_critic.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "common/error.hpp"
+#include "common/memory_budget.hpp"
 
 namespace ogmp::rl {
 namespace {
@@ -17,11 +19,39 @@ const Eigen::MatrixXf* run_memory(const Memory& memory, const float* params, con
   return &memory.forward(params, obs, batch, state, rec.reset, ws);
 }
 
+std::string count_text(double n) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4g", n);
+  return text;
+}
+
+// An upper bound of the parameter count, in double so that no product of sizes overflows.
+double parameter_estimate(const ActorCriticSpec& spec) {
+  const auto mlp = [](double in, const std::vector<int>& hidden, double out) {
+    double n = 0;
+    for (int h : hidden) {
+      n += (in + 1) * h;
+      in = h;
+    }
+    return n + (in + 1) * out;
+  };
+  const bool recurrent = spec.memory != MemoryKind::kNone;
+  const double h = spec.memory_hidden;
+  const double memory = recurrent ? 4 * h * (spec.obs_dim + h + 2) : 0;  // an LSTM's 4 gates; a GRU has 3
+  const double in = recurrent ? h : spec.obs_dim;
+  return 2 * memory + mlp(in, spec.actor_hidden, spec.action_dim) + mlp(in, spec.critic_hidden, 1) + spec.action_dim;
+}
+
 }  // namespace
 
 ActorCritic::ActorCritic(const ActorCriticSpec& spec, uint64_t seed) : spec_(spec) {
   if (spec.obs_dim < 1 || spec.action_dim < 1) throw Error("actor-critic needs obs_dim and action_dim >= 1");
   if (!(spec.init_noise_std > 0.0f)) throw Error("policy.init_noise_std must be positive");
+  // Values, gradient, Adam's two moments and the per-thread gradients of the update: about 8
+  // float copies of the parameters. An oversized network is refused here, not by bad_alloc.
+  const double params = parameter_estimate(spec);
+  check_memory_estimate(params * sizeof(float) * 8, "the policy network (policy.actor_hidden, policy.critic_hidden, policy.memory_hidden)",
+                        count_text(params) + " parameters x 4 bytes x about 8 copies");
   // Layout: [actor memory | actor MLP | log-std | critic memory | critic MLP], so each network's
   // gradient is one contiguous block. Without memory this is the original [actor | log-std | critic].
   const bool recurrent = spec.memory != MemoryKind::kNone;

@@ -1,6 +1,7 @@
 #include "rl/checkpoint.hpp"
 
 #include "common/error.hpp"
+#include "common/file_checks.hpp"
 #include "common/files.hpp"
 
 namespace ogmp::rl {
@@ -44,7 +45,11 @@ void Checkpoint::write(const std::filesystem::path& file) const {
 }
 
 Checkpoint Checkpoint::read(const std::filesystem::path& file) {
-  const std::string data = read_file(file);
+  require_regular_file(file, "checkpoint", kMaxBytes);
+  return parse(read_file(file), file);
+}
+
+Checkpoint Checkpoint::parse(std::string_view data, const std::filesystem::path& file) {
   const std::string where = "checkpoint '" + file.string() + "'";
   size_t pos = 0;
   auto need = [&](size_t n) {
@@ -68,13 +73,13 @@ Checkpoint Checkpoint::read(const std::filesystem::path& file) {
     uint32_t name_len = 0;
     take(name_len);
     need(name_len);
-    std::string name = data.substr(pos, name_len);
+    std::string name(data.substr(pos, name_len));
     pos += name_len;
     uint64_t len = 0;
     take(len);
     if (len > data.size()) throw Error(where + " is truncated");
     need(static_cast<size_t>(len));
-    ck.sections_[name] = data.substr(pos, static_cast<size_t>(len));
+    ck.sections_[name] = std::string(data.substr(pos, static_cast<size_t>(len)));
     pos += static_cast<size_t>(len);
   }
   if (data.size() != pos + sizeof(uint64_t)) throw Error(where + " is truncated or has trailing bytes");

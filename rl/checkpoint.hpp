@@ -35,7 +35,15 @@ class Checkpoint {
   }
 
   void write(const std::filesystem::path& file) const;
+  // Refuses a path that is not a regular file (naming what it is) and a file larger than
+  // kMaxBytes from its size, before reading it; then parses it as parse() does.
   static Checkpoint read(const std::filesystem::path& file);
+  // Parses checkpoint bytes; `source` names them in messages.
+  static Checkpoint parse(std::string_view data, const std::filesystem::path& source);
+
+  // The largest checkpoint read: far above any network and env state this project trains
+  // (tens of MB), far below what a stray multi-gigabyte file would cost to read whole.
+  static constexpr uint64_t kMaxBytes = uint64_t(2) << 30;
 
   const std::filesystem::path& source() const { return source_; }
 

@@ -39,6 +39,7 @@ std::vector<EvalResult::ModeEntry> EvalResult::mode_entries() const {
 EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserver& observer) {
   const EnvSpec& s = env.spec();
   const int n = s.num_envs;
+  policy.check_env(s, "the evaluated task");
   env.set_evaluation(true);
   env.reset(seed);
   EvalResult r;

@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include <toml++/toml.h>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -18,7 +20,31 @@ std::string join(const std::vector<int>& v) {
   return s.str();
 }
 
+// "task 'soccer-kick', robot 'berkeley_humanoid'" from the run config a checkpoint carries.
+std::string task_of(const Checkpoint& ck) {
+  if (!ck.has("config")) return "an unknown task (no config section)";
+  try {
+    const toml::table t = toml::parse(ck.get("config"));
+    std::string out = "task '" + t["task"].value_or(std::string("?")) + "'";
+    if (const auto robot = t["robot"].value<std::string>()) out += ", robot '" + *robot + "'";
+    return out;
+  } catch (const toml::parse_error&) {
+    return "an unknown task (unreadable config section)";
+  }
+}
+
+std::string shape_text(const ActorCriticSpec& s) {
+  std::string out = "obs " + std::to_string(s.obs_dim) + ", actions " + std::to_string(s.action_dim) + ", memory " +
+                    memory_kind_name(s.memory);
+  if (s.memory != MemoryKind::kNone) out += " " + std::to_string(s.memory_hidden);
+  return out + ", actor hidden [" + join(s.actor_hidden) + " ], critic hidden [" + join(s.critic_hidden) + " ]";
+}
+
 }  // namespace
+
+std::string describe_checkpoint(const Checkpoint& ck) {
+  return "checkpoint '" + ck.source().string() + "' (" + task_of(ck) + ")";
+}
 
 void write_policy_sections(Checkpoint& ck, const ActorCritic& model, const Normalizer& normalizer) {
   const ActorCriticSpec& s = model.spec();
@@ -74,10 +100,8 @@ void read_policy_sections(const Checkpoint& ck, ActorCritic& model, Normalizer& 
   if (s.obs_dim != m.obs_dim || s.action_dim != m.action_dim || s.actor_hidden != m.actor_hidden ||
       s.critic_hidden != m.critic_hidden || s.memory != m.memory ||
       (s.memory != MemoryKind::kNone && s.memory_hidden != m.memory_hidden)) {
-    throw Error("checkpoint '" + ck.source().string() + "' holds a network of another shape (obs " +
-                std::to_string(s.obs_dim) + ", actions " + std::to_string(s.action_dim) + ", memory " +
-                memory_kind_name(s.memory) + ") than the configured one (obs " + std::to_string(m.obs_dim) + ", actions " +
-                std::to_string(m.action_dim) + ", memory " + memory_kind_name(m.memory) + ")");
+    throw Error(describe_checkpoint(ck) + " holds a network of another shape (" + shape_text(s) +
+                ") than the configured one (" + shape_text(m) + "): was it written for another task or robot?");
   }
   ck.get_array("policy.params", model.params().values());
   Eigen::VectorXd mean(s.obs_dim), var(s.obs_dim);
@@ -90,6 +114,7 @@ void read_policy_sections(const Checkpoint& ck, ActorCritic& model, Normalizer& 
 
 Policy::Policy(const std::filesystem::path& checkpoint) : Policy(read_policy_spec(Checkpoint::read(checkpoint)), Eigen::VectorXf(), Normalizer()) {
   const Checkpoint ck = Checkpoint::read(checkpoint);
+  source_ = describe_checkpoint(ck);
   normalizer_ = Normalizer(model_.spec().obs_dim);
   read_policy_sections(ck, model_, normalizer_);
   if (ck.has("config")) config_toml_ = ck.get("config");
@@ -100,8 +125,20 @@ Policy::Policy(const ActorCriticSpec& spec, const Eigen::VectorXf& params, const
   if (params.size() == model_.params().size()) model_.params().values() = params;
 }
 
+void Policy::check_env(const EnvSpec& env, const std::string& task) const {
+  const ActorCriticSpec& s = model_.spec();
+  if (s.obs_dim == env.obs_dim && s.action_dim == env.action_dim) return;
+  throw Error(source_ + " holds a policy with " + std::to_string(s.obs_dim) + " observations and " +
+              std::to_string(s.action_dim) + " actions; " + task + " has " + std::to_string(env.obs_dim) +
+              " observations and " + std::to_string(env.action_dim) + " actions (a checkpoint of another task or robot?)");
+}
+
 void Policy::act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) {
   const int n = static_cast<int>(obs.cols());
+  if (obs.rows() != model_.spec().obs_dim) {
+    throw Error(source_ + " holds a policy for " + std::to_string(model_.spec().obs_dim) + " observations, given " +
+                std::to_string(obs.rows()) + " (a checkpoint of another task or robot?)");
+  }
   normalizer_.normalize(obs, obs_norm_);
   actions.resize(model_.spec().action_dim, n);
   const int chunks = (n + kChunk - 1) / kChunk;

@@ -16,6 +16,8 @@ namespace ogmp::rl {
 void write_policy_sections(Checkpoint& ck, const ActorCritic& model, const Normalizer& normalizer);
 void read_policy_sections(const Checkpoint& ck, ActorCritic& model, Normalizer& normalizer);
 ActorCriticSpec read_policy_spec(const Checkpoint& ck);
+// "checkpoint 'PATH' (task 'soccer-kick', robot 'berkeley_humanoid')", from its config section.
+std::string describe_checkpoint(const Checkpoint& ck);
 
 class Policy {
  public:
@@ -32,12 +34,16 @@ class Policy {
   const Eigen::MatrixXf& memory_state() const { return state_; }  // (S x N), empty if feedforward
 
   const ActorCriticSpec& spec() const { return model_.spec(); }
+  // Throws ogmp::Error, naming the checkpoint's task and robot and `task` (e.g. "task
+  // 'reach-avoid'"), unless the policy's observation and action sizes are the env's.
+  void check_env(const EnvSpec& env, const std::string& task) const;
   const std::string& config_toml() const { return config_toml_; }
 
  private:
   ActorCritic model_;
   Normalizer normalizer_;
   std::string config_toml_;
+  std::string source_ = "the policy";  // describe_checkpoint() of the file it came from
   Eigen::MatrixXf obs_norm_;
   Eigen::MatrixXf state_;  // actor memory state per env (S x N)
   std::vector<ActorCritic::Workspace> workspaces_;

@@ -3,13 +3,14 @@
 // During collection env e's entries are written only by the thread that handles env e.
 #include <Eigen/Core>
 
+#include "common/memory_budget.hpp"
 #include "rl/vec_env.hpp"
 
 namespace ogmp::rl {
 
 struct RolloutBuffer {
   RolloutBuffer(int steps, int envs, int obs_dim, int action_dim)
-      : steps(steps),
+      : steps(checked_steps(steps, envs, obs_dim, action_dim)),
         envs(envs),
         obs(obs_dim, static_cast<Eigen::Index>(steps) * envs),
         actions(action_dim, static_cast<Eigen::Index>(steps) * envs),
@@ -27,6 +28,16 @@ struct RolloutBuffer {
   void allocate_states(int actor_rows, int critic_rows) {
     actor_state.setZero(actor_rows, size());
     critic_state.setZero(critic_rows, size());
+  }
+
+  // Refuses, before anything is allocated, a rollout that cannot fit in memory; returns steps.
+  static int checked_steps(int steps, int envs, int obs_dim, int action_dim) {
+    const double samples = static_cast<double>(steps) * envs;
+    const double floats = samples * (obs_dim + 2.0 * action_dim + 6) + samples / 4;  // 6 vectors; dones 1 byte
+    check_memory_estimate(floats * sizeof(float), "the rollout buffer (train.steps_per_env x env.num_envs)",
+                          std::to_string(steps) + " steps x " + std::to_string(envs) + " envs x " +
+                              std::to_string(obs_dim) + " observations");
+    return steps;
   }
 
   Eigen::Index index(int t, int e) const { return static_cast<Eigen::Index>(t) * envs + e; }

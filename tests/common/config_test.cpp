@@ -117,7 +117,7 @@ TEST_CASE("config integers beyond their range are refused, not truncated", "[con
   CHECK_THROWS_WITH(c.integer("oracle.steps", 1, 1000), Contains("must be at most 1000"));
 }
 
-TEST_CASE("--set values cannot hold a newline or NUL", "[config]") {
+TEST_CASE("config --set values cannot hold a newline or NUL", "[config]") {
   Config c = defaults();
   // The newline used to inject a second key into the resolved config.
   CHECK_THROWS_WITH(c.set("task=soccer-kick\nenv.num_envs=1"),

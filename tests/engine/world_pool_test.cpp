@@ -214,3 +214,10 @@ TEST_CASE("the benchmark physics levers reach Bullet, and bad values are refused
   REQUIRE_THROWS_WITH(WorldPool(bad, 1, 1),
                       Catch::Contains("contact_processing_threshold must be >= 0"));
 }
+
+TEST_CASE("a pool too large for memory is refused with its estimate before any world is built", "[pool]") {
+  // 2^30 envs used to end in "unexpected error: std::bad_alloc" (or the OOM killer).
+  CHECK_THROWS_WITH(WorldPool(make_scene("hector_v1"), 1 << 30, 1),
+                    Catch::Matchers::Contains("the world pool (env.num_envs) needs about") &&
+                        Catch::Matchers::Contains("1073741824 envs x at least 100 kB per Bullet world"));
+}
