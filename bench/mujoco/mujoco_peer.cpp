@@ -11,17 +11,19 @@
 
 namespace ogmp::bench {
 
+// Owns the model and every env's data, so that a constructor that throws part-way (a check
+// against the robot failing, mj_makeData running out of memory) frees what it made.
 struct MujocoPool::Handles {
   mjModel* model = nullptr;
+  std::vector<mjData*> data;
+  Handles() = default;
+  Handles(const Handles&) = delete;
+  Handles& operator=(const Handles&) = delete;
+  ~Handles() {
+    for (mjData* d : data) mj_deleteData(d);
+    if (model) mj_deleteModel(model);
+  }
 };
-
-namespace {
-
-mjData* as_data(void* p) {
-  return static_cast<mjData*>(p);
-}
-
-}  // namespace
 
 std::filesystem::path mujoco_model_path(const std::string& robot) {
   return asset_dir().parent_path() / "bench" / "mujoco" / (robot + ".xml");
@@ -87,21 +89,19 @@ MujocoPool::MujocoPool(const std::filesystem::path& mjcf, const engine::SceneSpe
   for (int i = 0; i < num_envs; ++i) {
     mjData* d = mj_makeData(m);
     if (d == nullptr) throw Error(where + ": mj_makeData failed (out of memory?)");
-    data_.push_back(d);
+    h_->data.push_back(d);
   }
   reset_all();
 }
 
-MujocoPool::~MujocoPool() {
-  for (void* d : data_) mj_deleteData(as_data(d));
-  if (h_->model) mj_deleteModel(h_->model);
-}
+MujocoPool::~MujocoPool() = default;
+
+int MujocoPool::num_envs() const { return static_cast<int>(h_->data.size()); }
 
 void MujocoPool::reset_all() {
   const mjModel* m = h_->model;
   const engine::RobotModel& robot = *scene_.robot;
-  for (void* p : data_) {
-    mjData* d = as_data(p);
+  for (mjData* d : h_->data) {
     mj_resetData(m, d);
     const double base[7] = {0, 0, robot.spawn_height, 1, 0, 0, 0};
     for (int k = 0; k < 7; ++k) d->qpos[k] = base[k];
@@ -121,8 +121,8 @@ void MujocoPool::step(const float* targets) {
   const engine::RobotModel& robot = *scene_.robot;
   const int J = robot.num_joints();
   const double drag = scene_.object ? scene_.object->drag_coefficient : 0.0;
-  for (size_t i = 0; i < data_.size(); ++i) {
-    mjData* d = as_data(data_[i]);
+  for (size_t i = 0; i < h_->data.size(); ++i) {
+    mjData* d = h_->data[i];
     const float* q_star = targets + i * J;
     for (int k = 0; k < scene_.decimation; ++k) {
       // The engine's substep: PD (+ motor model and friction) from this substep's state.
@@ -142,7 +142,7 @@ void MujocoPool::step(const float* targets) {
 }
 
 double MujocoPool::base_height(int env) const {
-  return as_data(data_[static_cast<size_t>(env)])->qpos[2];
+  return h_->data[static_cast<size_t>(env)]->qpos[2];
 }
 
 }  // namespace ogmp::bench

@@ -41,14 +41,13 @@ class MujocoPool {
   void step(const float* targets);
 
   double base_height(int env) const;  // z of the base-link origin
-  int num_envs() const { return static_cast<int>(data_.size()); }
+  int num_envs() const;
   const MujocoModelFacts& facts() const { return facts_; }
 
  private:
   struct Handles;
   const engine::SceneSpec& scene_;
-  std::unique_ptr<Handles> h_;
-  std::vector<void*> data_;              // mjData* per env (kept opaque: no MuJoCo header here)
+  std::unique_ptr<Handles> h_;           // mjModel and one mjData per env (no MuJoCo header here)
   std::vector<int> qpos_adr_, dof_adr_;  // per RobotModel joint
   int ball_body_ = -1;
   MujocoModelFacts facts_;
