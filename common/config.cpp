@@ -109,7 +109,9 @@ void Config::overlay_table(const toml::table& user, toml::table& into, const std
     if (numeric_widening) {
       into.insert_or_assign(k.str(), static_cast<double>(*v.value<int64_t>()));
     } else {
-      v.visit([&](auto&& value) { into.insert_or_assign(k.str(), value); });
+      // A copy of the key: clang 14 cannot capture a structured binding in a lambda.
+      const std::string name(k.str());
+      v.visit([&](auto&& value) { into.insert_or_assign(name, value); });
     }
     origins_[key] = origin;
   }

@@ -1,5 +1,6 @@
 #include "rl/policy.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -90,7 +91,20 @@ ActorCriticSpec read_policy_spec(const Checkpoint& ck) {
       for (int x; ls >> x;) v.push_back(x);
     }
   }
-  if (s.obs_dim < 1 || s.action_dim < 1) throw Error("checkpoint '" + ck.source().string() + "' has a malformed policy.spec");
+  // Sizes a training run can have (the config's bounds); anything else is damage or a crafted
+  // file, refused before a network of that size is allocated.
+  const auto bad = [&](const std::string& what) {
+    throw Error("checkpoint '" + ck.source().string() + "' has a malformed policy.spec (" + what + ")");
+  };
+  constexpr int kMaxDim = 1 << 20;
+  if (s.obs_dim < 1 || s.obs_dim > kMaxDim || s.action_dim < 1 || s.action_dim > kMaxDim) bad("obs_dim and action_dim must be in [1, 2^20]");
+  for (const auto* layers : {&s.actor_hidden, &s.critic_hidden}) {
+    for (int h : *layers) {
+      if (h < 1 || h > kMaxDim) bad("hidden layer sizes must be in [1, 2^20]");
+    }
+  }
+  if (s.memory != MemoryKind::kNone && (s.memory_hidden < 1 || s.memory_hidden > 4096)) bad("memory_hidden must be in [1, 4096]");
+  if (!(s.init_noise_std > 0.0f) || !std::isfinite(s.init_noise_std)) bad("init_noise_std must be positive and finite");
   return s;
 }
 

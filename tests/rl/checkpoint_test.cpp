@@ -132,3 +132,24 @@ TEST_CASE("a network or rollout too large for memory is refused with its estimat
                         Contains("100000 steps x 1048576 envs x 1000 observations"));
   CHECK_NOTHROW(rl::RolloutBuffer(32, 64, 10, 2));
 }
+
+TEST_CASE("a policy spec with impossible sizes is refused before a network is built", "[rl][checkpoint]") {
+  const auto dir = scratch_dir();
+  const auto with_spec = [&](const std::string& spec) {
+    rl::Checkpoint ck;
+    ck.put("policy.spec", spec);
+    ck.write(dir / "spec.ckpt");
+    return rl::read_policy_spec(rl::Checkpoint::read(dir / "spec.ckpt"));
+  };
+  CHECK(with_spec("obs_dim 3\naction_dim 2\nactor_hidden 4\ncritic_hidden 4\ninit_noise_std 1\n").actor_hidden ==
+        std::vector<int>{4});
+  CHECK_THROWS_WITH(with_spec("obs_dim 3\naction_dim 2\nactor_hidden -4\ncritic_hidden 4\ninit_noise_std 1\n"),
+                    Contains("malformed policy.spec (hidden layer sizes must be in [1, 2^20])"));
+  CHECK_THROWS_WITH(with_spec("obs_dim 3\naction_dim 2000000000\nactor_hidden 4\ncritic_hidden 4\ninit_noise_std 1\n"),
+                    Contains("obs_dim and action_dim must be in [1, 2^20]"));
+  CHECK_THROWS_WITH(with_spec("obs_dim 3\naction_dim 2\nactor_hidden 4\ncritic_hidden 4\ninit_noise_std 0\n"),
+                    Contains("init_noise_std must be positive and finite"));
+  CHECK_THROWS_WITH(with_spec("obs_dim 3\naction_dim 2\nactor_hidden 4\ncritic_hidden 4\ninit_noise_std 1\nmemory gru\nmemory_hidden 0\n"),
+                    Contains("memory_hidden must be in [1, 4096]"));
+  std::filesystem::remove_all(dir);
+}
