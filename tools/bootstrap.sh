@@ -12,6 +12,7 @@ ogmp_packages=(
   libbullet-dev liburdfdom-dev libtinyxml-dev libassimp-dev valgrind
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libmujoco-dev  # the MuJoCo peer of `ogmp bench mujoco` (optional: ogmp builds without it)
+  clang libclang-rt-14-dev  # fuzz/run.sh: clang with libFuzzer and its ASan/UBSan runtimes
 )
 
 ogmp_install_packages() {
