@@ -2,7 +2,8 @@
 # The sanitizer job: the unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, and the
 # threading tests (world pool, PPO gradients, training on 1 and 2 threads) under ThreadSanitizer.
 # Each build has its own directory (build-asan/, build-tsan/), so the Release build/ is left alone.
-#   tools/sanitize.sh [asan|tsan|all]     (default all; OGMP_JOBS=N for the build parallelism)
+#   tools/sanitize.sh [asan|tsan|all]     (default all; OGMP_JOBS=N for the build parallelism;
+#   OGMP_SANITIZE_TARGETS="common_tests rl_tests" builds and runs only those test executables)
 # Any sanitizer report fails the test that triggered it (halt_on_error / exitcode).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -19,11 +20,17 @@ configure() {  # configure DIR FLAGS
 
 run_asan() {
   configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=undefined"
-  cmake --build build-asan -j "$jobs"
+  local targets=()
+  [[ -n "${OGMP_SANITIZE_TARGETS:-}" ]] && read -r -a targets <<< "$OGMP_SANITIZE_TARGETS"
+  cmake --build build-asan -j "$jobs" ${targets[@]:+--target "${targets[@]}"}
   (cd build-asan &&
-    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
-    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest -LE slow -j "$jobs" --output-on-failure)
+    export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 &&
+    if ((${#targets[@]})); then  # ctest names do not say their executable: run each directly
+      for t in "${targets[@]}"; do "tests/$t" "~[slow]"; done
+    else
+      ctest -LE slow -j "$jobs" --output-on-failure
+    fi)
 }
 
 run_tsan() {
