@@ -4,6 +4,8 @@ add_library(ogmp_common
   files.cpp
   stop_request.cpp
   dir_lock.cpp
+  file_checks.cpp
+  memory_budget.cpp
 )
 add_library(ogmp::common ALIAS ogmp_common)
 target_include_directories(ogmp_common PUBLIC ${CMAKE_SOURCE_DIR})

@@ -16,6 +16,7 @@ ogmp_packages=(
   chromium       # headless, for keyframe pictures and the replay page's tests (ctest -L viewer)
   libonnx-dev libprotobuf-dev  # `ogmp export`, `--policy FILE.onnx` (optional: interop/)
   python3-onnx  # the tests check exports with onnx.checker (skipped without it)
+  clang libclang-rt-14-dev  # fuzz/run.sh: clang with libFuzzer and its ASan/UBSan runtimes
 )
 # npm fetches three.js for the replay pages (optional: only `--html`/`--png`/`--video` need it).
 # A machine whose Node.js comes with its own npm keeps it; Debian's is a package of its own.
