@@ -18,6 +18,8 @@ class Controller {
   virtual void reset(const Mask& dones) = 0;
   // Every env starts afresh.
   virtual void reset_all() = 0;
+  // Throws, naming `task`, when the controller cannot act in an env of this spec.
+  virtual void check_env(const EnvSpec& /*env*/, const std::string& /*task*/) const {}
 };
 
 // A single policy, whatever the mode (a checkpoint's, or one read from another format).
@@ -27,6 +29,7 @@ class PolicyController final : public Controller {
   void act(const StepBatch& batch, Eigen::MatrixXf& actions) override { policy_.act(batch.obs, actions); }
   void reset(const Mask& dones) override { policy_.reset(dones); }
   void reset_all() override { policy_.reset_all(); }
+  void check_env(const EnvSpec& env, const std::string& task) const override { policy_.check_env(env, task); }
 
  private:
   InferencePolicy& policy_;

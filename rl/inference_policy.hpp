@@ -2,6 +2,8 @@
 // What evaluation needs from a policy: deterministic actions for a batch of envs, and the
 // memory of ended episodes cleared. rl::Policy (a checkpoint) implements it, and so can a
 // policy read from another format (interop/ reads ONNX exports).
+#include <string>
+
 #include <Eigen/Core>
 
 #include "rl/vec_env.hpp"
@@ -22,6 +24,9 @@ class InferencePolicy {
   virtual void reset(const Mask& dones) = 0;
   // Zeroes every env's memory.
   virtual void reset_all() = 0;
+  // Throws, naming `task`, when the policy cannot act in an env of this spec (observation and
+  // action sizes); a policy that checks its sizes when it acts may leave this empty.
+  virtual void check_env(const EnvSpec& /*env*/, const std::string& /*task*/) const {}
 };
 
 }  // namespace ogmp::rl

@@ -21,6 +21,9 @@ class ModeSwitchedPolicy final : public Controller {
   void act(const StepBatch& batch, Eigen::MatrixXf& actions) override;
   void reset(const Mask& dones) override;
   void reset_all() override;
+  void check_env(const EnvSpec& env, const std::string& task) const override {
+    for (const auto& p : policies_) p->check_env(env, task);
+  }
 
   int num_modes() const { return static_cast<int>(policies_.size()); }
   // How many env steps each mode's policy has acted in, since construction.

@@ -37,7 +37,7 @@ class Policy : public InferencePolicy {
   const ActorCriticSpec& spec() const { return model_.spec(); }
   // Throws ogmp::Error, naming the checkpoint's task and robot and `task` (e.g. "task
   // 'reach-avoid'"), unless the policy's observation and action sizes are the env's.
-  void check_env(const EnvSpec& env, const std::string& task) const;
+  void check_env(const EnvSpec& env, const std::string& task) const override;
   const std::string& config_toml() const { return config_toml_; }
 
  private:

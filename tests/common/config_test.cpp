@@ -149,6 +149,8 @@ TEST_CASE("config base files: a missing base or a cycle is named", "[config][bas
   CHECK_THROWS_WITH(Config::from_file(self), Contains("self.toml") && Contains("cycle"));
   const auto bad = dir.write("bad.toml", "base = 3\n");
   CHECK_THROWS_WITH(Config::from_file(bad), Contains("bad.toml") && Contains("'base' must be a string"));
+}
+
 TEST_CASE("config refuses nan and inf at read time, naming the key and its origin", "[config]") {
   Config c = Config::from_string(R"(
 [ppo]

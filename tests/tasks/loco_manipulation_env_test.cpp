@@ -291,6 +291,8 @@ TEST_CASE("regularisation weights are zero where the robot is not regularised", 
       CHECK(hector.weights[k] == berkeley.weights[k]);
     }
   }
+}
+
 TEST_CASE("non-finite, overflowing and out-of-range task values are refused with the key", "[loco][bad_input]") {
   const auto refused = [](const std::string& assignment, const std::string& what) {
     Config c = tasks::load_task_config("soccer-kick");
