@@ -11,6 +11,7 @@ namespace {
 rl::EvalResult two_episodes() {
   rl::EvalResult r;
   r.metric_names = {"success", "contacts"};
+  r.metric_kinds = {rl::MetricKind::kSuccess, rl::MetricKind::kCount};
   r.modes = {"reach", "kick"};
   rl::EpisodeRecord a;
   a.env = 0;
@@ -44,7 +45,7 @@ TEST_CASE("the evaluation JSON holds rates, counts, transitions, mode entries an
   CHECK(j["episodes"] == 2);
   CHECK(j["mean_return"].get<double>() == 1.5);
   CHECK(j["mean_length"].get<double>() == 3.0);
-  // A 0/1 metric is a rate, "contacts" a count per episode.
+  // A 0/1 metric is a rate, a count metric ("contacts") a mean per episode.
   CHECK(j["success_rate"].get<double>() == 0.5);
   CHECK(j["avg_contacts"].get<double>() == 2.0);
   CHECK_FALSE(j.contains("contacts_rate"));

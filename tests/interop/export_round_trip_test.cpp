@@ -24,6 +24,7 @@ ogmp::rl::ActorCriticSpec small_spec(MemoryKind memory) {
   s.critic_hidden = {8};
   s.memory = memory;
   s.memory_hidden = 16;
+  s.init_noise_std = 1.0f;
   return s;
 }
 

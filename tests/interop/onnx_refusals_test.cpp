@@ -26,6 +26,7 @@ void export_small_policy(const std::filesystem::path& file, int obs_dim, int act
   spec.critic_hidden = {8};
   spec.memory = ogmp::rl::MemoryKind::kLstm;
   spec.memory_hidden = 4;
+  spec.init_noise_std = 1.0f;
   const ogmp::rl::ActorCritic model(spec, 1);
   ogmp::test::write_bytes(file, export_onnx(model, ogmp::rl::Normalizer(obs_dim)));
 }
