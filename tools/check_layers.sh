@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Fails when a library includes a layer it must not (README, "Layout"): the dependency
 # direction is common <- {engine, oracle} ; common <- rl ; {engine, oracle, rl} <- tasks ;
-# everything below <- app, bench, tools. A folder not listed here may include anything.
+# everything below <- app, bench, tools. interop/ reads and writes policy files (rl only) and,
+# in run_deployment, joins them to a task and robot (so it may use engine and tasks, as app
+# does). A folder not listed here may include anything.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -11,7 +13,7 @@ declare -A allowed=(
   [oracle]="common oracle"
   [rl]="common rl"
   [report]="common report"
-  [interop]="common rl interop"
+  [interop]="common engine rl tasks interop"
   [viewer]="common engine viewer"
   [tasks]="common engine oracle rl tasks"
 )
