@@ -35,13 +35,14 @@ void EvalTraces::observe(const rl::StepBatch& b, const rl::Mask& counted) {
   }
 }
 
-void write_eval_plots(const fs::path& dir, const Config& config, const rl::EnvSpec& spec, const rl::EvalResult& result,
-                      const EvalTraces& traces) {
+void write_eval_plots(const fs::path& dir, const Config& config, const rl::EnvSpec& spec,
+                      const rl::EvalResult& result, const EvalTraces& traces) {
   fs::create_directories(dir);
   if (!result.modes.empty()) {
     write_file_atomic(dir / "transition_matrix.svg",
-                      report::heatmap_svg("Mode-transition probabilities (" + std::to_string(result.episodes.size()) + " episodes)",
-                                  result.modes, result.transition_probabilities()));
+                      report::heatmap_svg("Mode-transition probabilities (" +
+                                              std::to_string(result.episodes.size()) + " episodes)",
+                                          result.modes, result.transition_probabilities()));
   }
   const int rx = row_of(spec, "robot_x"), ry = row_of(spec, "robot_y");
   if (rx < 0 || ry < 0) return;
@@ -50,10 +51,14 @@ void write_eval_plots(const fs::path& dir, const Config& config, const rl::EnvSp
   const int bx = row_of(spec, "object_x"), by = row_of(spec, "object_y");
   const int tx = row_of(spec, "target_x"), ty = row_of(spec, "target_y");
   const int bz = row_of(spec, "base_z");
-  auto radius = [&](const char* key, double fallback) { return config.has(key) ? config.real(key) : fallback; };
+  auto radius = [&](const char* key, double fallback) {
+    return config.has(key) ? config.real(key) : fallback;
+  };
   // The first eight episodes, then up to four failures: what went wrong is worth a look.
   const int success_row = result.success_metric();
-  auto failed = [&](size_t e) { return success_row >= 0 && result.episodes[e].metrics[static_cast<size_t>(success_row)] < 0.5; };
+  auto failed = [&](size_t e) {
+    return success_row >= 0 && result.episodes[e].metrics[static_cast<size_t>(success_row)] < 0.5;
+  };
   std::vector<size_t> chosen;
   for (size_t e = 0; e < traces.traces().size() && chosen.size() < 8; ++e) chosen.push_back(e);
   for (size_t e = chosen.size(), failures = 0; e < traces.traces().size() && failures < 4; ++e) {
@@ -94,19 +99,29 @@ void write_eval_plots(const fs::path& dir, const Config& config, const rl::EnvSp
     if (bz >= 0) heights.series.push_back(std::move(height));
     const Eigen::VectorXf& last = steps.back();
     if (ox >= 0 && oy >= 0) {
-      p.circles.push_back({last[ox], last[oy], radius("env.collision_radius", 0.1), "#d62728", true});
-      p.circles.push_back({last[ox], last[oy], radius("oracle.avoid_distance", 0.5), "#d62728", false});
+      p.circles.push_back(
+          {last[ox], last[oy], radius("env.collision_radius", 0.1), "#d62728", true});
+      p.circles.push_back(
+          {last[ox], last[oy], radius("oracle.avoid_distance", 0.5), "#d62728", false});
     }
-    if (gx >= 0 && gy >= 0) p.circles.push_back({last[gx], last[gy], radius("env.goal_radius", 0.2), "#2ca02c", true});
-    if (bx >= 0 && by >= 0) p.circles.push_back({last[bx], last[by], 0.1, "#ff7f0e", true});  // where the object ended
-    if (tx >= 0 && ty >= 0) p.circles.push_back({last[tx], last[ty], radius("oracle.detach_threshold", 0.4), "#2ca02c", false});
+    if (gx >= 0 && gy >= 0)
+      p.circles.push_back({last[gx], last[gy], radius("env.goal_radius", 0.2), "#2ca02c", true});
+    if (bx >= 0 && by >= 0)
+      p.circles.push_back({last[bx], last[by], 0.1, "#ff7f0e", true});  // where the object ended
+    if (tx >= 0 && ty >= 0)
+      p.circles.push_back(
+          {last[tx], last[ty], radius("oracle.detach_threshold", 0.4), "#2ca02c", false});
     panels.push_back(std::move(p));
   }
   if (!heights.series.empty()) {
-    write_file_atomic(dir / "base_height.svg", report::line_plot_svg("Base height over the evaluated episodes", "time (s)", {heights}));
+    write_file_atomic(
+        dir / "base_height.svg",
+        report::line_plot_svg("Base height over the evaluated episodes", "time (s)", {heights}));
   }
-  const std::string legend = ox >= 0 ? "Evaluated episodes (blue: robot; red: obstacle and avoid radius; green: goal)"
-                                     : "Evaluated episodes (blue: robot, orange: object path and end, green: target's detach region)";
+  const std::string legend =
+      ox >= 0 ? "Evaluated episodes (blue: robot; red: obstacle and avoid radius; green: goal)"
+              : "Evaluated episodes (blue: robot, orange: object path and end, green: target's "
+                "detach region)";
   write_file_atomic(dir / "trajectories.svg", report::trajectory_panels_svg(legend, panels));
 }
 

@@ -22,7 +22,8 @@ class EvalTraces {
 };
 
 // Writes transition_matrix.svg and, where the task traces positions, trajectories.svg.
-void write_eval_plots(const std::filesystem::path& dir, const Config& config, const rl::EnvSpec& spec,
-                      const rl::EvalResult& result, const EvalTraces& traces);
+void write_eval_plots(const std::filesystem::path& dir, const Config& config,
+                      const rl::EnvSpec& spec, const rl::EvalResult& result,
+                      const EvalTraces& traces);
 
 }  // namespace ogmp::app

@@ -16,22 +16,24 @@ bool is_count(const rl::EvalResult& r, size_t k) {
 }  // namespace
 
 EvalRequest eval_request_from(const Config& config) {
-  return {static_cast<int>(config.integer("eval.episodes", 1, 1 << 20)), static_cast<uint64_t>(config.integer("eval.seed", 0))};
+  return {static_cast<int>(config.integer("eval.episodes", 1, 1 << 20)),
+          static_cast<uint64_t>(config.integer("eval.seed", 0))};
 }
 
-rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy, const EvalRequest& request,
-                              const std::filesystem::path& plots_dir) {
+rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy,
+                              const EvalRequest& request, const std::filesystem::path& plots_dir) {
   rl::PolicyController controller(policy);
   return run_evaluation(config, controller, request, plots_dir);
 }
 
-rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy, const EvalRequest& request,
-                              const std::filesystem::path& plots_dir) {
+rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy,
+                              const EvalRequest& request, const std::filesystem::path& plots_dir) {
   auto env = tasks::make_env(config, request.episodes);
   EvalTraces traces;
-  const rl::EvalResult r = rl::evaluate(*env, policy, request.seed, [&](const rl::StepBatch& b, const rl::Mask& counted) {
-    if (!plots_dir.empty()) traces.observe(b, counted);
-  });
+  const rl::EvalResult r = rl::evaluate(*env, policy, request.seed,
+                                        [&](const rl::StepBatch& b, const rl::Mask& counted) {
+                                          if (!plots_dir.empty()) traces.observe(b, counted);
+                                        });
   if (!plots_dir.empty()) write_eval_plots(plots_dir, config, env->spec(), r, traces);
   return r;
 }
@@ -46,7 +48,8 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
   nlohmann::json metrics = nlohmann::json::object();
   for (size_t k = 0; k < r.metric_names.size(); ++k) {
     metrics[r.metric_names[k]] = r.metric_means[k];
-    j[is_count(r, k) ? "avg_" + r.metric_names[k] : r.metric_names[k] + "_rate"] = r.metric_means[k];
+    j[is_count(r, k) ? "avg_" + r.metric_names[k] : r.metric_names[k] + "_rate"] =
+        r.metric_means[k];
   }
   j["metrics"] = metrics;
   j["modes"] = r.modes;
@@ -77,7 +80,8 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
   nlohmann::json per_episode = nlohmann::json::array();
   for (const rl::EpisodeRecord& rec : r.episodes) {
     nlohmann::json e = {{"env", rec.env}, {"length", rec.length}, {"return", rec.ret}};
-    for (size_t k = 0; k < r.metric_names.size() && k < rec.metrics.size(); ++k) e[r.metric_names[k]] = rec.metrics[k];
+    for (size_t k = 0; k < r.metric_names.size() && k < rec.metrics.size(); ++k)
+      e[r.metric_names[k]] = rec.metrics[k];
     if (!r.modes.empty()) {
       nlohmann::json first = nlohmann::json::object();
       for (size_t k = 0; k < r.modes.size() && k < rec.first_step_in_mode.size(); ++k) {
@@ -94,8 +98,8 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
 }
 
 void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t seed) {
-  std::printf("\nEvaluation: %s, %zu episodes, seed %llu (reference terminations off)\n", task.c_str(),
-              r.episodes.size(), static_cast<unsigned long long>(seed));
+  std::printf("\nEvaluation: %s, %zu episodes, seed %llu (reference terminations off)\n",
+              task.c_str(), r.episodes.size(), static_cast<unsigned long long>(seed));
   std::printf("  %-20s %10s\n", "metric", "value");
   for (size_t k = 0; k < r.metric_names.size(); ++k) {
     if (is_count(r, k)) {
@@ -108,7 +112,8 @@ void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t
   std::printf("  %-20s %10.1f\n", "mean length (steps)", r.mean_length);
   if (r.modes.empty()) return;
   const Eigen::MatrixXd p = r.transition_probabilities();
-  std::printf("\n  mode transitions (row: from, column: to; fraction of all %.0f steps)\n  %-12s", r.transition_counts.sum(), "");
+  std::printf("\n  mode transitions (row: from, column: to; fraction of all %.0f steps)\n  %-12s",
+              r.transition_counts.sum(), "");
   for (const auto& m : r.modes) std::printf(" %12s", m.c_str());
   std::printf("\n");
   for (Eigen::Index i = 0; i < p.rows(); ++i) {
@@ -116,13 +121,16 @@ void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t
     for (Eigen::Index k = 0; k < p.cols(); ++k) std::printf(" %12.4f", p(i, k));
     std::printf("\n");
   }
-  std::printf("\n  %-12s %12s %12s %12s %12s\n", "mode", "entered", "first step", "steps after", "ended in");
+  std::printf("\n  %-12s %12s %12s %12s %12s\n", "mode", "entered", "first step", "steps after",
+              "ended in");
   const auto me = r.mode_entries();
   for (size_t k = 0; k < r.modes.size(); ++k) {
-    const double share = r.episodes.empty() ? 0.0 : 100.0 * me[k].episodes / static_cast<double>(r.episodes.size());
-    const double ended = r.episodes.empty() ? 0.0 : 100.0 * me[k].ended_in / static_cast<double>(r.episodes.size());
-    std::printf("  %-12s %11.1f%% %12.1f %12.1f %11.1f%%\n", r.modes[k].c_str(), share, me[k].first_step,
-                me[k].steps_after, ended);
+    const double share =
+        r.episodes.empty() ? 0.0 : 100.0 * me[k].episodes / static_cast<double>(r.episodes.size());
+    const double ended =
+        r.episodes.empty() ? 0.0 : 100.0 * me[k].ended_in / static_cast<double>(r.episodes.size());
+    std::printf("  %-12s %11.1f%% %12.1f %12.1f %11.1f%%\n", r.modes[k].c_str(), share,
+                me[k].first_step, me[k].steps_after, ended);
   }
 }
 

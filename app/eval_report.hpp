@@ -1,9 +1,8 @@
 #pragma once
 // Evaluates a policy on a task and reports it: a table on stdout and a JSON document.
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "common/config.hpp"
 #include "rl/evaluation.hpp"
@@ -19,9 +18,11 @@ EvalRequest eval_request_from(const Config& config);
 
 // Runs the evaluation (envs = episodes, reference terminations off).
 // `plots_dir` non-empty: also writes the evaluation's plots there.
-rl::EvalResult run_evaluation(const Config& config, rl::Controller& controller, const EvalRequest& request,
+rl::EvalResult run_evaluation(const Config& config, rl::Controller& controller,
+                              const EvalRequest& request,
                               const std::filesystem::path& plots_dir = {});
-rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy, const EvalRequest& request,
+rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy,
+                              const EvalRequest& request,
                               const std::filesystem::path& plots_dir = {});
 // JSON keys: episodes, success_rate (and <metric>_rate for every 0/1 metric), mean_return,
 // mean_length, metrics, modes, transition_matrix (probabilities), transition_counts,

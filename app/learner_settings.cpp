@@ -3,7 +3,9 @@
 namespace ogmp::app {
 namespace {
 
-std::vector<int> to_int(const std::vector<int64_t>& v) { return {v.begin(), v.end()}; }
+std::vector<int> to_int(const std::vector<int64_t>& v) {
+  return {v.begin(), v.end()};
+}
 
 }  // namespace
 

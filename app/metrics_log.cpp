@@ -1,9 +1,8 @@
 #include "app/metrics_log.hpp"
 
 #include <cerrno>
-#include <cstring>
-
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 #include "common/error.hpp"
@@ -41,12 +40,14 @@ MetricsLog::MetricsLog(const std::filesystem::path& file, const rl::EnvSpec& spe
 
 // A run stopped between checkpoints logged rows past the checkpoint it resumes from; it trains
 // those iterations again, so their rows go (counted in dropped_).
-void MetricsLog::keep_rows_up_to(const std::filesystem::path& file, const std::string& header, int iteration_limit) {
+void MetricsLog::keep_rows_up_to(const std::filesystem::path& file, const std::string& header,
+                                 int iteration_limit) {
   std::istringstream in(read_file(file));
   std::string line, kept;
   std::getline(in, line);
   if (line != header) {
-    throw Error("'" + file.string() + "': its header is not the one this run writes (another task or an older " +
+    throw Error("'" + file.string() +
+                "': its header is not the one this run writes (another task or an older " +
                 "build?); move the file aside to resume");
   }
   kept = header + "\n";
@@ -55,23 +56,27 @@ void MetricsLog::keep_rows_up_to(const std::filesystem::path& file, const std::s
     char* end = nullptr;
     const long iteration = std::strtol(line.c_str(), &end, 10);
     if (end == line.c_str() || *end != ',') {
-      throw Error("'" + file.string() + "':" + std::to_string(line_no) + ": no iteration number at the start");
+      throw Error("'" + file.string() + "':" + std::to_string(line_no) +
+                  ": no iteration number at the start");
     }
-    if (iteration <= iteration_limit) kept += line + "\n";
-    else ++dropped_;
+    if (iteration <= iteration_limit)
+      kept += line + "\n";
+    else
+      ++dropped_;
   }
   if (dropped_ > 0) write_file_atomic(file, kept);
 }
 
 void MetricsLog::append(const rl::IterationLog& l) {
-  out_ << l.iteration << ',' << l.env_steps << ',' << l.steps_per_s << ',' << l.mean_return << ',' << l.mean_length
-       << ',' << l.episodes_finished;
+  out_ << l.iteration << ',' << l.env_steps << ',' << l.steps_per_s << ',' << l.mean_return << ','
+       << l.mean_length << ',' << l.episodes_finished;
   for (double v : l.episode_metrics) out_ << ',' << v;
   for (double v : l.reward_terms) out_ << ',' << v;
   const auto& u = l.update;
-  out_ << ',' << u.learning_rate << ',' << u.mean.kl << ',' << u.mean.surrogate << ',' << u.mean.value << ','
-       << u.mean.entropy << ',' << u.mean.clip_fraction << ',' << u.grad_norm << ',' << l.seconds_env << ','
-       << l.seconds_physics << ',' << l.seconds_task << ',' << l.seconds_inference << ',' << l.seconds_learner << ',' << l.seconds_total << '\n';
+  out_ << ',' << u.learning_rate << ',' << u.mean.kl << ',' << u.mean.surrogate << ','
+       << u.mean.value << ',' << u.mean.entropy << ',' << u.mean.clip_fraction << ',' << u.grad_norm
+       << ',' << l.seconds_env << ',' << l.seconds_physics << ',' << l.seconds_task << ','
+       << l.seconds_inference << ',' << l.seconds_learner << ',' << l.seconds_total << '\n';
   out_.flush();
   check_written();
 }
@@ -81,7 +86,8 @@ void MetricsLog::append(const rl::IterationLog& l) {
 void MetricsLog::check_written() {
   if (out_) return;
   const int err = errno;
-  throw Error("cannot write '" + file_.string() + "': " + (err != 0 ? std::strerror(err) : "write failed"));
+  throw Error("cannot write '" + file_.string() +
+              "': " + (err != 0 ? std::strerror(err) : "write failed"));
 }
 
 }  // namespace ogmp::app

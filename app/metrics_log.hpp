@@ -21,7 +21,8 @@ class MetricsLog {
   void append(const rl::IterationLog& log);
 
  private:
-  void keep_rows_up_to(const std::filesystem::path& file, const std::string& header, int iteration_limit);
+  void keep_rows_up_to(const std::filesystem::path& file, const std::string& header,
+                       int iteration_limit);
   void check_written();
 
   std::filesystem::path file_;

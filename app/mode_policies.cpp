@@ -22,7 +22,8 @@ std::string join(const std::vector<std::string>& v) {
 
 }  // namespace
 
-std::vector<std::pair<std::string, fs::path>> parse_mode_policy_flags(const std::vector<std::string>& flags) {
+std::vector<std::pair<std::string, fs::path>> parse_mode_policy_flags(
+    const std::vector<std::string>& flags) {
   std::vector<std::pair<std::string, fs::path>> out;
   for (const std::string& f : flags) {
     const auto eq = f.find('=');
@@ -42,7 +43,8 @@ ModePolicies resolve_mode_policies(const std::vector<std::pair<std::string, fs::
   const std::string task = first_config.string("task");
   const std::string robot = first_config.has("robot") ? first_config.string("robot") : "";
   if (!first_config.has("env.single_mode")) {
-    throw Error("multi-policy evaluation: task '" + task + "' (run " + first.string() + ") has no modes to switch policies by");
+    throw Error("multi-policy evaluation: task '" + task + "' (run " + first.string() +
+                ") has no modes to switch policies by");
   }
   mp.config = first_config;
   mp.config.set("env.single_mode=\"none\"", "multi-policy evaluation (every mode)");
@@ -52,31 +54,38 @@ ModePolicies resolve_mode_policies(const std::vector<std::pair<std::string, fs::
   for (const auto& [mode, run] : pairs) {
     const auto it = std::find(mp.modes.begin(), mp.modes.end(), mode);
     if (it == mp.modes.end()) {
-      throw Error("multi-policy evaluation: task '" + task + "' has no mode '" + mode + "' (modes: " + join(mp.modes) + ")");
+      throw Error("multi-policy evaluation: task '" + task + "' has no mode '" + mode +
+                  "' (modes: " + join(mp.modes) + ")");
     }
     const size_t k = static_cast<size_t>(it - mp.modes.begin());
-    if (!mp.runs[k].empty()) throw Error("multi-policy evaluation: mode '" + mode + "' is given twice");
+    if (!mp.runs[k].empty())
+      throw Error("multi-policy evaluation: mode '" + mode + "' is given twice");
     const Config c = load_run_config(run.string());
     const std::string run_robot = c.has("robot") ? c.string("robot") : "";
     if (c.string("task") != task || run_robot != robot) {
-      throw Error("multi-policy evaluation: " + run.string() + " is a policy for " + c.string("task") + " with " + run_robot +
-                  ", but " + first.string() + " is for " + task + " with " + robot + "; every mode's policy must be of one task and robot");
+      throw Error("multi-policy evaluation: " + run.string() + " is a policy for " +
+                  c.string("task") + " with " + run_robot + ", but " + first.string() + " is for " +
+                  task + " with " + robot + "; every mode's policy must be of one task and robot");
     }
     if (c.string("env.single_mode") != mode) {
-      throw Error("multi-policy evaluation: " + run.string() + " was trained with env.single_mode = \"" + c.string("env.single_mode") +
+      throw Error("multi-policy evaluation: " + run.string() +
+                  " was trained with env.single_mode = \"" + c.string("env.single_mode") +
                   "\", not for mode '" + mode + "'");
     }
     mp.runs[k] = run;
   }
   for (size_t k = 0; k < mp.modes.size(); ++k) {
     if (mp.runs[k].empty()) {
-      throw Error("multi-policy evaluation: no policy for mode '" + mp.modes[k] + "' (every mode needs one: " + join(mp.modes) + ")");
+      throw Error("multi-policy evaluation: no policy for mode '" + mp.modes[k] +
+                  "' (every mode needs one: " + join(mp.modes) + ")");
     }
   }
   return mp;
 }
 
-bool is_mode_policies_dir(const fs::path& dir) { return fs::is_regular_file(dir / kFileName); }
+bool is_mode_policies_dir(const fs::path& dir) {
+  return fs::is_regular_file(dir / kFileName);
+}
 
 ModePolicies read_mode_policies_dir(const fs::path& dir) {
   const fs::path file = dir / kFileName;
@@ -87,11 +96,14 @@ ModePolicies read_mode_policies_dir(const fs::path& dir) {
     throw Error("'" + file.string() + "': " + std::string(e.description()));
   }
   const toml::table* policies = t["policies"].as_table();
-  if (!policies) throw Error("'" + file.string() + "' has no [policies] table (mode = \"run directory\")");
+  if (!policies)
+    throw Error("'" + file.string() + "' has no [policies] table (mode = \"run directory\")");
   std::vector<std::pair<std::string, fs::path>> pairs;
   for (const auto& [mode, value] : *policies) {
     const auto path = value.value<std::string>();
-    if (!path) throw Error("'" + file.string() + "': policies." + std::string(mode.str()) + " must be a string (a run directory)");
+    if (!path)
+      throw Error("'" + file.string() + "': policies." + std::string(mode.str()) +
+                  " must be a string (a run directory)");
     pairs.emplace_back(std::string(mode.str()), dir / *path);
   }
   return resolve_mode_policies(pairs);
@@ -99,7 +111,8 @@ ModePolicies read_mode_policies_dir(const fs::path& dir) {
 
 std::unique_ptr<rl::ModeSwitchedPolicy> load_mode_policies(const ModePolicies& mp) {
   std::vector<std::unique_ptr<rl::Policy>> policies;
-  for (const fs::path& run : mp.runs) policies.push_back(std::make_unique<rl::Policy>(rl::latest_checkpoint(run)));
+  for (const fs::path& run : mp.runs)
+    policies.push_back(std::make_unique<rl::Policy>(rl::latest_checkpoint(run)));
   return std::make_unique<rl::ModeSwitchedPolicy>(std::move(policies));
 }
 

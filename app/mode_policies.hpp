@@ -20,16 +20,18 @@
 namespace ogmp::app {
 
 struct ModePolicies {
-  Config config;                              // the evaluation's: the runs' task with every mode
-  std::vector<std::filesystem::path> runs;    // per oracle mode, in the task's mode order
-  std::vector<std::string> modes;             // the task's mode names
+  Config config;                            // the evaluation's: the runs' task with every mode
+  std::vector<std::filesystem::path> runs;  // per oracle mode, in the task's mode order
+  std::vector<std::string> modes;           // the task's mode names
 };
 
 // From "mode=run" pairs. Every mode of the task needs exactly one run; all runs must be of one
 // task and robot, each trained for its own mode.
-ModePolicies resolve_mode_policies(const std::vector<std::pair<std::string, std::filesystem::path>>& pairs);
+ModePolicies resolve_mode_policies(
+    const std::vector<std::pair<std::string, std::filesystem::path>>& pairs);
 // Parses "mode=DIR" assignments (the --mode-policies flag).
-std::vector<std::pair<std::string, std::filesystem::path>> parse_mode_policy_flags(const std::vector<std::string>& flags);
+std::vector<std::pair<std::string, std::filesystem::path>> parse_mode_policy_flags(
+    const std::vector<std::string>& flags);
 // Reads DIR/mode_policies.toml; true if DIR holds one.
 bool is_mode_policies_dir(const std::filesystem::path& dir);
 ModePolicies read_mode_policies_dir(const std::filesystem::path& dir);

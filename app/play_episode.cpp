@@ -8,7 +8,8 @@ namespace ogmp::app {
 
 PlayedEpisode play_episode(const std::string& checkpoint, long long seed) {
   rl::Policy policy(checkpoint);
-  if (policy.config_toml().empty()) throw Error("checkpoint '" + checkpoint + "' holds no run configuration");
+  if (policy.config_toml().empty())
+    throw Error("checkpoint '" + checkpoint + "' holds no run configuration");
   const Config stored = Config::from_string(policy.config_toml(), checkpoint + " (stored config)");
   Config config = tasks::load_task_config(stored.string("task"));
   config.overlay_string(policy.config_toml(), checkpoint + " (stored config)");
@@ -28,12 +29,16 @@ PlayedEpisode play_episode(const std::string& checkpoint, long long seed) {
     const rl::StepBatch& b = env->batch();
     ret += b.reward[0];
     std::vector<float> row(b.trace.col(0).data(), b.trace.col(0).data() + b.trace.rows());
-    frames.push_back({{"t", (steps + 1) * spec.control_dt}, {"mode_from", b.mode_from[0]}, {"mode_to", b.mode_to[0]}, {"state", row}});
+    frames.push_back({{"t", (steps + 1) * spec.control_dt},
+                      {"mode_from", b.mode_from[0]},
+                      {"mode_to", b.mode_to[0]},
+                      {"state", row}});
     if (b.terminated[0] || b.truncated[0]) break;
   }
   const rl::StepBatch& b = env->batch();
   nlohmann::json metrics = nlohmann::json::object();
-  for (size_t k = 0; k < spec.episode_metrics.size(); ++k) metrics[spec.episode_metrics[k]] = b.episode_metrics(static_cast<Eigen::Index>(k), 0);
+  for (size_t k = 0; k < spec.episode_metrics.size(); ++k)
+    metrics[spec.episode_metrics[k]] = b.episode_metrics(static_cast<Eigen::Index>(k), 0);
 
   PlayedEpisode p;
   p.task = config.string("task");

@@ -1,9 +1,8 @@
 #pragma once
 // One episode of a trained policy (inference only, no oracle in the policy), its states
 // recorded step by step for replay: what `ogmp play` runs.
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace ogmp::app {
 

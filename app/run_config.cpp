@@ -13,13 +13,15 @@ Config resolve_config(const ConfigSources& src) {
   if (!src.config_file.empty()) {
     c.overlay_file(src.config_file);
     if (c.string("task") != src.task) {
-      throw Error(src.config_file + ": sets task '" + c.string("task") + "' but the run is for task '" + src.task +
-                  "' (pass --task " + c.string("task") + ")");
+      throw Error(src.config_file + ": sets task '" + c.string("task") +
+                  "' but the run is for task '" + src.task + "' (pass --task " + c.string("task") +
+                  ")");
     }
   }
   for (const auto& s : src.sets) {
     c.set(s);
-    if (s.rfind("task=", 0) == 0) throw Error("--set " + s + ": choose the task with --task, not --set");
+    if (s.rfind("task=", 0) == 0)
+      throw Error("--set " + s + ": choose the task with --task, not --set");
   }
   for (size_t i = 0; i < src.shortcuts.size(); ++i) {
     const auto& [key, flag] = src.shortcuts[i];

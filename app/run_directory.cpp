@@ -21,14 +21,17 @@ std::string timestamp() {
 
 // --iterations and --threads: the two flags every way of starting accepts.
 void set_iterations_and_threads(Config& config, const RunRequest& r) {
-  if (!r.iterations.empty()) config.set("train.iterations=" + r.iterations, "--iterations " + r.iterations);
+  if (!r.iterations.empty())
+    config.set("train.iterations=" + r.iterations, "--iterations " + r.iterations);
   if (!r.threads.empty()) config.set("train.threads=" + r.threads, "--threads " + r.threads);
 }
 
 Config resume_config(const RunRequest& r) {
-  if (r.task_given || !r.config_file.empty() || !r.sets.empty() || !r.envs.empty() || !r.seed.empty() ||
-      !r.robot.empty()) {
-    throw Error("--resume continues a run exactly as configured; only --iterations and --threads may change");
+  if (r.task_given || !r.config_file.empty() || !r.sets.empty() || !r.envs.empty() ||
+      !r.seed.empty() || !r.robot.empty()) {
+    throw Error(
+        "--resume continues a run exactly as configured; only --iterations and --threads may "
+        "change");
   }
   Config config = load_run_config(r.resume);
   set_iterations_and_threads(config, r);
@@ -37,7 +40,9 @@ Config resume_config(const RunRequest& r) {
 
 Config init_from_config(const RunRequest& r) {
   if (!r.envs.empty() || !r.seed.empty() || !r.robot.empty() || r.task_given) {
-    throw Error("--init-from keeps the source run's task, robot, env count and seed; change other keys with --set");
+    throw Error(
+        "--init-from keeps the source run's task, robot, env count and seed; change other keys "
+        "with --set");
   }
   Config config = load_run_config(r.init_from);
   const Config source = config;
@@ -50,8 +55,9 @@ Config init_from_config(const RunRequest& r) {
   };
   for (const char* key : {"task", "robot", "env.num_envs", "train.seed"}) {
     if (source.has(key) && text(config, key) != text(source, key)) {
-      throw Error(std::string("--init-from ") + r.init_from + ": '" + key + "' must stay the source run's (" +
-                  text(source, key) + "); the checkpoint's shapes and random streams depend on it");
+      throw Error(std::string("--init-from ") + r.init_from + ": '" + key +
+                  "' must stay the source run's (" + text(source, key) +
+                  "); the checkpoint's shapes and random streams depend on it");
     }
   }
   config.set("train.init_from=\"" + r.init_from + "\"", "--init-from " + r.init_from);
@@ -76,8 +82,8 @@ Config new_run_config(const RunRequest& r) {
   shortcut("train.seed", "--seed", r.seed);
   Config config = resolve_config(src);
   if (!config.string("train.init_from").empty()) {
-    throw Error("train.init_from is recorded by --init-from; pass --init-from " + config.string("train.init_from") +
-                " to start from that run");
+    throw Error("train.init_from is recorded by --init-from; pass --init-from " +
+                config.string("train.init_from") + " to start from that run");
   }
   return config;
 }

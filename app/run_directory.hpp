@@ -30,8 +30,8 @@ enum class RunStart { kNew, kResume, kInitFrom };
 
 struct RunSetup {
   RunStart start = RunStart::kNew;
-  Config config;              // resolved; kInitFrom: train.init_from names the source run
-  std::filesystem::path dir;  // where the run is written
+  Config config;                 // resolved; kInitFrom: train.init_from names the source run
+  std::filesystem::path dir;     // where the run is written
   std::filesystem::path source;  // kInitFrom: the run it starts from
 };
 
@@ -43,6 +43,7 @@ std::filesystem::path default_run_dir(const Config& config);
 // A new run's directory: refuses one that already holds a run (its config.toml), then creates
 // checkpoints/, locks the directory and writes config.toml. The lock holds while the returned
 // object lives.
-std::unique_ptr<DirLock> create_run_directory(const std::filesystem::path& dir, const Config& config);
+std::unique_ptr<DirLock> create_run_directory(const std::filesystem::path& dir,
+                                              const Config& config);
 
 }  // namespace ogmp::app

@@ -1,10 +1,10 @@
 #include "app/trainer.hpp"
 
+#include <tbb/info.h>
+
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-
-#include <tbb/info.h>
 
 #include "common/error.hpp"
 #include "common/stop_request.hpp"
@@ -21,7 +21,8 @@ bool checkpoint_due(int iteration, int every, int last_iteration) {
   return iteration % every == 0 || iteration == last_iteration;
 }
 
-void check_checkpoint_belongs(const fs::path& ckpt, const Config& run_config, const fs::path& run_dir) {
+void check_checkpoint_belongs(const fs::path& ckpt, const Config& run_config,
+                              const fs::path& run_dir) {
   const rl::Checkpoint ck = rl::Checkpoint::read(ckpt);
   if (ck.has("config")) {
     // On the current defaults, as the run's own config.toml is read (keys added since it was
@@ -34,15 +35,19 @@ void check_checkpoint_belongs(const fs::path& ckpt, const Config& run_config, co
       expected.set(key, "ignored");
     }
     if (stored.to_toml() != expected.to_toml()) {
-      throw Error("checkpoint '" + ckpt.string() + "' was written with another configuration than the run in '" +
-                  run_dir.string() + "' (config.toml); resume only a run's own checkpoints, or start a new run from it with --init-from");
+      throw Error("checkpoint '" + ckpt.string() +
+                  "' was written with another configuration than the run in '" + run_dir.string() +
+                  "' (config.toml); resume only a run's own checkpoints, or start a new run from "
+                  "it with --init-from");
     }
   }
   Eigen::Matrix<long long, 3, 1> counters;
   ck.get_array("counters", counters);
   const long long iteration = counters[2];
-  if (iteration < 0 || iteration > run_config.integer("train.iterations") + 1000000000LL || iteration > (1LL << 30)) {
-    throw Error("checkpoint '" + ckpt.string() + "' claims iteration " + std::to_string(iteration) + ", which no run reaches");
+  if (iteration < 0 || iteration > run_config.integer("train.iterations") + 1000000000LL ||
+      iteration > (1LL << 30)) {
+    throw Error("checkpoint '" + ckpt.string() + "' claims iteration " + std::to_string(iteration) +
+                ", which no run reaches");
   }
 }
 
@@ -56,12 +61,14 @@ Trainer::Trainer(RunSetup setup) : setup_(std::move(setup)) {
   parallelism_ = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                        static_cast<size_t>(threads_));
   env_ = tasks::make_env(config);
-  const rl::ActorCriticSpec model = policy_spec_from(config, env_->spec().obs_dim, env_->spec().action_dim);
+  const rl::ActorCriticSpec model =
+      policy_spec_from(config, env_->spec().obs_dim, env_->spec().action_dim);
   runner_ = std::make_unique<rl::Runner>(*env_, model, ppo_, runner_config_);
   if (setup_.start == RunStart::kResume) {
     lock_ = std::make_unique<DirLock>(setup_.dir, "resume");
     if (!rl::find_intact_checkpoint(setup_.dir)) {
-      restarted_ = true;  // killed before its first checkpoint: nothing was learned that could be kept
+      restarted_ =
+          true;  // killed before its first checkpoint: nothing was learned that could be kept
     } else {
       const fs::path ckpt = rl::latest_checkpoint(setup_.dir);
       check_checkpoint_belongs(ckpt, config, setup_.dir);
@@ -79,7 +86,8 @@ Trainer::Trainer(RunSetup setup) : setup_(std::move(setup)) {
 int Trainer::open_run_directory() {
   const bool resuming = setup_.start == RunStart::kResume;
   if (!resuming) lock_ = create_run_directory(setup_.dir, setup_.config);
-  metrics_ = std::make_unique<MetricsLog>(setup_.dir / "metrics.csv", env_->spec(), resuming ? runner_->iteration() : -1);
+  metrics_ = std::make_unique<MetricsLog>(setup_.dir / "metrics.csv", env_->spec(),
+                                          resuming ? runner_->iteration() : -1);
   install_stop_request_handlers();
   return metrics_->dropped_rows();
 }
@@ -88,7 +96,9 @@ Trainer::Summary Trainer::train(const std::function<void(const Progress&)>& on_i
   if (!metrics_) throw Error("Trainer::train: open_run_directory() first");
   const std::string config_toml = setup_.config.to_toml();
   const auto t_start = std::chrono::steady_clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  };
   const int first = runner_->iteration();
   while (runner_->iteration() < settings_.iterations) {
     const rl::IterationLog log = runner_->iterate();
@@ -106,9 +116,10 @@ Trainer::Summary Trainer::train(const std::function<void(const Progress&)>& on_i
         runner_->save(ckpt, config_toml);
         rl::publish_latest(setup_.dir, ckpt);
       }
-      throw Error(std::string(sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)") + " after iteration " +
-                  std::to_string(log.iteration) + ": checkpoint " + ckpt.string() +
-                  " written; continue with ogmp train --resume " + setup_.dir.string());
+      throw Error(std::string(sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)") +
+                  " after iteration " + std::to_string(log.iteration) + ": checkpoint " +
+                  ckpt.string() + " written; continue with ogmp train --resume " +
+                  setup_.dir.string());
     }
   }
   return {runner_->iteration() - first, runner_->env_steps(), elapsed()};

@@ -3,11 +3,11 @@
 // continues from a checkpoint where the run resumes or starts from another run, then iterates
 // PPO, appends each iteration to metrics.csv and writes checkpoints at the configured cadence.
 // It prints nothing: the caller reports progress from the on_iteration callback.
+#include <tbb/global_control.h>
+
 #include <filesystem>
 #include <functional>
 #include <memory>
-
-#include <tbb/global_control.h>
 
 #include "app/eval_report.hpp"
 #include "app/learner_settings.hpp"

@@ -1,10 +1,9 @@
 #pragma once
 // Byte-exact serialisation of plain arrays, for saving and restoring env state on resume.
+#include <Eigen/Core>
 #include <cstring>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "common/error.hpp"
 
@@ -43,7 +42,8 @@ class ByteReader {
     uint64_t size = 0;
     raw(&size, sizeof(size));
     if (size != static_cast<uint64_t>(a.size())) {
-      throw Error(what_ + ": saved array has " + std::to_string(size) + " entries, expected " + std::to_string(a.size()));
+      throw Error(what_ + ": saved array has " + std::to_string(size) + " entries, expected " +
+                  std::to_string(a.size()));
     }
     raw(a.derived().data(), static_cast<size_t>(size) * sizeof(typename Derived::Scalar));
     return *this;

@@ -12,13 +12,20 @@ namespace {
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date/time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date/time";
   }
 }
 
@@ -41,7 +48,8 @@ Config Config::from_file(const std::filesystem::path& file) {
 }
 
 // `chain`: the files being loaded, outermost first, to name a cycle of bases.
-Config Config::from_file_with_bases(const std::filesystem::path& file, std::vector<std::filesystem::path>& chain) {
+Config Config::from_file_with_bases(const std::filesystem::path& file,
+                                    std::vector<std::filesystem::path>& chain) {
   std::ifstream in(file);
   if (!in) {
     if (chain.empty()) throw Error("cannot open config file '" + file.string() + "'");
@@ -52,7 +60,8 @@ Config Config::from_file_with_bases(const std::filesystem::path& file, std::vect
   Config own = from_string(ss.str(), file.string());
   const toml::node* base = own.table_.get("base");
   if (base == nullptr) return own;
-  if (!base->is_string()) throw Error(file.string() + ": 'base' must be a string naming a TOML file");
+  if (!base->is_string())
+    throw Error(file.string() + ": 'base' must be a string naming a TOML file");
   const std::filesystem::path here = std::filesystem::weakly_canonical(file);
   for (const auto& f : chain) {
     if (f == here) {
@@ -150,7 +159,9 @@ void Config::overlay_table(const toml::table& user, toml::table& into, const std
   }
 }
 
-void Config::set(std::string_view assignment) { set(assignment, "--set " + std::string(assignment)); }
+void Config::set(std::string_view assignment) {
+  set(assignment, "--set " + std::string(assignment));
+}
 
 void Config::set(std::string_view assignment, const std::string& origin) {
   // A newline would start another TOML line: `--set "a=1\nb=2"` set b too, and wrote both into
@@ -158,7 +169,8 @@ void Config::set(std::string_view assignment, const std::string& origin) {
   const size_t control = assignment.find_first_of(std::string_view("\n\r\0", 3));
   if (control != std::string_view::npos) {
     const std::string key(assignment.substr(0, std::min(assignment.find('='), control)));
-    throw Error("--set " + key + "=...: a value cannot contain a newline, carriage return or NUL character");
+    throw Error("--set " + key +
+                "=...: a value cannot contain a newline, carriage return or NUL character");
   }
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0) {
@@ -180,8 +192,8 @@ void Config::set(std::string_view assignment, const std::string& origin) {
   }
   if (!parse_error.empty() && !current.is_string()) {
     // Not TOML, for a number, boolean or array key: say why ("integer overflow" for one).
-    throw Error(origin + ": config key '" + key + "' must be " + type_name(current) + ", got '" + value +
-                "' (" + parse_error + ")");
+    throw Error(origin + ": config key '" + key + "' must be " + type_name(current) + ", got '" +
+                value + "' (" + parse_error + ")");
   }
   if (!parse_error.empty() || (current.is_string() && value.find('"') == std::string::npos)) {
     // A bare word such as `--set task=soccer-kick`: treat it as a string.

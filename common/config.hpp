@@ -4,6 +4,8 @@
 // Every default lives in an assets/ TOML file; that file is also the schema: a user's
 // --config file or --set override may only name keys the defaults define, with a compatible
 // type. Each value remembers where it came from, so an error names the file or flag.
+#include <toml++/toml.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -11,8 +13,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace ogmp {
 
@@ -51,7 +51,8 @@ class Config {
   std::vector<double> reals(std::string_view key) const;
   // Integer lists hold sizes, counts and ranks that readers keep in an int: entries beyond
   // int's range are refused rather than truncated.
-  std::vector<int64_t> integers(std::string_view key, int64_t min = std::numeric_limits<int32_t>::min(),
+  std::vector<int64_t> integers(std::string_view key,
+                                int64_t min = std::numeric_limits<int32_t>::min(),
                                 int64_t max = std::numeric_limits<int32_t>::max()) const;
   // Names of the sub-tables of a table (e.g. the robots a task defines).
   std::vector<std::string> table_keys(std::string_view key) const;
@@ -68,7 +69,8 @@ class Config {
   // Schema rule: with allow_new_keys false, `user` may only name keys `into` already has.
   void overlay_table(const toml::table& user, toml::table& into, const std::string& prefix,
                      const std::string& origin, bool allow_new_keys = false);
-  static Config from_file_with_bases(const std::filesystem::path& file, std::vector<std::filesystem::path>& chain);
+  static Config from_file_with_bases(const std::filesystem::path& file,
+                                     std::vector<std::filesystem::path>& chain);
   void record_origins(const toml::table& t, const std::string& prefix, const std::string& origin);
 
   toml::table table_;

@@ -24,8 +24,8 @@ DirLock::DirLock(const std::filesystem::path& dir, const std::string& what) {
     if (err == EWOULDBLOCK) {
       std::string pid = n > 0 ? std::string(buf, static_cast<size_t>(n)) : "unknown";
       while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
-      throw Error("'" + dir.string() + "' is in use: process " + pid + " holds its lock (" + file.string() +
-                  "); wait for it to finish or stop it before you " + what + " it");
+      throw Error("'" + dir.string() + "' is in use: process " + pid + " holds its lock (" +
+                  file.string() + "); wait for it to finish or stop it before you " + what + " it");
     }
     throw Error("cannot lock '" + file.string() + "': " + std::strerror(err));
   }

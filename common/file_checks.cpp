@@ -9,14 +9,22 @@ std::string file_kind(const std::filesystem::path& path) {
   std::error_code ec;
   const fs::file_status s = fs::status(path, ec);
   switch (s.type()) {
-    case fs::file_type::regular: return "a regular file";
-    case fs::file_type::directory: return "a directory";
-    case fs::file_type::fifo: return "a FIFO (named pipe)";
-    case fs::file_type::socket: return "a socket";
-    case fs::file_type::character: return "a character device";
-    case fs::file_type::block: return "a block device";
-    case fs::file_type::not_found: return "missing";
-    default: return ec ? "unreadable (" + ec.message() + ")" : "not a regular file";
+    case fs::file_type::regular:
+      return "a regular file";
+    case fs::file_type::directory:
+      return "a directory";
+    case fs::file_type::fifo:
+      return "a FIFO (named pipe)";
+    case fs::file_type::socket:
+      return "a socket";
+    case fs::file_type::character:
+      return "a character device";
+    case fs::file_type::block:
+      return "a block device";
+    case fs::file_type::not_found:
+      return "missing";
+    default:
+      return ec ? "unreadable (" + ec.message() + ")" : "not a regular file";
   }
 }
 

@@ -31,7 +31,8 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view bytes
   if (path.has_parent_path()) {
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
-    if (ec) throw Error("cannot create directory '" + path.parent_path().string() + "': " + ec.message());
+    if (ec)
+      throw Error("cannot create directory '" + path.parent_path().string() + "': " + ec.message());
   }
   const std::filesystem::path tmp = path.string() + ".tmp";
   // POSIX calls rather than a stream, so that a failure says why (no space left, permission
@@ -59,7 +60,8 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view bytes
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error("cannot rename '" + tmp.string() + "' to '" + path.string() + "': " + ec.message());
+  if (ec)
+    throw Error("cannot rename '" + tmp.string() + "' to '" + path.string() + "': " + ec.message());
 }
 
 uint64_t fnv1a64(const void* data, size_t size, uint64_t hash) {

@@ -30,8 +30,8 @@ uint64_t physical_memory_bytes() {
 void check_memory_estimate(double bytes, const std::string& what, const std::string& detail) {
   const double have = static_cast<double>(physical_memory_bytes());
   if (!(bytes <= have)) {
-    throw Error(what + " needs about " + gib(bytes) + " GiB (" + detail + "), more than this machine's " +
-                gib(have) + " GiB of memory");
+    throw Error(what + " needs about " + gib(bytes) + " GiB (" + detail +
+                "), more than this machine's " + gib(have) + " GiB of memory");
   }
 }
 

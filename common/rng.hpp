@@ -59,7 +59,9 @@ class Rng {
     return lo + (hi - lo) * u;
   }
   // Uniform integer in [0, n).
-  uint32_t below(uint32_t n) { return static_cast<uint32_t>((static_cast<uint64_t>(next_u32()) * n) >> 32); }
+  uint32_t below(uint32_t n) {
+    return static_cast<uint32_t>((static_cast<uint64_t>(next_u32()) * n) >> 32);
+  }
 
   // Standard normal by Box-Muller; written out so the value is the same on every platform.
   float normal() {

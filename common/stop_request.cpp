@@ -26,8 +26,12 @@ void install_stop_request_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-int stop_requested() { return g_signal.load(); }
+int stop_requested() {
+  return g_signal.load();
+}
 
-void clear_stop_request() { g_signal.store(0); }
+void clear_stop_request() {
+  g_signal.store(0);
+}
 
 }  // namespace ogmp

@@ -289,7 +289,8 @@ UrdfModel import_urdf_string(const std::string& xml, const std::filesystem::path
 UrdfModel import_urdf(const std::filesystem::path& file) {
   const std::string kind = file_kind(file);
   if (kind == "missing") throw Error(file.string() + ": URDF file not found");
-  if (kind != "a regular file") throw Error(file.string() + ": URDF path is " + kind + ", not a file");
+  if (kind != "a regular file")
+    throw Error(file.string() + ": URDF path is " + kind + ", not a file");
   return import_urdf_string(read_file(file), file);
 }
 

@@ -91,8 +91,9 @@ class Validator {
         const bool self_closing = j < n && xml[j - 1] == '/';
         i = j + 1;
         if (!self_closing && ++depth > kMaxXmlDepth) {
-          fail(tag_line, "XML elements nested more than " + std::to_string(kMaxXmlDepth) +
-                             " deep (a URDF needs about 5; the limit keeps the parser's recursion bounded)");
+          fail(tag_line,
+               "XML elements nested more than " + std::to_string(kMaxXmlDepth) +
+                   " deep (a URDF needs about 5; the limit keeps the parser's recursion bounded)");
         }
       }
     }
@@ -110,8 +111,8 @@ class Validator {
     if (!ok) {
       const std::string expected =
           count == 1 ? "a finite number" : std::to_string(count) + " finite numbers";
-      fail(e->Row(), what + ": <" + e->Value() + " " + attribute + "=\"" + text + "\"> is not " +
-                         expected);
+      fail(e->Row(),
+           what + ": <" + e->Value() + " " + attribute + "=\"" + text + "\"> is not " + expected);
     }
     return out;
   }
@@ -127,8 +128,8 @@ class Validator {
   }
   void positive(const TiXmlElement* e, const char* attribute, const std::string& what) const {
     if (!(number(e, attribute, what) > 0)) {
-      fail(e->Row(), what + ": <" + e->Value() + " " + attribute + "=\"" +
-                         e->Attribute(attribute) + "\"> must be positive");
+      fail(e->Row(), what + ": <" + e->Value() + " " + attribute + "=\"" + e->Attribute(attribute) +
+                         "\"> must be positive");
     }
   }
 
@@ -190,8 +191,8 @@ class Validator {
     if (type == "box") {
       const std::vector<double> size = numbers(shape, "size", 3, what);
       if (!(std::min({size[0], size[1], size[2]}) > 0)) {
-        fail(shape->Row(), what + ": <box size=\"" + shape->Attribute("size") +
-                               "\"> must be positive");
+        fail(shape->Row(),
+             what + ": <box size=\"" + shape->Attribute("size") + "\"> must be positive");
       }
     } else if (type == "sphere") {
       positive(shape, "radius", what);
@@ -211,8 +212,8 @@ class Validator {
                                ") is " + kind + ", not a mesh file");
       }
     } else {
-      fail(shape->Row(), what + ": unknown geometry <" + type +
-                             "> (expected box, cylinder, sphere or mesh)");
+      fail(shape->Row(),
+           what + ": unknown geometry <" + type + "> (expected box, cylinder, sphere or mesh)");
     }
   }
 
@@ -233,16 +234,18 @@ class Validator {
   }
 
   // The numeric parts of a joint besides its type and links.
-  void check_joint_numbers(const TiXmlElement* j, const std::string& what, const std::string& type) const {
+  void check_joint_numbers(const TiXmlElement* j, const std::string& what,
+                           const std::string& type) const {
     check_origin(j, what);
-    if (const TiXmlElement* axis = j->FirstChildElement("axis")) optional_numbers(axis, "xyz", 3, what);
+    if (const TiXmlElement* axis = j->FirstChildElement("axis"))
+      optional_numbers(axis, "xyz", 3, what);
     if (const TiXmlElement* limit = j->FirstChildElement("limit")) {
       for (const char* a : {"lower", "upper"}) optional_numbers(limit, a, 1, what);
       // urdfdom refuses a <limit> without effort or velocity; both are bounds, so not negative.
       for (const char* a : {"effort", "velocity"}) {
         if (number(limit, a, what) < 0) {
-          fail(limit->Row(), what + ": <limit " + a + "=\"" + limit->Attribute(a) +
-                                 "\"> must not be negative");
+          fail(limit->Row(),
+               what + ": <limit " + a + "=\"" + limit->Attribute(a) + "\"> must not be negative");
         }
       }
     } else if (type == "revolute" || type == "prismatic") {

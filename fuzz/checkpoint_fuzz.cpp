@@ -13,8 +13,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
-    const ogmp::rl::Checkpoint ck =
-        ogmp::rl::Checkpoint::parse(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.ckpt");
+    const ogmp::rl::Checkpoint ck = ogmp::rl::Checkpoint::parse(
+        std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.ckpt");
     if (!ck.has("policy.spec")) return 0;
     const ogmp::rl::ActorCriticSpec spec = ogmp::rl::read_policy_spec(ck);
     (void)ogmp::rl::describe_checkpoint(ck);

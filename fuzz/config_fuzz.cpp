@@ -15,7 +15,8 @@ namespace {
 
 void read_every_key(const ogmp::Config& c, const toml::table& t, const std::string& prefix) {
   for (auto&& [k, v] : t) {
-    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     try {
       if (const auto* sub = v.as_table()) {
         read_every_key(c, *sub, key);
@@ -46,7 +47,8 @@ void round_trip(const ogmp::Config& c) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  static const ogmp::Config defaults = ogmp::Config::from_file(ogmp::asset_dir() / "tasks" / "reach-avoid.toml");
+  static const ogmp::Config defaults =
+      ogmp::Config::from_file(ogmp::asset_dir() / "tasks" / "reach-avoid.toml");
   try {
     const ogmp::Config alone = ogmp::Config::from_string(text, "fuzz.toml");
     read_every_key(alone, alone.table(), "");

@@ -1,10 +1,9 @@
 #pragma once
 // What deployment code needs beside an exported policy (docs/interop.md, "The sidecar"): how to
 // build the observation, what the actions mean, and the actuators the policy was trained with.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace ogmp::interop {
 
@@ -14,7 +13,8 @@ struct DeploymentInfo {
   int memory_hidden = 0;
   int obs_dim = 0, action_dim = 0;
   std::vector<std::string> obs_names;  // one per observation entry, in order
-  // Actions: joint position targets q* = action_scale * a + action_offset, per joint in action order.
+  // Actions: joint position targets q* = action_scale * a + action_offset, per joint in action
+  // order.
   std::vector<std::string> joint_names;
   std::vector<double> default_joint_pos, action_offset;
   double action_scale = 1.0;

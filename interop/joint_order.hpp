@@ -7,10 +7,11 @@
 
 namespace ogmp::interop {
 
-// perm[k] = the index in `from` of the joint named to[k], so that value_to[k] = value_from[perm[k]].
-// Throws ogmp::Error naming `what` if a name is repeated in either list or missing from one.
-std::vector<int> joint_permutation(const std::vector<std::string>& from, const std::vector<std::string>& to,
-                                   const std::string& what);
+// perm[k] = the index in `from` of the joint named to[k], so that value_to[k] =
+// value_from[perm[k]]. Throws ogmp::Error naming `what` if a name is repeated in either list or
+// missing from one.
+std::vector<int> joint_permutation(const std::vector<std::string>& from,
+                                   const std::vector<std::string>& to, const std::string& what);
 
 // The joints of a tree given as parent indices (parent[j] = the joint whose child body carries
 // joint j, -1 at the root) in depth-first order, re-ordered breadth-first: level by level, and

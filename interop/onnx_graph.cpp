@@ -1,9 +1,9 @@
 #include "interop/onnx_graph.hpp"
 
+#include <onnx/onnx_pb.h>
+
 #include <set>
 #include <sstream>
-
-#include <onnx/onnx_pb.h>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -15,13 +15,15 @@ namespace {
 ValueInfo value_info(const onnx::ValueInfoProto& v, const std::string& origin, const char* kind) {
   ValueInfo info;
   info.name = v.name();
-  if (!v.type().has_tensor_type()) throw Error(origin + ": graph " + kind + " '" + v.name() + "' is not a tensor");
+  if (!v.type().has_tensor_type())
+    throw Error(origin + ": graph " + kind + " '" + v.name() + "' is not a tensor");
   const auto& tt = v.type().tensor_type();
   if (tt.elem_type() != onnx::TensorProto::FLOAT) {
-    throw Error(origin + ": graph " + kind + " '" + v.name() + "' has element type " + std::to_string(tt.elem_type()) +
-                "; only float is supported");
+    throw Error(origin + ": graph " + kind + " '" + v.name() + "' has element type " +
+                std::to_string(tt.elem_type()) + "; only float is supported");
   }
-  for (const auto& d : tt.shape().dim()) info.shape.push_back(d.has_dim_value() ? d.dim_value() : -1);
+  for (const auto& d : tt.shape().dim())
+    info.shape.push_back(d.has_dim_value() ? d.dim_value() : -1);
   return info;
 }
 
@@ -45,8 +47,10 @@ std::string shape_string(const std::vector<int64_t>& shape) {
   s << '[';
   for (size_t i = 0; i < shape.size(); ++i) {
     s << (i ? ", " : "");
-    if (shape[i] < 0) s << '?';
-    else s << shape[i];
+    if (shape[i] < 0)
+      s << '?';
+    else
+      s << shape[i];
   }
   s << ']';
   return s.str();
@@ -57,7 +61,8 @@ OnnxGraph& OnnxGraph::operator=(OnnxGraph&&) noexcept = default;
 OnnxGraph::~OnnxGraph() = default;
 
 OnnxGraph OnnxGraph::load(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) throw Error("ONNX model '" + file.string() + "' does not exist");
+  if (!std::filesystem::exists(file))
+    throw Error("ONNX model '" + file.string() + "' does not exist");
   return parse(read_file(file), file.string());
 }
 
@@ -68,13 +73,15 @@ OnnxGraph OnnxGraph::parse(std::string_view bytes, const std::string& origin) {
     throw Error(origin + ": not a readable ONNX model (" + std::to_string(bytes.size()) +
                 " bytes that do not parse as a ModelProto: truncated or not ONNX)");
   }
-  if (!model.has_graph() || model.graph().node_size() == 0) throw Error(origin + ": the model has no graph nodes (truncated or empty)");
+  if (!model.has_graph() || model.graph().node_size() == 0)
+    throw Error(origin + ": the model has no graph nodes (truncated or empty)");
   OnnxGraph g;
   g.origin_ = origin;
   for (const auto& op : model.opset_import()) {
     if (op.domain().empty() || op.domain() == "ai.onnx") g.opset_ = op.version();
   }
-  if (g.opset_ == 0) throw Error(origin + ": the model imports no version of the default operator set");
+  if (g.opset_ == 0)
+    throw Error(origin + ": the model imports no version of the default operator set");
   for (const auto& m : model.metadata_props()) g.metadata_[m.key()] = m.value();
   const onnx::GraphProto& graph = model.graph();
   for (const auto& t : graph.initializer()) {
@@ -102,7 +109,8 @@ OnnxGraph OnnxGraph::parse(std::string_view bytes, const std::string& origin) {
     std::unique_ptr<Node> node = make_node(graph.node(i), i, ctx);
     for (const std::string& in : node->inputs) {
       if (!in.empty() && !known.count(in)) {
-        throw Error(node->where() + ": input '" + in + "' is produced by no graph input, initializer or earlier node");
+        throw Error(node->where() + ": input '" + in +
+                    "' is produced by no graph input, initializer or earlier node");
       }
     }
     for (const std::string& out : node->outputs) {
@@ -111,7 +119,8 @@ OnnxGraph OnnxGraph::parse(std::string_view bytes, const std::string& origin) {
     g.nodes_.push_back(std::move(node));
   }
   for (const auto& v : g.outputs_) {
-    if (!known.count(v.name)) throw Error(origin + ": graph output '" + v.name + "' is produced by no node");
+    if (!known.count(v.name))
+      throw Error(origin + ": graph output '" + v.name + "' is produced by no node");
   }
   return g;
 }
@@ -141,7 +150,8 @@ std::vector<std::string> OnnxGraph::op_types() const {
   return ops;
 }
 
-std::map<std::string, Tensor> OnnxGraph::run(const std::map<std::string, Tensor>& feeds, int batch) const {
+std::map<std::string, Tensor> OnnxGraph::run(const std::map<std::string, Tensor>& feeds,
+                                             int batch) const {
   if (batch < 1) throw Error(origin_ + ": batch must be positive");
   TensorTable values;
   for (const ValueInfo& v : inputs_) {
@@ -149,13 +159,14 @@ std::map<std::string, Tensor> OnnxGraph::run(const std::map<std::string, Tensor>
     if (it == feeds.end()) throw Error(origin_ + ": input '" + v.name + "' was not given");
     std::vector<int64_t> want = v.shape;
     const size_t batch_dim = want.size() == 3 ? 1 : 0;
-    if (batch != 1 && want.size() >= 2 && want.size() <= 3 && want[batch_dim] == 1) want[batch_dim] = batch;
+    if (batch != 1 && want.size() >= 2 && want.size() <= 3 && want[batch_dim] == 1)
+      want[batch_dim] = batch;
     const std::vector<int64_t>& got = it->second.shape;
     bool fits = got.size() == want.size() && it->second.values.size() == it->second.size();
     for (size_t d = 0; fits && d < want.size(); ++d) fits = want[d] < 0 || want[d] == got[d];
     if (!fits) {
-      throw Error(origin_ + ": input '" + v.name + "' was given with shape " + shape_string(got) + ", but the model expects " +
-                  shape_string(want));
+      throw Error(origin_ + ": input '" + v.name + "' was given with shape " + shape_string(got) +
+                  ", but the model expects " + shape_string(want));
     }
     values[v.name] = it->second;
   }
@@ -168,7 +179,8 @@ std::map<std::string, Tensor> OnnxGraph::run(const std::map<std::string, Tensor>
     auto it = values.find(v.name);
     if (it == values.end()) {
       const auto c = initializers_.find(v.name);
-      if (c == initializers_.end()) throw Error(origin_ + ": graph output '" + v.name + "' was not computed");
+      if (c == initializers_.end())
+        throw Error(origin_ + ": graph output '" + v.name + "' was not computed");
       out[v.name] = c->second;
     } else {
       out[v.name] = std::move(it->second);

@@ -7,6 +7,7 @@
 // Float tensors only; weights (Gemm B and C, LSTM/GRU W, R, B) must be initializers. The
 // arithmetic follows rl's layers operation by operation (same Eigen expressions on the same
 // matrix shapes), so a graph exported from an rl policy reproduces it bit for bit.
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -14,8 +15,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace ogmp::interop {
 
@@ -61,7 +60,8 @@ class OnnxGraph {
   // rank-2 input such as obs [1, O], dimension 1 of a rank-3 recurrent state [1, 1, H]), so N
   // envs run in one call; every supported operator treats batch rows independently.
   // A feed of another shape is refused naming the input and both shapes.
-  std::map<std::string, Tensor> run(const std::map<std::string, Tensor>& feeds, int batch = 1) const;
+  std::map<std::string, Tensor> run(const std::map<std::string, Tensor>& feeds,
+                                    int batch = 1) const;
 
   struct Node;  // one prepared operator (onnx_ops.cpp)
 

@@ -1,11 +1,11 @@
 #include "interop/onnx_node.hpp"
 
+#include <onnx/onnx_pb.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <set>
-
-#include <onnx/onnx_pb.h>
 
 #include "common/error.hpp"
 #include "rl/mlp.hpp"
@@ -15,19 +15,23 @@ namespace {
 
 using Matrix = Eigen::MatrixXf;
 using ConstMap = Eigen::Map<const Eigen::MatrixXf>;
-using RowMajorMap = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
+using RowMajorMap =
+    Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
 
 std::string node_label(const onnx::NodeProto& p, int index) {
-  const std::string name = p.name().empty() ? std::string("#").append(std::to_string(index)) : p.name();
+  const std::string name =
+      p.name().empty() ? std::string("#").append(std::to_string(index)) : p.name();
   return "node '" + name + "' (" + p.op_type() + ")";
 }
 
 // The attributes of one node, each checked against the operator's list of known ones.
 class Attributes {
  public:
-  Attributes(const onnx::NodeProto& p, const std::string& where, const std::set<std::string>& known) : where_(where) {
+  Attributes(const onnx::NodeProto& p, const std::string& where, const std::set<std::string>& known)
+      : where_(where) {
     for (const auto& a : p.attribute()) {
-      if (!known.count(a.name())) throw Error(where + ": attribute '" + a.name() + "' is not supported");
+      if (!known.count(a.name()))
+        throw Error(where + ": attribute '" + a.name() + "' is not supported");
       attrs_[a.name()] = &a;
     }
   }
@@ -46,26 +50,30 @@ class Attributes {
   }
   std::vector<int64_t> integers(const std::string& n) const {
     const auto* a = find(n, onnx::AttributeProto::INTS);
-    return a != nullptr ? std::vector<int64_t>(a->ints().begin(), a->ints().end()) : std::vector<int64_t>{};
+    return a != nullptr ? std::vector<int64_t>(a->ints().begin(), a->ints().end())
+                        : std::vector<int64_t>{};
   }
   std::vector<std::string> strings(const std::string& n) const {
     const auto* a = find(n, onnx::AttributeProto::STRINGS);
-    return a != nullptr ? std::vector<std::string>(a->strings().begin(), a->strings().end()) : std::vector<std::string>{};
+    return a != nullptr ? std::vector<std::string>(a->strings().begin(), a->strings().end())
+                        : std::vector<std::string>{};
   }
 
  private:
-  const onnx::AttributeProto* find(const std::string& n, onnx::AttributeProto::AttributeType type) const {
+  const onnx::AttributeProto* find(const std::string& n,
+                                   onnx::AttributeProto::AttributeType type) const {
     const auto it = attrs_.find(n);
     if (it == attrs_.end()) return nullptr;
-    if (it->second->type() != type) throw Error(where_ + ": attribute '" + n + "' has the wrong type");
+    if (it->second->type() != type)
+      throw Error(where_ + ": attribute '" + n + "' has the wrong type");
     return it->second;
   }
   std::string where_;
   std::map<std::string, const onnx::AttributeProto*> attrs_;
 };
 
-const Tensor& constant_input(const onnx::NodeProto& p, int k, const NodeContext& ctx, const std::string& where,
-                             const std::string& role) {
+const Tensor& constant_input(const onnx::NodeProto& p, int k, const NodeContext& ctx,
+                             const std::string& where, const std::string& role) {
   const std::string& name = p.input(k);
   const auto it = ctx.initializers->find(name);
   if (it == ctx.initializers->end()) {
@@ -74,21 +82,25 @@ const Tensor& constant_input(const onnx::NodeProto& p, int k, const NodeContext&
   return it->second;
 }
 
-void expect_shape(const Tensor& t, const std::vector<int64_t>& shape, const std::string& where, const std::string& what) {
+void expect_shape(const Tensor& t, const std::vector<int64_t>& shape, const std::string& where,
+                  const std::string& what) {
   if (t.shape != shape) {
-    throw Error(where + ": " + what + " has shape " + shape_string(t.shape) + ", expected " + shape_string(shape));
+    throw Error(where + ": " + what + " has shape " + shape_string(t.shape) + ", expected " +
+                shape_string(shape));
   }
 }
 
 // numpy-style broadcasting of two shapes; throws naming the node if they do not broadcast.
-std::vector<int64_t> broadcast_shape(const std::vector<int64_t>& a, const std::vector<int64_t>& b, const std::string& where) {
+std::vector<int64_t> broadcast_shape(const std::vector<int64_t>& a, const std::vector<int64_t>& b,
+                                     const std::string& where) {
   const size_t rank = std::max(a.size(), b.size());
   std::vector<int64_t> out(rank);
   for (size_t i = 0; i < rank; ++i) {
     const int64_t da = i < rank - a.size() ? 1 : a[i - (rank - a.size())];
     const int64_t db = i < rank - b.size() ? 1 : b[i - (rank - b.size())];
     if (da != db && da != 1 && db != 1) {
-      throw Error(where + ": shapes " + shape_string(a) + " and " + shape_string(b) + " do not broadcast");
+      throw Error(where + ": shapes " + shape_string(a) + " and " + shape_string(b) +
+                  " do not broadcast");
     }
     out[i] = std::max(da, db);
   }
@@ -96,7 +108,8 @@ std::vector<int64_t> broadcast_shape(const std::vector<int64_t>& a, const std::v
 }
 
 // The flat index into `t` of each element of the broadcast output, in output order.
-std::vector<int64_t> broadcast_index(const std::vector<int64_t>& t, const std::vector<int64_t>& out) {
+std::vector<int64_t> broadcast_index(const std::vector<int64_t>& t,
+                                     const std::vector<int64_t>& out) {
   const size_t rank = out.size();
   std::vector<int64_t> stride(rank, 0);
   int64_t s = 1;
@@ -137,9 +150,11 @@ class Binary : public OnnxGraph::Node {
     Tensor y;
     y.shape = a.shape == b.shape ? a.shape : broadcast_shape(a.shape, b.shape, where());
     y.values.resize(static_cast<Eigen::Index>(y.size()));
-    const std::vector<int64_t> ia = broadcast_index(a.shape, y.shape), ib = broadcast_index(b.shape, y.shape);
+    const std::vector<int64_t> ia = broadcast_index(a.shape, y.shape),
+                               ib = broadcast_index(b.shape, y.shape);
     for (Eigen::Index e = 0; e < y.values.size(); ++e) {
-      const float x = a.values[ia[static_cast<size_t>(e)]], z = b.values[ib[static_cast<size_t>(e)]];
+      const float x = a.values[ia[static_cast<size_t>(e)]],
+                  z = b.values[ib[static_cast<size_t>(e)]];
       y.values[e] = !divide_ ? x - z : reciprocal_ != nullptr ? x * z : x / z;
     }
     values[outputs[0]] = std::move(y);
@@ -151,7 +166,8 @@ class Binary : public OnnxGraph::Node {
 };
 
 // The reciprocal initializer the metadata names for a constant divisor, or nullptr.
-const Tensor* named_reciprocal(const onnx::NodeProto& p, const NodeContext& ctx, const std::string& where) {
+const Tensor* named_reciprocal(const onnx::NodeProto& p, const NodeContext& ctx,
+                               const std::string& where) {
   const auto divisor = ctx.initializers->find(p.input(1));
   if (divisor == ctx.initializers->end() || ctx.metadata == nullptr) return nullptr;
   const auto key = ctx.metadata->find("ogmp.reciprocal." + p.input(1));
@@ -169,13 +185,18 @@ const Tensor* named_reciprocal(const onnx::NodeProto& p, const NodeContext& ctx,
 class Gemm : public OnnxGraph::Node {
  public:
   Gemm(const Tensor& b, bool trans_b, const Tensor* c, const std::string& where) {
-    if (b.shape.size() != 2) throw Error(where + ": B has shape " + shape_string(b.shape) + ", expected rank 2");
-    if (trans_b) w_ = RowMajorMap(b.values.data(), b.shape[0], b.shape[1]);
-    else w_ = ConstMap(b.values.data(), b.shape[1], b.shape[0]);
+    if (b.shape.size() != 2)
+      throw Error(where + ": B has shape " + shape_string(b.shape) + ", expected rank 2");
+    if (trans_b)
+      w_ = RowMajorMap(b.values.data(), b.shape[0], b.shape[1]);
+    else
+      w_ = ConstMap(b.values.data(), b.shape[1], b.shape[0]);
     bias_ = Eigen::VectorXf::Zero(w_.rows());
     if (c != nullptr) {
-      if (c->size() != w_.rows() || c->shape.size() > 2 || (c->shape.size() == 2 && c->shape[0] != 1)) {
-        throw Error(where + ": C has shape " + shape_string(c->shape) + ", expected [" + std::to_string(w_.rows()) + "]");
+      if (c->size() != w_.rows() || c->shape.size() > 2 ||
+          (c->shape.size() == 2 && c->shape[0] != 1)) {
+        throw Error(where + ": C has shape " + shape_string(c->shape) + ", expected [" +
+                    std::to_string(w_.rows()) + "]");
       }
       bias_ = c->values;
       has_bias_ = true;
@@ -184,8 +205,8 @@ class Gemm : public OnnxGraph::Node {
   void run(TensorTable& values, const TensorTable& init) const override {
     const Tensor& a = input(0, values, init);
     if (a.shape.size() != 2 || a.shape[1] != w_.cols()) {
-      throw Error(where() + ": input '" + inputs[0] + "' has shape " + shape_string(a.shape) + ", expected [N, " +
-                  std::to_string(w_.cols()) + "]");
+      throw Error(where() + ": input '" + inputs[0] + "' has shape " + shape_string(a.shape) +
+                  ", expected [N, " + std::to_string(w_.cols()) + "]");
     }
     const ConstMap x(a.values.data(), w_.cols(), a.shape[0]);
     Matrix y(w_.rows(), x.cols());
@@ -210,9 +231,12 @@ class Elu : public OnnxGraph::Node {
   void run(TensorTable& values, const TensorTable& init) const override {
     Tensor y = input(0, values, init);
     auto& a = y.values;
-    if (alpha_ != 1.0f) a = a.unaryExpr([this](float v) { return v > 0.0f ? v : alpha_ * (std::exp(v) - 1.0f); });
-    else if (eigen_exp_) a = a.array().max(0.0f) + (a.array().min(0.0f).exp() - 1.0f);
-    else a = a.unaryExpr([](float v) { return rl::elu(v); });
+    if (alpha_ != 1.0f)
+      a = a.unaryExpr([this](float v) { return v > 0.0f ? v : alpha_ * (std::exp(v) - 1.0f); });
+    else if (eigen_exp_)
+      a = a.array().max(0.0f) + (a.array().min(0.0f).exp() - 1.0f);
+    else
+      a = a.unaryExpr([](float v) { return rl::elu(v); });
     values[outputs[0]] = std::move(y);
   }
 
@@ -227,8 +251,10 @@ class Reshape : public OnnxGraph::Node {
   Reshape(bool squeeze, std::vector<int64_t> axes) : squeeze_(squeeze), axes_(std::move(axes)) {}
   void run(TensorTable& values, const TensorTable& init) const override {
     Tensor y = input(0, values, init);
-    if (squeeze_) y.shape = squeezed(y.shape);
-    else y.shape = unsqueezed(y.shape);
+    if (squeeze_)
+      y.shape = squeezed(y.shape);
+    else
+      y.shape = unsqueezed(y.shape);
     values[outputs[0]] = std::move(y);
   }
 
@@ -242,8 +268,8 @@ class Reshape : public OnnxGraph::Node {
     for (int64_t a : axes_) {
       const int64_t i = a < 0 ? a + rank : a;
       if (i < 0 || i >= rank || in[static_cast<size_t>(i)] != 1) {
-        throw Error(where() + ": cannot squeeze axis " + std::to_string(a) + " of input '" + inputs[0] + "' of shape " +
-                    shape_string(in));
+        throw Error(where() + ": cannot squeeze axis " + std::to_string(a) + " of input '" +
+                    inputs[0] + "' of shape " + shape_string(in));
       }
       drop[static_cast<size_t>(i)] = true;
     }
@@ -259,8 +285,9 @@ class Reshape : public OnnxGraph::Node {
     for (int64_t a : axes_) {
       const int64_t i = a < 0 ? a + rank : a;
       if (i < 0 || i >= rank || added[static_cast<size_t>(i)]) {
-        throw Error(where() + ": axis " + std::to_string(a) + " is out of range or repeated for input '" + inputs[0] +
-                    "' of shape " + shape_string(in));
+        throw Error(where() + ": axis " + std::to_string(a) +
+                    " is out of range or repeated for input '" + inputs[0] + "' of shape " +
+                    shape_string(in));
       }
       added[static_cast<size_t>(i)] = true;
     }
@@ -277,20 +304,21 @@ class Reshape : public OnnxGraph::Node {
 // The weights of a forward, single-direction LSTM or GRU, re-ordered from ONNX's gate order
 // into PyTorch's (the order rl's layers use), so that each gate's rows sit where rl has them.
 struct RecurrentWeights {
-  Matrix w_ih, w_hh;       // (G·H x in), (G·H x H)
+  Matrix w_ih, w_hh;  // (G·H x in), (G·H x H)
   Eigen::VectorXf b_ih, b_hh;
   int hidden = 0, in = 0;
 };
 
 // onnx_block[k] = the ONNX gate block holding rl's gate block k.
-RecurrentWeights read_recurrent(const onnx::NodeProto& p, const NodeContext& ctx, const std::string& where,
-                                int hidden, const std::vector<int>& onnx_block) {
+RecurrentWeights read_recurrent(const onnx::NodeProto& p, const NodeContext& ctx,
+                                const std::string& where, int hidden,
+                                const std::vector<int>& onnx_block) {
   const int gates = static_cast<int>(onnx_block.size());
   const Tensor& w = constant_input(p, 1, ctx, where, "W");
   const Tensor& r = constant_input(p, 2, ctx, where, "R");
   if (w.shape.size() != 3 || w.shape[0] != 1 || w.shape[1] != int64_t{gates} * hidden) {
-    throw Error(where + ": W has shape " + shape_string(w.shape) + ", expected [1, " + std::to_string(gates * hidden) +
-                ", input_size]");
+    throw Error(where + ": W has shape " + shape_string(w.shape) + ", expected [1, " +
+                std::to_string(gates * hidden) + ", input_size]");
   }
   RecurrentWeights rw;
   rw.hidden = hidden;
@@ -302,7 +330,8 @@ RecurrentWeights read_recurrent(const onnx::NodeProto& p, const NodeContext& ctx
     expect_shape(bt, {1, int64_t{2} * gates * hidden}, where, "B");
     b = bt.values;
   }
-  const RowMajorMap wm(w.values.data(), gates * hidden, rw.in), rm(r.values.data(), gates * hidden, hidden);
+  const RowMajorMap wm(w.values.data(), gates * hidden, rw.in),
+      rm(r.values.data(), gates * hidden, hidden);
   rw.w_ih.resize(gates * hidden, rw.in);
   rw.w_hh.resize(gates * hidden, hidden);
   rw.b_ih.resize(gates * hidden);
@@ -346,8 +375,8 @@ class Recurrent : public OnnxGraph::Node {
     const Tensor& t = input(k, values, init);
     const std::vector<int64_t> want{1, batch, w_.hidden};
     if (t.shape != want) {
-      throw Error(where() + ": input '" + inputs[k] + "' has shape " + shape_string(t.shape) + ", expected " +
-                  shape_string(want));
+      throw Error(where() + ": input '" + inputs[k] + "' has shape " + shape_string(t.shape) +
+                  ", expected " + shape_string(want));
     }
     return ConstMap(t.values.data(), w_.hidden, batch);
   }
@@ -381,7 +410,8 @@ class Lstm : public Recurrent {
       g.topRows(2 * h) = g.topRows(2 * h).array().logistic();  // i, f
       g.middleRows(2 * h, h) = g.middleRows(2 * h, h).array().tanh();
       g.bottomRows(h) = g.bottomRows(h).array().logistic();  // o
-      cell = g.topRows(h).array() * g.middleRows(2 * h, h).array() + g.middleRows(h, h).array() * cp.array();
+      cell = g.topRows(h).array() * g.middleRows(2 * h, h).array() +
+             g.middleRows(h, h).array() * cp.array();
       tanh_c = cell.array().tanh();
       out.middleCols(col, batch) = g.bottomRows(h).array() * tanh_c.array();
       hp = out.middleCols(col, batch);
@@ -412,7 +442,8 @@ class Gru : public Recurrent {
       gh.colwise() += w_.b_hh;
       auto g = gates.middleCols(col, batch);
       g.topRows(2 * h) = (g.topRows(2 * h) + gh.topRows(2 * h)).array().logistic();  // r, z
-      g.bottomRows(h) = (g.bottomRows(h).array() + g.topRows(h).array() * gh.bottomRows(h).array()).tanh();
+      g.bottomRows(h) =
+          (g.bottomRows(h).array() + g.topRows(h).array() * gh.bottomRows(h).array()).tanh();
       const auto z = g.middleRows(h, h).array();
       out.middleCols(col, batch) = (1.0f - z) * g.bottomRows(h).array() + z * hp.array();
       hp = out.middleCols(col, batch);
@@ -422,12 +453,13 @@ class Gru : public Recurrent {
   }
 };
 
-std::vector<int64_t> axes_of(const onnx::NodeProto& p, const Attributes& attrs, const NodeContext& ctx,
-                             const std::string& where, bool required) {
+std::vector<int64_t> axes_of(const onnx::NodeProto& p, const Attributes& attrs,
+                             const NodeContext& ctx, const std::string& where, bool required) {
   if (p.input_size() > 1 && !p.input(1).empty()) {  // opset 13: axes as a constant input
     const Tensor& t = constant_input(p, 1, ctx, where, "axes");
     std::vector<int64_t> axes;
-    for (Eigen::Index i = 0; i < t.values.size(); ++i) axes.push_back(static_cast<int64_t>(t.values[i]));
+    for (Eigen::Index i = 0; i < t.values.size(); ++i)
+      axes.push_back(static_cast<int64_t>(t.values[i]));
     return axes;
   }
   if (required && !attrs.has("axes")) throw Error(where + ": needs 'axes'");
@@ -436,8 +468,8 @@ std::vector<int64_t> axes_of(const onnx::NodeProto& p, const Attributes& attrs, 
 
 void check_inputs(const onnx::NodeProto& p, const std::string& where, int min, int max) {
   if (p.input_size() < min || p.input_size() > max) {
-    throw Error(where + ": has " + std::to_string(p.input_size()) + " inputs, expected " + std::to_string(min) +
-                (max > min ? " to " + std::to_string(max) : ""));
+    throw Error(where + ": has " + std::to_string(p.input_size()) + " inputs, expected " +
+                std::to_string(min) + (max > min ? " to " + std::to_string(max) : ""));
   }
   for (int k = 0; k < min; ++k) {
     if (p.input(k).empty()) throw Error(where + ": input " + std::to_string(k) + " is required");
@@ -450,12 +482,16 @@ int recurrent_hidden(const onnx::NodeProto& p, const Attributes& a, const std::s
                      const std::vector<std::string>& default_activations) {
   const int64_t hidden = a.integer("hidden_size", 0);
   if (hidden < 1) throw Error(where + ": needs a positive 'hidden_size'");
-  if (a.string("direction", "forward") != "forward") throw Error(where + ": only direction 'forward' is supported");
+  if (a.string("direction", "forward") != "forward")
+    throw Error(where + ": only direction 'forward' is supported");
   const auto acts = a.strings("activations");
-  if (!acts.empty() && acts != default_activations) throw Error(where + ": only the default activations are supported");
+  if (!acts.empty() && acts != default_activations)
+    throw Error(where + ": only the default activations are supported");
   if (a.has("clip")) throw Error(where + ": attribute 'clip' is not supported");
-  if (a.integer("layout", 0) != 0) throw Error(where + ": only layout 0 ([seq, batch, feature]) is supported");
-  if (p.input_size() > 4 && !p.input(4).empty()) throw Error(where + ": input 'sequence_lens' is not supported");
+  if (a.integer("layout", 0) != 0)
+    throw Error(where + ": only layout 0 ([seq, batch, feature]) is supported");
+  if (p.input_size() > 4 && !p.input(4).empty())
+    throw Error(where + ": input 'sequence_lens' is not supported");
   return static_cast<int>(hidden);
 }
 
@@ -465,7 +501,8 @@ std::string OnnxGraph::Node::where() const {
   return origin + ": node '" + name + "' (" + op + ")";
 }
 
-const Tensor& OnnxGraph::Node::input(size_t k, const TensorTable& values, const TensorTable& initializers) const {
+const Tensor& OnnxGraph::Node::input(size_t k, const TensorTable& values,
+                                     const TensorTable& initializers) const {
   const std::string& n = inputs.at(k);
   auto it = values.find(n);
   if (it != values.end()) return it->second;
@@ -475,11 +512,13 @@ const Tensor& OnnxGraph::Node::input(size_t k, const TensorTable& values, const 
 }
 
 const std::vector<std::string>& supported_ops() {
-  static const std::vector<std::string> ops{"Gemm", "LSTM", "GRU", "Elu", "Sub", "Div", "Squeeze", "Unsqueeze"};
+  static const std::vector<std::string> ops{"Gemm", "LSTM", "GRU",     "Elu",
+                                            "Sub",  "Div",  "Squeeze", "Unsqueeze"};
   return ops;
 }
 
-std::unique_ptr<OnnxGraph::Node> make_node(const onnx::NodeProto& p, int index, const NodeContext& ctx) {
+std::unique_ptr<OnnxGraph::Node> make_node(const onnx::NodeProto& p, int index,
+                                           const NodeContext& ctx) {
   const std::string where = ctx.origin + ": " + node_label(p, index);
   if (!p.domain().empty() && p.domain() != "ai.onnx") {
     throw Error(where + ": operator domain '" + p.domain() + "' is not supported");
@@ -489,14 +528,18 @@ std::unique_ptr<OnnxGraph::Node> make_node(const onnx::NodeProto& p, int index, 
   if (op == "Sub" || op == "Div") {
     Attributes a(p, where, {});
     check_inputs(p, where, 2, 2);
-    node = std::make_unique<Binary>(op == "Div", op == "Div" ? named_reciprocal(p, ctx, where) : nullptr);
+    node = std::make_unique<Binary>(op == "Div",
+                                    op == "Div" ? named_reciprocal(p, ctx, where) : nullptr);
   } else if (op == "Gemm") {
     Attributes a(p, where, {"alpha", "beta", "transA", "transB"});
     check_inputs(p, where, 2, 3);
-    if (a.real("alpha", 1.0f) != 1.0f || a.real("beta", 1.0f) != 1.0f) throw Error(where + ": only alpha = beta = 1 is supported");
+    if (a.real("alpha", 1.0f) != 1.0f || a.real("beta", 1.0f) != 1.0f)
+      throw Error(where + ": only alpha = beta = 1 is supported");
     if (a.integer("transA", 0) != 0) throw Error(where + ": only transA = 0 is supported");
     const Tensor& b = constant_input(p, 1, ctx, where, "B");
-    const Tensor* c = p.input_size() > 2 && !p.input(2).empty() ? &constant_input(p, 2, ctx, where, "C") : nullptr;
+    const Tensor* c = p.input_size() > 2 && !p.input(2).empty()
+                          ? &constant_input(p, 2, ctx, where, "C")
+                          : nullptr;
     node = std::make_unique<Gemm>(b, a.integer("transB", 0) != 0, c, where);
   } else if (op == "Elu") {
     Attributes a(p, where, {"alpha"});
@@ -507,14 +550,18 @@ std::unique_ptr<OnnxGraph::Node> make_node(const onnx::NodeProto& p, int index, 
     check_inputs(p, where, 1, 2);
     node = std::make_unique<Reshape>(op == "Squeeze", axes_of(p, a, ctx, where, op == "Unsqueeze"));
   } else if (op == "LSTM") {
-    Attributes a(p, where, {"hidden_size", "direction", "activations", "clip", "input_forget", "layout"});
+    Attributes a(p, where,
+                 {"hidden_size", "direction", "activations", "clip", "input_forget", "layout"});
     check_inputs(p, where, 3, 7);  // an 8th input would be the peepholes P
     const int hidden = recurrent_hidden(p, a, where, {"Sigmoid", "Tanh", "Tanh"});
-    if (a.integer("input_forget", 0) != 0) throw Error(where + ": input_forget = 1 is not supported");
+    if (a.integer("input_forget", 0) != 0)
+      throw Error(where + ": input_forget = 1 is not supported");
     // ONNX stores the gates i, o, f, c; rl (and PyTorch) i, f, g, o.
     node = std::make_unique<Lstm>(read_recurrent(p, ctx, where, hidden, {0, 2, 3, 1}));
   } else if (op == "GRU") {
-    Attributes a(p, where, {"hidden_size", "direction", "activations", "clip", "linear_before_reset", "layout"});
+    Attributes a(
+        p, where,
+        {"hidden_size", "direction", "activations", "clip", "linear_before_reset", "layout"});
     check_inputs(p, where, 3, 6);
     const int hidden = recurrent_hidden(p, a, where, {"Sigmoid", "Tanh"});
     if (a.integer("linear_before_reset", 0) != 1) {
@@ -538,7 +585,8 @@ std::unique_ptr<OnnxGraph::Node> make_node(const onnx::NodeProto& p, int index, 
 
 Tensor read_float_tensor(const onnx::TensorProto& t, const std::string& origin) {
   const std::string where = origin + ": tensor '" + t.name() + "'";
-  if (t.data_location() == onnx::TensorProto::EXTERNAL) throw Error(where + " keeps its data in an external file, which is not supported");
+  if (t.data_location() == onnx::TensorProto::EXTERNAL)
+    throw Error(where + " keeps its data in an external file, which is not supported");
   Tensor out;
   out.shape.assign(t.dims().begin(), t.dims().end());
   for (int64_t d : out.shape) {
@@ -549,28 +597,36 @@ Tensor read_float_tensor(const onnx::TensorProto& t, const std::string& origin) 
   if (t.data_type() == onnx::TensorProto::FLOAT) {
     if (!t.raw_data().empty()) {
       if (t.raw_data().size() != static_cast<size_t>(n) * sizeof(float)) {
-        throw Error(where + " has " + std::to_string(t.raw_data().size()) + " bytes of data for shape " +
-                    shape_string(out.shape) + " (" + std::to_string(n * 4) + " expected; truncated?)");
+        throw Error(where + " has " + std::to_string(t.raw_data().size()) +
+                    " bytes of data for shape " + shape_string(out.shape) + " (" +
+                    std::to_string(n * 4) + " expected; truncated?)");
       }
-      std::memcpy(out.values.data(), t.raw_data().data(), t.raw_data().size());  // little-endian, as ONNX stores it
+      std::memcpy(out.values.data(), t.raw_data().data(),
+                  t.raw_data().size());  // little-endian, as ONNX stores it
     } else {
       if (t.float_data_size() != n) {
-        throw Error(where + " has " + std::to_string(t.float_data_size()) + " values for shape " + shape_string(out.shape));
+        throw Error(where + " has " + std::to_string(t.float_data_size()) + " values for shape " +
+                    shape_string(out.shape));
       }
-      for (int64_t i = 0; i < n; ++i) out.values[static_cast<Eigen::Index>(i)] = t.float_data(static_cast<int>(i));
+      for (int64_t i = 0; i < n; ++i)
+        out.values[static_cast<Eigen::Index>(i)] = t.float_data(static_cast<int>(i));
     }
-  } else if (t.data_type() == onnx::TensorProto::INT64) {  // axes (opset 13); small integers, exact in float
+  } else if (t.data_type() ==
+             onnx::TensorProto::INT64) {  // axes (opset 13); small integers, exact in float
     std::vector<int64_t> v(static_cast<size_t>(n));
     if (!t.raw_data().empty()) {
-      if (t.raw_data().size() != static_cast<size_t>(n) * sizeof(int64_t)) throw Error(where + " has a wrong number of data bytes");
+      if (t.raw_data().size() != static_cast<size_t>(n) * sizeof(int64_t))
+        throw Error(where + " has a wrong number of data bytes");
       std::memcpy(v.data(), t.raw_data().data(), t.raw_data().size());
     } else {
       if (t.int64_data_size() != n) throw Error(where + " has a wrong number of values");
       for (int64_t i = 0; i < n; ++i) v[static_cast<size_t>(i)] = t.int64_data(static_cast<int>(i));
     }
-    for (int64_t i = 0; i < n; ++i) out.values[static_cast<Eigen::Index>(i)] = static_cast<float>(v[static_cast<size_t>(i)]);
+    for (int64_t i = 0; i < n; ++i)
+      out.values[static_cast<Eigen::Index>(i)] = static_cast<float>(v[static_cast<size_t>(i)]);
   } else {
-    throw Error(where + " has element type " + std::to_string(t.data_type()) + "; only float (and int64 axes) are supported");
+    throw Error(where + " has element type " + std::to_string(t.data_type()) +
+                "; only float (and int64 axes) are supported");
   }
   return out;
 }

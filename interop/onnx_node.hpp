@@ -11,16 +11,17 @@
 namespace onnx {
 class NodeProto;
 class TensorProto;
-}
+}  // namespace onnx
 
 namespace ogmp::interop {
 
 using TensorTable = std::map<std::string, Tensor>;
 
 struct NodeContext {
-  std::string origin;         // the file, for messages
+  std::string origin;  // the file, for messages
   int64_t opset = 0;
-  bool eigen_exp_elu = false;  // Elu through Eigen's SIMD exp (rl's recurrent networks), else std::exp
+  bool eigen_exp_elu =
+      false;  // Elu through Eigen's SIMD exp (rl's recurrent networks), else std::exp
   const TensorTable* initializers = nullptr;
   const std::map<std::string, std::string>* metadata = nullptr;  // the model's metadata_props
 };
@@ -43,7 +44,8 @@ struct OnnxGraph::Node {
 const std::vector<std::string>& supported_ops();
 
 // Builds a node; throws ogmp::Error naming the node for an unsupported operator or attribute.
-std::unique_ptr<OnnxGraph::Node> make_node(const onnx::NodeProto& proto, int index, const NodeContext& ctx);
+std::unique_ptr<OnnxGraph::Node> make_node(const onnx::NodeProto& proto, int index,
+                                           const NodeContext& ctx);
 
 // Reads a float initializer (or an int64 one as floats is refused); throws naming the tensor.
 Tensor read_float_tensor(const onnx::TensorProto& t, const std::string& origin);

@@ -1,10 +1,10 @@
 #include "interop/policy_export.hpp"
 
+#include <onnx/onnx_pb.h>
+
 #include <bit>
 #include <cmath>
 #include <cstring>
-
-#include <onnx/onnx_pb.h>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -19,24 +19,27 @@ static_assert(std::endian::native == std::endian::little, "ONNX raw_data is litt
 using ConstMap = Eigen::Map<const Eigen::MatrixXf>;
 
 // An ONNX float tensor from a row-major array of `shape`.
-void add_initializer(onnx::GraphProto& g, const std::string& name, const std::vector<int64_t>& shape,
-                     const std::vector<float>& values) {
+void add_initializer(onnx::GraphProto& g, const std::string& name,
+                     const std::vector<int64_t>& shape, const std::vector<float>& values) {
   onnx::TensorProto* t = g.add_initializer();
   t->set_name(name);
   t->set_data_type(onnx::TensorProto::FLOAT);
   for (int64_t d : shape) t->add_dims(d);
-  t->set_raw_data(std::string(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float)));
+  t->set_raw_data(
+      std::string(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float)));
 }
 
-// A column-major matrix (rows x cols) as a row-major [rows, cols] array, i.e. its transpose's storage.
+// A column-major matrix (rows x cols) as a row-major [rows, cols] array, i.e. its transpose's
+// storage.
 std::vector<float> row_major(const Eigen::Ref<const Eigen::MatrixXf>& m) {
   std::vector<float> v(static_cast<size_t>(m.size()));
-  Eigen::Map<Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(v.data(), m.rows(), m.cols()) = m;
+  Eigen::Map<Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      v.data(), m.rows(), m.cols()) = m;
   return v;
 }
 
-void add_value_info(google::protobuf::RepeatedPtrField<onnx::ValueInfoProto>* list, const std::string& name,
-                    const std::vector<int64_t>& shape) {
+void add_value_info(google::protobuf::RepeatedPtrField<onnx::ValueInfoProto>* list,
+                    const std::string& name, const std::vector<int64_t>& shape) {
   onnx::ValueInfoProto* v = list->Add();
   v->set_name(name);
   auto* tt = v->mutable_type()->mutable_tensor_type();
@@ -81,11 +84,13 @@ void add_recurrent_weights(onnx::GraphProto& g, const float* p, int gates, int i
                            const std::vector<int>& rl_block_of_onnx) {
   const Eigen::Index rows = static_cast<Eigen::Index>(gates) * h;
   const ConstMap w_ih(p, rows, in), w_hh(p + rows * in, rows, h);
-  const Eigen::Map<const Eigen::VectorXf> b_ih(p + rows * (in + h), rows), b_hh(p + rows * (in + h + 1), rows);
+  const Eigen::Map<const Eigen::VectorXf> b_ih(p + rows * (in + h), rows),
+      b_hh(p + rows * (in + h + 1), rows);
   Eigen::MatrixXf w(rows, in), r(rows, h);
   Eigen::VectorXf b(2 * rows);
   for (int k = 0; k < gates; ++k) {
-    const Eigen::Index src = static_cast<Eigen::Index>(rl_block_of_onnx[static_cast<size_t>(k)]) * h;
+    const Eigen::Index src =
+        static_cast<Eigen::Index>(rl_block_of_onnx[static_cast<size_t>(k)]) * h;
     w.middleRows(k * h, h) = w_ih.middleRows(src, h);
     r.middleRows(k * h, h) = w_hh.middleRows(src, h);
     b.segment(k * h, h) = b_ih.segment(src, h);
@@ -100,15 +105,17 @@ void add_recurrent_weights(onnx::GraphProto& g, const float* p, int gates, int i
 
 std::string export_onnx(const rl::ActorCritic& model, const rl::Normalizer& normalizer) {
   const rl::ActorCriticSpec& s = model.spec();
-  if (normalizer.dim() != s.obs_dim) throw Error("export: the normaliser has " + std::to_string(normalizer.dim()) +
-                                                 " entries for " + std::to_string(s.obs_dim) + " observations");
+  if (normalizer.dim() != s.obs_dim)
+    throw Error("export: the normaliser has " + std::to_string(normalizer.dim()) + " entries for " +
+                std::to_string(s.obs_dim) + " observations");
   const int o = s.obs_dim, a = s.action_dim, h = s.memory_hidden;
   const bool lstm = s.memory == rl::MemoryKind::kLstm, gru = s.memory == rl::MemoryKind::kGru;
   const float* p = model.params().data();
   const int gates = lstm ? 4 : gru ? 3 : 0;
   // The actor memory is the first block of the parameters (rl/actor_critic.cpp), W_ih, W_hh,
   // b_ih, b_hh one after another; check that the layout is still that.
-  if (model.actor().layers().front().weight_offset() != static_cast<Eigen::Index>(gates) * h * (o + h + 2) * (gates > 0)) {
+  if (model.actor().layers().front().weight_offset() !=
+      static_cast<Eigen::Index>(gates) * h * (o + h + 2) * (gates > 0)) {
     throw Error("export: the actor's parameter layout is not the one this exporter knows");
   }
 
@@ -138,7 +145,8 @@ std::string export_onnx(const rl::ActorCritic& model, const rl::Normalizer& norm
   const Eigen::VectorXf& mean = normalizer.applied_mean();
   const Eigen::VectorXf& inv = normalizer.applied_inv_std();
   std::vector<float> div(static_cast<size_t>(o));
-  for (int i = 0; i < o; ++i) div[static_cast<size_t>(i)] = static_cast<float>(1.0 / static_cast<double>(inv[i]));
+  for (int i = 0; i < o; ++i)
+    div[static_cast<size_t>(i)] = static_cast<float>(1.0 / static_cast<double>(inv[i]));
   add_initializer(g, "normalizer.mean", {1, o}, std::vector<float>(mean.data(), mean.data() + o));
   add_initializer(g, "normalizer.std", {1, o}, div);
   add_initializer(g, "normalizer.inv_std", {1, o}, std::vector<float>(inv.data(), inv.data() + o));
@@ -146,24 +154,32 @@ std::string export_onnx(const rl::ActorCritic& model, const rl::Normalizer& norm
   meta->set_key("ogmp.reciprocal.normalizer.std");
   meta->set_value("normalizer.inv_std");
   add_node(g, "Sub", "/normalizer/Sub", {"obs", "normalizer.mean"}, {"/normalizer/Sub_output_0"});
-  add_node(g, "Div", "/normalizer/Div", {"/normalizer/Sub_output_0", "normalizer.std"}, {"/normalizer/Div_output_0"});
+  add_node(g, "Div", "/normalizer/Div", {"/normalizer/Sub_output_0", "normalizer.std"},
+           {"/normalizer/Div_output_0"});
   std::string x = "/normalizer/Div_output_0";
 
   if (lstm || gru) {
     // One step of the memory: [1, O] -> [1, 1, O] -> LSTM/GRU -> [1, 1, 1, H] -> [1, H].
-    attr_ints(add_node(g, "Unsqueeze", "/memory/Unsqueeze", {x}, {"/memory/Unsqueeze_output_0"}), "axes", {0});
-    if (lstm) add_recurrent_weights(g, p, gates, o, h, {0, 3, 1, 2});  // ONNX i, o, f, c <- rl i, f, g, o
-    else add_recurrent_weights(g, p, gates, o, h, {1, 0, 2});          // ONNX z, r, h <- rl r, z, n
-    std::vector<std::string> in{"/memory/Unsqueeze_output_0", "memory.W", "memory.R", "memory.B", "", "h_in"};
+    attr_ints(add_node(g, "Unsqueeze", "/memory/Unsqueeze", {x}, {"/memory/Unsqueeze_output_0"}),
+              "axes", {0});
+    if (lstm)
+      add_recurrent_weights(g, p, gates, o, h, {0, 3, 1, 2});  // ONNX i, o, f, c <- rl i, f, g, o
+    else
+      add_recurrent_weights(g, p, gates, o, h, {1, 0, 2});  // ONNX z, r, h <- rl r, z, n
+    std::vector<std::string> in{
+        "/memory/Unsqueeze_output_0", "memory.W", "memory.R", "memory.B", "", "h_in"};
     std::vector<std::string> out{"/memory/Y", "h_out"};
     if (lstm) {
       in.push_back("c_in");
       out.push_back("c_out");
     }
-    onnx::NodeProto* n = add_node(g, lstm ? "LSTM" : "GRU", lstm ? "/memory/LSTM" : "/memory/GRU", in, out);
+    onnx::NodeProto* n =
+        add_node(g, lstm ? "LSTM" : "GRU", lstm ? "/memory/LSTM" : "/memory/GRU", in, out);
     attr_int(n, "hidden_size", h);
     if (gru) attr_int(n, "linear_before_reset", 1);
-    attr_ints(add_node(g, "Squeeze", "/memory/Squeeze", {"/memory/Y"}, {"/memory/Squeeze_output_0"}), "axes", {0, 1});
+    attr_ints(
+        add_node(g, "Squeeze", "/memory/Squeeze", {"/memory/Y"}, {"/memory/Squeeze_output_0"}),
+        "axes", {0, 1});
     x = "/memory/Squeeze_output_0";
   }
 
@@ -173,10 +189,13 @@ std::string export_onnx(const rl::ActorCritic& model, const rl::Normalizer& norm
     const std::string id = "actor." + std::to_string(2 * l);
     const ConstMap w(p + layer.weight_offset(), layer.out(), layer.in());
     add_initializer(g, id + ".weight", {layer.out(), layer.in()}, row_major(w));
-    add_initializer(g, id + ".bias", {layer.out()}, std::vector<float>(p + layer.bias_offset(), p + layer.bias_offset() + layer.out()));
+    add_initializer(
+        g, id + ".bias", {layer.out()},
+        std::vector<float>(p + layer.bias_offset(), p + layer.bias_offset() + layer.out()));
     const bool last = l + 1 == layers.size();
     const std::string y = last ? "actions" : "/actor/" + id + "/Gemm_output_0";
-    onnx::NodeProto* n = add_node(g, "Gemm", "/actor/" + id + "/Gemm", {x, id + ".weight", id + ".bias"}, {y});
+    onnx::NodeProto* n =
+        add_node(g, "Gemm", "/actor/" + id + "/Gemm", {x, id + ".weight", id + ".bias"}, {y});
     attr_float(n, "alpha", 1.0f);
     attr_float(n, "beta", 1.0f);
     attr_int(n, "transB", 1);
@@ -196,7 +215,8 @@ std::string export_onnx(const rl::ActorCritic& model, const rl::Normalizer& norm
   return bytes;
 }
 
-void export_checkpoint_onnx(const std::filesystem::path& checkpoint, const std::filesystem::path& out) {
+void export_checkpoint_onnx(const std::filesystem::path& checkpoint,
+                            const std::filesystem::path& out) {
   const rl::Checkpoint ck = rl::Checkpoint::read(checkpoint);
   const rl::ActorCriticSpec spec = rl::read_policy_spec(ck);
   rl::ActorCritic model(spec, 0);

@@ -23,6 +23,7 @@ namespace ogmp::interop {
 std::string export_onnx(const rl::ActorCritic& model, const rl::Normalizer& normalizer);
 
 // The policy of a checkpoint, written to `out` (atomically).
-void export_checkpoint_onnx(const std::filesystem::path& checkpoint, const std::filesystem::path& out);
+void export_checkpoint_onnx(const std::filesystem::path& checkpoint,
+                            const std::filesystem::path& out);
 
 }  // namespace ogmp::interop

@@ -12,15 +12,20 @@ namespace ogmp::interop {
 
 class ReorderedPolicy : public rl::InferencePolicy {
  public:
-  ReorderedPolicy(std::unique_ptr<rl::InferencePolicy> inner, std::vector<int> obs_rows, std::vector<int> action_rows)
-      : inner_(std::move(inner)), obs_rows_(std::move(obs_rows)), action_rows_(std::move(action_rows)) {}
+  ReorderedPolicy(std::unique_ptr<rl::InferencePolicy> inner, std::vector<int> obs_rows,
+                  std::vector<int> action_rows)
+      : inner_(std::move(inner)),
+        obs_rows_(std::move(obs_rows)),
+        action_rows_(std::move(action_rows)) {}
 
   void act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
     obs_.resize(static_cast<Eigen::Index>(obs_rows_.size()), obs.cols());
-    for (size_t i = 0; i < obs_rows_.size(); ++i) obs_.row(static_cast<Eigen::Index>(i)) = obs.row(obs_rows_[i]);
+    for (size_t i = 0; i < obs_rows_.size(); ++i)
+      obs_.row(static_cast<Eigen::Index>(i)) = obs.row(obs_rows_[i]);
     inner_->act(obs_, policy_actions_);
     actions.resize(static_cast<Eigen::Index>(action_rows_.size()), obs.cols());
-    for (size_t k = 0; k < action_rows_.size(); ++k) actions.row(static_cast<Eigen::Index>(k)) = policy_actions_.row(action_rows_[k]);
+    for (size_t k = 0; k < action_rows_.size(); ++k)
+      actions.row(static_cast<Eigen::Index>(k)) = policy_actions_.row(action_rows_[k]);
   }
   void reset(const rl::Mask& dones) override { inner_->reset(dones); }
   void reset_all() override { inner_->reset_all(); }

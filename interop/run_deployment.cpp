@@ -21,20 +21,22 @@ DeploymentInfo run_deployment_info(const Config& config, const rl::ActorCriticSp
   const rl::EnvSpec& spec = env->spec();
   if (spec.obs_dim != policy.obs_dim || spec.action_dim != policy.action_dim) {
     throw Error("export: the policy has " + std::to_string(policy.obs_dim) + " observations and " +
-                std::to_string(policy.action_dim) + " actions, but its run's task builds " + std::to_string(spec.obs_dim) +
-                " and " + std::to_string(spec.action_dim));
+                std::to_string(policy.action_dim) + " actions, but its run's task builds " +
+                std::to_string(spec.obs_dim) + " and " + std::to_string(spec.action_dim));
   }
   d.obs_names = spec.obs_names;
   d.control_dt = spec.control_dt;
   d.physics_dt = config.has("env.physics_dt") ? config.real("env.physics_dt") : spec.control_dt;
-  d.decimation = config.has("env.decimation") ? static_cast<int>(config.integer("env.decimation")) : 1;
+  d.decimation =
+      config.has("env.decimation") ? static_cast<int>(config.integer("env.decimation")) : 1;
   if (config.has("env.action_scale")) d.action_scale = config.real("env.action_scale");
   if (!config.has("robot")) return d;
   d.robot = config.string("robot");
 #ifdef OGMP_HAVE_ENGINE
   const auto robot = engine::load_robot(d.robot);
   d.joint_names = robot->joint_names;
-  const bool offset = config.has("env.action_offset_default") && config.boolean("env.action_offset_default");
+  const bool offset =
+      config.has("env.action_offset_default") && config.boolean("env.action_offset_default");
   for (int j = 0; j < robot->num_joints(); ++j) {
     const double q0 = robot->default_joint_pos[j];
     const engine::JointActuator& a = robot->actuators[static_cast<size_t>(j)];
@@ -49,7 +51,8 @@ DeploymentInfo run_deployment_info(const Config& config, const rl::ActorCriticSp
   return d;
 }
 
-std::unique_ptr<OnnxPolicy> load_onnx_policy_for(const std::filesystem::path& file, const Config& config) {
+std::unique_ptr<OnnxPolicy> load_onnx_policy_for(const std::filesystem::path& file,
+                                                 const Config& config) {
   auto policy = std::make_unique<OnnxPolicy>(file);
   const auto env = tasks::make_env(config, 1);
   std::string what = "task " + config.string("task");
@@ -58,7 +61,8 @@ std::unique_ptr<OnnxPolicy> load_onnx_policy_for(const std::filesystem::path& fi
   return policy;
 }
 
-std::unique_ptr<rl::InferencePolicy> load_external_policy(const std::filesystem::path& file, const Config& config,
+std::unique_ptr<rl::InferencePolicy> load_external_policy(const std::filesystem::path& file,
+                                                          const Config& config,
                                                           const std::string& joint_order) {
   if (joint_order != "ours" && joint_order != "isaac_lab") {
     throw Error("--joint-order must be 'ours' or 'isaac_lab', got '" + joint_order + "'");
@@ -82,16 +86,19 @@ std::vector<std::string> breadth_first_joint_names(const std::string& robot_name
   const engine::UrdfModel& urdf = robot->urdf;
   // bodies[j + 1] hangs on actuated joint j; its parent body's joint is the parent joint.
   std::vector<int> parent;
-  for (int j = 0; j < urdf.dof(); ++j) parent.push_back(urdf.bodies[static_cast<size_t>(j + 1)].parent - 1);
+  for (int j = 0; j < urdf.dof(); ++j)
+    parent.push_back(urdf.bodies[static_cast<size_t>(j + 1)].parent - 1);
   return breadth_first_order(robot->joint_names, parent);
 }
 
-std::unique_ptr<rl::InferencePolicy> in_isaac_lab_joint_order(std::unique_ptr<rl::InferencePolicy> policy, const Config& config) {
+std::unique_ptr<rl::InferencePolicy> in_isaac_lab_joint_order(
+    std::unique_ptr<rl::InferencePolicy> policy, const Config& config) {
   if (!config.has("robot")) throw Error("--joint-order isaac_lab needs a task with a robot");
   const std::string robot = config.string("robot");
   const std::vector<std::string> ours = engine::load_robot(robot)->joint_names;
   const std::vector<std::string> isaac = breadth_first_joint_names(robot);
-  const std::vector<int> action_rows = joint_permutation(isaac, ours, robot);  // ours[k] = isaac[action_rows[k]]
+  const std::vector<int> action_rows =
+      joint_permutation(isaac, ours, robot);  // ours[k] = isaac[action_rows[k]]
   // The policy's observation names: ours, with each per-joint block in Isaac Lab's order.
   const std::vector<std::string> env_names = tasks::make_env(config, 1)->spec().obs_names;
   std::vector<std::string> policy_names = env_names;
@@ -101,7 +108,8 @@ std::unique_ptr<rl::InferencePolicy> in_isaac_lab_joint_order(std::unique_ptr<rl
       if (name.starts_with(prefix)) name = prefix + isaac.at(k++);
     }
   }
-  const std::vector<int> obs_rows = joint_permutation(env_names, policy_names, robot + " observations");
+  const std::vector<int> obs_rows =
+      joint_permutation(env_names, policy_names, robot + " observations");
   return std::make_unique<ReorderedPolicy>(std::move(policy), obs_rows, action_rows);
 }
 

@@ -22,15 +22,18 @@ std::vector<std::string> breadth_first_joint_names(const std::string& robot);
 
 // An ONNX policy for the task and robot `config` describes; refuses one whose observation or
 // action sizes do not match them, naming the file, the tensor, the task and the robot.
-std::unique_ptr<OnnxPolicy> load_onnx_policy_for(const std::filesystem::path& file, const Config& config);
+std::unique_ptr<OnnxPolicy> load_onnx_policy_for(const std::filesystem::path& file,
+                                                 const Config& config);
 
 // `policy`, trained with the robot's joints in Isaac Lab's order, run in ours: the "q/<joint>"
 // and "qdot/<joint>" observation rows and the actions permuted by joint name.
-std::unique_ptr<rl::InferencePolicy> in_isaac_lab_joint_order(std::unique_ptr<rl::InferencePolicy> policy, const Config& config);
+std::unique_ptr<rl::InferencePolicy> in_isaac_lab_joint_order(
+    std::unique_ptr<rl::InferencePolicy> policy, const Config& config);
 
 // What `--policy FILE.onnx [--joint-order ours|isaac_lab]` runs: the checked ONNX policy,
 // re-ordered where its joints are in Isaac Lab's order.
-std::unique_ptr<rl::InferencePolicy> load_external_policy(const std::filesystem::path& file, const Config& config,
+std::unique_ptr<rl::InferencePolicy> load_external_policy(const std::filesystem::path& file,
+                                                          const Config& config,
                                                           const std::string& joint_order);
 
 }  // namespace ogmp::interop

@@ -28,7 +28,9 @@ void HybridAutomaton::begin(const Mask& envs, const ModeArray& initial_mode) {
   }
 }
 
-void HybridAutomaton::advance_phase() { phase_ = (phase_ + 1).min(horizon_); }
+void HybridAutomaton::advance_phase() {
+  phase_ = (phase_ + 1).min(horizon_);
+}
 
 void HybridAutomaton::transition(const ModeArray& region_mode) {
   previous_mode_ = mode_;

@@ -11,7 +11,9 @@ namespace ogmp::oracle {
 class ModeGraph {
  public:
   ModeGraph(std::vector<std::string> names, std::vector<int> ranks)
-      : names_(std::move(names)), ranks_(std::move(ranks)), allowed_(names_.size() * names_.size(), 0) {
+      : names_(std::move(names)),
+        ranks_(std::move(ranks)),
+        allowed_(names_.size() * names_.size(), 0) {
     if (names_.size() != ranks_.size() || names_.empty()) {
       throw Error("mode graph: need one rank per mode");
     }
@@ -26,7 +28,9 @@ class ModeGraph {
   const std::vector<int>& ranks() const { return ranks_; }
 
  private:
-  size_t index(int from, int to) const { return static_cast<size_t>(from) * names_.size() + static_cast<size_t>(to); }
+  size_t index(int from, int to) const {
+    return static_cast<size_t>(from) * names_.size() + static_cast<size_t>(to);
+  }
 
   std::vector<std::string> names_;
   std::vector<int> ranks_;

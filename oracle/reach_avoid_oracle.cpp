@@ -32,21 +32,25 @@ Eigen::Vector2f rotate(const Eigen::Vector2f& v, float angle) {
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
 
-float cross(const Eigen::Vector2f& a, const Eigen::Vector2f& b) { return a.x() * b.y() - a.y() * b.x(); }
+float cross(const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 }  // namespace
 
-void ReachAvoidOracle::velocity_field(int mode, const Eigen::MatrixXf& q, const ReachAvoidFeedback& fb,
-                                      Eigen::MatrixXf& out) const {
+void ReachAvoidOracle::velocity_field(int mode, const Eigen::MatrixXf& q,
+                                      const ReachAvoidFeedback& fb, Eigen::MatrixXf& out) const {
   const Eigen::Index n = q.cols();
   out.resize(2, n);
   for (Eigen::Index e = 0; e < n; ++e) {
     const Eigen::Vector2f to_goal = fb.goal.col(e) - q.col(e);
     const float goal_dist = to_goal.norm();
-    const Eigen::Vector2f g = goal_dist > 1e-6f ? Eigen::Vector2f(to_goal / goal_dist) : Eigen::Vector2f::Zero();
+    const Eigen::Vector2f g =
+        goal_dist > 1e-6f ? Eigen::Vector2f(to_goal / goal_dist) : Eigen::Vector2f::Zero();
     const Eigen::Vector2f to_obstacle = fb.obstacle.col(e) - q.col(e);
     const float obstacle_dist = to_obstacle.norm();
-    const Eigen::Vector2f u = obstacle_dist > 1e-6f ? Eigen::Vector2f(to_obstacle / obstacle_dist) : Eigen::Vector2f(-1.0f, 0.0f);
+    const Eigen::Vector2f u = obstacle_dist > 1e-6f ? Eigen::Vector2f(to_obstacle / obstacle_dist)
+                                                    : Eigen::Vector2f(-1.0f, 0.0f);
     // Pass the obstacle on the side it leaves free (the goal line's other side).
     const float side = cross(g, u) >= 0.0f ? 1.0f : -1.0f;
     // Speed: constant, slowing linearly to rest inside the slow radius around the goal.

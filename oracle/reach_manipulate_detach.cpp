@@ -38,8 +38,9 @@ void Rmd::region(const RmdFeedback& fb, ModeArray& out) const {
   distances(fb, reach, detach);
   out = (reach > params_.reach_threshold)
             .select(ModeArray::Constant(reach.size(), kReach),
-                    (detach > params_.detach_threshold).select(ModeArray::Constant(reach.size(), kManipulate),
-                                                               ModeArray::Constant(reach.size(), kDetach)));
+                    (detach > params_.detach_threshold)
+                        .select(ModeArray::Constant(reach.size(), kManipulate),
+                                ModeArray::Constant(reach.size(), kDetach)));
 }
 
 void Rmd::plan(const Mask& envs, const RmdFeedback& fb) {

@@ -48,12 +48,12 @@ class ReachManipulateDetachOracle {
  public:
   enum Mode : int { kReach = 0, kManipulate = 1, kDetach = 2 };
   // Layout of one reference sample (x^Xi of the paper).
-  static constexpr int kBasePos = 0;     // 3
-  static constexpr int kBaseQuat = 3;    // 4, w x y z, yaw only
-  static constexpr int kBaseLinVel = 7;  // 3
-  static constexpr int kBaseAngVel = 10; // 3, always zero
-  static constexpr int kObjectPos = 13;  // 3
-  static constexpr int kObjectVel = 16;  // 3
+  static constexpr int kBasePos = 0;      // 3
+  static constexpr int kBaseQuat = 3;     // 4, w x y z, yaw only
+  static constexpr int kBaseLinVel = 7;   // 3
+  static constexpr int kBaseAngVel = 10;  // 3, always zero
+  static constexpr int kObjectPos = 13;   // 3
+  static constexpr int kObjectVel = 16;   // 3
   static constexpr int kRefDim = 19;
 
   ReachManipulateDetachOracle(const RmdParams& params, int num_envs);

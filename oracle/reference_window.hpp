@@ -9,7 +9,9 @@ class ReferenceWindow {
  public:
   ReferenceWindow() = default;
   ReferenceWindow(int dim, int horizon_steps, int num_envs)
-      : dim_(dim), samples_(horizon_steps + 1), data_(Eigen::MatrixXf::Zero(dim, (horizon_steps + 1) * num_envs)) {}
+      : dim_(dim),
+        samples_(horizon_steps + 1),
+        data_(Eigen::MatrixXf::Zero(dim, (horizon_steps + 1) * num_envs)) {}
 
   int dim() const { return dim_; }
   int samples() const { return samples_; }  // H + 1

@@ -3,16 +3,16 @@
 // the state strays too far from the current reference on some axis. One function for every
 // task, with one meaning of a zero bound: rho[a] = 0 leaves axis a unchecked (a task that
 // bounds only some axes, e.g. the base's x and y but not its height, says so with a zero).
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 namespace ogmp::oracle {
 
 // True when some checked axis a (rho[a] > 0) has |x[a] - x_ref[a]| > rho[a]; a deviation equal
 // to the bound is inside it. x, x_ref and rho are vectors of the same length (one per axis).
 template <typename X, typename Ref, typename Rho>
-bool rho_violated(const Eigen::MatrixBase<X>& x, const Eigen::MatrixBase<Ref>& x_ref, const Eigen::MatrixBase<Rho>& rho) {
+bool rho_violated(const Eigen::MatrixBase<X>& x, const Eigen::MatrixBase<Ref>& x_ref,
+                  const Eigen::MatrixBase<Rho>& rho) {
   eigen_assert(x.size() == rho.size() && x_ref.size() == rho.size());
   for (Eigen::Index a = 0; a < rho.size(); ++a) {
     if (rho[a] > 0 && std::abs(x[a] - x_ref[a]) > rho[a]) return true;

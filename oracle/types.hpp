@@ -1,8 +1,7 @@
 #pragma once
 // Batch types shared by the oracles: one entry (or column) per env.
-#include <cstdint>
-
 #include <Eigen/Core>
+#include <cstdint>
 
 namespace ogmp::oracle {
 

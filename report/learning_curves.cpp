@@ -30,7 +30,8 @@ void write_learning_curves(const fs::path& run_dir) {
     if (c.rfind("reward/", 0) == 0) terms.series.push_back({c.substr(7), it, m.at(c)});
   }
   panels.push_back(terms);
-  write_file_atomic(run_dir / "learning_curves.svg", line_plot_svg("Training: " + run_dir.filename().string(), "iteration", panels));
+  write_file_atomic(run_dir / "learning_curves.svg",
+                    line_plot_svg("Training: " + run_dir.filename().string(), "iteration", panels));
 }
 
 }  // namespace ogmp::report

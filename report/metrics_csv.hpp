@@ -19,7 +19,8 @@ struct MetricColumns {
 MetricColumns read_metrics_csv(const std::filesystem::path& file);
 // A run directory's metrics.csv for the verbs that read several runs: it must have the column
 // `x` of their x axis; errors start with `verb`.
-MetricColumns read_run_metrics(const std::string& run, const std::string& x, const std::string& verb);
+MetricColumns read_run_metrics(const std::string& run, const std::string& x,
+                               const std::string& verb);
 // The columns shown when none are named: mean_return, mean_length and every episode/* metric.
 std::vector<std::string> default_metric_columns(const MetricColumns& data);
 

@@ -13,8 +13,8 @@ namespace {
 
 struct Cell {
   bool reached = false;
-  double x = 0;     // the x of the row nearest to the budget
-  int rows = 0;     // rows averaged (fewer than the window at a run's start)
+  double x = 0;               // the x of the row nearest to the budget
+  int rows = 0;               // rows averaged (fewer than the window at a run's start)
   std::vector<double> means;  // per metric; NaN where the run has no such column
 };
 
@@ -22,8 +22,10 @@ std::string number(double v) {
   if (std::isnan(v)) return "-";
   char buf[32];
   // Counts (iterations, env steps) exactly; means to four significant digits.
-  if (v == std::floor(v) && std::abs(v) < 1e15) std::snprintf(buf, sizeof(buf), "%.0f", v);
-  else std::snprintf(buf, sizeof(buf), "%.4g", v);
+  if (v == std::floor(v) && std::abs(v) < 1e15)
+    std::snprintf(buf, sizeof(buf), "%.0f", v);
+  else
+    std::snprintf(buf, sizeof(buf), "%.4g", v);
   return buf;
 }
 
@@ -41,7 +43,8 @@ Cell cell_at(const MetricColumns& data, const std::string& x_name, double at, in
   for (size_t i = 1; i < xs.size(); ++i) {
     if (std::abs(xs[i] - at) < std::abs(xs[best] - at)) best = i;
   }
-  const size_t first = best + 1 >= static_cast<size_t>(window) ? best + 1 - static_cast<size_t>(window) : 0;
+  const size_t first =
+      best + 1 >= static_cast<size_t>(window) ? best + 1 - static_cast<size_t>(window) : 0;
   c.reached = true;
   c.x = xs[best];
   c.rows = static_cast<int>(best + 1 - first);
@@ -62,13 +65,16 @@ Cell cell_at(const MetricColumns& data, const std::string& x_name, double at, in
 
 Comparison compare_runs(const ComparisonRequest& f) {
   if (f.runs.empty()) throw Error("compare: name at least one run directory");
-  if (f.window < 1) throw Error("compare: --window must be at least 1 (got " + std::to_string(f.window) + ")");
+  if (f.window < 1)
+    throw Error("compare: --window must be at least 1 (got " + std::to_string(f.window) + ")");
   std::vector<MetricColumns> data;
   for (const auto& run : f.runs) {
     data.push_back(read_run_metrics(run, f.x, "compare"));
-    if (data.back().at(f.x).empty()) throw Error("compare: '" + run + "/metrics.csv' has no rows yet");
+    if (data.back().at(f.x).empty())
+      throw Error("compare: '" + run + "/metrics.csv' has no rows yet");
   }
-  const std::vector<std::string> metrics = f.metrics.empty() ? default_metric_columns(data.front()) : f.metrics;
+  const std::vector<std::string> metrics =
+      f.metrics.empty() ? default_metric_columns(data.front()) : f.metrics;
   for (const auto& m : metrics) {
     if (std::none_of(data.begin(), data.end(), [&](const MetricColumns& d) { return d.has(m); })) {
       throw Error("compare: no run has the metric '" + m + "'");

@@ -23,7 +23,8 @@ struct RunsFigure {
 // x: the column of the x axis (env_steps, iteration); metrics empty: mean_return, mean_length
 // and every episode/* column of the first run; title empty: "Learning curves".
 RunsFigure learning_curves_of_runs(const std::vector<std::string>& runs, const std::string& x,
-                                  const std::vector<std::string>& metrics, const std::string& title);
+                                   const std::vector<std::string>& metrics,
+                                   const std::string& title);
 // title empty: "Mode-transition probabilities".
 std::string transitions_of_runs_svg(const std::vector<std::string>& runs, const std::string& title);
 

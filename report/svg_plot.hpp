@@ -1,10 +1,9 @@
 #pragma once
 // Small dependency-free SVG plots for run directories: learning curves, transition-matrix
 // heatmaps and 2-D trajectory panels. SVG opens in any browser and diffs as text.
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace ogmp::report {
 
@@ -18,10 +17,12 @@ struct LinePanel {
   std::string ylabel;
   std::vector<Series> series;
 };
-std::string line_plot_svg(const std::string& title, const std::string& xlabel, const std::vector<LinePanel>& panels);
+std::string line_plot_svg(const std::string& title, const std::string& xlabel,
+                          const std::vector<LinePanel>& panels);
 
 // Row = from, column = to; cells coloured by value and labelled with it.
-std::string heatmap_svg(const std::string& title, const std::vector<std::string>& labels, const Eigen::MatrixXd& m);
+std::string heatmap_svg(const std::string& title, const std::vector<std::string>& labels,
+                        const Eigen::MatrixXd& m);
 
 // Several heatmaps side by side on one colour scale (e.g. the transition matrices of a run with
 // and without the preference term), each under its own title.
@@ -46,6 +47,7 @@ struct TrajectoryPanel {
   std::vector<Path> paths;      // robot, object, ...
   std::vector<Circle> circles;  // obstacles, goal regions
 };
-std::string trajectory_panels_svg(const std::string& title, const std::vector<TrajectoryPanel>& panels);
+std::string trajectory_panels_svg(const std::string& title,
+                                  const std::vector<TrajectoryPanel>& panels);
 
 }  // namespace ogmp::report

@@ -1,15 +1,18 @@
 #pragma once
 // Adam (Kingma & Ba 2015) on a flat parameter vector, as torch.optim.Adam computes it.
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 namespace ogmp::rl {
 
 class Adam {
  public:
   explicit Adam(Eigen::Index size, float beta1 = 0.9f, float beta2 = 0.999f, float eps = 1e-8f)
-      : beta1_(beta1), beta2_(beta2), eps_(eps), m_(Eigen::VectorXf::Zero(size)), v_(Eigen::VectorXf::Zero(size)) {}
+      : beta1_(beta1),
+        beta2_(beta2),
+        eps_(eps),
+        m_(Eigen::VectorXf::Zero(size)),
+        v_(Eigen::VectorXf::Zero(size)) {}
 
   void step(Eigen::VectorXf& params, const Eigen::VectorXf& grad, float lr) {
     ++t_;

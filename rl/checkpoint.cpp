@@ -26,8 +26,9 @@ const std::string& Checkpoint::get(const std::string& name) const {
 }
 
 void Checkpoint::size_mismatch(const std::string& name, size_t got, size_t want) const {
-  throw Error("checkpoint '" + source_.string() + "': section '" + name + "' holds " + std::to_string(got) +
-              " bytes, expected " + std::to_string(want) + " (was it written for another network or task?)");
+  throw Error("checkpoint '" + source_.string() + "': section '" + name + "' holds " +
+              std::to_string(got) + " bytes, expected " + std::to_string(want) +
+              " (was it written for another network or task?)");
 }
 
 void Checkpoint::write(const std::filesystem::path& file) const {
@@ -61,11 +62,14 @@ Checkpoint Checkpoint::parse(std::string_view data, const std::filesystem::path&
     pos += sizeof(v);
   };
   need(sizeof(kMagic));
-  if (std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0) throw Error(where + " is not an ogmp checkpoint");
+  if (std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0)
+    throw Error(where + " is not an ogmp checkpoint");
   pos = sizeof(kMagic);
   uint32_t version = 0, count = 0;
   take(version);
-  if (version != kVersion) throw Error(where + " has format version " + std::to_string(version) + ", expected " + std::to_string(kVersion));
+  if (version != kVersion)
+    throw Error(where + " has format version " + std::to_string(version) + ", expected " +
+                std::to_string(kVersion));
   take(count);
   Checkpoint ck;
   ck.source_ = file;
@@ -82,7 +86,8 @@ Checkpoint Checkpoint::parse(std::string_view data, const std::filesystem::path&
     ck.sections_[name] = std::string(data.substr(pos, static_cast<size_t>(len)));
     pos += static_cast<size_t>(len);
   }
-  if (data.size() != pos + sizeof(uint64_t)) throw Error(where + " is truncated or has trailing bytes");
+  if (data.size() != pos + sizeof(uint64_t))
+    throw Error(where + " is truncated or has trailing bytes");
   uint64_t stored = 0;
   std::memcpy(&stored, data.data() + pos, sizeof(stored));
   if (stored != fnv1a64(data.data(), pos)) throw Error(where + " is corrupt (checksum mismatch)");

@@ -2,14 +2,13 @@
 // A checkpoint is a list of named binary sections followed by a 64-bit FNV-1a checksum of
 // everything before it. It is written atomically (temporary file, then rename); reading
 // checks the magic, every length and the checksum, and names the file in any error.
+#include <Eigen/Core>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
 
 namespace ogmp::rl {
 
@@ -20,7 +19,8 @@ class Checkpoint {
   void put_array(const std::string& name, const Eigen::DenseBase<Derived>& a) {
     using Scalar = typename Derived::Scalar;
     const typename Derived::PlainObject plain = a.derived();  // contiguous copy
-    put(name, std::string(reinterpret_cast<const char*>(plain.data()), static_cast<size_t>(plain.size()) * sizeof(Scalar)));
+    put(name, std::string(reinterpret_cast<const char*>(plain.data()),
+                          static_cast<size_t>(plain.size()) * sizeof(Scalar)));
   }
 
   bool has(const std::string& name) const { return sections_.count(name) != 0; }
@@ -30,7 +30,8 @@ class Checkpoint {
   void get_array(const std::string& name, Eigen::DenseBase<Derived>& out) const {
     using Scalar = typename Derived::Scalar;
     const std::string& s = get(name);
-    if (s.size() != static_cast<size_t>(out.size()) * sizeof(Scalar)) size_mismatch(name, s.size(), out.size() * sizeof(Scalar));
+    if (s.size() != static_cast<size_t>(out.size()) * sizeof(Scalar))
+      size_mismatch(name, s.size(), out.size() * sizeof(Scalar));
     std::memcpy(out.derived().data(), s.data(), s.size());
   }
 

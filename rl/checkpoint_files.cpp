@@ -17,7 +17,9 @@ long long iteration_of(const fs::path& p) {
   const std::string name = p.filename().string();
   if (name.rfind("iter_", 0) != 0 || p.extension() != ".ckpt") return -1;
   const std::string digits = name.substr(5, name.size() - 5 - 5);
-  if (digits.empty() || digits.size() > 12 || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+  if (digits.empty() || digits.size() > 12 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
+    return -1;
   return std::stoll(digits);
 }
 
@@ -51,7 +53,9 @@ void publish_latest(const fs::path& run_dir, const fs::path& checkpoint) {
     if (ec) throw Error("cannot write '" + tmp.string() + "': " + ec.message());
   }
   fs::rename(tmp, latest, ec);
-  if (ec) throw Error("cannot rename '" + tmp.string() + "' to '" + latest.string() + "': " + ec.message());
+  if (ec)
+    throw Error("cannot rename '" + tmp.string() + "' to '" + latest.string() +
+                "': " + ec.message());
 }
 
 std::optional<fs::path> find_intact_checkpoint(const fs::path& run_dir, std::string* warning) {
@@ -73,7 +77,8 @@ std::optional<fs::path> find_intact_checkpoint(const fs::path& run_dir, std::str
       if (n >= 0 && entry.is_regular_file()) found.emplace_back(n, entry.path());
     }
   }
-  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
   for (const auto& [n, p] : found) {
     if (!reads(p, nullptr)) continue;
     if (warning) *warning = why + "; using " + p.filename().string() + " instead";

@@ -19,6 +19,7 @@ void publish_latest(const std::filesystem::path& run_dir, const std::filesystem:
 // The run's newest intact checkpoint: latest.ckpt if it reads and checks, else the iter_N.ckpt
 // of the highest N that does (`warning`, if given, then says why latest.ckpt was passed over).
 // std::nullopt when the run has no intact checkpoint at all.
-std::optional<std::filesystem::path> find_intact_checkpoint(const std::filesystem::path& run_dir, std::string* warning = nullptr);
+std::optional<std::filesystem::path> find_intact_checkpoint(const std::filesystem::path& run_dir,
+                                                            std::string* warning = nullptr);
 
 }  // namespace ogmp::rl

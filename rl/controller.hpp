@@ -26,10 +26,14 @@ class Controller {
 class PolicyController final : public Controller {
  public:
   explicit PolicyController(InferencePolicy& policy) : policy_(policy) {}
-  void act(const StepBatch& batch, Eigen::MatrixXf& actions) override { policy_.act(batch.obs, actions); }
+  void act(const StepBatch& batch, Eigen::MatrixXf& actions) override {
+    policy_.act(batch.obs, actions);
+  }
   void reset(const Mask& dones) override { policy_.reset(dones); }
   void reset_all() override { policy_.reset_all(); }
-  void check_env(const EnvSpec& env, const std::string& task) const override { policy_.check_env(env, task); }
+  void check_env(const EnvSpec& env, const std::string& task) const override {
+    policy_.check_env(env, task);
+  }
 
  private:
   InferencePolicy& policy_;

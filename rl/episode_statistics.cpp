@@ -50,7 +50,8 @@ EpisodeSummary EpisodeStatistics::summary(long long steps) const {
   for (size_t i = 0; i < window_return_.size(); ++i) {
     s.mean_return += window_return_[i] / w;
     s.mean_length += window_length_[i] / w;
-    for (size_t k = 0; k < s.episode_metrics.size(); ++k) s.episode_metrics[k] += window_metrics_[i][k] / w;
+    for (size_t k = 0; k < s.episode_metrics.size(); ++k)
+      s.episode_metrics[k] += window_metrics_[i][k] / w;
   }
   const double samples = static_cast<double>(steps);
   for (double v : term_sums_) s.reward_terms.push_back(v / samples);

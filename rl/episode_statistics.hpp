@@ -2,10 +2,9 @@
 // The training logs' episode bookkeeping (rsl_rl's logger keeps it apart from the runner and the
 // algorithm): each env's running return and length, the returns, lengths and metrics of the last
 // `window` finished episodes, and the reward terms summed over one iteration's steps.
+#include <Eigen/Core>
 #include <deque>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "rl/checkpoint.hpp"
 #include "rl/vec_env.hpp"
@@ -17,7 +16,7 @@ struct EpisodeSummary {
   double mean_return = 0, mean_length = 0;  // over the episode window
   int episodes_finished = 0;                // during the iteration
   std::vector<double> episode_metrics;      // window means, spec().episode_metrics order
-  std::vector<double> reward_terms;         // per-step means over the iteration, spec().reward_terms order
+  std::vector<double> reward_terms;  // per-step means over the iteration, spec().reward_terms order
 };
 
 class EpisodeStatistics {

@@ -26,7 +26,8 @@ int EvalResult::success_metric() const {
 std::vector<EvalResult::ModeEntry> EvalResult::mode_entries() const {
   std::vector<ModeEntry> out(modes.size());
   for (const EpisodeRecord& rec : episodes) {
-    if (rec.final_mode >= 0 && static_cast<size_t>(rec.final_mode) < out.size()) out[static_cast<size_t>(rec.final_mode)].ended_in += 1;
+    if (rec.final_mode >= 0 && static_cast<size_t>(rec.final_mode) < out.size())
+      out[static_cast<size_t>(rec.final_mode)].ended_in += 1;
     for (size_t k = 0; k < out.size() && k < rec.first_step_in_mode.size(); ++k) {
       const int first = rec.first_step_in_mode[k];
       if (first < 0) continue;
@@ -92,13 +93,16 @@ EvalResult evaluate(VecEnv& env, Controller& policy, uint64_t seed, const StepOb
       rec.ret += b.reward[e];
       if (b.terminated[e] || b.truncated[e]) {
         rec.metrics.resize(s.episode_metrics.size());
-        for (size_t k = 0; k < rec.metrics.size(); ++k) rec.metrics[k] = b.episode_metrics(static_cast<Eigen::Index>(k), e);
+        for (size_t k = 0; k < rec.metrics.size(); ++k)
+          rec.metrics[k] = b.episode_metrics(static_cast<Eigen::Index>(k), e);
         counted[e] = 0;
         --remaining;
       }
     }
   }
-  if (remaining > 0) throw Error("evaluation: " + std::to_string(remaining) + " episodes did not end within the time limit");
+  if (remaining > 0)
+    throw Error("evaluation: " + std::to_string(remaining) +
+                " episodes did not end within the time limit");
   r.metric_means.assign(s.episode_metrics.size(), 0.0);
   for (const auto& rec : records) {
     r.mean_return += rec.ret;

@@ -49,7 +49,8 @@ struct EvalResult {
 using StepObserver = std::function<void(const StepBatch&, const Mask& counted)>;
 
 // The env is reset with `seed` and switched to evaluation mode; all of its envs are evaluated.
-EvalResult evaluate(VecEnv& env, Controller& controller, uint64_t seed, const StepObserver& observer = {});
+EvalResult evaluate(VecEnv& env, Controller& controller, uint64_t seed,
+                    const StepObserver& observer = {});
 EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserver& observer = {});
 
 }  // namespace ogmp::rl

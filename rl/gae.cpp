@@ -27,7 +27,8 @@ void normalize_advantages(RolloutBuffer& b) {
   for (Eigen::Index i = 0; i < b.advantages.size(); ++i) sum += b.advantages[i];
   const double mean = sum / n;
   double sq = 0.0;
-  for (Eigen::Index i = 0; i < b.advantages.size(); ++i) sq += (b.advantages[i] - mean) * (b.advantages[i] - mean);
+  for (Eigen::Index i = 0; i < b.advantages.size(); ++i)
+    sq += (b.advantages[i] - mean) * (b.advantages[i] - mean);
   // torch.std is unbiased (n - 1).
   const double std = std::sqrt(sq / std::max(1.0, n - 1.0));
   b.advantages = ((b.advantages.array().cast<double>() - mean) / (std + 1e-8)).cast<float>();

@@ -2,9 +2,8 @@
 // Diagonal Gaussian action distribution with a state-independent log standard deviation.
 // log p(a) = -1/2 sum_j z_j^2 - sum_j log(sigma_j) - A/2 log(2 pi),  z = (a - mu) / sigma
 // entropy  = sum_j (log(sigma_j) + 1/2 + 1/2 log(2 pi))
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 namespace ogmp::rl {
 
@@ -27,8 +26,10 @@ inline float gaussian_entropy(const Eigen::VectorXf& log_std) {
 }
 
 // KL(old || new) per sample, summed over action dims (as rsl_rl's adaptive schedule uses it).
-inline float gaussian_kl(const Eigen::Ref<const Eigen::VectorXf>& mu_old, const Eigen::VectorXf& log_std_old,
-                         const Eigen::Ref<const Eigen::VectorXf>& mu_new, const Eigen::VectorXf& log_std_new) {
+inline float gaussian_kl(const Eigen::Ref<const Eigen::VectorXf>& mu_old,
+                         const Eigen::VectorXf& log_std_old,
+                         const Eigen::Ref<const Eigen::VectorXf>& mu_new,
+                         const Eigen::VectorXf& log_std_new) {
   const Eigen::ArrayXf var_old = (2.0f * log_std_old.array()).exp();
   const Eigen::ArrayXf var_new = (2.0f * log_std_new.array()).exp();
   return (log_std_new.array() - log_std_old.array() +

@@ -9,18 +9,25 @@ namespace ogmp::rl {
 Gru::Gru(ParameterSet& params, int in, int hidden)
     : in_(in), hidden_(hidden), weights_(params, 3, in, hidden) {}
 
-void Gru::init(float* params, Rng& rng) const { weights_.init(params, rng); }
+void Gru::init(float* params, Rng& rng) const {
+  weights_.init(params, rng);
+}
 
-const Eigen::MatrixXf& Gru::forward(const float* params, const MatRef& x, int batch, const MatRef& state,
-                                    const uint8_t* reset, Workspace& ws) const {
+const Eigen::MatrixXf& Gru::forward(const float* params, const MatRef& x, int batch,
+                                    const MatRef& state, const uint8_t* reset,
+                                    Workspace& ws) const {
   const int h = hidden_;
   const Eigen::Index tb = x.cols();
-  if (batch < 1 || tb % batch != 0 || x.rows() != in_) throw Error("gru: input is not (in x T*batch)");
-  if (state.cols() != 0 && (state.cols() != batch || state.rows() != h)) throw Error("gru: state is not (H x batch)");
+  if (batch < 1 || tb % batch != 0 || x.rows() != in_)
+    throw Error("gru: input is not (in x T*batch)");
+  if (state.cols() != 0 && (state.cols() != batch || state.rows() != h))
+    throw Error("gru: state is not (H x batch)");
   ws.steps = static_cast<int>(tb / batch);
   ws.batch = batch;
-  if (reset != nullptr) ws.reset.assign(reset, reset + tb);
-  else ws.reset.clear();
+  if (reset != nullptr)
+    ws.reset.assign(reset, reset + tb);
+  else
+    ws.reset.clear();
   const uint8_t* r = reset != nullptr ? ws.reset.data() : nullptr;
 
   const auto w_ih = weights_.w_ih(params);
@@ -46,7 +53,8 @@ const Eigen::MatrixXf& Gru::forward(const float* params, const MatRef& x, int ba
     auto g = ws.gates.middleCols(col, batch);
     g.topRows(2 * h) = (g.topRows(2 * h) + ws.gh.topRows(2 * h)).array().logistic();  // r, z
     ws.hn.middleCols(col, batch) = ws.gh.bottomRows(h);
-    g.bottomRows(h) = (g.bottomRows(h).array() + g.topRows(h).array() * ws.gh.bottomRows(h).array()).tanh();
+    g.bottomRows(h) =
+        (g.bottomRows(h).array() + g.topRows(h).array() * ws.gh.bottomRows(h).array()).tanh();
     const auto z = g.middleRows(h, h).array();
     ws.out.middleCols(col, batch) = (1.0f - z) * g.bottomRows(h).array() + z * hp.array();
   }
@@ -57,8 +65,8 @@ void Gru::final_state(const Workspace& ws, Eigen::Ref<Eigen::MatrixXf> state) co
   state = ws.out.middleCols(static_cast<Eigen::Index>(ws.steps - 1) * ws.batch, ws.batch);
 }
 
-void Gru::backward(const float* params, Workspace& ws, const MatRef& dout, float* grad, Eigen::MatrixXf* dx,
-                   Eigen::MatrixXf* dstate) const {
+void Gru::backward(const float* params, Workspace& ws, const MatRef& dout, float* grad,
+                   Eigen::MatrixXf* dx, Eigen::MatrixXf* dstate) const {
   const int h = hidden_;
   const int batch = ws.batch;
   const Eigen::Index tb = static_cast<Eigen::Index>(ws.steps) * batch;
@@ -79,8 +87,8 @@ void Gru::backward(const float* params, Workspace& ws, const MatRef& dout, float
     auto dh_t = ws.dgh.middleCols(col, batch).array();
     // h' = (1 - z) n + z h: d/dn = 1 - z, d/dz = h - n, d/dh (direct) = z.
     dx_t.bottomRows(h) = ws.dh.array() * (1.0f - z) * (1.0f - n.square());  // through tanh(n)
-    dx_t.middleRows(h, h) = ws.dh.array() * (hp - n) * z * (1.0f - z);       // through sigmoid(z)
-    dx_t.topRows(h) = dx_t.bottomRows(h) * hn * r * (1.0f - r);               // through r * hn
+    dx_t.middleRows(h, h) = ws.dh.array() * (hp - n) * z * (1.0f - z);      // through sigmoid(z)
+    dx_t.topRows(h) = dx_t.bottomRows(h) * hn * r * (1.0f - r);             // through r * hn
     dh_t.topRows(2 * h) = dx_t.topRows(2 * h);
     dh_t.bottomRows(h) = dx_t.bottomRows(h) * r;
     ws.carry = ws.dh.array() * z;

@@ -33,11 +33,11 @@ class Gru {
   // PyTorch's default: every weight and bias ~ U(-1/sqrt(H), 1/sqrt(H)).
   void init(float* params, Rng& rng) const;
   // Runs T = x.cols() / batch steps from `state` (H x B; no columns = zero state); returns h_t.
-  const Eigen::MatrixXf& forward(const float* params, const MatRef& x, int batch, const MatRef& state,
-                                 const uint8_t* reset, Workspace& ws) const;
+  const Eigen::MatrixXf& forward(const float* params, const MatRef& x, int batch,
+                                 const MatRef& state, const uint8_t* reset, Workspace& ws) const;
   void final_state(const Workspace& ws, Eigen::Ref<Eigen::MatrixXf> state) const;
-  void backward(const float* params, Workspace& ws, const MatRef& dout, float* grad, Eigen::MatrixXf* dx,
-                Eigen::MatrixXf* dstate) const;
+  void backward(const float* params, Workspace& ws, const MatRef& dout, float* grad,
+                Eigen::MatrixXf* dx, Eigen::MatrixXf* dstate) const;
 
   int in() const { return in_; }
   int hidden() const { return hidden_; }

@@ -2,9 +2,8 @@
 // What evaluation needs from a policy: deterministic actions for a batch of envs, and the
 // memory of ended episodes cleared. rl::Policy (a checkpoint) implements it, and so can a
 // policy read from another format (interop/ reads ONNX exports).
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "rl/vec_env.hpp"
 

@@ -9,18 +9,25 @@ namespace ogmp::rl {
 Lstm::Lstm(ParameterSet& params, int in, int hidden)
     : in_(in), hidden_(hidden), weights_(params, 4, in, hidden) {}
 
-void Lstm::init(float* params, Rng& rng) const { weights_.init(params, rng); }
+void Lstm::init(float* params, Rng& rng) const {
+  weights_.init(params, rng);
+}
 
-const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int batch, const MatRef& state,
-                                     const uint8_t* reset, Workspace& ws) const {
+const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int batch,
+                                     const MatRef& state, const uint8_t* reset,
+                                     Workspace& ws) const {
   const int h = hidden_;
   const Eigen::Index tb = x.cols();
-  if (batch < 1 || tb % batch != 0 || x.rows() != in_) throw Error("lstm: input is not (in x T*batch)");
-  if (state.cols() != 0 && (state.cols() != batch || state.rows() != 2 * h)) throw Error("lstm: state is not (2H x batch)");
+  if (batch < 1 || tb % batch != 0 || x.rows() != in_)
+    throw Error("lstm: input is not (in x T*batch)");
+  if (state.cols() != 0 && (state.cols() != batch || state.rows() != 2 * h))
+    throw Error("lstm: state is not (2H x batch)");
   ws.steps = static_cast<int>(tb / batch);
   ws.batch = batch;
-  if (reset != nullptr) ws.reset.assign(reset, reset + tb);
-  else ws.reset.clear();
+  if (reset != nullptr)
+    ws.reset.assign(reset, reset + tb);
+  else
+    ws.reset.clear();
   const uint8_t* r = reset != nullptr ? ws.reset.data() : nullptr;
 
   const auto w_ih = weights_.w_ih(params);
@@ -54,7 +61,8 @@ const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int b
     g.middleRows(2 * h, h) = g.middleRows(2 * h, h).array().tanh();
     g.bottomRows(h) = g.bottomRows(h).array().logistic();  // o
     auto c = ws.cell.middleCols(col, batch);
-    c = g.topRows(h).array() * g.middleRows(2 * h, h).array() + g.middleRows(h, h).array() * cp.array();
+    c = g.topRows(h).array() * g.middleRows(2 * h, h).array() +
+        g.middleRows(h, h).array() * cp.array();
     auto tc = ws.tanh_c.middleCols(col, batch);
     tc = c.array().tanh();
     ws.out.middleCols(col, batch) = g.bottomRows(h).array() * tc.array();
@@ -68,8 +76,8 @@ void Lstm::final_state(const Workspace& ws, Eigen::Ref<Eigen::MatrixXf> state) c
   state.bottomRows(hidden_) = ws.cell.middleCols(col, ws.batch);
 }
 
-void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, float* grad, Eigen::MatrixXf* dx,
-                    Eigen::MatrixXf* dstate) const {
+void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, float* grad,
+                    Eigen::MatrixXf* dx, Eigen::MatrixXf* dstate) const {
   const int h = hidden_;
   const int batch = ws.batch;
   const Eigen::Index tb = static_cast<Eigen::Index>(ws.steps) * batch;
@@ -83,17 +91,18 @@ void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, floa
   for (int t = ws.steps - 1; t >= 0; --t) {
     const Eigen::Index col = static_cast<Eigen::Index>(t) * batch;
     const auto g = ws.gates.middleCols(col, batch).array();
-    const auto i = g.topRows(h), f = g.middleRows(h, h), gg = g.middleRows(2 * h, h), o = g.bottomRows(h);
+    const auto i = g.topRows(h), f = g.middleRows(h, h), gg = g.middleRows(2 * h, h),
+               o = g.bottomRows(h);
     const auto tc = ws.tanh_c.middleCols(col, batch).array();
     const auto cp = ws.c_prev.middleCols(col, batch).array();
     // h_t = o tanh(c_t): d/do = tanh(c_t), d/dc_t = o (1 - tanh^2).
     ws.dh += dout.middleCols(col, batch);
     ws.dc.array() += ws.dh.array() * o * (1.0f - tc.square());
     auto dg = ws.dgates.middleCols(col, batch).array();
-    dg.topRows(h) = ws.dc.array() * gg * i * (1.0f - i);            // through sigmoid(i)
-    dg.middleRows(h, h) = ws.dc.array() * cp * f * (1.0f - f);      // through sigmoid(f)
+    dg.topRows(h) = ws.dc.array() * gg * i * (1.0f - i);                 // through sigmoid(i)
+    dg.middleRows(h, h) = ws.dc.array() * cp * f * (1.0f - f);           // through sigmoid(f)
     dg.middleRows(2 * h, h) = ws.dc.array() * i * (1.0f - gg.square());  // through tanh(g)
-    dg.bottomRows(h) = ws.dh.array() * tc * o * (1.0f - o);         // through sigmoid(o)
+    dg.bottomRows(h) = ws.dh.array() * tc * o * (1.0f - o);              // through sigmoid(o)
     // To the state entering step t; a reset there cut it off.
     ws.dc.array() *= f;
     ws.w_hh_t.set_product(ws.dgates.middleCols(col, batch), ws.dh);

@@ -45,14 +45,14 @@ class Lstm {
   void init(float* params, Rng& rng) const;
   // Runs T = x.cols() / batch steps from `state` (2H x B; no columns = zero state).
   // Returns h_t for every step (H x TB), stored in the workspace.
-  const Eigen::MatrixXf& forward(const float* params, const MatRef& x, int batch, const MatRef& state,
-                                 const uint8_t* reset, Workspace& ws) const;
+  const Eigen::MatrixXf& forward(const float* params, const MatRef& x, int batch,
+                                 const MatRef& state, const uint8_t* reset, Workspace& ws) const;
   // The state after the last step, [h_T; c_T] (2H x B).
   void final_state(const Workspace& ws, Eigen::Ref<Eigen::MatrixXf> state) const;
   // Backpropagation through time from d loss / d h_t (H x TB): accumulates parameter gradients
   // into grad; writes d loss / d x (in x TB) and d loss / d state (2H x B) where asked.
-  void backward(const float* params, Workspace& ws, const MatRef& dout, float* grad, Eigen::MatrixXf* dx,
-                Eigen::MatrixXf* dstate) const;
+  void backward(const float* params, Workspace& ws, const MatRef& dout, float* grad,
+                Eigen::MatrixXf* dx, Eigen::MatrixXf* dstate) const;
 
   int in() const { return in_; }
   int hidden() const { return hidden_; }

@@ -27,8 +27,8 @@ class Memory {
 
   void init(float* params, Rng& rng) const;
   // x (in x T*B) from `state` (state_rows x B, or no columns = zero); returns h_t (H x T*B).
-  const Eigen::MatrixXf& forward(const float* params, const MatRef& x, int batch, const MatRef& state,
-                                 const uint8_t* reset, Workspace& ws) const;
+  const Eigen::MatrixXf& forward(const float* params, const MatRef& x, int batch,
+                                 const MatRef& state, const uint8_t* reset, Workspace& ws) const;
   void final_state(const Workspace& ws, Eigen::Ref<Eigen::MatrixXf> state) const;
   // Parameter gradients only: stored states are inputs, and rollout observations need none.
   void backward(const float* params, Workspace& ws, const MatRef& dout, float* grad) const;
@@ -36,7 +36,9 @@ class Memory {
   MemoryKind kind() const { return kind_; }
   bool active() const { return kind_ != MemoryKind::kNone; }
   int hidden() const { return hidden_; }
-  int state_rows() const { return kind_ == MemoryKind::kLstm ? 2 * hidden_ : kind_ == MemoryKind::kGru ? hidden_ : 0; }
+  int state_rows() const {
+    return kind_ == MemoryKind::kLstm ? 2 * hidden_ : kind_ == MemoryKind::kGru ? hidden_ : 0;
+  }
 
  private:
   MemoryKind kind_ = MemoryKind::kNone;

@@ -25,8 +25,10 @@ const Eigen::MatrixXf& Mlp::forward(const float* params, const MatRef& x, Worksp
     if (l + 1 == n) break;
     Eigen::MatrixXf& a = ws.act[l + 1];
     // ELU(x) = max(x, 0) + exp(min(x, 0)) - 1, one SIMD pass (Eigen 3.4's select is scalar).
-    if (vectorized_elu_) a = a.array().max(0.0f) + (a.array().min(0.0f).exp() - 1.0f);
-    else a = a.unaryExpr([](float v) { return elu(v); });
+    if (vectorized_elu_)
+      a = a.array().max(0.0f) + (a.array().min(0.0f).exp() - 1.0f);
+    else
+      a = a.unaryExpr([](float v) { return elu(v); });
   }
   return ws.act[n];
 }
@@ -40,8 +42,11 @@ void Mlp::backward(const float* params, Workspace& ws, const MatRef& dout, float
     layers_[l].backward(params, ws.act[l], ws.delta, grad, need_dx ? &ws.delta_next : nullptr);
     if (l == 0) break;
     // Through the ELU of layer l-1: derivative is 1 where the output > 0, else output + 1.
-    if (vectorized_elu_) ws.delta = ws.delta_next.array() * (ws.act[l].array().min(0.0f) + 1.0f);  // same values, SIMD
-    else ws.delta = ws.delta_next.array() * ws.act[l].array().unaryExpr([](float y) { return y > 0.0f ? 1.0f : y + 1.0f; });
+    if (vectorized_elu_)
+      ws.delta = ws.delta_next.array() * (ws.act[l].array().min(0.0f) + 1.0f);  // same values, SIMD
+    else
+      ws.delta = ws.delta_next.array() *
+                 ws.act[l].array().unaryExpr([](float y) { return y > 0.0f ? 1.0f : y + 1.0f; });
   }
   if (dx != nullptr) *dx = ws.delta_next;
 }

@@ -7,7 +7,9 @@
 namespace ogmp::rl {
 
 // ELU(x) = x for x > 0, exp(x) - 1 otherwise; its derivative is 1 or exp(x) = ELU(x) + 1.
-inline float elu(float x) { return x > 0.0f ? x : std::exp(x) - 1.0f; }
+inline float elu(float x) {
+  return x > 0.0f ? x : std::exp(x) - 1.0f;
+}
 
 class Mlp {
  public:
@@ -21,7 +23,8 @@ class Mlp {
   // vectorized_elu: ELU through Eigen's SIMD exp instead of std::exp. It differs from std::exp
   // in the last bit, so the feedforward networks (whose committed results were produced with
   // std::exp) keep the scalar form; the recurrent networks, which have no such history, use it.
-  Mlp(ParameterSet& params, int in, const std::vector<int>& hidden, int out, bool vectorized_elu = false);
+  Mlp(ParameterSet& params, int in, const std::vector<int>& hidden, int out,
+      bool vectorized_elu = false);
 
   void init(float* params, Rng& rng) const;
   // Returns the output (out x B), stored in the workspace.

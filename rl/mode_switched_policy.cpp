@@ -7,15 +7,19 @@
 namespace ogmp::rl {
 
 ModeSwitchedPolicy::ModeSwitchedPolicy(std::vector<std::unique_ptr<Policy>> policies)
-    : policies_(std::move(policies)), proposals_(policies_.size()), steps_per_mode_(policies_.size(), 0) {
+    : policies_(std::move(policies)),
+      proposals_(policies_.size()),
+      steps_per_mode_(policies_.size(), 0) {
   if (policies_.empty()) throw Error("multi-policy controller: no policies given");
   for (size_t k = 0; k < policies_.size(); ++k) {
-    if (!policies_[k]) throw Error("multi-policy controller: no policy for mode " + std::to_string(k));
+    if (!policies_[k])
+      throw Error("multi-policy controller: no policy for mode " + std::to_string(k));
     const ActorCriticSpec& a = policies_[0]->spec();
     const ActorCriticSpec& b = policies_[k]->spec();
     if (a.obs_dim != b.obs_dim || a.action_dim != b.action_dim) {
-      throw Error("multi-policy controller: the policy of mode " + std::to_string(k) + " takes " + std::to_string(b.obs_dim) +
-                  " observations and gives " + std::to_string(b.action_dim) + " actions, the policy of mode 0 " +
+      throw Error("multi-policy controller: the policy of mode " + std::to_string(k) + " takes " +
+                  std::to_string(b.obs_dim) + " observations and gives " +
+                  std::to_string(b.action_dim) + " actions, the policy of mode 0 " +
                   std::to_string(a.obs_dim) + " and " + std::to_string(a.action_dim));
     }
   }
@@ -24,15 +28,16 @@ ModeSwitchedPolicy::ModeSwitchedPolicy(std::vector<std::unique_ptr<Policy>> poli
 void ModeSwitchedPolicy::act(const StepBatch& batch, Eigen::MatrixXf& actions) {
   const Eigen::Index n = batch.obs.cols();
   if (batch.mode.size() != n) {
-    throw Error("multi-policy controller: the env reports no current mode for each env (" + std::to_string(batch.mode.size()) +
-                " for " + std::to_string(n) + " envs)");
+    throw Error("multi-policy controller: the env reports no current mode for each env (" +
+                std::to_string(batch.mode.size()) + " for " + std::to_string(n) + " envs)");
   }
   if (previous_mode_.size() != n) previous_mode_ = Eigen::ArrayXi::Constant(n, -1);
   const int modes = num_modes();
   for (Eigen::Index e = 0; e < n; ++e) {
     if (batch.mode[e] < 0 || batch.mode[e] >= modes) {
-      throw Error("multi-policy controller: env " + std::to_string(e) + " is in mode " + std::to_string(batch.mode[e]) +
-                  ", which has no policy (" + std::to_string(modes) + " given)");
+      throw Error("multi-policy controller: env " + std::to_string(e) + " is in mode " +
+                  std::to_string(batch.mode[e]) + ", which has no policy (" +
+                  std::to_string(modes) + " given)");
     }
   }
   // A mode's policy takes an env over from a zero memory, as its own training episodes began.

@@ -32,7 +32,7 @@ class ModeSwitchedPolicy final : public Controller {
  private:
   std::vector<std::unique_ptr<Policy>> policies_;
   std::vector<Eigen::MatrixXf> proposals_;  // per mode: its policy's actions for every env
-  Eigen::ArrayXi previous_mode_;            // per env: the mode of its last action, -1 at an episode's start
+  Eigen::ArrayXi previous_mode_;  // per env: the mode of its last action, -1 at an episode's start
   std::vector<long long> steps_per_mode_;
   Mask entered_;
 };

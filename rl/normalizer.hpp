@@ -20,7 +20,9 @@ class Normalizer {
     const double total = count_ + n;
     const Eigen::VectorXd delta = batch_mean - mean_;
     mean_ += delta * (n / total);
-    var_ = (var_ * count_ + batch_var * n + delta.array().square().matrix() * (count_ * n / total)) / total;
+    var_ =
+        (var_ * count_ + batch_var * n + delta.array().square().matrix() * (count_ * n / total)) /
+        total;
     count_ = total;
     refresh();
   }

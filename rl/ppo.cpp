@@ -1,10 +1,10 @@
 #include "rl/ppo.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "common/error.hpp"
 #include "common/rng.hpp"
@@ -112,7 +112,8 @@ void Ppo::run_chunk(Chunk& c, const RolloutBuffer& b, const Eigen::Index* idx, E
   c.grad.segment(model_.log_std_offset(), a_dim) += c.log_std_grad;
 }
 
-void Ppo::run_recurrent_chunk(Chunk& c, const RolloutBuffer& b, int env_begin, int k, double inv_batch) {
+void Ppo::run_recurrent_chunk(Chunk& c, const RolloutBuffer& b, int env_begin, int k,
+                              double inv_batch) {
   const int a_dim = model_.spec().action_dim;
   const float* p = model_.params().data();
   const int steps = b.steps;
@@ -139,8 +140,10 @@ void Ppo::run_recurrent_chunk(Chunk& c, const RolloutBuffer& b, int env_begin, i
   c.actor_state = b.actor_state.middleCols(env_begin, k);
   c.critic_state = b.critic_state.middleCols(env_begin, k);
 
-  const Eigen::MatrixXf& mu = model_.actor_forward(p, c.obs, c.ws, {k, c.actor_state.data(), c.reset.data()});
-  const Eigen::MatrixXf& v = model_.critic_forward(p, c.obs, c.ws, {k, c.critic_state.data(), c.reset.data()});
+  const Eigen::MatrixXf& mu =
+      model_.actor_forward(p, c.obs, c.ws, {k, c.actor_state.data(), c.reset.data()});
+  const Eigen::MatrixXf& v =
+      model_.critic_forward(p, c.obs, c.ws, {k, c.critic_state.data(), c.reset.data()});
   chunk_losses(c, b, m, mu, v, static_cast<float>(inv_batch));
 
   c.grad.setZero(model_.params().size());
@@ -150,7 +153,8 @@ void Ppo::run_recurrent_chunk(Chunk& c, const RolloutBuffer& b, int env_begin, i
 }
 
 void Ppo::resize_chunks(Eigen::Index num_chunks) {
-  if (static_cast<Eigen::Index>(chunks_.size()) < num_chunks) chunks_.resize(static_cast<size_t>(num_chunks));
+  if (static_cast<Eigen::Index>(chunks_.size()) < num_chunks)
+    chunks_.resize(static_cast<size_t>(num_chunks));
 }
 
 PpoLosses Ppo::reduce_chunks(Eigen::Index num_chunks, double inv_batch, Eigen::VectorXf& grad) {
@@ -174,12 +178,13 @@ PpoLosses Ppo::reduce_chunks(Eigen::Index num_chunks, double inv_batch, Eigen::V
   mean.entropy = gaussian_entropy(log_std);
   // The entropy bonus -c_e * H has gradient -c_e with respect to every log sigma.
   grad.segment(model_.log_std_offset(), log_std.size()).array() -= cfg_.entropy_coef;
-  mean.total = mean.surrogate + cfg_.value_loss_coef * mean.value - cfg_.entropy_coef * mean.entropy;
+  mean.total =
+      mean.surrogate + cfg_.value_loss_coef * mean.value - cfg_.entropy_coef * mean.entropy;
   return mean;
 }
 
-PpoLosses Ppo::minibatch_gradient(const RolloutBuffer& b, const Eigen::Index* indices, Eigen::Index count,
-                                  Eigen::VectorXf& grad) {
+PpoLosses Ppo::minibatch_gradient(const RolloutBuffer& b, const Eigen::Index* indices,
+                                  Eigen::Index count, Eigen::VectorXf& grad) {
   const Eigen::Index cs = cfg_.chunk_size;
   const Eigen::Index num_chunks = (count + cs - 1) / cs;
   resize_chunks(num_chunks);
@@ -189,7 +194,8 @@ PpoLosses Ppo::minibatch_gradient(const RolloutBuffer& b, const Eigen::Index* in
       [&](const tbb::blocked_range<Eigen::Index>& r) {
         for (Eigen::Index k = r.begin(); k < r.end(); ++k) {
           const Eigen::Index begin = k * cs;
-          run_chunk(chunks_[static_cast<size_t>(k)], b, indices + begin, std::min(cs, count - begin), inv_batch);
+          run_chunk(chunks_[static_cast<size_t>(k)], b, indices + begin,
+                    std::min(cs, count - begin), inv_batch);
         }
       },
       tbb::simple_partitioner());
@@ -208,8 +214,8 @@ PpoLosses Ppo::recurrent_minibatch_gradient(const RolloutBuffer& b, int env_begi
       [&](const tbb::blocked_range<Eigen::Index>& r) {
         for (Eigen::Index k = r.begin(); k < r.end(); ++k) {
           const int begin = static_cast<int>(k) * ce;
-          run_recurrent_chunk(chunks_[static_cast<size_t>(k)], b, env_begin + begin, std::min(ce, env_count - begin),
-                              inv_batch);
+          run_recurrent_chunk(chunks_[static_cast<size_t>(k)], b, env_begin + begin,
+                              std::min(ce, env_count - begin), inv_batch);
         }
       },
       tbb::simple_partitioner());
@@ -226,7 +232,8 @@ UpdateStats Ppo::update(const RolloutBuffer& b) {
     mb_envs = b.envs / cfg_.num_mini_batches;
     if (mb_envs < 1) {
       throw Error("ppo.num_mini_batches (" + std::to_string(cfg_.num_mini_batches) +
-                  ") exceeds the number of envs (" + std::to_string(b.envs) + ") of a recurrent policy");
+                  ") exceeds the number of envs (" + std::to_string(b.envs) +
+                  ") of a recurrent policy");
     }
   } else {
     // One permutation per update, shared by its epochs (as rsl_rl does).
@@ -244,8 +251,9 @@ UpdateStats Ppo::update(const RolloutBuffer& b) {
   int steps = 0;
   for (int epoch = 0; epoch < cfg_.num_learning_epochs; ++epoch) {
     for (int k = 0; k < cfg_.num_mini_batches; ++k) {
-      const PpoLosses l = recurrent ? recurrent_minibatch_gradient(b, k * mb_envs, mb_envs, grad_)
-                                    : minibatch_gradient(b, permutation_.data() + k * mb, mb, grad_);
+      const PpoLosses l = recurrent
+                              ? recurrent_minibatch_gradient(b, k * mb_envs, mb_envs, grad_)
+                              : minibatch_gradient(b, permutation_.data() + k * mb, mb, grad_);
       if (cfg_.adaptive_lr) lr_ = adapt_learning_rate(lr_, l.kl, cfg_);
       // As rsl_rl: the actor's and the critic's gradients are clipped separately, so a large
       // value gradient does not shrink the policy step.

@@ -50,7 +50,7 @@ struct PpoLosses {
 };
 
 struct UpdateStats {
-  PpoLosses mean;  // averaged over all minibatch steps of the update
+  PpoLosses mean;        // averaged over all minibatch steps of the update
   double grad_norm = 0;  // actor gradient norm before clipping, averaged
   float learning_rate = 0;
 };
@@ -69,7 +69,8 @@ class Ppo {
   PpoLosses recurrent_minibatch_gradient(const RolloutBuffer& buffer, int env_begin, int env_count,
                                          Eigen::VectorXf& grad);
 
-  // rsl_rl's rule: KL > 2 target -> lr / 1.5 (floor min_lr); 0 < KL < target / 2 -> lr * 1.5 (cap max_lr).
+  // rsl_rl's rule: KL > 2 target -> lr / 1.5 (floor min_lr); 0 < KL < target / 2 -> lr * 1.5 (cap
+  // max_lr).
   static float adapt_learning_rate(float lr, double kl, const PpoConfig& cfg);
 
   float learning_rate() const { return lr_; }
@@ -90,7 +91,8 @@ class Ppo {
   };
   void run_chunk(Chunk& c, const RolloutBuffer& b, const Eigen::Index* indices, Eigen::Index count,
                  double inv_batch);
-  void run_recurrent_chunk(Chunk& c, const RolloutBuffer& b, int env_begin, int env_count, double inv_batch);
+  void run_recurrent_chunk(Chunk& c, const RolloutBuffer& b, int env_begin, int env_count,
+                           double inv_batch);
   // Gathers sample i of the buffer into column j of the chunk.
   static void gather_sample(Chunk& c, const RolloutBuffer& b, Eigen::Index i, Eigen::Index j);
   // Surrogate, value loss and KL of the chunk's m samples; d loss / d (mu, V) into c.dmu, c.dv.

@@ -24,7 +24,8 @@ using Gebp = ei::gebp_kernel<float, float, Index, ResMapper, Traits::mr, Traits:
 
 // The lhs panel (i2, k2) of the sequential loop in Eigen's general_matrix_matrix_product::run.
 template <int Order>
-void pack_panels(const float* w, Index ld, Index rows, Index depth, Index mc, Index kc, float* out) {
+void pack_panels(const float* w, Index ld, Index rows, Index depth, Index mc, Index kc,
+                 float* out) {
   const LhsMapper<Order> lhs(w, ld);
   PackLhs<Order> pack;
   for (Index i2 = 0; i2 < rows; i2 += mc) {
@@ -62,15 +63,19 @@ void PrepackedGemm::pack(const ConstMap& w, bool transposed, Index cols) {
   const Index panels = ((rows_ + mc_ - 1) / mc_) * ((depth_ + kc_ - 1) / kc_);
   packed_.resize(static_cast<size_t>(panels * kc_ * mc_));
   block_b_.resize(static_cast<size_t>(kc_ * nc_));
-  if (transposed) pack_panels<Eigen::RowMajor>(w_, w_rows_, rows_, depth_, mc_, kc_, packed_.data());
-  else pack_panels<Eigen::ColMajor>(w_, w_rows_, rows_, depth_, mc_, kc_, packed_.data());
+  if (transposed)
+    pack_panels<Eigen::RowMajor>(w_, w_rows_, rows_, depth_, mc_, kc_, packed_.data());
+  else
+    pack_panels<Eigen::ColMajor>(w_, w_rows_, rows_, depth_, mc_, kc_, packed_.data());
 }
 
 void PrepackedGemm::check(Index b_rows, Index b_cols, Index c_rows, Index c_cols) const {
   if (b_rows != depth_ || b_cols != cols_ || c_rows != rows_ || c_cols != cols_) {
-    throw Error("prepacked product: packed for (" + std::to_string(rows_) + " x " + std::to_string(depth_) + ") * (" +
-                std::to_string(depth_) + " x " + std::to_string(cols_) + "), given (" + std::to_string(b_rows) + " x " +
-                std::to_string(b_cols) + ") into (" + std::to_string(c_rows) + " x " + std::to_string(c_cols) + ")");
+    throw Error("prepacked product: packed for (" + std::to_string(rows_) + " x " +
+                std::to_string(depth_) + ") * (" + std::to_string(depth_) + " x " +
+                std::to_string(cols_) + "), given (" + std::to_string(b_rows) + " x " +
+                std::to_string(b_cols) + ") into (" + std::to_string(c_rows) + " x " +
+                std::to_string(c_cols) + ")");
   }
 }
 
@@ -89,8 +94,10 @@ void PrepackedGemm::blocked_add(const float* b, Index ldb, float* c, Index ldc) 
       const Index actual_kc = std::min(k2 + kc_, depth_) - k2;
       for (Index j2 = 0; j2 < cols_; j2 += nc_) {
         const Index actual_nc = std::min(j2 + nc_, cols_) - j2;
-        if (!pack_rhs_once || i2 == 0) pack_rhs(block_b_.data(), rhs.getSubMapper(k2, j2), actual_kc, actual_nc);
-        gebp(res.getSubMapper(i2, j2), panel, block_b_.data(), actual_mc, actual_kc, actual_nc, 1.0f);
+        if (!pack_rhs_once || i2 == 0)
+          pack_rhs(block_b_.data(), rhs.getSubMapper(k2, j2), actual_kc, actual_nc);
+        gebp(res.getSubMapper(i2, j2), panel, block_b_.data(), actual_mc, actual_kc, actual_nc,
+             1.0f);
       }
       panel += kc_ * mc_;
     }

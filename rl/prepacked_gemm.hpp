@@ -8,9 +8,8 @@
 //
 // Shapes for which Eigen would not take its blocked GEMM path (a single row or column, or sizes
 // under its coefficient-product threshold) run Eigen's own expression instead.
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace ogmp::rl {
 
@@ -28,8 +27,10 @@ class PrepackedGemm {
     check(b.rows(), b.cols(), c.rows(), c.cols());
     if (!blocked_) {
       const ConstMap w(w_, w_rows_, w_cols_);
-      if (transposed_) c.noalias() += w.transpose() * b;
-      else c.noalias() += w * b;
+      if (transposed_)
+        c.noalias() += w.transpose() * b;
+      else
+        c.noalias() += w * b;
       return;
     }
     blocked_add(b.data(), b.outerStride(), c.data(), c.outerStride());
@@ -40,8 +41,10 @@ class PrepackedGemm {
     check(b.rows(), b.cols(), c.rows(), c.cols());
     if (!blocked_) {
       const ConstMap w(w_, w_rows_, w_cols_);
-      if (transposed_) c.noalias() = w.transpose() * b;
-      else c.noalias() = w * b;
+      if (transposed_)
+        c.noalias() = w.transpose() * b;
+      else
+        c.noalias() = w * b;
       return;
     }
     c.setZero();  // as Eigen's evalTo does before accumulating
@@ -52,7 +55,8 @@ class PrepackedGemm {
   bool blocked() const { return blocked_; }
 
  private:
-  void check(Eigen::Index b_rows, Eigen::Index b_cols, Eigen::Index c_rows, Eigen::Index c_cols) const;
+  void check(Eigen::Index b_rows, Eigen::Index b_cols, Eigen::Index c_rows,
+             Eigen::Index c_cols) const;
   void blocked_add(const float* b, Eigen::Index ldb, float* c, Eigen::Index ldc) const;
 
   const float* w_ = nullptr;

@@ -31,7 +31,8 @@ class RecurrentWeights {
   // PyTorch's default: every weight and bias ~ U(-1/sqrt(H), 1/sqrt(H)), in layout order.
   void init(float* params, Rng& rng) const {
     const double bound = 1.0 / std::sqrt(static_cast<double>(hidden_));
-    for (Eigen::Index i = w_ih_; i < b_hh_ + rows_; ++i) params[i] = static_cast<float>(rng.uniform(-bound, bound));
+    for (Eigen::Index i = w_ih_; i < b_hh_ + rows_; ++i)
+      params[i] = static_cast<float>(rng.uniform(-bound, bound));
   }
 
   ConstMatrix w_ih(const float* p) const { return {p + w_ih_, rows_, in_}; }

@@ -33,8 +33,10 @@ struct RolloutBuffer {
   // Refuses, before anything is allocated, a rollout that cannot fit in memory; returns steps.
   static int checked_steps(int steps, int envs, int obs_dim, int action_dim) {
     const double samples = static_cast<double>(steps) * envs;
-    const double floats = samples * (obs_dim + 2.0 * action_dim + 6) + samples / 4;  // 6 vectors; dones 1 byte
-    check_memory_estimate(floats * sizeof(float), "the rollout buffer (train.steps_per_env x env.num_envs)",
+    const double floats =
+        samples * (obs_dim + 2.0 * action_dim + 6) + samples / 4;  // 6 vectors; dones 1 byte
+    check_memory_estimate(floats * sizeof(float),
+                          "the rollout buffer (train.steps_per_env x env.num_envs)",
                           std::to_string(steps) + " steps x " + std::to_string(envs) + " envs x " +
                               std::to_string(obs_dim) + " observations");
     return steps;
@@ -44,19 +46,19 @@ struct RolloutBuffer {
   Eigen::Index size() const { return static_cast<Eigen::Index>(steps) * envs; }
 
   int steps, envs;
-  Eigen::MatrixXf obs;          // normalised observations the actions were taken on (O x TN)
-  Eigen::MatrixXf actions;      // sampled actions, unclipped (A x TN)
-  Eigen::MatrixXf mu;           // action means at collection (A x TN)
-  Eigen::VectorXf log_prob;     // log pi_old(a|s) (TN)
-  Eigen::VectorXf values;       // V_old(s) (TN)
-  Eigen::VectorXf rewards;      // rewards incl. time-out bootstrap (TN)
-  Eigen::VectorXf returns;      // GAE returns (TN)
-  Eigen::VectorXf advantages;   // GAE advantages (TN), normalised before the update
-  Mask dones;                   // terminated or truncated (TN)
-  Eigen::VectorXf log_std;      // policy log-std at collection (A)
-  Eigen::VectorXf last_values;  // V(s_T) for bootstrapping (N)
-  Eigen::MatrixXf actor_state;  // actor memory state before each step; empty if feedforward
-  Eigen::MatrixXf critic_state; // critic memory state before each step; empty if feedforward
+  Eigen::MatrixXf obs;           // normalised observations the actions were taken on (O x TN)
+  Eigen::MatrixXf actions;       // sampled actions, unclipped (A x TN)
+  Eigen::MatrixXf mu;            // action means at collection (A x TN)
+  Eigen::VectorXf log_prob;      // log pi_old(a|s) (TN)
+  Eigen::VectorXf values;        // V_old(s) (TN)
+  Eigen::VectorXf rewards;       // rewards incl. time-out bootstrap (TN)
+  Eigen::VectorXf returns;       // GAE returns (TN)
+  Eigen::VectorXf advantages;    // GAE advantages (TN), normalised before the update
+  Mask dones;                    // terminated or truncated (TN)
+  Eigen::VectorXf log_std;       // policy log-std at collection (A)
+  Eigen::VectorXf last_values;   // V(s_T) for bootstrapping (N)
+  Eigen::MatrixXf actor_state;   // actor memory state before each step; empty if feedforward
+  Eigen::MatrixXf critic_state;  // critic memory state before each step; empty if feedforward
 };
 
 }  // namespace ogmp::rl

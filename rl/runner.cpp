@@ -13,11 +13,14 @@ namespace ogmp::rl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 }  // namespace
 
-Runner::Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& ppo, const RunnerConfig& cfg)
+Runner::Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& ppo,
+               const RunnerConfig& cfg)
     : env_(env),
       cfg_(cfg),
       model_(model_spec, cfg.seed),
@@ -34,9 +37,12 @@ Runner::Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& 
   }
   if (model_spec.memory != MemoryKind::kNone && s.num_envs < ppo.num_mini_batches) {
     throw Error("a recurrent policy's minibatches are whole envs: ppo.num_mini_batches (" +
-                std::to_string(ppo.num_mini_batches) + ") exceeds env.num_envs (" + std::to_string(s.num_envs) + ")");
+                std::to_string(ppo.num_mini_batches) + ") exceeds env.num_envs (" +
+                std::to_string(s.num_envs) + ")");
   }
-  for (int e = 0; e < s.num_envs; ++e) action_rng_.push_back(Rng::stream(cfg.seed, StreamFamily::kActionNoise, static_cast<uint64_t>(e)));
+  for (int e = 0; e < s.num_envs; ++e)
+    action_rng_.push_back(
+        Rng::stream(cfg.seed, StreamFamily::kActionNoise, static_cast<uint64_t>(e)));
   const int chunks = (s.num_envs + cfg.inference_chunk - 1) / cfg.inference_chunk;
   workspaces_.resize(static_cast<size_t>(chunks));
   actions_.resize(s.action_dim, s.num_envs);
@@ -134,8 +140,10 @@ void Runner::bootstrap_values() {
           const int begin = k * chunk;
           const int count = std::min(chunk, n - begin);
           // The critic's memory state is read, not advanced: the next rollout starts from it.
-          const Recurrence rec{count, critic_state_.size() > 0 ? critic_state_.col(begin).data() : nullptr, nullptr};
-          const Eigen::MatrixXf& v = model_.critic_forward(p, obs_norm_.middleCols(begin, count), workspaces_[static_cast<size_t>(k)], rec);
+          const Recurrence rec{
+              count, critic_state_.size() > 0 ? critic_state_.col(begin).data() : nullptr, nullptr};
+          const Eigen::MatrixXf& v = model_.critic_forward(
+              p, obs_norm_.middleCols(begin, count), workspaces_[static_cast<size_t>(k)], rec);
           buffer_.last_values.segment(begin, count) = v.row(0).transpose();
         }
       },
@@ -187,8 +195,10 @@ IterationLog Runner::iterate() {
   log.seconds_task = env_.timing().task - timing_start.task;
   log.seconds_inference = seconds_inference_;
   log.seconds_total = seconds_since(t_start);
-  log.steps_per_s = static_cast<double>(s.num_envs) * cfg_.steps_per_env / std::max(1e-9, log.seconds_total);
-  EpisodeSummary episodes = episodes_.summary(static_cast<long long>(s.num_envs) * cfg_.steps_per_env);
+  log.steps_per_s =
+      static_cast<double>(s.num_envs) * cfg_.steps_per_env / std::max(1e-9, log.seconds_total);
+  EpisodeSummary episodes =
+      episodes_.summary(static_cast<long long>(s.num_envs) * cfg_.steps_per_env);
   log.mean_return = episodes.mean_return;
   log.mean_length = episodes.mean_length;
   log.episodes_finished = episodes.episodes_finished;
@@ -205,7 +215,8 @@ void Runner::save(const std::filesystem::path& file, const std::string& config_t
   Ppo& ppo = ppo_;
   ck.put_array("adam.m", ppo.optimizer().first_moment());
   ck.put_array("adam.v", ppo.optimizer().second_moment());
-  Eigen::Matrix<long long, 3, 1> counters(ppo.optimizer().steps(), static_cast<long long>(ppo.updates_done()), iteration_);
+  Eigen::Matrix<long long, 3, 1> counters(ppo.optimizer().steps(),
+                                          static_cast<long long>(ppo.updates_done()), iteration_);
   ck.put_array("counters", counters);
   Eigen::Matrix<long long, 1, 1> steps(env_steps_);
   ck.put_array("env_steps", steps);
@@ -246,7 +257,8 @@ void Runner::load(const std::filesystem::path& file) {
   Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * action_rng_.size());
   ck.get_array("action_rng", rng);
   for (size_t e = 0; e < action_rng_.size(); ++e) {
-    action_rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)], rng[static_cast<Eigen::Index>(2 * e + 1)]);
+    action_rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)],
+                           rng[static_cast<Eigen::Index>(2 * e + 1)]);
   }
   episodes_.load(ck);
   if (model_.recurrent()) {

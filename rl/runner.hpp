@@ -35,7 +35,7 @@ struct IterationLog {
   double mean_return = 0, mean_length = 0;  // over the episode window
   int episodes_finished = 0;                // during this iteration
   std::vector<double> episode_metrics;      // window means, spec().episode_metrics order
-  std::vector<double> reward_terms;         // per-step means this iteration, spec().reward_terms order
+  std::vector<double> reward_terms;  // per-step means this iteration, spec().reward_terms order
   UpdateStats update;
   double seconds_env = 0, seconds_inference = 0, seconds_learner = 0, seconds_total = 0;
   double seconds_physics = 0, seconds_task = 0;  // the env's own split of seconds_env
@@ -43,7 +43,8 @@ struct IterationLog {
 
 class Runner {
  public:
-  Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& ppo, const RunnerConfig& cfg);
+  Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& ppo,
+         const RunnerConfig& cfg);
 
   // One iteration: rollout, GAE, PPO update.
   IterationLog iterate();

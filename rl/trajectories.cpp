@@ -4,10 +4,12 @@
 
 namespace ogmp::rl {
 
-Trajectories split_trajectories(const Mask& dones, int steps, int envs, int env_begin, int env_count) {
-  if (dones.size() != static_cast<Eigen::Index>(steps) * envs || env_begin < 0 || env_begin + env_count > envs) {
-    throw Error("split_trajectories: dones or the env range do not fit a " + std::to_string(steps) + " x " +
-                std::to_string(envs) + " rollout");
+Trajectories split_trajectories(const Mask& dones, int steps, int envs, int env_begin,
+                                int env_count) {
+  if (dones.size() != static_cast<Eigen::Index>(steps) * envs || env_begin < 0 ||
+      env_begin + env_count > envs) {
+    throw Error("split_trajectories: dones or the env range do not fit a " + std::to_string(steps) +
+                " x " + std::to_string(envs) + " rollout");
   }
   Trajectories tr;
   tr.steps = steps;
@@ -29,7 +31,8 @@ Trajectories split_trajectories(const Mask& dones, int steps, int envs, int env_
   const int k = tr.count();
   tr.masks = Mask::Zero(static_cast<Eigen::Index>(steps) * k);
   for (int j = 0; j < k; ++j) {
-    for (int t = 0; t < tr.length[static_cast<size_t>(j)]; ++t) tr.masks[static_cast<Eigen::Index>(t) * k + j] = 1;
+    for (int t = 0; t < tr.length[static_cast<size_t>(j)]; ++t)
+      tr.masks[static_cast<Eigen::Index>(t) * k + j] = 1;
   }
   return tr;
 }
@@ -40,7 +43,8 @@ void pad_trajectories(const MatRef& src, const Trajectories& tr, Eigen::MatrixXf
   for (int j = 0; j < k; ++j) {
     const auto jj = static_cast<size_t>(j);
     for (int t = 0; t < tr.length[jj]; ++t) {
-      padded.col(static_cast<Eigen::Index>(t) * k + j) = src.col(static_cast<Eigen::Index>(tr.start[jj] + t) * tr.envs + tr.env[jj]);
+      padded.col(static_cast<Eigen::Index>(t) * k + j) =
+          src.col(static_cast<Eigen::Index>(tr.start[jj] + t) * tr.envs + tr.env[jj]);
     }
   }
 }
@@ -60,7 +64,8 @@ void unpad_trajectories(const MatRef& padded, const Trajectories& tr, Eigen::Mat
     const auto jj = static_cast<size_t>(j);
     const int e = tr.env[jj] - tr.env_begin;
     for (int t = 0; t < tr.length[jj]; ++t) {
-      out.col(static_cast<Eigen::Index>(tr.start[jj] + t) * tr.env_count + e) = padded.col(static_cast<Eigen::Index>(t) * k + j);
+      out.col(static_cast<Eigen::Index>(tr.start[jj] + t) * tr.env_count + e) =
+          padded.col(static_cast<Eigen::Index>(t) * k + j);
     }
   }
 }

@@ -17,8 +17,8 @@
 namespace ogmp::rl {
 
 struct Trajectories {
-  int steps = 0;           // T, the padded length
-  int envs = 0;            // N of the rollout the columns index
+  int steps = 0;  // T, the padded length
+  int envs = 0;   // N of the rollout the columns index
   int env_begin = 0, env_count = 0;
   std::vector<int> env;     // per trajectory: its env
   std::vector<int> start;   // ... its first step
@@ -28,7 +28,8 @@ struct Trajectories {
 };
 
 // dones (T*N) in the rollout layout.
-Trajectories split_trajectories(const Mask& dones, int steps, int envs, int env_begin, int env_count);
+Trajectories split_trajectories(const Mask& dones, int steps, int envs, int env_begin,
+                                int env_count);
 // padded (rows x T*K) from src (rows x T*N); padded steps are zero.
 void pad_trajectories(const MatRef& src, const Trajectories& tr, Eigen::MatrixXf& padded);
 // Each trajectory's initial state: the stored state (rows x T*N) at its first step (rows x K).

@@ -5,12 +5,11 @@
 // the thread which stepped env e writes; no gathers, no locks. Done envs reset themselves at
 // the end of step() ("same-step" auto-reset): obs then holds the new episode's first
 // observation and episode_metrics the finished episode's figures.
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace ogmp::rl {
 
@@ -35,14 +34,15 @@ struct EnvSpec {
   int obs_dim = 0;
   int action_dim = 0;
   int max_episode_steps = 0;
-  float control_dt = 0.0f;                   // seconds per env step
-  std::vector<std::string> reward_terms;     // rows of StepBatch::reward_terms
-  std::vector<std::string> episode_metrics;  // rows of StepBatch::episode_metrics
+  float control_dt = 0.0f;                       // seconds per env step
+  std::vector<std::string> reward_terms;         // rows of StepBatch::reward_terms
+  std::vector<std::string> episode_metrics;      // rows of StepBatch::episode_metrics
   std::vector<MetricKind> episode_metric_kinds;  // one per episode_metrics entry
-  std::vector<ObservationRange> observation_segments;  // the rows of StepBatch::obs, in order (may be empty)
-  std::vector<std::string> mode_names;       // oracle modes (empty if none)
-  std::vector<std::string> trace_names;      // rows of StepBatch::trace (for plots)
-  std::vector<std::string> obs_names;        // rows of StepBatch::obs (for deployment; empty if unnamed)
+  std::vector<ObservationRange>
+      observation_segments;              // the rows of StepBatch::obs, in order (may be empty)
+  std::vector<std::string> mode_names;   // oracle modes (empty if none)
+  std::vector<std::string> trace_names;  // rows of StepBatch::trace (for plots)
+  std::vector<std::string> obs_names;  // rows of StepBatch::obs (for deployment; empty if unnamed)
 
   // Index of the kSuccess metric, -1 if the task has none.
   int success_metric() const {
@@ -52,7 +52,9 @@ struct EnvSpec {
     return -1;
   }
   // The kind of episode metric k; a metric without a declared kind is a rate.
-  MetricKind metric_kind(size_t k) const { return k < episode_metric_kinds.size() ? episode_metric_kinds[k] : MetricKind::kRate; }
+  MetricKind metric_kind(size_t k) const {
+    return k < episode_metric_kinds.size() ? episode_metric_kinds[k] : MetricKind::kRate;
+  }
 };
 
 struct StepBatch {
@@ -65,7 +67,7 @@ struct StepBatch {
   Eigen::ArrayXi mode_to;           // oracle mode after the step's transition (N)
   Eigen::ArrayXi mode;              // mode the next step starts in, after any reset (N)
   Eigen::MatrixXf episode_metrics;  // finished episode's metrics where done (E x N)
-  Eigen::MatrixXf trace;            // named state for plots, before any reset (spec().trace_names x N)
+  Eigen::MatrixXf trace;  // named state for plots, before any reset (spec().trace_names x N)
 };
 
 // Where an env's step time goes, cumulative since construction (seconds).

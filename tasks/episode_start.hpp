@@ -17,9 +17,11 @@ inline void seed_reset_streams(uint64_t seed, std::vector<Rng>& rng) {
 
 // Starts each env at a random step of its first episode (reference §2), so that time-outs, and
 // with them the episode boundaries inside rollouts, are not synchronised across envs.
-inline void spread_first_timeouts(std::vector<Rng>& rng, Eigen::ArrayXi& episode_step, int max_episode_steps) {
+inline void spread_first_timeouts(std::vector<Rng>& rng, Eigen::ArrayXi& episode_step,
+                                  int max_episode_steps) {
   for (Eigen::Index e = 0; e < episode_step.size(); ++e) {
-    episode_step[e] = static_cast<int>(rng[static_cast<size_t>(e)].below(static_cast<uint32_t>(max_episode_steps)));
+    episode_step[e] = static_cast<int>(
+        rng[static_cast<size_t>(e)].below(static_cast<uint32_t>(max_episode_steps)));
   }
 }
 

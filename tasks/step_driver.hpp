@@ -3,7 +3,8 @@
 // (oracle/hybrid_automaton.hpp):
 //   1. check the actions: shape A x N, every entry finite (the env is named otherwise)
 //   2. task.simulate(actions)                    the model or physics engine   [timed: physics]
-//   3. task.prepare()                            state derived from physics    [timed from here: task]
+//   3. task.prepare()                            state derived from physics    [timed from here:
+//   task]
 //   4. oracle: advance the phase; the reference at the new phase; the preference term
 //   5. per env, in parallel: task.kernel(e, reference, mode, preference) writes the reward terms,
 //      the reward and the trace and returns whether the episode terminated; the driver counts
@@ -14,10 +15,9 @@
 //      task.begin_episodes(done) (same-step auto-reset, rl/vec_env.hpp)
 //   8. task.write_observations()
 // A task holds one StepDriver and makes the hooks above available to it (friend class StepDriver).
+#include <Eigen/Core>
 #include <chrono>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "common/error.hpp"
 #include "rl/vec_env.hpp"
@@ -28,7 +28,10 @@ namespace ogmp::tasks {
 class StepDriver {
  public:
   StepDriver(std::string task, int num_envs, int action_dim, int max_episode_steps, int chunk)
-      : task_(std::move(task)), action_dim_(action_dim), max_episode_steps_(max_episode_steps), chunk_(chunk) {
+      : task_(std::move(task)),
+        action_dim_(action_dim),
+        max_episode_steps_(max_episode_steps),
+        chunk_(chunk) {
     episode_step = Eigen::ArrayXi::Zero(num_envs);
     done = rl::Mask::Zero(num_envs);
     preference = Eigen::ArrayXf::Zero(num_envs);
@@ -38,13 +41,15 @@ class StepDriver {
   void check_actions(const Eigen::MatrixXf& actions) const {
     const auto n = episode_step.size();
     if (actions.rows() != action_dim_ || actions.cols() != n) {
-      throw Error(task_ + ": actions must be " + std::to_string(action_dim_) + " x " + std::to_string(n) + ", got " +
-                  std::to_string(actions.rows()) + " x " + std::to_string(actions.cols()));
+      throw Error(task_ + ": actions must be " + std::to_string(action_dim_) + " x " +
+                  std::to_string(n) + ", got " + std::to_string(actions.rows()) + " x " +
+                  std::to_string(actions.cols()));
     }
     if (actions.allFinite()) return;
     for (Eigen::Index e = 0; e < n; ++e) {
       if (!actions.col(e).allFinite()) {
-        throw Error(task_ + ": env " + std::to_string(e) + " received a non-finite action; refusing to step");
+        throw Error(task_ + ": env " + std::to_string(e) +
+                    " received a non-finite action; refusing to step");
       }
     }
   }

@@ -26,7 +26,9 @@ std::filesystem::path task_defaults_path(const std::string& task) {
   throw Error("unknown task '" + task + "' (known tasks: " + list + ")");
 }
 
-Config load_task_config(const std::string& task) { return Config::from_file(task_defaults_path(task)); }
+Config load_task_config(const std::string& task) {
+  return Config::from_file(task_defaults_path(task));
+}
 
 std::unique_ptr<rl::VecEnv> make_env(const Config& config, int num_envs) {
   const std::string task = config.string("task");

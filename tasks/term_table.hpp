@@ -8,6 +8,7 @@
 //
 // Each table is a constexpr std::array in the task's own header. The hot loops expand a table
 // at compile time (one direct, inlinable call per row), so a table costs no dispatch per env.
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -17,8 +18,6 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "common/config.hpp"
 #include "rl/vec_env.hpp"
@@ -42,8 +41,12 @@ struct SegmentSize {
   int per_joint = 0;
   constexpr int of(int joints) const { return fixed + per_joint * joints; }
 };
-constexpr SegmentSize entries(int n) { return {n, 0}; }
-constexpr SegmentSize per_joint(int n) { return {0, n}; }
+constexpr SegmentSize entries(int n) {
+  return {n, 0};
+}
+constexpr SegmentSize per_joint(int n) {
+  return {0, n};
+}
 
 // The slice of one env's observation column a segment writes.
 using ObservationSlice = Eigen::VectorBlock<Eigen::MatrixXf::ColXpr>;
@@ -87,7 +90,8 @@ int term_index(const Table& table, std::string_view name) {
 // The weights of a reward table from the config, in table order; a regularisation term's weight
 // is multiplied by 0 where `regularize` is false (the product, not a bare 0: same bits as w * 0).
 template <typename In, size_t N>
-std::array<float, N> read_weights(const Config& c, const std::array<RewardTerm<In>, N>& table, bool regularize = true) {
+std::array<float, N> read_weights(const Config& c, const std::array<RewardTerm<In>, N>& table,
+                                  bool regularize = true) {
   std::array<float, N> w{};
   const float reg = regularize ? 1.0f : 0.0f;
   for (size_t k = 0; k < N; ++k) {
@@ -102,7 +106,8 @@ template <const auto& Table, typename In, typename Weights, typename Out>
 void write_reward_terms(const Weights& w, const In& in, Out&& terms) {
   [&]<size_t... K>(std::index_sequence<K...>) {
     ((terms[K] = w[K] * Table[K].fn(in)), ...);
-  }(std::make_index_sequence<table_size<Table>>{});
+  }
+  (std::make_index_sequence<table_size<Table>>{});
 }
 
 // Where each segment of `Table` starts in the observation, for a robot with `joints` joints.
@@ -132,10 +137,12 @@ inline int observation_size(const std::vector<rl::ObservationRange>& layout) {
 
 // Writes every segment of `Table` into env e's observation column `obs`.
 template <const auto& Table, typename In>
-void write_observation(const In& in, int e, const std::vector<rl::ObservationRange>& layout, Eigen::MatrixXf::ColXpr obs) {
+void write_observation(const In& in, int e, const std::vector<rl::ObservationRange>& layout,
+                       Eigen::MatrixXf::ColXpr obs) {
   [&]<size_t... K>(std::index_sequence<K...>) {
     (Table[K].write(in, e, obs.segment(layout[K].offset, layout[K].size)), ...);
-  }(std::make_index_sequence<table_size<Table>>{});
+  }
+  (std::make_index_sequence<table_size<Table>>{});
 }
 
 // A finished episode's metrics for one env into `out` (table order).
@@ -143,7 +150,8 @@ template <const auto& Table, typename In, typename Out>
 void write_episode_metrics(const In& in, Out&& out) {
   [&]<size_t... K>(std::index_sequence<K...>) {
     ((out[K] = Table[K].fn(in)), ...);
-  }(std::make_index_sequence<table_size<Table>>{});
+  }
+  (std::make_index_sequence<table_size<Table>>{});
 }
 
 template <typename Table>
@@ -155,8 +163,8 @@ std::vector<rl::MetricKind> metric_kinds(const Table& table) {
 
 // The spec entries that follow from a task's three tables.
 template <typename Rewards, typename Segments, typename Metrics>
-void describe_tables(rl::EnvSpec& spec, const Rewards& rewards, const Segments& segments, const Metrics& metrics,
-                     int joints) {
+void describe_tables(rl::EnvSpec& spec, const Rewards& rewards, const Segments& segments,
+                     const Metrics& metrics, int joints) {
   spec.reward_terms = term_names(rewards);
   spec.observation_segments = observation_layout(segments, joints);
   spec.obs_dim = observation_size(spec.observation_segments);

@@ -57,7 +57,8 @@ void add_bench_all_command(CLI::App& bench_app) {
       ->capture_default_str();
   cmd->add_option("--mujoco-envs", flags->options.mujoco_envs, "Envs of the MuJoCo comparison")
       ->capture_default_str();
-  cmd->add_option("--mujoco-steps", flags->options.mujoco_steps, "Steps per MuJoCo comparison phase")
+  cmd->add_option("--mujoco-steps", flags->options.mujoco_steps,
+                  "Steps per MuJoCo comparison phase")
       ->capture_default_str();
   cmd->add_option("--e2e-envs", flags->options.e2e_envs, "Envs of the end-to-end iterations")
       ->capture_default_str();
@@ -65,7 +66,8 @@ void add_bench_all_command(CLI::App& bench_app) {
                   "End-to-end training iterations (the last is reported)")
       ->capture_default_str();
   cmd->callback([flags] {
-    if (flags->options.e2e_iterations < 1) throw Error("bench all: --e2e-iterations must be at least 1");
+    if (flags->options.e2e_iterations < 1)
+      throw Error("bench all: --e2e-iterations must be at least 1");
     bench_all(*flags);
   });
 }

@@ -4,7 +4,8 @@
 namespace ogmp::tools {
 
 CLI::App& add_bench_command(CLI::App& app) {
-  CLI::App* bench = app.add_subcommand("bench", "Throughput benchmarks (ratios measured in one run)");
+  CLI::App* bench =
+      app.add_subcommand("bench", "Throughput benchmarks (ratios measured in one run)");
   bench->require_subcommand(1);
   return *bench;
 }

@@ -47,7 +47,8 @@ void add_bench_engine_command(CLI::App& bench_app) {
   cmd->add_option("--threads", flags->options.threads,
                   "Worker threads for the K-thread phase, 0 = all cores");
   cmd->add_option("--steps", flags->options.steps, "Env steps per timed phase (default 20)");
-  cmd->add_option("--rounds", flags->options.rounds, "Timed rounds; the fastest counts (default 5)");
+  cmd->add_option("--rounds", flags->options.rounds,
+                  "Timed rounds; the fastest counts (default 5)");
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->callback([flags] { bench_engine(*flags); });
 }

@@ -64,7 +64,7 @@ void add_bench_mujoco_command(CLI::App& bench_app) {
   cmd->add_option_function<double>(
          "--contact-threshold", [flags](const double& m) { flags->options.contact_threshold = m; },
          "Bullet contact processing threshold of the robot's colliders, m (default: "
-                  "Bullet's, every manifold point solved); changes the physics")
+         "Bullet's, every manifold point solved); changes the physics")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->callback([flags] { bench_mujoco(*flags); });

@@ -1,8 +1,8 @@
-// `ogmp bench ppo [--envs N] [--steps T] [--obs O] [--actions A] [--threads K] [--json FILE] [--peer]`:
-// the learner's throughput on synthetic data with the paper's network (LSTM-128 + MLP [200, 100]
-// ELU, separate actor and critic memories) and the loco-manipulation PPO settings (5 epochs x 4
-// minibatches). A synthetic VecEnv (random observations and rewards, episodes ending with
-// probability 1 / --episode-steps) drives the real Runner, so the timed code is exactly what
+// `ogmp bench ppo [--envs N] [--steps T] [--obs O] [--actions A] [--threads K] [--json FILE]
+// [--peer]`: the learner's throughput on synthetic data with the paper's network (LSTM-128 + MLP
+// [200, 100] ELU, separate actor and critic memories) and the loco-manipulation PPO settings (5
+// epochs x 4 minibatches). A synthetic VecEnv (random observations and rewards, episodes ending
+// with probability 1 / --episode-steps) drives the real Runner, so the timed code is exactly what
 // `ogmp train` runs: rollout inference (actor + critic memories, sampling, state storage) and
 // the update (GAE + the PPO epochs).
 //
@@ -42,23 +42,38 @@ void bench_ppo(const BenchPpoFlags& flags) {
 
 void add_bench_ppo_command(CLI::App& bench_app) {
   auto flags = std::make_shared<BenchPpoFlags>();
-  CLI::App* cmd = bench_app.add_subcommand("ppo", "Recurrent PPO learner throughput (update, inference) vs GEMM peak and PyTorch");
+  CLI::App* cmd = bench_app.add_subcommand(
+      "ppo", "Recurrent PPO learner throughput (update, inference) vs GEMM peak and PyTorch");
   cmd->add_option("--envs", flags->options.envs, "Envs per rollout")->capture_default_str();
-  cmd->add_option("--steps", flags->options.steps, "Steps per env per rollout (BPTT length)")->capture_default_str();
+  cmd->add_option("--steps", flags->options.steps, "Steps per env per rollout (BPTT length)")
+      ->capture_default_str();
   cmd->add_option("--obs", flags->options.obs, "Observation size")->capture_default_str();
   cmd->add_option("--actions", flags->options.actions, "Action size")->capture_default_str();
-  cmd->add_option("--threads", flags->options.threads, "Worker threads, 0 = all cores")->capture_default_str();
-  cmd->add_option("--memory", flags->options.memory, "Recurrent layer: lstm or gru")->capture_default_str();
+  cmd->add_option("--threads", flags->options.threads, "Worker threads, 0 = all cores")
+      ->capture_default_str();
+  cmd->add_option("--memory", flags->options.memory, "Recurrent layer: lstm or gru")
+      ->capture_default_str();
   cmd->add_option("--hidden", flags->options.hidden, "Recurrent units")->capture_default_str();
-  cmd->add_option("--epochs", flags->options.epochs, "PPO epochs per update")->capture_default_str();
-  cmd->add_option("--minibatches", flags->options.minibatches, "Minibatches per epoch (whole envs each)")->capture_default_str();
-  cmd->add_option("--chunk-envs", flags->options.chunk_envs, "Envs per thread task in the update")->capture_default_str();
-  cmd->add_option("--episode-steps", flags->options.episode_steps, "Mean synthetic episode length (dones with p = 1/this)")->capture_default_str();
-  cmd->add_option("--rounds", flags->options.rounds, "Timed iterations after one warm-up; medians are reported")->capture_default_str();
+  cmd->add_option("--epochs", flags->options.epochs, "PPO epochs per update")
+      ->capture_default_str();
+  cmd->add_option("--minibatches", flags->options.minibatches,
+                  "Minibatches per epoch (whole envs each)")
+      ->capture_default_str();
+  cmd->add_option("--chunk-envs", flags->options.chunk_envs, "Envs per thread task in the update")
+      ->capture_default_str();
+  cmd->add_option("--episode-steps", flags->options.episode_steps,
+                  "Mean synthetic episode length (dones with p = 1/this)")
+      ->capture_default_str();
+  cmd->add_option("--rounds", flags->options.rounds,
+                  "Timed iterations after one warm-up; medians are reported")
+      ->capture_default_str();
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
-  cmd->add_flag("--peer", flags->options.peer, "Also run the PyTorch peer (bench/peers/ppo_torch.py) and print ours over theirs");
-  cmd->add_option("--peer-script", flags->options.peer_script, "Peer script (default: bench/peers/ppo_torch.py of this checkout)");
-  cmd->add_option("--peer-python", flags->options.peer_python, "Python with Debian's python3-torch")->capture_default_str();
+  cmd->add_flag("--peer", flags->options.peer,
+                "Also run the PyTorch peer (bench/peers/ppo_torch.py) and print ours over theirs");
+  cmd->add_option("--peer-script", flags->options.peer_script,
+                  "Peer script (default: bench/peers/ppo_torch.py of this checkout)");
+  cmd->add_option("--peer-python", flags->options.peer_python, "Python with Debian's python3-torch")
+      ->capture_default_str();
   cmd->callback([flags] { bench_ppo(*flags); });
 }
 

@@ -29,7 +29,8 @@ void bench_task(const TaskBenchFlags& flags) {
 
 void add_bench_task_command(CLI::App& bench) {
   auto flags = std::make_shared<TaskBenchFlags>();
-  CLI::App* cmd = bench.add_subcommand("task", "Oracle + observation + reward cost against the physics, in one run");
+  CLI::App* cmd = bench.add_subcommand(
+      "task", "Oracle + observation + reward cost against the physics, in one run");
   cmd->add_option("--task", flags->options.task, "Loco-manipulation task")->capture_default_str();
   cmd->add_option("--robot", flags->options.robot, "Robot")->capture_default_str();
   cmd->add_option("--envs", flags->options.envs, "Environments")->capture_default_str();

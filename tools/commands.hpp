@@ -10,7 +10,8 @@ void add_play_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 // Why `ogmp export` and `--policy FILE.onnx` are unavailable in a build without interop/.
 inline constexpr const char* kOnnxMissing =
-    "this ogmp was built without ONNX support: install the Debian packages libonnx-dev and libprotobuf-dev "
+    "this ogmp was built without ONNX support: install the Debian packages libonnx-dev and "
+    "libprotobuf-dev "
     "(tools/bootstrap.sh lists them), then reconfigure and rebuild";
 void add_plot_command(CLI::App& app);
 void add_compare_command(CLI::App& app);

@@ -26,8 +26,8 @@ struct CompareFlags {
 
 void compare(const CompareFlags& f) {
   const report::Comparison c = report::compare_runs({f.runs, f.at, f.x, f.window, f.metrics});
-  std::printf("Means over the last %d iterations up to the row nearest each %s:\n\n%s", f.window, f.x.c_str(),
-              c.markdown.c_str());
+  std::printf("Means over the last %d iterations up to the row nearest each %s:\n\n%s", f.window,
+              f.x.c_str(), c.markdown.c_str());
   if (!f.csv.empty()) {
     write_file_atomic(f.csv, c.csv);
     std::printf("\nWrote %s\n", f.csv.c_str());
@@ -38,13 +38,19 @@ void compare(const CompareFlags& f) {
 
 void add_compare_command(CLI::App& app) {
   auto flags = std::make_shared<CompareFlags>();
-  CLI::App* cmd = app.add_subcommand("compare", "Several runs' training metrics at equal budgets (Markdown table, CSV)");
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "Several runs' training metrics at equal budgets (Markdown table, CSV)");
   cmd->add_option("runs", flags->runs, "Run directories, each with a metrics.csv")->required();
-  cmd->add_option("--at", flags->at, "Budgets to compare at, in --x units, matched within 1 % (default: the last one all runs reached)")
+  cmd->add_option("--at", flags->at,
+                  "Budgets to compare at, in --x units, matched within 1 % (default: the last one "
+                  "all runs reached)")
       ->delimiter(',');
-  cmd->add_option("--x", flags->x, "Column the budgets are in: env_steps or iteration")->capture_default_str();
-  cmd->add_option("--window", flags->window, "Iterations averaged, ending at the budget's row")->capture_default_str();
-  cmd->add_option("--metrics", flags->metrics, "Columns to compare (default: mean_return, mean_length, episode/*)")
+  cmd->add_option("--x", flags->x, "Column the budgets are in: env_steps or iteration")
+      ->capture_default_str();
+  cmd->add_option("--window", flags->window, "Iterations averaged, ending at the budget's row")
+      ->capture_default_str();
+  cmd->add_option("--metrics", flags->metrics,
+                  "Columns to compare (default: mean_return, mean_length, episode/*)")
       ->delimiter(',');
   cmd->add_option("--csv", flags->csv, "Also write the table as CSV to this file");
   cmd->callback([flags] { compare(*flags); });

@@ -1,12 +1,12 @@
 // `ogmp eval`: evaluate a run's policy (inference only, no oracle in the policy) and report it.
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <tbb/global_control.h>
-#include <tbb/info.h>
 
 #include "app/eval_report.hpp"
 #include "app/mode_policies.hpp"
@@ -36,24 +36,32 @@ struct EvalFlags {
 app::EvalRequest eval_request(const EvalFlags& f, const Config& config) {
   app::EvalRequest req;
   req.episodes = f.episodes > 0 ? f.episodes : static_cast<int>(config.integer("eval.episodes", 1));
-  req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed) : static_cast<uint64_t>(config.integer("eval.seed", 0));
+  req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed)
+                         : static_cast<uint64_t>(config.integer("eval.seed", 0));
   return req;
 }
 
 // The multi-policy baseline: one run per oracle mode, switched by the oracle.
 void eval_mode_policies(const EvalFlags& f) {
-  if (!f.checkpoint.empty()) throw Error("--checkpoint names one policy; a multi-policy evaluation uses each run's latest");
-  const app::ModePolicies mp = f.mode_policies.empty() ? app::read_mode_policies_dir(f.run)
-                                                  : app::resolve_mode_policies(app::parse_mode_policy_flags(f.mode_policies));
+  if (!f.checkpoint.empty())
+    throw Error("--checkpoint names one policy; a multi-policy evaluation uses each run's latest");
+  const app::ModePolicies mp =
+      f.mode_policies.empty()
+          ? app::read_mode_policies_dir(f.run)
+          : app::resolve_mode_policies(app::parse_mode_policy_flags(f.mode_policies));
   app::EvalRequest req;
-  req.episodes = f.episodes > 0 ? f.episodes : static_cast<int>(mp.config.integer("eval.episodes", 1));
-  req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed) : static_cast<uint64_t>(mp.config.integer("eval.seed", 0));
+  req.episodes =
+      f.episodes > 0 ? f.episodes : static_cast<int>(mp.config.integer("eval.episodes", 1));
+  req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed)
+                         : static_cast<uint64_t>(mp.config.integer("eval.seed", 0));
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<size_t>(threads));
   auto controller = app::load_mode_policies(mp);
   const std::string task = mp.config.string("task");
   std::printf("Multi-policy evaluation of %s:", task.c_str());
-  for (size_t k = 0; k < mp.modes.size(); ++k) std::printf(" %s=%s", mp.modes[k].c_str(), mp.runs[k].string().c_str());
+  for (size_t k = 0; k < mp.modes.size(); ++k)
+    std::printf(" %s=%s", mp.modes[k].c_str(), mp.runs[k].string().c_str());
   std::printf("\n");
   const rl::EvalResult r = app::run_evaluation(mp.config, *controller, req, f.plots);
   app::print_eval_table(r, task, req.seed);
@@ -71,9 +79,12 @@ void eval_mode_policies(const EvalFlags& f) {
 // `--policy FILE.onnx --task T [--robot R]`: the same evaluation and table as for a run.
 void eval_onnx(const EvalFlags& f) {
   if (!f.run.empty() || !f.checkpoint.empty() || !f.mode_policies.empty()) {
-    throw Error("--policy evaluates an ONNX file; give either --policy or --run/--checkpoint/--mode-policies");
+    throw Error(
+        "--policy evaluates an ONNX file; give either --policy or "
+        "--run/--checkpoint/--mode-policies");
   }
-  if (f.task.empty()) throw Error("--policy needs --task (and --robot for a loco-manipulation task)");
+  if (f.task.empty())
+    throw Error("--policy needs --task (and --robot for a loco-manipulation task)");
 #ifndef OGMP_HAVE_ONNX
   throw Error(std::string("--policy: ") + kOnnxMissing);
 #else
@@ -87,7 +98,8 @@ void eval_onnx(const EvalFlags& f) {
   const Config config = app::resolve_config(src);
   const app::EvalRequest req = eval_request(f, config);
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<size_t>(threads));
   const auto policy = interop::load_external_policy(f.policy, config, f.joint_order);
   const rl::EvalResult r = app::run_evaluation(config, *policy, req, f.plots);
   app::print_eval_table(r, f.task, req.seed);
@@ -104,17 +116,23 @@ void eval_onnx(const EvalFlags& f) {
 void eval(const EvalFlags& f) {
   if (f.episodes < 0) throw Error("--episodes must be positive, got " + std::to_string(f.episodes));
   if (!f.policy.empty()) return eval_onnx(f);
-  if (!f.task.empty() || !f.robot.empty() || !f.sets.empty()) throw Error("--task, --robot and --set go with --policy; a run keeps its own");
-  if (!f.mode_policies.empty() && !f.run.empty()) throw Error("pass either --run or --mode-policies, not both");
+  if (!f.task.empty() || !f.robot.empty() || !f.sets.empty())
+    throw Error("--task, --robot and --set go with --policy; a run keeps its own");
+  if (!f.mode_policies.empty() && !f.run.empty())
+    throw Error("pass either --run or --mode-policies, not both");
   if (f.mode_policies.empty() && f.run.empty()) {
-    throw Error("--run is required (or --mode-policies for the multi-policy baseline, or --policy FILE.onnx --task T)");
+    throw Error(
+        "--run is required (or --mode-policies for the multi-policy baseline, or --policy "
+        "FILE.onnx --task T)");
   }
   if (!f.mode_policies.empty() || app::is_mode_policies_dir(f.run)) return eval_mode_policies(f);
   const Config config = app::load_run_config(f.run);
   const app::EvalRequest req = eval_request(f, config);
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
-  const std::filesystem::path ckpt = f.checkpoint.empty() ? rl::latest_checkpoint(f.run) : std::filesystem::path(f.checkpoint);
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<size_t>(threads));
+  const std::filesystem::path ckpt =
+      f.checkpoint.empty() ? rl::latest_checkpoint(f.run) : std::filesystem::path(f.checkpoint);
   rl::Policy policy(ckpt);
   const std::string task = config.string("task");
   const rl::EvalResult r = app::run_evaluation(config, policy, req, f.plots);
@@ -134,22 +152,29 @@ void add_eval_command(CLI::App& app) {
   auto flags = std::make_shared<EvalFlags>();
   CLI::App* cmd = app.add_subcommand("eval", "Evaluate a trained run's policy");
   cmd->add_option("--run", flags->run,
-                  "Run directory written by `ogmp train` (or one holding mode_policies.toml: the multi-policy baseline)");
-  cmd->add_option("--mode-policies", flags->mode_policies,
-                  "Multi-policy baseline: one run per oracle mode, e.g. reach=DIR,manipulate=DIR,detach=DIR")
+                  "Run directory written by `ogmp train` (or one holding mode_policies.toml: the "
+                  "multi-policy baseline)");
+  cmd->add_option(
+         "--mode-policies", flags->mode_policies,
+         "Multi-policy baseline: one run per oracle mode, e.g. reach=DIR,manipulate=DIR,detach=DIR")
       ->delimiter(',');
   cmd->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (default: the run's latest)");
   cmd->add_option("--episodes", flags->episodes, "Episodes to evaluate (default: eval.episodes)");
   cmd->add_option("--seed", flags->seed, "Evaluation seed (default: eval.seed)");
   cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores");
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
-  cmd->add_option("--plots", flags->plots, "Write SVG plots (transition heatmap, trajectories) into this directory");
-  cmd->add_option("--policy", flags->policy, "Evaluate an ONNX policy (Isaac Lab's export convention) instead of a run");
+  cmd->add_option("--plots", flags->plots,
+                  "Write SVG plots (transition heatmap, trajectories) into this directory");
+  cmd->add_option("--policy", flags->policy,
+                  "Evaluate an ONNX policy (Isaac Lab's export convention) instead of a run");
   cmd->add_option("--task", flags->task, "With --policy: the task to evaluate it on");
   cmd->add_option("--robot", flags->robot, "With --policy: the robot (loco-manipulation tasks)");
-  cmd->add_option("--joint-order", flags->joint_order, "With --policy: the policy's joint order, ours or isaac_lab (breadth-first)")
+  cmd->add_option("--joint-order", flags->joint_order,
+                  "With --policy: the policy's joint order, ours or isaac_lab (breadth-first)")
       ->capture_default_str();
-  cmd->add_option("--set", flags->sets, "With --policy: override one task key, e.g. --set env.eval_joint_offset=0 (repeatable)");
+  cmd->add_option(
+      "--set", flags->sets,
+      "With --policy: override one task key, e.g. --set env.eval_joint_offset=0 (repeatable)");
   cmd->callback([flags] { eval(*flags); });
 }
 

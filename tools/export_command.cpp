@@ -7,12 +7,12 @@
 #include "common/error.hpp"
 #include "tools/commands.hpp"
 #ifdef OGMP_HAVE_ONNX
+#include "app/run_config.hpp"
 #include "common/files.hpp"
 #include "interop/policy_export.hpp"
 #include "interop/run_deployment.hpp"
 #include "rl/checkpoint.hpp"
 #include "rl/policy.hpp"
-#include "app/run_config.hpp"
 #endif
 
 namespace ogmp::tools {
@@ -27,12 +27,16 @@ void export_policy([[maybe_unused]] const ExportFlags& f) {
   throw Error(std::string("ogmp export: ") + kOnnxMissing);
 #else
   const Config config = app::load_run_config(f.run);
-  const std::filesystem::path ckpt = f.checkpoint.empty() ? rl::latest_checkpoint(f.run) : std::filesystem::path(f.checkpoint);
+  const std::filesystem::path ckpt =
+      f.checkpoint.empty() ? rl::latest_checkpoint(f.run) : std::filesystem::path(f.checkpoint);
   // Where Isaac Lab's play script puts its export: exported/policy.onnx in the run.
-  const std::filesystem::path out = f.out.empty() ? std::filesystem::path(f.run) / "exported" / "policy.onnx" : std::filesystem::path(f.out);
+  const std::filesystem::path out = f.out.empty()
+                                        ? std::filesystem::path(f.run) / "exported" / "policy.onnx"
+                                        : std::filesystem::path(f.out);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
   interop::export_checkpoint_onnx(ckpt, out);
-  nlohmann::json sidecar = interop::deployment_json(interop::run_deployment_info(config, rl::read_policy_spec(rl::Checkpoint::read(ckpt))));
+  nlohmann::json sidecar = interop::deployment_json(
+      interop::run_deployment_info(config, rl::read_policy_spec(rl::Checkpoint::read(ckpt))));
   sidecar["checkpoint"] = ckpt.string();
   std::filesystem::path json = out;
   json.replace_extension(".json");
@@ -45,10 +49,13 @@ void export_policy([[maybe_unused]] const ExportFlags& f) {
 
 void add_export_command(CLI::App& app) {
   auto flags = std::make_shared<ExportFlags>();
-  CLI::App* cmd = app.add_subcommand("export", "Export a run's policy as ONNX (Isaac Lab's convention) with a JSON sidecar");
+  CLI::App* cmd = app.add_subcommand(
+      "export", "Export a run's policy as ONNX (Isaac Lab's convention) with a JSON sidecar");
   cmd->add_option("--run", flags->run, "Run directory written by `ogmp train`")->required();
   cmd->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (default: the run's latest)");
-  cmd->add_option("--out", flags->out, "ONNX file to write (default: RUN/exported/policy.onnx); the sidecar goes beside it as .json");
+  cmd->add_option("--out", flags->out,
+                  "ONNX file to write (default: RUN/exported/policy.onnx); the sidecar goes beside "
+                  "it as .json");
   cmd->callback([flags] { export_policy(*flags); });
 }
 

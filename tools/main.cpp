@@ -10,7 +10,8 @@ namespace {
 
 // CLI11 reports a mistyped verb only as "A subcommand is required": find the first word that
 // names no verb where one is required, so the error can name it.
-std::string unknown_verb(CLI::App& app, int argc, char** argv, std::string& verbs, std::string& where) {
+std::string unknown_verb(CLI::App& app, int argc, char** argv, std::string& verbs,
+                         std::string& where) {
   CLI::App* level = &app;
   where = "ogmp";
   for (int i = 1; i < argc; ++i) {
@@ -57,8 +58,8 @@ int main(int argc, char** argv) {
 #endif
   std::string verbs, where;
   if (const std::string verb = unknown_verb(app, argc, argv, verbs, where); !verb.empty()) {
-    std::fprintf(stderr, "ogmp: error: '%s' is not a verb of `%s` (verbs: %s); see `%s --help`\n", verb.c_str(),
-                 where.c_str(), verbs.c_str(), where.c_str());
+    std::fprintf(stderr, "ogmp: error: '%s' is not a verb of `%s` (verbs: %s); see `%s --help`\n",
+                 verb.c_str(), where.c_str(), verbs.c_str(), where.c_str());
     return static_cast<int>(CLI::ExitCodes::ExtrasError);
   }
   try {

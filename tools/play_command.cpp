@@ -2,14 +2,14 @@
 // and record the robot's and the object's states, step by step, as JSON for replay; on the
 // loco-manipulation tasks with every robot body's pose and the scene's geometry
 // (docs/replay-format.md), and as a 3-D replay page, keyframe strip or video.
+#include <tbb/global_control.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-#include <tbb/global_control.h>
 
 #include "app/run_config.hpp"
 #include "common/error.hpp"
@@ -42,16 +42,19 @@ struct PlayFlags {
   std::vector<std::string> sets;
 };
 
-void play_episode(const PlayFlags& f, const Config& config, rl::InferencePolicy& policy, const std::string& source);
+void play_episode(const PlayFlags& f, const Config& config, rl::InferencePolicy& policy,
+                  const std::string& source);
 
 void play(const PlayFlags& f) {
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(std::max(1, f.threads)));
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<size_t>(std::max(1, f.threads)));
 #ifdef OGMP_HAVE_VIEWER
   check_replay_outputs(f.outputs);
 #endif
   if (!f.policy.empty()) {
     if (!f.checkpoint.empty()) throw Error("give either --policy FILE.onnx or --checkpoint FILE");
-    if (f.task.empty()) throw Error("--policy needs --task (and --robot for a loco-manipulation task)");
+    if (f.task.empty())
+      throw Error("--policy needs --task (and --robot for a loco-manipulation task)");
 #ifndef OGMP_HAVE_ONNX
     throw Error(std::string("--policy: ") + kOnnxMissing);
 #else
@@ -67,19 +70,25 @@ void play(const PlayFlags& f) {
     return play_episode(f, config, *policy, f.policy);
 #endif
   }
-  if (f.checkpoint.empty()) throw Error("play needs --checkpoint FILE (or --policy FILE.onnx --task T)");
-  if (!f.task.empty() || !f.robot.empty() || !f.sets.empty()) throw Error("--task, --robot and --set go with --policy; a checkpoint keeps its own");
-  if (!std::filesystem::exists(f.checkpoint)) throw Error("checkpoint '" + f.checkpoint + "' does not exist");
+  if (f.checkpoint.empty())
+    throw Error("play needs --checkpoint FILE (or --policy FILE.onnx --task T)");
+  if (!f.task.empty() || !f.robot.empty() || !f.sets.empty())
+    throw Error("--task, --robot and --set go with --policy; a checkpoint keeps its own");
+  if (!std::filesystem::exists(f.checkpoint))
+    throw Error("checkpoint '" + f.checkpoint + "' does not exist");
   rl::Policy policy(f.checkpoint);
-  if (policy.config_toml().empty()) throw Error("checkpoint '" + f.checkpoint + "' holds no run configuration");
+  if (policy.config_toml().empty())
+    throw Error("checkpoint '" + f.checkpoint + "' holds no run configuration");
   // The stored configuration, read against its task's defaults so the schema still applies.
-  const Config stored = Config::from_string(policy.config_toml(), f.checkpoint + " (stored config)");
+  const Config stored =
+      Config::from_string(policy.config_toml(), f.checkpoint + " (stored config)");
   Config config = tasks::load_task_config(stored.string("task"));
   config.overlay_string(policy.config_toml(), f.checkpoint + " (stored config)");
   play_episode(f, config, policy, f.checkpoint);
 }
 
-void play_episode(const PlayFlags& f, const Config& config, rl::InferencePolicy& policy, const std::string& source) {
+void play_episode(const PlayFlags& f, const Config& config, rl::InferencePolicy& policy,
+                  const std::string& source) {
   auto env = tasks::make_env(config, 1);
   const rl::EnvSpec& spec = env->spec();
   env->set_evaluation(true);
@@ -94,13 +103,15 @@ void play_episode(const PlayFlags& f, const Config& config, rl::InferencePolicy&
     replay["format"] = viewer::kReplayFormat;
     replay["format_version"] = viewer::kReplayFormatVersion;
     replay["geometry"] = viewer::scene_json(loco->pool());
-    replay["target"] = viewer::target_json(loco->target().col(0), loco->settings().success.detach_threshold);
+    replay["target"] =
+        viewer::target_json(loco->target().col(0), loco->settings().success.detach_threshold);
     nlohmann::json initial = viewer::frame_poses(loco->pool(), 0);
     initial["t"] = 0.0;
     initial["mode"] = env->batch().mode_to[0];
     replay["initial"] = initial;
   } else if (f.outputs.any()) {
-    throw Error("the replay viewer draws the loco-manipulation tasks; '" + config.string("task") + "' has no 3-D scene");
+    throw Error("the replay viewer draws the loco-manipulation tasks; '" + config.string("task") +
+                "' has no 3-D scene");
   }
 #endif
 
@@ -114,8 +125,11 @@ void play_episode(const PlayFlags& f, const Config& config, rl::InferencePolicy&
     const rl::StepBatch& b = env->batch();
     ret += b.reward[0];
     std::vector<float> row(b.trace.col(0).data(), b.trace.col(0).data() + b.trace.rows());
-    frames.push_back({{"t", (steps + 1) * spec.control_dt}, {"mode_from", b.mode_from[0]}, {"mode_to", b.mode_to[0]},
-                      {"mode", b.mode_to[0]}, {"state", row}});
+    frames.push_back({{"t", (steps + 1) * spec.control_dt},
+                      {"mode_from", b.mode_from[0]},
+                      {"mode_to", b.mode_to[0]},
+                      {"mode", b.mode_to[0]},
+                      {"state", row}});
     const bool done = b.terminated[0] || b.truncated[0];
 #ifdef OGMP_HAVE_VIEWER
     // A finished env has already begun its next episode (same-step reset): its poses are no
@@ -126,10 +140,13 @@ void play_episode(const PlayFlags& f, const Config& config, rl::InferencePolicy&
   }
   const rl::StepBatch& b = env->batch();
   nlohmann::json metrics = nlohmann::json::object();
-  for (size_t k = 0; k < spec.episode_metrics.size(); ++k) metrics[spec.episode_metrics[k]] = b.episode_metrics(static_cast<Eigen::Index>(k), 0);
-  std::printf("Played %s: %d steps (%.1f s), return %.2f, %s\n", config.string("task").c_str(), steps + 1,
-              (steps + 1) * spec.control_dt, ret, b.terminated[0] ? "terminated" : "time limit");
-  for (auto it = metrics.begin(); it != metrics.end(); ++it) std::printf("  %-16s %g\n", it.key().c_str(), it.value().get<double>());
+  for (size_t k = 0; k < spec.episode_metrics.size(); ++k)
+    metrics[spec.episode_metrics[k]] = b.episode_metrics(static_cast<Eigen::Index>(k), 0);
+  std::printf("Played %s: %d steps (%.1f s), return %.2f, %s\n", config.string("task").c_str(),
+              steps + 1, (steps + 1) * spec.control_dt, ret,
+              b.terminated[0] ? "terminated" : "time limit");
+  for (auto it = metrics.begin(); it != metrics.end(); ++it)
+    std::printf("  %-16s %g\n", it.key().c_str(), it.value().get<double>());
   const bool wants_replay =
 #ifdef OGMP_HAVE_VIEWER
       f.outputs.any();
@@ -167,12 +184,16 @@ void play_episode(const PlayFlags& f, const Config& config, rl::InferencePolicy&
 
 void add_play_command(CLI::App& app) {
   auto flags = std::make_shared<PlayFlags>();
-  CLI::App* cmd = app.add_subcommand("play", "Run one episode of a trained policy and record it for replay");
-  cmd->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (e.g. RUN/checkpoints/latest.ckpt)");
-  cmd->add_option("--policy", flags->policy, "Play an ONNX policy (Isaac Lab's export convention) instead of a checkpoint");
+  CLI::App* cmd =
+      app.add_subcommand("play", "Run one episode of a trained policy and record it for replay");
+  cmd->add_option("--checkpoint", flags->checkpoint,
+                  "Checkpoint file (e.g. RUN/checkpoints/latest.ckpt)");
+  cmd->add_option("--policy", flags->policy,
+                  "Play an ONNX policy (Isaac Lab's export convention) instead of a checkpoint");
   cmd->add_option("--task", flags->task, "With --policy: the task to play it on");
   cmd->add_option("--robot", flags->robot, "With --policy: the robot (loco-manipulation tasks)");
-  cmd->add_option("--joint-order", flags->joint_order, "With --policy: the policy's joint order, ours or isaac_lab (breadth-first)")
+  cmd->add_option("--joint-order", flags->joint_order,
+                  "With --policy: the policy's joint order, ours or isaac_lab (breadth-first)")
       ->capture_default_str();
   cmd->add_option("--set", flags->sets, "With --policy: override one task key (repeatable)");
   cmd->add_option("--record", flags->record, "Write the episode's states as JSON to this file");

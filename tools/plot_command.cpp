@@ -31,28 +31,34 @@ void plot(const PlotFlags& f) {
     std::printf("Wrote %s: the transition matrices of %zu runs\n", f.out.c_str(), f.runs.size());
     return;
   }
-  const report::RunsFigure figure = report::learning_curves_of_runs(f.runs, f.x, f.metrics, f.title);
+  const report::RunsFigure figure =
+      report::learning_curves_of_runs(f.runs, f.x, f.metrics, f.title);
   write_file_atomic(f.out, figure.svg);
-  std::printf("Wrote %s: %zu runs, %zu panels against %s\n", f.out.c_str(), f.runs.size(), figure.panels, f.x.c_str());
+  std::printf("Wrote %s: %zu runs, %zu panels against %s\n", f.out.c_str(), f.runs.size(),
+              figure.panels, f.x.c_str());
 }
 
 }  // namespace
 
 void add_plot_command(CLI::App& app) {
   auto flags = std::make_shared<PlotFlags>();
-  CLI::App* cmd = app.add_subcommand("plot", "Learning curves of several runs on shared axes (SVG)");
+  CLI::App* cmd =
+      app.add_subcommand("plot", "Learning curves of several runs on shared axes (SVG)");
   cmd->add_option("runs", flags->runs,
-                  "Run directories (each with a metrics.csv; with --transitions, an eval.json or the file itself)")
+                  "Run directories (each with a metrics.csv; with --transitions, an eval.json or "
+                  "the file itself)")
       ->required();
   cmd->add_option("--out", flags->out, "SVG file to write")->required();
-  cmd->add_option("--x", flags->x, "Column for the x axis: env_steps or iteration")->capture_default_str();
+  cmd->add_option("--x", flags->x, "Column for the x axis: env_steps or iteration")
+      ->capture_default_str();
   cmd->add_option("--metrics", flags->metrics,
                   "Columns to plot, one panel each (default: mean_return, mean_length, episode/*)")
       ->delimiter(',');
   cmd->add_option("--title", flags->title,
                   "Plot title (default: Learning curves, or Mode-transition probabilities)");
-  cmd->add_flag("--transitions", flags->transitions,
-                "Plot the runs' mode-transition matrices side by side instead (from each eval.json)");
+  cmd->add_flag(
+      "--transitions", flags->transitions,
+      "Plot the runs' mode-transition matrices side by side instead (from each eval.json)");
   cmd->callback([flags] { plot(*flags); });
 }
 

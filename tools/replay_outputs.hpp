@@ -1,10 +1,9 @@
 #pragma once
 // What `ogmp play` and `ogmp view` make of a replay recording: a self-contained HTML page, a
 // keyframe strip PNG, a video. The flags are the same on both verbs.
-#include <string>
-
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace ogmp::tools {
 

@@ -27,32 +27,37 @@ void train(const TrainFlags& f) {
   const app::RunSetup& run = trainer.setup();
   const Config& config = trainer.config();
   if (run.start == app::RunStart::kResume && trainer.restarted()) {
-    std::printf("%s has no checkpoint yet: starting it again from iteration 0 with its config.toml\n",
-                run.dir.string().c_str());
+    std::printf(
+        "%s has no checkpoint yet: starting it again from iteration 0 with its config.toml\n",
+        run.dir.string().c_str());
   } else if (run.start == app::RunStart::kResume) {
     std::printf("Resuming %s at iteration %d\n", run.dir.string().c_str(), trainer.iteration());
   } else if (run.start == app::RunStart::kInitFrom) {
-    std::printf("Starting from %s at iteration %d (%lld env steps)\n", run.source.string().c_str(), trainer.iteration(),
-                trainer.env_steps());
+    std::printf("Starting from %s at iteration %d (%lld env steps)\n", run.source.string().c_str(),
+                trainer.iteration(), trainer.env_steps());
   }
   const int dropped = trainer.open_run_directory();
   if (dropped > 0) {
-    std::printf("metrics.csv: dropped %d rows past the checkpoint's iteration %d (they are trained again)\n", dropped,
-                trainer.iteration());
+    std::printf(
+        "metrics.csv: dropped %d rows past the checkpoint's iteration %d (they are trained "
+        "again)\n",
+        dropped, trainer.iteration());
   }
   const std::string task = config.string("task");
   const std::string what = config.has("robot") ? task + " with " + config.string("robot") : task;
-  std::printf("Training %s: %d envs x %d steps per iteration, %d iterations, %d threads, seed %llu -> %s\n",
-              what.c_str(), trainer.spec().num_envs, trainer.runner_config().steps_per_env, trainer.settings().iterations,
-              trainer.threads(), static_cast<unsigned long long>(trainer.runner_config().seed), run.dir.string().c_str());
+  std::printf(
+      "Training %s: %d envs x %d steps per iteration, %d iterations, %d threads, seed %llu -> %s\n",
+      what.c_str(), trainer.spec().num_envs, trainer.runner_config().steps_per_env,
+      trainer.settings().iterations, trainer.threads(),
+      static_cast<unsigned long long>(trainer.runner_config().seed), run.dir.string().c_str());
   std::fflush(stdout);
 
   const app::Trainer::Summary done = trainer.train([&](const app::Trainer::Progress& p) {
     std::printf("%s\n", app::progress_line(trainer.spec(), p).c_str());
     std::fflush(stdout);
   });
-  std::printf("Trained %d iterations (%lld env steps) in %s\n", done.iterations_trained, done.env_steps,
-              app::format_duration(done.seconds).c_str());
+  std::printf("Trained %d iterations (%lld env steps) in %s\n", done.iterations_trained,
+              done.env_steps, app::format_duration(done.seconds).c_str());
 
   report::write_learning_curves(run.dir);
   if (f.no_eval) return;
@@ -62,7 +67,8 @@ void train(const TrainFlags& f) {
   app::print_eval_table(r, task, eval.seed);
   const nlohmann::json j = app::eval_json(r, task, eval.seed);
   write_file_atomic(run.dir / "eval.json", j.dump(2) + "\n");
-  std::printf("\nWrote %s, learning_curves.svg and plots/\n", (run.dir / "eval.json").string().c_str());
+  std::printf("\nWrote %s, learning_curves.svg and plots/\n",
+              (run.dir / "eval.json").string().c_str());
 }
 
 }  // namespace
@@ -71,19 +77,26 @@ void add_train_command(CLI::App& app) {
   auto flags = std::make_shared<TrainFlags>();
   flags->request.task = "reach-avoid";
   CLI::App* cmd = app.add_subcommand("train", "Train a policy on a task, then evaluate it");
-  CLI::Option* task = cmd->add_option("--task", flags->request.task, "Task to train (its defaults: assets/tasks/<task>.toml)")
+  CLI::Option* task = cmd->add_option("--task", flags->request.task,
+                                      "Task to train (its defaults: assets/tasks/<task>.toml)")
                           ->capture_default_str();
-  cmd->add_option("--robot", flags->request.robot, "Robot for a loco-manipulation task (robot): hector_v1, berkeley_humanoid, unitree_g1, unitree_h1");
+  cmd->add_option("--robot", flags->request.robot,
+                  "Robot for a loco-manipulation task (robot): hector_v1, berkeley_humanoid, "
+                  "unitree_g1, unitree_h1");
   cmd->add_option("--envs", flags->request.envs, "Parallel environments (env.num_envs)");
-  cmd->add_option("--threads", flags->request.threads, "Worker threads, 0 = all cores (train.threads)");
+  cmd->add_option("--threads", flags->request.threads,
+                  "Worker threads, 0 = all cores (train.threads)");
   cmd->add_option("--iterations", flags->request.iterations, "PPO iterations (train.iterations)");
   cmd->add_option("--seed", flags->request.seed, "Random seed (train.seed)");
   cmd->add_option("--out", flags->request.out, "Run directory (default runs/<task>/<UTC time>)");
   cmd->add_option("--config", flags->request.config_file, "TOML file overriding the task defaults");
-  cmd->add_option("--set", flags->request.sets, "Override one key, e.g. --set ppo.learning_rate=3e-4 (repeatable)");
-  cmd->add_option("--resume", flags->request.resume, "Continue the run in this directory from its latest checkpoint");
+  cmd->add_option("--set", flags->request.sets,
+                  "Override one key, e.g. --set ppo.learning_rate=3e-4 (repeatable)");
+  cmd->add_option("--resume", flags->request.resume,
+                  "Continue the run in this directory from its latest checkpoint");
   cmd->add_option("--init-from", flags->request.init_from,
-                  "Start a new run (--out) from this run's latest checkpoint, with its config and your --set changes");
+                  "Start a new run (--out) from this run's latest checkpoint, with its config and "
+                  "your --set changes");
   cmd->add_flag("--no-eval", flags->no_eval, "Skip the evaluation after training");
   cmd->callback([flags, task] {
     flags->request.task_given = task->count() > 0;

@@ -4,8 +4,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <cctype>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -21,7 +21,9 @@ struct TempDir {
   fs::path path;
   TempDir() {
     std::string pattern = (fs::temp_directory_path() / "ogmp-chromium-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw Error("cannot create a temporary folder for Chromium: " + std::string(std::strerror(errno)));
+    if (!mkdtemp(pattern.data()))
+      throw Error("cannot create a temporary folder for Chromium: " +
+                  std::string(std::strerror(errno)));
     path = pattern;
   }
   ~TempDir() {
@@ -68,26 +70,37 @@ std::string tail_of(const fs::path& log) {
   return text.size() > 2000 ? text.substr(text.size() - 2000) : text;
 }
 
-std::string run_chromium(const std::vector<std::string>& extra, const fs::path& page, const std::string& hash, int width,
-                         int height) {
+std::string run_chromium(const std::vector<std::string>& extra, const fs::path& page,
+                         const std::string& hash, int width, int height) {
   if (!fs::is_regular_file(page)) throw Error("page '" + page.string() + "' does not exist");
   const fs::path chromium = find_chromium();
   TempDir profile;
   // As root Chromium refuses its sandbox; everything that would reach the network is off.
-  std::vector<std::string> argv = {chromium.string(), "--headless", "--no-sandbox", "--disable-gpu",
-                                   "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--disable-quic",
-                                   "--no-first-run", "--disable-background-networking", "--disable-component-update",
-                                   "--disable-sync", "--disable-extensions", "--hide-scrollbars", "--mute-audio",
-                                   "--user-data-dir=" + profile.path.string(),
-                                   "--window-size=" + std::to_string(width) + "," + std::to_string(height)};
+  std::vector<std::string> argv = {
+      chromium.string(),
+      "--headless",
+      "--no-sandbox",
+      "--disable-gpu",
+      "--enable-unsafe-swiftshader",
+      "--use-angle=swiftshader",
+      "--disable-quic",
+      "--no-first-run",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-sync",
+      "--disable-extensions",
+      "--hide-scrollbars",
+      "--mute-audio",
+      "--user-data-dir=" + profile.path.string(),
+      "--window-size=" + std::to_string(width) + "," + std::to_string(height)};
   argv.insert(argv.end(), extra.begin(), extra.end());
   argv.push_back(file_url(page, hash));
   std::string out;
   const fs::path log = profile.path / "chromium.log";
   const int status = run(argv, out, log);
   if (status != 0) {
-    throw Error("Chromium (" + chromium.string() + ") failed with status " + std::to_string(status) + " on '" +
-                page.string() + "':\n" + tail_of(log));
+    throw Error("Chromium (" + chromium.string() + ") failed with status " +
+                std::to_string(status) + " on '" + page.string() + "':\n" + tail_of(log));
   }
   return out;
 }
@@ -111,8 +124,10 @@ fs::path find_chromium() {
       start = end + 1;
     }
   }
-  throw Error("headless Chromium is needed to render pictures of a replay and none is installed: "
-              "apt-get install chromium (tools/bootstrap.sh installs it), or set OGMP_CHROMIUM to a Chromium binary");
+  throw Error(
+      "headless Chromium is needed to render pictures of a replay and none is installed: "
+      "apt-get install chromium (tools/bootstrap.sh installs it), or set OGMP_CHROMIUM to a "
+      "Chromium binary");
 }
 
 std::string file_url(const fs::path& page, const std::string& hash) {
@@ -132,10 +147,13 @@ std::string file_url(const fs::path& page, const std::string& hash) {
   return url;
 }
 
-std::string screenshot(const fs::path& page, const std::string& hash, int width, int height, const fs::path& png) {
+std::string screenshot(const fs::path& page, const std::string& hash, int width, int height,
+                       const fs::path& png) {
   fs::remove(png);
-  std::string dom = run_chromium({"--screenshot=" + fs::absolute(png).string(), "--dump-dom"}, page, hash, width, height);
-  if (!fs::is_regular_file(png)) throw Error("Chromium wrote no screenshot of '" + page.string() + "'");
+  std::string dom = run_chromium({"--screenshot=" + fs::absolute(png).string(), "--dump-dom"}, page,
+                                 hash, width, height);
+  if (!fs::is_regular_file(png))
+    throw Error("Chromium wrote no screenshot of '" + page.string() + "'");
   return dom;
 }
 
@@ -144,10 +162,12 @@ std::string replay_page_problems(const std::string& dom) {
   const size_t at = dom.find(open);
   if (at != std::string::npos) {
     const size_t end = dom.find("</pre>", at);
-    const std::string log = dom.substr(at + open.size(), end == std::string::npos ? std::string::npos : end - at - open.size());
+    const std::string log = dom.substr(
+        at + open.size(), end == std::string::npos ? std::string::npos : end - at - open.size());
     if (!log.empty()) return log;
   }
-  if (dom.find("data-ready=\"1\"") == std::string::npos) return "the page did not finish drawing (no data-ready)";
+  if (dom.find("data-ready=\"1\"") == std::string::npos)
+    return "the page did not finish drawing (no data-ready)";
   return "";
 }
 

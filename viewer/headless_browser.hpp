@@ -17,8 +17,8 @@ std::string file_url(const std::filesystem::path& page, const std::string& hash)
 
 // Loads `page` (with the URL hash `hash`) in a width x height window, writes a PNG of it and
 // returns the page's DOM as serialised after it loaded and its scripts ran (one browser run).
-std::string screenshot(const std::filesystem::path& page, const std::string& hash, int width, int height,
-                       const std::filesystem::path& png);
+std::string screenshot(const std::filesystem::path& page, const std::string& hash, int width,
+                       int height, const std::filesystem::path& png);
 
 // What a replay page's DOM says went wrong: "" if it finished drawing (body data-ready) and
 // logged no error or warning, else the page's log (#console-errors) or "did not finish".

@@ -14,7 +14,9 @@ namespace {
 
 constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
-uint32_t be32(const uint8_t* p) { return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3]; }
+uint32_t be32(const uint8_t* p) {
+  return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3];
+}
 
 void put32(std::string& out, uint32_t v) {
   for (int s = 24; s >= 0; s -= 8) out += char((v >> s) & 0xff);
@@ -36,7 +38,9 @@ int paeth(int a, int b, int c) {
 }  // namespace
 
 RgbImage decode_png(const std::string& bytes, const std::string& source) {
-  auto fail = [&](const std::string& what) -> RgbImage { throw Error("PNG '" + source + "': " + what); };
+  auto fail = [&](const std::string& what) -> RgbImage {
+    throw Error("PNG '" + source + "': " + what);
+  };
   const auto* p = reinterpret_cast<const uint8_t*>(bytes.data());
   if (bytes.size() < 8 || std::memcmp(p, kSignature, 8) != 0) return fail("not a PNG file");
   size_t at = 8;
@@ -65,7 +69,8 @@ RgbImage decode_png(const std::string& bytes, const std::string& source) {
   const size_t stride = size_t(width) * size_t(channels);
   std::vector<uint8_t> raw((stride + 1) * size_t(height));
   uLongf raw_len = uLongf(raw.size());
-  if (uncompress(raw.data(), &raw_len, reinterpret_cast<const Bytef*>(idat.data()), uLong(idat.size())) != Z_OK ||
+  if (uncompress(raw.data(), &raw_len, reinterpret_cast<const Bytef*>(idat.data()),
+                 uLong(idat.size())) != Z_OK ||
       raw_len != raw.size()) {
     return fail("corrupt image data");
   }
@@ -75,15 +80,26 @@ RgbImage decode_png(const std::string& bytes, const std::string& source) {
     const uint8_t* row = &raw[size_t(y) * (stride + 1)];
     const int filter = row[0];
     for (size_t i = 0; i < stride; ++i) {
-      const int a = i >= size_t(channels) ? cur[i - channels] : 0, b = prev[i], c = i >= size_t(channels) ? prev[i - channels] : 0;
+      const int a = i >= size_t(channels) ? cur[i - channels] : 0, b = prev[i],
+                c = i >= size_t(channels) ? prev[i - channels] : 0;
       int v = row[i + 1];
       switch (filter) {
-        case 0: break;
-        case 1: v += a; break;
-        case 2: v += b; break;
-        case 3: v += (a + b) / 2; break;
-        case 4: v += paeth(a, b, c); break;
-        default: return fail("unknown filter " + std::to_string(filter));
+        case 0:
+          break;
+        case 1:
+          v += a;
+          break;
+        case 2:
+          v += b;
+          break;
+        case 3:
+          v += (a + b) / 2;
+          break;
+        case 4:
+          v += paeth(a, b, c);
+          break;
+        default:
+          return fail("unknown filter " + std::to_string(filter));
       }
       cur[i] = uint8_t(v);
     }
@@ -116,7 +132,8 @@ std::string encode_png(const RgbImage& img) {
   }
   uLongf len = compressBound(uLong(raw.size()));
   std::string z(len, '\0');
-  if (compress2(reinterpret_cast<Bytef*>(z.data()), &len, reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size()), 6) != Z_OK) {
+  if (compress2(reinterpret_cast<Bytef*>(z.data()), &len,
+                reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size()), 6) != Z_OK) {
     throw Error("PNG: compression failed");
   }
   z.resize(len);
@@ -130,7 +147,9 @@ std::string encode_png(const RgbImage& img) {
   return out;
 }
 
-void write_png(const std::filesystem::path& path, const RgbImage& image) { write_file_atomic(path, encode_png(image)); }
+void write_png(const std::filesystem::path& path, const RgbImage& image) {
+  write_file_atomic(path, encode_png(image));
+}
 
 RgbImage side_by_side(const std::vector<RgbImage>& images, int gap, uint8_t background) {
   int width = 0, height = 0;
@@ -142,7 +161,8 @@ RgbImage side_by_side(const std::vector<RgbImage>& images, int gap, uint8_t back
   RgbImage out(width, height, background);
   int x0 = 0;
   for (const auto& im : images) {
-    for (int y = 0; y < im.height; ++y) std::memcpy(out.at(x0, y), im.at(0, y), size_t(im.width) * 3);
+    for (int y = 0; y < im.height; ++y)
+      std::memcpy(out.at(x0, y), im.at(0, y), size_t(im.width) * 3);
     x0 += im.width + gap;
   }
   return out;

@@ -13,9 +13,12 @@ struct RgbImage {
   std::vector<uint8_t> rgb;  // row-major, 3 bytes per pixel
 
   RgbImage() = default;
-  RgbImage(int w, int h, uint8_t fill = 255) : width(w), height(h), rgb(size_t(w) * size_t(h) * 3, fill) {}
+  RgbImage(int w, int h, uint8_t fill = 255)
+      : width(w), height(h), rgb(size_t(w) * size_t(h) * 3, fill) {}
   uint8_t* at(int x, int y) { return &rgb[(size_t(y) * size_t(width) + size_t(x)) * 3]; }
-  const uint8_t* at(int x, int y) const { return &rgb[(size_t(y) * size_t(width) + size_t(x)) * 3]; }
+  const uint8_t* at(int x, int y) const {
+    return &rgb[(size_t(y) * size_t(width) + size_t(x)) * 3];
+  }
 };
 
 // Throws ogmp::Error naming `source` on anything it cannot read.

@@ -3,9 +3,8 @@
 // is drawn, so a truncated file, another program's JSON or another robot's recording is
 // reported with the file and what is wrong, never drawn half.
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace ogmp::viewer {
 
@@ -17,6 +16,7 @@ nlohmann::json load_replay(const std::filesystem::path& path);
 void check_replay(const nlohmann::json& replay, const std::string& source);
 
 // Throws ogmp::Error if the recording's robot is not `robot` (an empty `robot`: no check).
-void check_replay_robot(const nlohmann::json& replay, const std::string& robot, const std::string& source);
+void check_replay_robot(const nlohmann::json& replay, const std::string& robot,
+                        const std::string& source);
 
 }  // namespace ogmp::viewer

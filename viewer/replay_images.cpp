@@ -41,7 +41,9 @@ void check_page(const std::string& dom, const fs::path& page) {
   }
 }
 
-double duration(const nlohmann::json& replay) { return replay["frames"].back().value("t", 0.0); }
+double duration(const nlohmann::json& replay) {
+  return replay["frames"].back().value("t", 0.0);
+}
 
 }  // namespace
 
@@ -53,8 +55,8 @@ std::vector<double> keyframe_times(const nlohmann::json& replay, int n) {
   return times;
 }
 
-void write_keyframe_strip(const nlohmann::json& replay, const fs::path& page, int n, const fs::path& png,
-                          const PictureOptions& o) {
+void write_keyframe_strip(const nlohmann::json& replay, const fs::path& page, int n,
+                          const fs::path& png, const PictureOptions& o) {
   const std::vector<double> times = keyframe_times(replay, n);
   ScratchDir dir;
   std::vector<RgbImage> shots;
@@ -80,21 +82,24 @@ fs::path find_ffmpeg() {
   return {};
 }
 
-void write_video(const nlohmann::json& replay, const fs::path& page, double fps, const fs::path& mp4,
-                 const PictureOptions& o) {
+void write_video(const nlohmann::json& replay, const fs::path& page, double fps,
+                 const fs::path& mp4, const PictureOptions& o) {
   const fs::path ffmpeg = find_ffmpeg();
-  if (ffmpeg.empty()) throw Error("--video needs ffmpeg, which is not installed: apt-get install ffmpeg");
+  if (ffmpeg.empty())
+    throw Error("--video needs ffmpeg, which is not installed: apt-get install ffmpeg");
   if (!(fps > 0)) throw Error("--video-fps must be positive");
   ScratchDir dir;
   const int frames = std::max(1, int(std::floor(duration(replay) * fps)) + 1);
   char name[64];
   for (int k = 0; k < frames; ++k) {
     std::snprintf(name, sizeof name, "frame_%05d.png", k);
-    check_page(screenshot(page, hash_for(k / fps, o, false), o.width, o.height, dir.path / name), page);
+    check_page(screenshot(page, hash_for(k / fps, o, false), o.width, o.height, dir.path / name),
+               page);
   }
   // Even sizes for yuv420p; the arguments are ours (no user text but the output path, quoted).
   const std::string out = fs::absolute(mp4).string();
-  if (out.find('\'') != std::string::npos) throw Error("--video path must not contain a single quote: " + out);
+  if (out.find('\'') != std::string::npos)
+    throw Error("--video path must not contain a single quote: " + out);
   // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "'" + std::string.
   std::string cmd = "'";
   cmd += ffmpeg.string();

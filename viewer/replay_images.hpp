@@ -2,16 +2,15 @@
 // Pictures of a replay page, taken in headless Chromium: a keyframe strip (N moments side by
 // side, as the paper's Fig. 3) and a video through ffmpeg.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace ogmp::viewer {
 
 struct PictureOptions {
-  int width = 480, height = 400;    // one keyframe or video frame, pixels
-  std::string camera = "fixed";     // "fixed" (the whole episode in view) or "follow"
+  int width = 480, height = 400;  // one keyframe or video frame, pixels
+  std::string camera = "fixed";   // "fixed" (the whole episode in view) or "follow"
 };
 
 // N moments spread evenly over the episode, first frame to last, in seconds.

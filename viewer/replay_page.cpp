@@ -15,7 +15,8 @@ std::string base64(const std::string& in) {
   out.reserve((in.size() + 2) / 3 * 4);
   size_t i = 0;
   for (; i + 2 < in.size(); i += 3) {
-    const uint32_t v = uint32_t(uint8_t(in[i])) << 16 | uint32_t(uint8_t(in[i + 1])) << 8 | uint8_t(in[i + 2]);
+    const uint32_t v =
+        uint32_t(uint8_t(in[i])) << 16 | uint32_t(uint8_t(in[i + 1])) << 8 | uint8_t(in[i + 2]);
     for (int s = 18; s >= 0; s -= 6) out += digits[(v >> s) & 63];
   }
   if (i < in.size()) {
@@ -29,10 +30,13 @@ std::string base64(const std::string& in) {
   return out;
 }
 
-std::string data_url(const std::string& js) { return "data:text/javascript;base64," + base64(js); }
+std::string data_url(const std::string& js) {
+  return "data:text/javascript;base64," + base64(js);
+}
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
   return s;
 }
 
@@ -50,20 +54,24 @@ std::string replay_page(const json& replay, const ThreeJs& three) {
   const std::string module = replace_all(three.module, "'./three.core.js'", "'three/core'");
   if (module == three.module) {
     throw Error("three.js " + three.version + " at '" + three.dir.string() +
-                "': build/three.module.js does not import './three.core.js' (this ogmp inlines three 0.187)");
+                "': build/three.module.js does not import './three.core.js' (this ogmp inlines "
+                "three 0.187)");
   }
-  const json imports = {{"imports",
-                         {{"three", data_url(module)},
-                          {"three/core", data_url(three.core)},
-                          {"three/addons/controls/OrbitControls.js", data_url(three.orbit_controls)}}}};
+  const json imports = {
+      {"imports",
+       {{"three", data_url(module)},
+        {"three/core", data_url(three.core)},
+        {"three/addons/controls/OrbitControls.js", data_url(three.orbit_controls)}}}};
   // '<' only occurs inside JSON strings; escaped, no "</script>" can end the data block early.
   const std::string episode = replace_all(replay.dump(), "<", "\\u003c");
-  std::string title = replay.value("task", "episode") + " - " + replay.value("robot", "") + " - ogmp replay";
+  std::string title =
+      replay.value("task", "episode") + " - " + replay.value("robot", "") + " - ogmp replay";
   title = replace_all(replace_all(title, "&", "&amp;"), "<", "&lt;");
 
   std::string page(kReplayPageTemplate);
   replace_once(page, "%OGMP_TITLE%", title);
-  replace_once(page, "%OGMP_IMPORTMAP%", "<script type=\"importmap\">" + imports.dump() + "</script>");
+  replace_once(page, "%OGMP_IMPORTMAP%",
+               "<script type=\"importmap\">" + imports.dump() + "</script>");
   replace_once(page, "%OGMP_EPISODE%", episode);
   return page;
 }

@@ -3,9 +3,8 @@
 // and three.js's modules are inlined (an import map of data: URLs), so the file opens offline,
 // from file://, in any current browser. The page itself is viewer/page/replay.html.
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "viewer/three_js.hpp"
 

@@ -20,13 +20,15 @@ json frame_poses(const engine::WorldPool& pool, int env) {
   pool.body_poses(env, bodies);
   json links = json::array();
   for (const auto& p : bodies) {
-    links.push_back({p.position.x(), p.position.y(), p.position.z(), p.quat[0], p.quat[1], p.quat[2], p.quat[3]});
+    links.push_back({p.position.x(), p.position.y(), p.position.z(), p.quat[0], p.quat[1],
+                     p.quat[2], p.quat[3]});
   }
   json object = nullptr;
   if (pool.scene().object) {
     const auto& s = pool.state();
-    object = {s.object_pos(env, 0), s.object_pos(env, 1), s.object_pos(env, 2),
-              s.object_quat(env, 0), s.object_quat(env, 1), s.object_quat(env, 2), s.object_quat(env, 3)};
+    object = {s.object_pos(env, 0),  s.object_pos(env, 1),  s.object_pos(env, 2),
+              s.object_quat(env, 0), s.object_quat(env, 1), s.object_quat(env, 2),
+              s.object_quat(env, 3)};
   }
   return {{"links", links}, {"object", object}};
 }

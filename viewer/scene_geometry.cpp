@@ -19,7 +19,9 @@ constexpr double kBoneRadius = 0.018;
 // A leaf body without geometry (a hand, an end effector) is drawn as a sphere of this radius.
 constexpr double kLeafRadius = 0.03;
 
-json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+json vec(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 json pose_of(const Eigen::Isometry3d& t) {
   const Eigen::Quaterniond q(t.linear());
@@ -84,8 +86,13 @@ json bone(const Eigen::Vector3d& end) {
   const double length = end.norm();
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = 0.5 * end;
-  pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), end / length).toRotationMatrix();
-  return {{"type", "cylinder"}, {"radius", kBoneRadius}, {"length", length}, {"pose", pose_of(pose)}, {"bone", true}};
+  pose.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), end / length).toRotationMatrix();
+  return {{"type", "cylinder"},
+          {"radius", kBoneRadius},
+          {"length", length},
+          {"pose", pose_of(pose)},
+          {"bone", true}};
 }
 
 }  // namespace
@@ -108,11 +115,16 @@ json robot_geometry(const engine::RobotModel& robot) {
         }
       }
       if (shapes.empty()) {
-        shapes.push_back({{"type", "sphere"}, {"radius", kLeafRadius}, {"pose", pose_of(Eigen::Isometry3d::Identity())},
+        shapes.push_back({{"type", "sphere"},
+                          {"radius", kLeafRadius},
+                          {"pose", pose_of(Eigen::Isometry3d::Identity())},
                           {"bone", true}});
       }
     }
-    out.push_back({{"name", bodies[b].name}, {"parent", bodies[b].parent}, {"links", bodies[b].links}, {"shapes", shapes}});
+    out.push_back({{"name", bodies[b].name},
+                   {"parent", bodies[b].parent},
+                   {"links", bodies[b].links},
+                   {"shapes", shapes}});
   }
   return {{"name", robot.name}, {"urdf", robot.urdf.name}, {"bodies", out}};
 }
@@ -130,7 +142,8 @@ json terrain_geometry(const engine::TerrainSpec& terrain, const engine::WorldPoo
     const btTransform& t = piece.pose;
     const btQuaternion q = t.getRotation();
     const btVector3& o = t.getOrigin();
-    json j = {{"pose", {{"position", {o.x(), o.y(), o.z()}}, {"quat", {q.w(), q.x(), q.y(), q.z()}}}}};
+    json j = {
+        {"pose", {{"position", {o.x(), o.y(), o.z()}}, {"quat", {q.w(), q.x(), q.y(), q.z()}}}}};
     if (const auto* plane = dynamic_cast<const btStaticPlaneShape*>(piece.shape)) {
       const btVector3& n = plane->getPlaneNormal();
       j["type"] = "plane";
@@ -145,11 +158,15 @@ json terrain_geometry(const engine::TerrainSpec& terrain, const engine::WorldPoo
     }
     pieces.push_back(j);
   }
-  json out = {{"name", terrain.name}, {"type", terrain.type == engine::TerrainType::kSlope ? "slope" : "plane"},
+  json out = {{"name", terrain.name},
+              {"type", terrain.type == engine::TerrainType::kSlope ? "slope" : "plane"},
               {"pieces", pieces}};
   if (terrain.type == engine::TerrainType::kSlope) {
-    out["slope"] = {{"angle", terrain.slope_angle}, {"start", terrain.slope_start}, {"length", terrain.slope_length},
-                    {"width", terrain.slope_width}, {"plateau_length", terrain.plateau_length}};
+    out["slope"] = {{"angle", terrain.slope_angle},
+                    {"start", terrain.slope_start},
+                    {"length", terrain.slope_length},
+                    {"width", terrain.slope_width},
+                    {"plateau_length", terrain.plateau_length}};
   }
   return out;
 }

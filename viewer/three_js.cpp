@@ -1,7 +1,6 @@
 #include "viewer/three_js.hpp"
 
 #include <cstdlib>
-
 #include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
@@ -20,14 +19,17 @@ std::filesystem::path three_js_dir() {
 
 ThreeJs load_three_js() {
   const std::filesystem::path dir = three_js_dir();
-  const std::filesystem::path core = dir / "build" / "three.core.js", module = dir / "build" / "three.module.js",
+  const std::filesystem::path core = dir / "build" / "three.core.js",
+                              module = dir / "build" / "three.module.js",
                               orbit = dir / "examples" / "jsm" / "controls" / "OrbitControls.js";
   for (const auto& file : {core, module, orbit}) {
     if (!std::filesystem::is_regular_file(file)) {
       throw Error("three.js is not installed: '" + file.string() +
                   "' is missing. The replay pages inline the npm package `three`; install it with\n"
-                  "  apt-get install npm && npm install --prefix " + dir.parent_path().parent_path().string() +
-                  " three@0.187\n(tools/bootstrap.sh does this), or point OGMP_THREE_DIR at an installed `three` package");
+                  "  apt-get install npm && npm install --prefix " +
+                  dir.parent_path().parent_path().string() +
+                  " three@0.187\n(tools/bootstrap.sh does this), or point OGMP_THREE_DIR at an "
+                  "installed `three` package");
     }
   }
   ThreeJs t;

@@ -11,9 +11,9 @@ namespace ogmp::viewer {
 struct ThreeJs {
   std::filesystem::path dir;  // the package folder (holds package.json)
   std::string version;
-  std::string core;           // build/three.core.js
-  std::string module;         // build/three.module.js (re-exports three.core.js)
-  std::string orbit_controls; // examples/jsm/controls/OrbitControls.js
+  std::string core;            // build/three.core.js
+  std::string module;          // build/three.module.js (re-exports three.core.js)
+  std::string orbit_controls;  // examples/jsm/controls/OrbitControls.js
 };
 
 // The package folder: $OGMP_THREE_DIR if set, else the build folder's viewer/node_modules/three.

@@ -96,7 +96,9 @@ MujocoPool::MujocoPool(const std::filesystem::path& mjcf, const engine::SceneSpe
 
 MujocoPool::~MujocoPool() = default;
 
-int MujocoPool::num_envs() const { return static_cast<int>(h_->data.size()); }
+int MujocoPool::num_envs() const {
+  return static_cast<int>(h_->data.size());
+}
 
 void MujocoPool::reset_all() {
   const mjModel* m = h_->model;

@@ -4,14 +4,14 @@
 //
 //   ogmp_perf --list            the workload names
 //   ogmp_perf WORKLOAD          runs one (under `valgrind --tool=callgrind --instr-atstart=no`)
+#include <tbb/global_control.h>
+#include <valgrind/callgrind.h>
+
 #include <cstdio>
 #include <cstring>
 #include <functional>
 #include <map>
 #include <string>
-
-#include <tbb/global_control.h>
-#include <valgrind/callgrind.h>
 
 #include "common/rng.hpp"
 #include "engine/scene.hpp"
@@ -36,7 +36,7 @@ void engine_workload(const std::string& robot) {
   engine::WorldPool pool(engine::make_scene(robot, "soccer_ball"), 32, 1);
   const int j = pool.num_joints();
   const Eigen::VectorXf q0 = pool.robot().default_joint_pos.cast<float>();
-    Rng rng(3, 3);
+  Rng rng(3, 3);
   std::vector<Eigen::MatrixXf> plan(40, Eigen::MatrixXf(j, 32));
   for (auto& p : plan) {
     for (int e = 0; e < 32; ++e) {
@@ -64,7 +64,8 @@ void oracle_workload() {
   params.ranks[1] = 1;
   params.ranks[2] = 2;
   oracle::ReachManipulateDetachOracle o(params, n);
-  Eigen::MatrixXf robot = Eigen::MatrixXf::Zero(3, n), object = Eigen::MatrixXf::Zero(3, n), target(2, n);
+  Eigen::MatrixXf robot = Eigen::MatrixXf::Zero(3, n), object = Eigen::MatrixXf::Zero(3, n),
+                  target(2, n);
   Eigen::ArrayXf yaw = Eigen::ArrayXf::Zero(n), heading = Eigen::ArrayXf::Zero(n);
   Rng rng(5, 5);
   for (int e = 0; e < n; ++e) {

@@ -9,10 +9,9 @@
 //   end_to_end  training iterations of soccer-kick with the Berkeley Humanoid: env, inference
 //            and learner shares of the iteration, env steps/s per core
 // The 1-minute load average is recorded with every section.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace ogmp::bench {
 

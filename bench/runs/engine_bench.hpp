@@ -7,9 +7,8 @@
 //   thread_scaling = pool on 1 thread / pool on K threads
 // Each phase runs `--rounds` times interleaved; the fastest round counts (least disturbed by
 // other work on the machine).
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace ogmp::bench {
 

@@ -12,10 +12,9 @@
 //
 // A comparison is only meaningful if both robots stand: a separate 10 s run of 8 envs under
 // the same PD and wobble records each engine's lowest base height, reported beside the timing.
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 namespace ogmp::bench {
 

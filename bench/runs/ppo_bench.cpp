@@ -1,21 +1,20 @@
 #include "bench/runs/ppo_bench.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
-
-#include <nlohmann/json.hpp>
-#include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
-#include <tbb/info.h>
-#include <tbb/parallel_for.h>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -38,7 +37,8 @@ double median(std::vector<double> v) {
 // Random observations and rewards, each env from its own stream; episodes end at random.
 class SyntheticEnv final : public rl::VecEnv {
  public:
-  SyntheticEnv(int envs, int obs, int actions, int episode_steps) : done_probability_(1.0f / static_cast<float>(episode_steps)) {
+  SyntheticEnv(int envs, int obs, int actions, int episode_steps)
+      : done_probability_(1.0f / static_cast<float>(episode_steps)) {
     spec_.num_envs = envs;
     spec_.obs_dim = obs;
     spec_.action_dim = actions;
@@ -55,7 +55,8 @@ class SyntheticEnv final : public rl::VecEnv {
   const rl::EnvSpec& spec() const override { return spec_; }
   void reset(uint64_t seed) override {
     rng_.clear();
-    for (int e = 0; e < spec_.num_envs; ++e) rng_.push_back(Rng::stream(seed, StreamFamily::kEnvReset, static_cast<uint64_t>(e)));
+    for (int e = 0; e < spec_.num_envs; ++e)
+      rng_.push_back(Rng::stream(seed, StreamFamily::kEnvReset, static_cast<uint64_t>(e)));
     fill(false);
   }
   void step(const Eigen::MatrixXf&) override { fill(true); }
@@ -66,14 +67,15 @@ class SyntheticEnv final : public rl::VecEnv {
 
  private:
   void fill(bool dones) {
-    tbb::parallel_for(tbb::blocked_range<int>(0, spec_.num_envs, 256), [&](const tbb::blocked_range<int>& r) {
-      for (int e = r.begin(); e < r.end(); ++e) {
-        Rng& rng = rng_[static_cast<size_t>(e)];
-        for (int i = 0; i < spec_.obs_dim; ++i) batch_.obs(i, e) = rng.normal();
-        batch_.reward[e] = batch_.reward_terms(0, e) = 0.1f * rng.normal();
-        batch_.terminated[e] = dones && rng.uniform() < done_probability_;
-      }
-    });
+    tbb::parallel_for(tbb::blocked_range<int>(0, spec_.num_envs, 256),
+                      [&](const tbb::blocked_range<int>& r) {
+                        for (int e = r.begin(); e < r.end(); ++e) {
+                          Rng& rng = rng_[static_cast<size_t>(e)];
+                          for (int i = 0; i < spec_.obs_dim; ++i) batch_.obs(i, e) = rng.normal();
+                          batch_.reward[e] = batch_.reward_terms(0, e) = 0.1f * rng.normal();
+                          batch_.terminated[e] = dones && rng.uniform() < done_probability_;
+                        }
+                      });
   }
   rl::EnvSpec spec_;
   rl::StepBatch batch_;
@@ -85,8 +87,10 @@ class SyntheticEnv final : public rl::VecEnv {
 // forward, then backward (weight gradients of every layer, input gradients of every layer but
 // the memory's input projection, whose input is the observation). Elementwise work (gates,
 // ELU, losses) is not counted: it is a few percent and counting it would flatter the figure.
-double update_flops_per_sample(const rl::ActorCriticSpec& s, const std::vector<int>& hidden, int out) {
-  const double gates = s.memory == rl::MemoryKind::kLstm ? 4.0 * s.memory_hidden : 3.0 * s.memory_hidden;
+double update_flops_per_sample(const rl::ActorCriticSpec& s, const std::vector<int>& hidden,
+                               int out) {
+  const double gates =
+      s.memory == rl::MemoryKind::kLstm ? 4.0 * s.memory_hidden : 3.0 * s.memory_hidden;
   const double input_proj = 2.0 * gates * s.obs_dim, recurrent = 2.0 * gates * s.memory_hidden;
   double mlp = 0;
   int in = s.memory_hidden;
@@ -115,41 +119,49 @@ double gemm_peak_gflops(int threads) {
   double best = 1e300;
   for (int round = 0; round < 5; ++round) {
     const auto t0 = std::chrono::steady_clock::now();
-    tbb::parallel_for(tbb::blocked_range<int>(0, threads, 1), [&](const tbb::blocked_range<int>& r) {
-      for (int k = r.begin(); k < r.end(); ++k) {
-        Job& j = jobs[static_cast<size_t>(k)];
-        for (int rep = 0; rep < kReps; ++rep) j.c.noalias() = j.a * j.b;
-      }
-    }, tbb::simple_partitioner());
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, threads, 1),
+        [&](const tbb::blocked_range<int>& r) {
+          for (int k = r.begin(); k < r.end(); ++k) {
+            Job& j = jobs[static_cast<size_t>(k)];
+            for (int rep = 0; rep < kReps; ++rep) j.c.noalias() = j.a * j.b;
+          }
+        },
+        tbb::simple_partitioner());
     best = std::min(best, seconds_since(t0));
   }
   return 2.0 * 200 * 128 * 4096 * kReps * threads / best / 1e9;
 }
 
 std::filesystem::path peer_script(const PpoBenchOptions& f) {
-  const std::filesystem::path script = f.peer_script.empty() ? asset_dir().parent_path() / "bench" / "peers" / "ppo_torch.py"
-                                                             : std::filesystem::path(f.peer_script);
-  if (!std::filesystem::exists(script)) throw Error("bench ppo --peer: peer script '" + script.string() + "' not found");
+  const std::filesystem::path script =
+      f.peer_script.empty() ? asset_dir().parent_path() / "bench" / "peers" / "ppo_torch.py"
+                            : std::filesystem::path(f.peer_script);
+  if (!std::filesystem::exists(script))
+    throw Error("bench ppo --peer: peer script '" + script.string() + "' not found");
   return script;
 }
 
 nlohmann::json run_peer(const PpoBenchOptions& f, int threads) {
   const std::filesystem::path script = peer_script(f);
-  const auto out = std::filesystem::temp_directory_path() / ("ogmp_ppo_peer_" + std::to_string(::getpid()) + ".json");
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("ogmp_ppo_peer_" + std::to_string(::getpid()) + ".json");
   // perf-anchors §7: Debian's torch.set_num_threads does not reach OpenBLAS; K torch threads
   // over 1 BLAS thread was the fastest setting on these machines. OMP_WAIT_POLICY=PASSIVE:
   // on a shared machine spinning OpenMP workers made torch's 2-thread update ~20x slower.
-  const std::string cmd = "OPENBLAS_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=" + std::to_string(threads) + " " +
-                          f.peer_python + " '" +
-                          script.string() + "' --envs " + std::to_string(f.envs) + " --steps " + std::to_string(f.steps) +
-                          " --obs " + std::to_string(f.obs) + " --actions " + std::to_string(f.actions) + " --threads " +
-                          std::to_string(threads) + " --memory " + f.memory + " --hidden " + std::to_string(f.hidden) +
-                          " --epochs " + std::to_string(f.epochs) + " --minibatches " + std::to_string(f.minibatches) +
-                          " --episode-steps " + std::to_string(f.episode_steps) + " --rounds " + std::to_string(f.rounds) +
-                          " --json '" + out.string() + "'";
+  const std::string cmd =
+      "OPENBLAS_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=" + std::to_string(threads) +
+      " " + f.peer_python + " '" + script.string() + "' --envs " + std::to_string(f.envs) +
+      " --steps " + std::to_string(f.steps) + " --obs " + std::to_string(f.obs) + " --actions " +
+      std::to_string(f.actions) + " --threads " + std::to_string(threads) + " --memory " +
+      f.memory + " --hidden " + std::to_string(f.hidden) + " --epochs " + std::to_string(f.epochs) +
+      " --minibatches " + std::to_string(f.minibatches) + " --episode-steps " +
+      std::to_string(f.episode_steps) + " --rounds " + std::to_string(f.rounds) + " --json '" +
+      out.string() + "'";
   std::fprintf(stderr, "bench ppo: running the PyTorch peer: %s\n", cmd.c_str());
   if (std::system(cmd.c_str()) != 0) {
-    throw Error("bench ppo --peer: the peer failed (needs python3-torch; see bench/peers/README.md)");
+    throw Error(
+        "bench ppo --peer: the peer failed (needs python3-torch; see bench/peers/README.md)");
   }
   nlohmann::json j = nlohmann::json::parse(read_file(out));
   std::filesystem::remove(out);
@@ -159,15 +171,19 @@ nlohmann::json run_peer(const PpoBenchOptions& f, int threads) {
 }  // namespace
 
 nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
-  if (f.envs < 1 || f.steps < 1 || f.obs < 1 || f.actions < 1 || f.rounds < 1 || f.epochs < 1 || f.minibatches < 1 ||
-      f.chunk_envs < 1 || f.episode_steps < 1 || f.hidden < 1) {
-    throw Error("bench ppo: --envs, --steps, --obs, --actions, --hidden, --epochs, --minibatches, --chunk-envs, "
-                "--episode-steps and --rounds must be positive");
+  if (f.envs < 1 || f.steps < 1 || f.obs < 1 || f.actions < 1 || f.rounds < 1 || f.epochs < 1 ||
+      f.minibatches < 1 || f.chunk_envs < 1 || f.episode_steps < 1 || f.hidden < 1) {
+    throw Error(
+        "bench ppo: --envs, --steps, --obs, --actions, --hidden, --epochs, --minibatches, "
+        "--chunk-envs, "
+        "--episode-steps and --rounds must be positive");
   }
-  if (f.envs < f.minibatches) throw Error("bench ppo: --envs must be at least --minibatches (minibatches are whole envs)");
+  if (f.envs < f.minibatches)
+    throw Error("bench ppo: --envs must be at least --minibatches (minibatches are whole envs)");
   if (f.peer) peer_script(f);  // fail before the minutes of our own run
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<size_t>(threads));
 
   rl::ActorCriticSpec spec;
   spec.obs_dim = f.obs;
@@ -201,7 +217,8 @@ nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
   // two figures taken under the same load (these machines are shared).
   std::vector<double> learn, infer, peaks;
   for (int r = 0; r <= f.rounds; ++r) {
-    std::fprintf(stderr, "bench ppo: iteration %d/%d%s\n", r + 1, f.rounds + 1, r == 0 ? " (warm-up)" : "");
+    std::fprintf(stderr, "bench ppo: iteration %d/%d%s\n", r + 1, f.rounds + 1,
+                 r == 0 ? " (warm-up)" : "");
     if (r > 0) peaks.push_back(gemm_peak_gflops(threads));
     const rl::IterationLog log = runner.iterate();
     if (r == 0) continue;
@@ -209,9 +226,11 @@ nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
     infer.push_back(log.seconds_inference);
   }
   const double samples = static_cast<double>(f.envs) * f.steps;
-  const double used = static_cast<double>(f.envs / f.minibatches) * f.minibatches * f.steps;  // remainder envs left out
+  const double used = static_cast<double>(f.envs / f.minibatches) * f.minibatches *
+                      f.steps;  // remainder envs left out
   const double flops = f.epochs * used *
-                       (update_flops_per_sample(spec, spec.actor_hidden, f.actions) + update_flops_per_sample(spec, spec.critic_hidden, 1));
+                       (update_flops_per_sample(spec, spec.actor_hidden, f.actions) +
+                        update_flops_per_sample(spec, spec.critic_hidden, 1));
   const double t_learn = median(learn), t_infer = median(infer), peak = median(peaks);
   std::vector<double> fractions;
   for (size_t r = 0; r < learn.size(); ++r) fractions.push_back(flops / learn[r] / 1e9 / peaks[r]);
@@ -246,7 +265,8 @@ nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
     const nlohmann::json peer = run_peer(f, threads);
     j["peer"] = peer;
     j["peer_update_ratio"] = samples / t_learn / peer.at("update_samples_per_s").get<double>();
-    j["peer_inference_ratio"] = samples / t_infer / peer.at("inference_samples_per_s").get<double>();
+    j["peer_inference_ratio"] =
+        samples / t_infer / peer.at("inference_samples_per_s").get<double>();
   }
   return j;
 }
@@ -254,27 +274,34 @@ nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
 void print_ppo_bench(const nlohmann::json& j) {
   const double samples = j.at("envs").get<double>() * j.at("steps").get<double>();
   const double t_learn = j.at("update_seconds_median"), t_infer = j.at("inference_seconds_median");
-  std::printf("ogmp bench ppo: %s-%d + MLP [200, 100], %d envs x %d steps, obs %d, actions %d, %d threads, "
-              "%d epochs x %d minibatches, median of %d\n",
-              j.at("memory").get<std::string>().c_str(), j.at("memory_hidden").get<int>(), j.at("envs").get<int>(),
-              j.at("steps").get<int>(), j.at("obs").get<int>(), j.at("actions").get<int>(), j.at("threads").get<int>(),
-              j.at("epochs").get<int>(), j.at("minibatches").get<int>(), j.at("rounds").get<int>());
+  std::printf(
+      "ogmp bench ppo: %s-%d + MLP [200, 100], %d envs x %d steps, obs %d, actions %d, %d threads, "
+      "%d epochs x %d minibatches, median of %d\n",
+      j.at("memory").get<std::string>().c_str(), j.at("memory_hidden").get<int>(),
+      j.at("envs").get<int>(), j.at("steps").get<int>(), j.at("obs").get<int>(),
+      j.at("actions").get<int>(), j.at("threads").get<int>(), j.at("epochs").get<int>(),
+      j.at("minibatches").get<int>(), j.at("rounds").get<int>());
   std::printf("  update                 %8.3f s   %10.0f samples/s\n", t_learn, samples / t_learn);
-  std::printf("  update GFLOP/s         %8.1f     (%.1f GFLOP per update, GEMM FLOPs only)\n", j.at("gflops").get<double>(),
-              j.at("update_gflop").get<double>());
-  std::printf("  Eigen sgemm peak       %8.1f     (200x128 * 128x4096 on %d threads)\n", j.at("gemm_peak_gflops").get<double>(),
-              j.at("threads").get<int>());
-  std::printf("  fraction of peak       %8.3f     target >= 0.5 (median over rounds)\n", j.at("fraction_of_peak").get<double>());
+  std::printf("  update GFLOP/s         %8.1f     (%.1f GFLOP per update, GEMM FLOPs only)\n",
+              j.at("gflops").get<double>(), j.at("update_gflop").get<double>());
+  std::printf("  Eigen sgemm peak       %8.1f     (200x128 * 128x4096 on %d threads)\n",
+              j.at("gemm_peak_gflops").get<double>(), j.at("threads").get<int>());
+  std::printf("  fraction of peak       %8.3f     target >= 0.5 (median over rounds)\n",
+              j.at("fraction_of_peak").get<double>());
   std::printf("  rollout inference      %8.3f s   %10.0f samples/s\n", t_infer, samples / t_infer);
   if (j.contains("peer")) {
     const nlohmann::json& peer = j["peer"];
-    std::printf("  PyTorch %s (BLAS: %s, torch threads %d, BLAS threads %s)\n", peer.value("torch_version", "?").c_str(),
-                peer.value("blas", "?").c_str(), peer.value("torch_threads", 0), peer.value("blas_threads", "?").c_str());
-    std::printf("  peer update            %8.3f s   %10.0f samples/s\n", peer.at("update_seconds_median").get<double>(),
+    std::printf("  PyTorch %s (BLAS: %s, torch threads %d, BLAS threads %s)\n",
+                peer.value("torch_version", "?").c_str(), peer.value("blas", "?").c_str(),
+                peer.value("torch_threads", 0), peer.value("blas_threads", "?").c_str());
+    std::printf("  peer update            %8.3f s   %10.0f samples/s\n",
+                peer.at("update_seconds_median").get<double>(),
                 peer.at("update_samples_per_s").get<double>());
-    std::printf("  peer rollout inference %8.3f s   %10.0f samples/s\n", peer.at("inference_seconds_median").get<double>(),
+    std::printf("  peer rollout inference %8.3f s   %10.0f samples/s\n",
+                peer.at("inference_seconds_median").get<double>(),
                 peer.at("inference_samples_per_s").get<double>());
-    std::printf("  ours / peer: update    %8.2fx    target >= 2\n", j["peer_update_ratio"].get<double>());
+    std::printf("  ours / peer: update    %8.2fx    target >= 2\n",
+                j["peer_update_ratio"].get<double>());
     std::printf("  ours / peer: inference %8.2fx\n", j["peer_inference_ratio"].get<double>());
   }
 }

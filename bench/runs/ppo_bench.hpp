@@ -1,9 +1,9 @@
 #pragma once
-// `ogmp bench ppo [--envs N] [--steps T] [--obs O] [--actions A] [--threads K] [--json FILE] [--peer]`:
-// the learner's throughput on synthetic data with the paper's network (LSTM-128 + MLP [200, 100]
-// ELU, separate actor and critic memories) and the loco-manipulation PPO settings (5 epochs x 4
-// minibatches). A synthetic VecEnv (random observations and rewards, episodes ending with
-// probability 1 / --episode-steps) drives the real Runner, so the timed code is exactly what
+// `ogmp bench ppo [--envs N] [--steps T] [--obs O] [--actions A] [--threads K] [--json FILE]
+// [--peer]`: the learner's throughput on synthetic data with the paper's network (LSTM-128 + MLP
+// [200, 100] ELU, separate actor and critic memories) and the loco-manipulation PPO settings (5
+// epochs x 4 minibatches). A synthetic VecEnv (random observations and rewards, episodes ending
+// with probability 1 / --episode-steps) drives the real Runner, so the timed code is exactly what
 // `ogmp train` runs: rollout inference (actor + critic memories, sampling, state storage) and
 // the update (GAE + the PPO epochs).
 //
@@ -11,9 +11,8 @@
 // an Eigen sgemm peak (200x128 * 128x4096 on every thread at once), and rollout-inference
 // samples/s. --peer runs bench/peers/ppo_torch.py (the same network and update in PyTorch) on
 // the same sizes and thread count and prints ours over theirs.
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace ogmp::bench {
 
@@ -26,7 +25,8 @@ struct PpoBenchOptions {
   int epochs = 5, minibatches = 4, chunk_envs = 64, rounds = 3;
   int episode_steps = 450;  // BH soccer: 15 s at 30 Hz
   bool peer = false;
-  std::string peer_script, peer_python = "/usr/bin/python3";  // script "" = bench/peers/ppo_torch.py
+  std::string peer_script,
+      peer_python = "/usr/bin/python3";  // script "" = bench/peers/ppo_torch.py
 };
 nlohmann::json run_ppo_bench(const PpoBenchOptions& o);
 void print_ppo_bench(const nlohmann::json& j);

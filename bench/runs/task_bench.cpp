@@ -1,11 +1,11 @@
 #include "bench/runs/task_bench.hpp"
 
-#include <cstdio>
-#include <memory>
-
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
 
 #include "common/files.hpp"
 #include "tasks/loco_manipulation/loco_manipulation_env.hpp"
@@ -15,9 +15,11 @@ namespace ogmp::bench {
 
 nlohmann::json run_task_bench(const TaskBenchOptions& f) {
   if (f.envs < 1 || f.steps < 1) throw Error("--envs and --steps must be positive");
-  if (!tasks::is_loco_manipulation_task(f.task)) throw Error("bench task: '" + f.task + "' is not a loco-manipulation task");
+  if (!tasks::is_loco_manipulation_task(f.task))
+    throw Error("bench task: '" + f.task + "' is not a loco-manipulation task");
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<size_t>(threads));
   Config config = tasks::load_task_config(f.task);
   config.set("robot=" + f.robot, "--robot " + f.robot);
   tasks::LocoManipulationSettings s = tasks::LocoManipulationSettings::from_config(config);
@@ -25,14 +27,16 @@ nlohmann::json run_task_bench(const TaskBenchOptions& f) {
   tasks::LocoManipulationEnv env(s);
   env.reset(1);
   // Default pose plus a deterministic wobble, so that contacts and terminations happen.
-  const Eigen::MatrixXf q0 = env.pool().robot().default_joint_pos.cast<float>().replicate(1, f.envs);
+  const Eigen::MatrixXf q0 =
+      env.pool().robot().default_joint_pos.cast<float>().replicate(1, f.envs);
   Eigen::MatrixXf actions = q0;
   Rng rng(7, 7);
   const int warmup = std::min(20, f.steps);
   for (int t = 0; t < warmup; ++t) env.step(q0);
   const double physics0 = env.physics_seconds(), task0 = env.task_seconds();
   for (int t = 0; t < f.steps; ++t) {
-    for (Eigen::Index i = 0; i < actions.size(); ++i) actions.data()[i] = q0.data()[i] + 0.1f * rng.normal();
+    for (Eigen::Index i = 0; i < actions.size(); ++i)
+      actions.data()[i] = q0.data()[i] + 0.1f * rng.normal();
     env.step(actions);
     if ((t + 1) % 50 == 0) std::fprintf(stderr, "  step %d/%d\n", t + 1, f.steps);
   }
@@ -52,11 +56,15 @@ nlohmann::json run_task_bench(const TaskBenchOptions& f) {
 }
 
 void print_task_bench(const nlohmann::json& j) {
-  std::printf("bench task: %s with %s, %d envs x %d steps, %d threads\n", j["task"].get<std::string>().c_str(),
-              j["robot"].get<std::string>().c_str(), j["envs"].get<int>(), j["steps"].get<int>(), j["threads"].get<int>());
-  std::printf("  physics              %8.2f us per env step\n", j["physics_us_per_env_step"].get<double>());
-  std::printf("  oracle+obs+reward    %8.2f us per env step\n", j["task_us_per_env_step"].get<double>());
-  std::printf("  task / physics       %8.2f %%   (target <= 3 %%)\n", 100.0 * j["task_over_physics"].get<double>());
+  std::printf("bench task: %s with %s, %d envs x %d steps, %d threads\n",
+              j["task"].get<std::string>().c_str(), j["robot"].get<std::string>().c_str(),
+              j["envs"].get<int>(), j["steps"].get<int>(), j["threads"].get<int>());
+  std::printf("  physics              %8.2f us per env step\n",
+              j["physics_us_per_env_step"].get<double>());
+  std::printf("  oracle+obs+reward    %8.2f us per env step\n",
+              j["task_us_per_env_step"].get<double>());
+  std::printf("  task / physics       %8.2f %%   (target <= 3 %%)\n",
+              100.0 * j["task_over_physics"].get<double>());
 }
 
 }  // namespace ogmp::bench

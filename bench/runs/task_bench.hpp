@@ -1,9 +1,8 @@
 #pragma once
 // `ogmp bench task`: what the oracle, observation and reward code costs next to the physics,
 // measured in the same run on the same envs (target: at most 3% of the physics time).
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace ogmp::bench {
 

@@ -17,15 +17,17 @@ struct SuccessCriteria {
 };
 
 // robot, object, target: xy in the world frame; heading: the task direction (unit vector).
-inline bool episode_success(oracle::DetachVariant variant, const SuccessCriteria& c, const Eigen::Vector2f& robot,
-                            const Eigen::Vector2f& object, float object_speed, const Eigen::Vector2f& target,
+inline bool episode_success(oracle::DetachVariant variant, const SuccessCriteria& c,
+                            const Eigen::Vector2f& robot, const Eigen::Vector2f& object,
+                            float object_speed, const Eigen::Vector2f& target,
                             const Eigen::Vector2f& heading) {
   const bool robot_at_target = (robot - target).norm() <= c.detach_threshold;
   switch (variant) {
     case oracle::DetachVariant::kKick:
       return robot_at_target && (object - target).dot(heading) >= c.kick_distance;
     case oracle::DetachVariant::kStop:
-      return robot_at_target && (object - target).norm() <= c.stop_radius && object_speed <= c.stop_speed;
+      return robot_at_target && (object - target).norm() <= c.stop_radius &&
+             object_speed <= c.stop_speed;
     case oracle::DetachVariant::kBox:
       return (object - target).norm() <= c.detach_threshold;
   }

@@ -39,27 +39,30 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s)
   describe_tables(spec_, lm::kRewardTerms, lm::kObservationSegments, lm::kEpisodeMetrics, j);
   spec_.mode_names = oracle_.automaton().graph().names();
   // Trace: what plots and `ogmp play` recordings show (the full pose, for replay).
-  spec_.trace_names = {"robot_x", "robot_y", "base_z", "object_x", "object_y", "target_x", "target_y", "mode",
-                       "base_qw", "base_qx", "base_qy", "base_qz", "object_z", "object_qw", "object_qx", "object_qy",
-                       "object_qz"};
+  spec_.trace_names = {"robot_x",  "robot_y",   "base_z",    "object_x",  "object_y", "target_x",
+                       "target_y", "mode",      "base_qw",   "base_qx",   "base_qy",  "base_qz",
+                       "object_z", "object_qw", "object_qx", "object_qy", "object_qz"};
   for (const auto& name : robot_->joint_names) spec_.trace_names.push_back("q/" + name);
   // Observation rows by name, in write_observations()'s order.
   spec_.obs_names = {"base_z", "base_qw", "base_qx", "base_qy", "base_qz"};
   for (const auto& name : robot_->joint_names) spec_.obs_names.push_back("q/" + name);
-  for (const char* name : {"base_vx", "base_vy", "base_vz", "base_wx", "base_wy", "base_wz"}) spec_.obs_names.emplace_back(name);
+  for (const char* name : {"base_vx", "base_vy", "base_vz", "base_wx", "base_wy", "base_wz"})
+    spec_.obs_names.emplace_back(name);
   for (const auto& name : robot_->joint_names) spec_.obs_names.push_back("qdot/" + name);
-  for (const char* name : {"object_minus_base_x", "object_minus_base_y", "target_minus_base_x", "target_minus_base_y",
-                           "phase_sin", "phase_cos"}) {
+  for (const char* name : {"object_minus_base_x", "object_minus_base_y", "target_minus_base_x",
+                           "target_minus_base_y", "phase_sin", "phase_cos"}) {
     spec_.obs_names.emplace_back(name);
   }
 
   batch_.obs = Eigen::MatrixXf::Zero(spec_.obs_dim, n);
   batch_.reward = Eigen::VectorXf::Zero(n);
-  batch_.reward_terms = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.reward_terms.size()), n);
+  batch_.reward_terms =
+      Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.reward_terms.size()), n);
   batch_.terminated = rl::Mask::Zero(n);
   batch_.truncated = rl::Mask::Zero(n);
   batch_.mode_from = batch_.mode_to = Eigen::ArrayXi::Zero(n);
-  batch_.episode_metrics = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.episode_metrics.size()), n);
+  batch_.episode_metrics =
+      Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.episode_metrics.size()), n);
   batch_.trace = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.trace_names.size()), n);
   rng_.resize(static_cast<size_t>(n));
   placements_.resize(static_cast<size_t>(n));
@@ -84,8 +87,9 @@ void LocoManipulationEnv::build_pool() {
   engine::SceneSpec scene = engine::make_scene(s_.robot, s_.object, s_.terrain);
   scene.physics_dt = s_.physics_dt;
   scene.decimation = s_.decimation;
-  const bool randomised_start = s_.single_mode == Rmd::kManipulate || s_.single_mode == Rmd::kDetach;
-  scene.joint_offset_range = evaluation_         ? s_.eval_joint_offset
+  const bool randomised_start =
+      s_.single_mode == Rmd::kManipulate || s_.single_mode == Rmd::kDetach;
+  scene.joint_offset_range = evaluation_        ? s_.eval_joint_offset
                              : randomised_start ? s_.single_mode_joint_offset
                                                 : s_.train_joint_offset;
   pool_ = std::make_unique<engine::WorldPool>(std::move(scene), s_.num_envs, seed_);
@@ -108,7 +112,9 @@ void LocoManipulationEnv::begin_episodes(const rl::Mask& envs) {
   for (int e = 0; e < s_.num_envs; ++e) {
     if (!envs[e]) continue;
     Rng& r = rng_[static_cast<size_t>(e)];
-    const float h = s_.heading_max > s_.heading_min ? static_cast<float>(r.uniform(s_.heading_min, s_.heading_max)) : s_.heading_min;
+    const float h = s_.heading_max > s_.heading_min
+                        ? static_cast<float>(r.uniform(s_.heading_min, s_.heading_max))
+                        : s_.heading_min;
     heading_[e] = h;
     const Eigen::Vector2f dir(std::cos(h), std::sin(h));
     target_.col(e) = s_.target_distance * dir;
@@ -132,9 +138,12 @@ void LocoManipulationEnv::begin_episodes(const rl::Mask& envs) {
 // the target as far beyond it as in the whole task. Detach: the robot on the target (soccer) or
 // the box on it, the object within reach.
 void LocoManipulationEnv::place_for_single_mode(int e, Rng& r, float heading) {
-  const float yaw = static_cast<float>(r.uniform(-s_.single_mode_yaw_offset, s_.single_mode_yaw_offset));
-  const float dx = static_cast<float>(r.uniform(-s_.single_mode_position_offset, s_.single_mode_position_offset));
-  const float dy = static_cast<float>(r.uniform(-s_.single_mode_position_offset, s_.single_mode_position_offset));
+  const float yaw =
+      static_cast<float>(r.uniform(-s_.single_mode_yaw_offset, s_.single_mode_yaw_offset));
+  const float dx = static_cast<float>(
+      r.uniform(-s_.single_mode_position_offset, s_.single_mode_position_offset));
+  const float dy = static_cast<float>(
+      r.uniform(-s_.single_mode_position_offset, s_.single_mode_position_offset));
   const float h = heading + yaw;
   heading_[e] = h;
   const Eigen::Vector2f dir(std::cos(h), std::sin(h)), shift(dx, dy);
@@ -158,7 +167,8 @@ void LocoManipulationEnv::end_on_transition(rl::StepBatch& batch, rl::Mask& done
   for (int e = 0; e < s_.num_envs; ++e) {
     handed_over_[e] = 0;
     if (done[e]) continue;
-    const SingleModeEnd end = single_mode_end(s_.single_mode, s_.oracle.ranks, batch.mode_from[e], batch.mode_to[e]);
+    const SingleModeEnd end =
+        single_mode_end(s_.single_mode, s_.oracle.ranks, batch.mode_from[e], batch.mode_to[e]);
     if (end == SingleModeEnd::kStays) continue;
     handed_over_[e] = end == SingleModeEnd::kHandoff;
     (end == SingleModeEnd::kHandoff ? batch.truncated : batch.terminated)[e] = 1;
@@ -187,7 +197,8 @@ void LocoManipulationEnv::simulate(const Eigen::MatrixXf& actions) {
   pool_->step(targets_.data());
 }
 
-bool LocoManipulationEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int mode, float preference) {
+bool LocoManipulationEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int mode,
+                                 float preference) {
   const engine::PoolState& st = pool_->state();
   const bool manipulating = mode == Rmd::kManipulate, detaching = mode >= Rmd::kDetach;
   const Eigen::Vector3f p = st.base_pos.row(e).transpose();
@@ -221,9 +232,11 @@ bool LocoManipulationEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int mo
   torque_prev_.col(e) = in.torque.matrix();
 
   // Terminations: the rho bounds (paper eq. 2) in training only, the object's in detach only.
-  const bool outside = !evaluation_ && (oracle::rho_violated(p, ref.segment<3>(Rmd::kBasePos), s_.base_rho) ||
-                                        (detaching && oracle::rho_violated(obj.head<2>(), ref.segment<2>(Rmd::kObjectPos),
-                                                                           s_.object_rho)));
+  const bool outside =
+      !evaluation_ &&
+      (oracle::rho_violated(p, ref.segment<3>(Rmd::kBasePos), s_.base_rho) ||
+       (detaching &&
+        oracle::rho_violated(obj.head<2>(), ref.segment<2>(Rmd::kObjectPos), s_.object_rho)));
   const bool fell = p.z() < s_.fall_height;
   const bool unstable = st.engine_reset[e] != 0;
   if (manipulating) contacts_in_manipulate_[e] += st.contact_onsets[e];
@@ -231,8 +244,9 @@ bool LocoManipulationEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int mo
   fell_[e] = fell;
 
   auto tr = batch_.trace.col(e);
-  tr.head<17>() << p.x(), p.y(), p.z(), obj.x(), obj.y(), target_(0, e), target_(1, e), static_cast<float>(mode), in.base_quat[0],
-      in.base_quat[1], in.base_quat[2], in.base_quat[3], obj.z(), st.object_quat(e, 0), st.object_quat(e, 1), st.object_quat(e, 2),
+  tr.head<17>() << p.x(), p.y(), p.z(), obj.x(), obj.y(), target_(0, e), target_(1, e),
+      static_cast<float>(mode), in.base_quat[0], in.base_quat[1], in.base_quat[2], in.base_quat[3],
+      obj.z(), st.object_quat(e, 0), st.object_quat(e, 1), st.object_quat(e, 2),
       st.object_quat(e, 3);
   tr.tail(num_joints_) = in.joint_pos.matrix();
   return outside || fell || unstable;
@@ -249,19 +263,20 @@ void LocoManipulationEnv::end_episode(int e, Eigen::MatrixXf::ColXpr metrics) co
       // A reach or manipulate policy of the multi-policy baseline succeeds by handing over.
       s_.single_mode == Rmd::kReach || s_.single_mode == Rmd::kManipulate
           ? handed_over_[e] != 0
-          : episode_success(s_.oracle.variant, s_.success, robot, obj, st.object_lin_vel.row(e).matrix().norm(), target, dir),
-      fell_[e] != 0,
-      rho_violated_[e] != 0,
-      st.engine_reset[e] != 0,
+          : episode_success(s_.oracle.variant, s_.success, robot, obj,
+                            st.object_lin_vel.row(e).matrix().norm(), target, dir),
+      fell_[e] != 0, rho_violated_[e] != 0, st.engine_reset[e] != 0,
       oracle_.automaton().max_rank()[e] >= s_.oracle.ranks[Rmd::kDetach],
       contacts_in_manipulate_[e]};
   write_episode_metrics<lm::kEpisodeMetrics>(in, metrics);
 }
 
 void LocoManipulationEnv::write_observations() {
-  const lm::ObservationInputs in{pool_->state(), target_, oracle_.automaton().phase(), s_.oracle.horizon_steps};
+  const lm::ObservationInputs in{pool_->state(), target_, oracle_.automaton().phase(),
+                                 s_.oracle.horizon_steps};
   for_each_env(s_.num_envs, kChunk, [&](int e) {
-    write_observation<lm::kObservationSegments>(in, e, spec_.observation_segments, batch_.obs.col(e));
+    write_observation<lm::kObservationSegments>(in, e, spec_.observation_segments,
+                                                batch_.obs.col(e));
   });
 }
 

@@ -84,12 +84,12 @@ class LocoManipulationEnv final : public rl::VecEnv {
   int num_joints_ = 0;
   std::vector<Rng> rng_;
   std::vector<engine::ObjectPlacement> placements_;
-  Eigen::MatrixXf targets_;        // joint targets sent to the pool (J x N)
-  Eigen::MatrixXf target_;         // task target positions, world (2 x N)
-  Eigen::ArrayXf heading_;         // (N)
-  Eigen::ArrayXf robot_yaw_;       // (N)
-  Eigen::MatrixXf torque_prev_;    // torques of the previous step (J x N)
-  Eigen::ArrayXf default_pos_;     // (J)
+  Eigen::MatrixXf targets_;      // joint targets sent to the pool (J x N)
+  Eigen::MatrixXf target_;       // task target positions, world (2 x N)
+  Eigen::ArrayXf heading_;       // (N)
+  Eigen::ArrayXf robot_yaw_;     // (N)
+  Eigen::MatrixXf torque_prev_;  // torques of the previous step (J x N)
+  Eigen::ArrayXf default_pos_;   // (J)
   Eigen::ArrayXi contacts_in_manipulate_;
   rl::Mask rho_violated_, fell_, handed_over_;
 };

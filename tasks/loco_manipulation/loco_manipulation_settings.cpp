@@ -17,11 +17,13 @@ template <int N>
 Eigen::Matrix<float, N, 1> bounds(const Config& c, const std::string& key) {
   const auto v = c.reals(key);
   if (static_cast<int>(v.size()) != N) {
-    throw Error("config key '" + key + "' (from " + c.origin(key) + ") must hold " + std::to_string(N) + " bounds");
+    throw Error("config key '" + key + "' (from " + c.origin(key) + ") must hold " +
+                std::to_string(N) + " bounds");
   }
   Eigen::Matrix<float, N, 1> out;
   for (int i = 0; i < N; ++i) {
-    if (v[static_cast<size_t>(i)] < 0) throw Error("config key '" + key + "' (from " + c.origin(key) + ") must not be negative");
+    if (v[static_cast<size_t>(i)] < 0)
+      throw Error("config key '" + key + "' (from " + c.origin(key) + ") must not be negative");
     out[i] = static_cast<float>(v[static_cast<size_t>(i)]);
   }
   return out;
@@ -30,7 +32,8 @@ Eigen::Matrix<float, N, 1> bounds(const Config& c, const std::string& key) {
 }  // namespace
 
 bool is_loco_manipulation_task(const std::string& task) {
-  return task == "soccer-kick" || task == "soccer-stop" || task == "move-box" || task == "move-box-slope";
+  return task == "soccer-kick" || task == "soccer-stop" || task == "move-box" ||
+         task == "move-box-slope";
 }
 
 LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) {
@@ -41,8 +44,8 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   if (std::find(robots.begin(), robots.end(), s.robot) == robots.end()) {
     std::string list;
     for (const auto& r : robots) list += (list.empty() ? "" : ", ") + r;
-    throw Error("task '" + s.task + "' has no settings for robot '" + s.robot + "' (from " + c.origin("robot") +
-                "; known robots: " + list + ")");
+    throw Error("task '" + s.task + "' has no settings for robot '" + s.robot + "' (from " +
+                c.origin("robot") + "; known robots: " + list + ")");
   }
   const std::string r = "robots." + s.robot + ".";
 
@@ -52,7 +55,8 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   s.terrain = c.string("env.terrain");
   const auto heading = c.reals("env.heading_range_deg");
   if (heading.size() != 2 || heading[1] < heading[0]) {
-    throw Error("config key 'env.heading_range_deg' (from " + c.origin("env.heading_range_deg") + ") must be [min, max]");
+    throw Error("config key 'env.heading_range_deg' (from " + c.origin("env.heading_range_deg") +
+                ") must be [min, max]");
   }
   s.heading_min = static_cast<float>(heading[0] * kDeg);
   s.heading_max = static_cast<float>(heading[1] * kDeg);
@@ -65,8 +69,10 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   s.single_mode = single == "none" ? -1 : single == "reach" ? 0 : single == "manipulate" ? 1 : 2;
   s.single_mode_joint_offset = c.real("env.single_mode_joint_offset", 0.0, 1.0);
   const auto base_offset = c.reals("env.single_mode_base_offset");
-  if (base_offset.size() != 2 || base_offset[0] < 0 || base_offset[0] > 1 || base_offset[1] < 0 || base_offset[1] > M_PI) {
-    throw Error("config key 'env.single_mode_base_offset' (from " + c.origin("env.single_mode_base_offset") +
+  if (base_offset.size() != 2 || base_offset[0] < 0 || base_offset[0] > 1 || base_offset[1] < 0 ||
+      base_offset[1] > M_PI) {
+    throw Error("config key 'env.single_mode_base_offset' (from " +
+                c.origin("env.single_mode_base_offset") +
                 ") must be [position in m, 0..1, yaw in rad, 0..pi]");
   }
   s.single_mode_position_offset = static_cast<float>(base_offset[0]);
@@ -76,7 +82,8 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   s.object_start = f(c, r + "object_start", 0.0);
   s.target_distance = f(c, r + "target_distance", 0.0);
   s.object_spawn_height = f(c, r + "object_spawn_height", 0.0);
-  const double episode_s = c.real(r + "episode_length_s", 0.1, 3600.0);  // an hour: far above any task, far below int steps
+  const double episode_s = c.real(r + "episode_length_s", 0.1,
+                                  3600.0);  // an hour: far above any task, far below int steps
   s.max_episode_steps = static_cast<int>(std::lround(episode_s / (s.physics_dt * s.decimation)));
   s.regularize = c.boolean(r + "regularize");
   s.fall_height = f(c, r + "fall_height", 0.0);
@@ -84,7 +91,7 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
 
   oracle::RmdParams& o = s.oracle;
   const std::string variant = c.choice("oracle.variant", {"kick", "stop", "box"});
-  o.variant = variant == "kick" ? oracle::DetachVariant::kKick
+  o.variant = variant == "kick"   ? oracle::DetachVariant::kKick
               : variant == "stop" ? oracle::DetachVariant::kStop
                                   : oracle::DetachVariant::kBox;
   s.free_yaw_in_detach = o.variant == oracle::DetachVariant::kBox;
@@ -97,7 +104,9 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   o.horizon_s = f(c, "oracle.horizon_s", 1e-3);
   o.horizon_steps = static_cast<int>(c.integer("oracle.horizon_steps", 1, 100000));
   const auto ranks = c.integers("oracle.ranks");
-  if (ranks.size() != 3) throw Error("config key 'oracle.ranks' (from " + c.origin("oracle.ranks") + ") must hold 3 ranks");
+  if (ranks.size() != 3)
+    throw Error("config key 'oracle.ranks' (from " + c.origin("oracle.ranks") +
+                ") must hold 3 ranks");
   for (int i = 0; i < 3; ++i) o.ranks[i] = static_cast<int>(ranks[static_cast<size_t>(i)]);
 
   s.weights = read_weights(c, loco_manipulation::kRewardTerms, s.regularize);

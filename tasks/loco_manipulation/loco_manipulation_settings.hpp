@@ -2,11 +2,10 @@
 // Everything a loco-manipulation task reads from assets/tasks/<task>.toml: shared sections
 // ([env], [oracle], [reward], [termination], [success]) plus the chosen robot's section
 // ([robots.<robot>]: speed, episode length, start and target distances, object, ...).
+#include <Eigen/Core>
 #include <array>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "common/config.hpp"
 #include "oracle/reach_manipulate_detach.hpp"
@@ -46,9 +45,11 @@ struct LocoManipulationSettings {
   // a mode (0 reach, 1 manipulate, 2 detach) trains that mode's policy alone: episodes start in
   // it and end when the oracle leaves it (a handoff to a higher rank counts as success).
   int single_mode = -1;
-  double single_mode_joint_offset = 0;   // joint randomisation at reset in manipulate and detach (rad)
-  float single_mode_position_offset = 0; // base position relative to object and target, U(-a, a) per axis (m)
-  float single_mode_yaw_offset = 0;      // base yaw relative to the task heading, U(-a, a) (rad)
+  double single_mode_joint_offset =
+      0;  // joint randomisation at reset in manipulate and detach (rad)
+  float single_mode_position_offset =
+      0;  // base position relative to object and target, U(-a, a) per axis (m)
+  float single_mode_yaw_offset = 0;  // base yaw relative to the task heading, U(-a, a) (rad)
 
   // Reads and checks the config; `robot` must have a [robots.<robot>] section.
   static LocoManipulationSettings from_config(const Config& c);

@@ -2,10 +2,9 @@
 // The loco-manipulation tasks (soccer kick and stop, move box) as tables: their reward terms
 // (paper Table II), observation segments and episode metrics, each named once here
 // (tasks/term_table.hpp). The unweighted reward functions are in reward_terms.hpp.
+#include <Eigen/Core>
 #include <array>
 #include <utility>
-
-#include <Eigen/Core>
 
 #include "engine/pool_state.hpp"
 #include "oracle/reach_manipulate_detach.hpp"
@@ -38,33 +37,49 @@ struct StepInputs {
 // Paper Table II; the weights (config [reward]) carry the sign.
 inline constexpr std::array<RewardTerm<StepInputs>, 13> kRewardTerms{{
     {"base_position", "reward.base_position",
-     [](const StepInputs& in) { return rewards::base_position(in.base_pos, in.ref.segment<3>(Rmd::kBasePos)); }},
+     [](const StepInputs& in) {
+       return rewards::base_position(in.base_pos, in.ref.segment<3>(Rmd::kBasePos));
+     }},
     {"base_orientation", "reward.base_orientation",
-     [](const StepInputs& in) { return rewards::base_orientation(in.base_quat, in.base_quat_ref); }},
+     [](const StepInputs& in) {
+       return rewards::base_orientation(in.base_quat, in.base_quat_ref);
+     }},
     {"base_linear_velocity", "reward.base_linear_velocity",
-     [](const StepInputs& in) { return rewards::base_linear_velocity(in.base_lin_vel, in.ref.segment<3>(Rmd::kBaseLinVel)); }},
+     [](const StepInputs& in) {
+       return rewards::base_linear_velocity(in.base_lin_vel, in.ref.segment<3>(Rmd::kBaseLinVel));
+     }},
     {"base_angular_velocity", "reward.base_angular_velocity",
      [](const StepInputs& in) { return rewards::base_angular_velocity(in.base_ang_vel); }},
     {"torque_magnitude", "reward.torque_magnitude",
      [](const StepInputs& in) { return rewards::torque_magnitude(in.torque, in.tau_max); }, true},
     {"torque_rate", "reward.torque_rate",
-     [](const StepInputs& in) { return rewards::torque_rate(in.torque, in.torque_prev, in.tau_max); }, true},
+     [](const StepInputs& in) {
+       return rewards::torque_rate(in.torque, in.torque_prev, in.tau_max);
+     },
+     true},
     {"joint_velocity", "reward.joint_velocity",
      [](const StepInputs& in) { return rewards::joint_velocity(in.joint_vel, in.qdot_max); }, true},
     {"default_joint_position", "reward.default_joint_position",
-     [](const StepInputs& in) { return rewards::default_joint_deviation(in.joint_pos, in.default_joint_pos); }, true},
-    {"preference", "reward.preference", [](const StepInputs& in) { return in.preference < 0.0f ? 1.0f : 0.0f; }},
+     [](const StepInputs& in) {
+       return rewards::default_joint_deviation(in.joint_pos, in.default_joint_pos);
+     },
+     true},
+    {"preference", "reward.preference",
+     [](const StepInputs& in) { return in.preference < 0.0f ? 1.0f : 0.0f; }},
     {"object_proximity", "reward.object_proximity",
      [](const StepInputs& in) {
-       return rewards::object_proximity(in.object_pos, in.base_pos, in.proximity_radius, in.manipulating);
+       return rewards::object_proximity(in.object_pos, in.base_pos, in.proximity_radius,
+                                        in.manipulating);
      }},
     {"object_position", "reward.object_position",
      [](const StepInputs& in) {
-       return rewards::object_position(in.object_pos, in.ref.segment<3>(Rmd::kObjectPos), in.detaching);
+       return rewards::object_position(in.object_pos, in.ref.segment<3>(Rmd::kObjectPos),
+                                       in.detaching);
      }},
     {"object_velocity", "reward.object_velocity",
      [](const StepInputs& in) {
-       return rewards::object_velocity(in.object_vel, in.ref.segment<3>(Rmd::kObjectVel), in.detaching);
+       return rewards::object_velocity(in.object_vel, in.ref.segment<3>(Rmd::kObjectVel),
+                                       in.detaching);
      }},
     {"object_rest", "reward.object_rest",
      [](const StepInputs& in) { return rewards::object_at_rest(in.object_vel, in.manipulating); }},
@@ -80,17 +95,30 @@ struct ObservationInputs {
 
 // 17 + 2J entries (reference §4); velocities in the world frame.
 inline constexpr std::array<ObservationSegment<ObservationInputs>, 9> kObservationSegments{{
-    {"base_z", entries(1), [](const ObservationInputs& in, int e, ObservationSlice o) { o[0] = in.state.base_pos(e, 2); }},
+    {"base_z", entries(1),
+     [](const ObservationInputs& in, int e, ObservationSlice o) {
+       o[0] = in.state.base_pos(e, 2);
+     }},
     {"base_quat", entries(4),
-     [](const ObservationInputs& in, int e, ObservationSlice o) { o = in.state.base_quat.row(e).transpose(); }},
+     [](const ObservationInputs& in, int e, ObservationSlice o) {
+       o = in.state.base_quat.row(e).transpose();
+     }},
     {"joint_pos", per_joint(1),
-     [](const ObservationInputs& in, int e, ObservationSlice o) { o = in.state.joint_pos.row(e).transpose(); }},
+     [](const ObservationInputs& in, int e, ObservationSlice o) {
+       o = in.state.joint_pos.row(e).transpose();
+     }},
     {"base_lin_vel", entries(3),
-     [](const ObservationInputs& in, int e, ObservationSlice o) { o = in.state.base_lin_vel.row(e).transpose(); }},
+     [](const ObservationInputs& in, int e, ObservationSlice o) {
+       o = in.state.base_lin_vel.row(e).transpose();
+     }},
     {"base_ang_vel", entries(3),
-     [](const ObservationInputs& in, int e, ObservationSlice o) { o = in.state.base_ang_vel.row(e).transpose(); }},
+     [](const ObservationInputs& in, int e, ObservationSlice o) {
+       o = in.state.base_ang_vel.row(e).transpose();
+     }},
     {"joint_vel", per_joint(1),
-     [](const ObservationInputs& in, int e, ObservationSlice o) { o = in.state.joint_vel.row(e).transpose(); }},
+     [](const ObservationInputs& in, int e, ObservationSlice o) {
+       o = in.state.joint_vel.row(e).transpose();
+     }},
     {"object_relative_xy", entries(2),
      [](const ObservationInputs& in, int e, ObservationSlice o) {
        o = (in.state.object_pos.row(e).head<2>() - in.state.base_pos.row(e).head<2>()).transpose();
@@ -100,13 +128,15 @@ inline constexpr std::array<ObservationSegment<ObservationInputs>, 9> kObservati
        o = in.target.col(e) - in.state.base_pos.row(e).head<2>().transpose().matrix();
      }},
     {"phase", entries(2),
-     [](const ObservationInputs& in, int e, ObservationSlice o) { write_phase(in.phase[e], in.horizon_steps, o); }},
+     [](const ObservationInputs& in, int e, ObservationSlice o) {
+       write_phase(in.phase[e], in.horizon_steps, o);
+     }},
 }};
 
 // A finished episode, as the metrics see it.
 struct EpisodeInputs {
-  bool completed;       // ran to the time limit
-  bool success;         // its final state meets the task's success criteria (episode_success.hpp)
+  bool completed;  // ran to the time limit
+  bool success;    // its final state meets the task's success criteria (episode_success.hpp)
   bool fell, rho_violated, unstable;
   bool reached_detach;  // the highest rank reached is the detach mode's
   int contacts;         // robot-object contact onsets while in manipulate
@@ -116,10 +146,14 @@ inline constexpr std::array<EpisodeMetric<EpisodeInputs>, 6> kEpisodeMetrics{{
     {"success", rl::MetricKind::kSuccess,
      [](const EpisodeInputs& in) { return in.completed && in.success ? 1.0f : 0.0f; }},
     {"fall", rl::MetricKind::kRate, [](const EpisodeInputs& in) { return in.fell ? 1.0f : 0.0f; }},
-    {"contacts", rl::MetricKind::kCount, [](const EpisodeInputs& in) { return static_cast<float>(in.contacts); }},
-    {"reached_detach", rl::MetricKind::kRate, [](const EpisodeInputs& in) { return in.reached_detach ? 1.0f : 0.0f; }},
-    {"rho_terminated", rl::MetricKind::kRate, [](const EpisodeInputs& in) { return in.rho_violated ? 1.0f : 0.0f; }},
-    {"unstable", rl::MetricKind::kRate, [](const EpisodeInputs& in) { return in.unstable ? 1.0f : 0.0f; }},
+    {"contacts", rl::MetricKind::kCount,
+     [](const EpisodeInputs& in) { return static_cast<float>(in.contacts); }},
+    {"reached_detach", rl::MetricKind::kRate,
+     [](const EpisodeInputs& in) { return in.reached_detach ? 1.0f : 0.0f; }},
+    {"rho_terminated", rl::MetricKind::kRate,
+     [](const EpisodeInputs& in) { return in.rho_violated ? 1.0f : 0.0f; }},
+    {"unstable", rl::MetricKind::kRate,
+     [](const EpisodeInputs& in) { return in.unstable ? 1.0f : 0.0f; }},
 }};
 
 }  // namespace ogmp::tasks::loco_manipulation

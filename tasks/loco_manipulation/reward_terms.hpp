@@ -3,9 +3,8 @@
 // implementation (reference-implementation.md §5), one function per term, unweighted. Norms
 // are 3-D L2 norms in the world frame; "normalised" terms divide by the robot's tau_max or
 // qdot_max. Weights are applied by the task from its config.
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 namespace ogmp::tasks::rewards {
 
@@ -23,9 +22,12 @@ inline float base_linear_velocity(const Eigen::Vector3f& v, const Eigen::Vector3
   return std::exp(-2.0f * (v - v_ref).norm());
 }
 // exp(-2 |w - 0|)                                               base angular velocity (0.15)
-inline float base_angular_velocity(const Eigen::Vector3f& w) { return std::exp(-2.0f * w.norm()); }
+inline float base_angular_velocity(const Eigen::Vector3f& w) {
+  return std::exp(-2.0f * w.norm());
+}
 
-// exp(-10 |tau| / tau_max)                                      torque magnitude (0.1, regularisation)
+// exp(-10 |tau| / tau_max)                                      torque magnitude (0.1,
+// regularisation)
 template <typename V>
 float torque_magnitude(const V& tau, float tau_max) {
   return std::exp(-10.0f * tau.matrix().norm() / tau_max);
@@ -35,7 +37,8 @@ template <typename V, typename W>
 float torque_rate(const V& tau, const W& tau_prev, float tau_max) {
   return std::exp(-10.0f * (tau - tau_prev).matrix().norm() / tau_max);
 }
-// exp(-10 |qdot| / qdot_max)                                    joint velocity (0.1, regularisation)
+// exp(-10 |qdot| / qdot_max)                                    joint velocity (0.1,
+// regularisation)
 template <typename V>
 float joint_velocity(const V& qdot, float qdot_max) {
   return std::exp(-10.0f * qdot.matrix().norm() / qdot_max);
@@ -47,15 +50,18 @@ float default_joint_deviation(const V& q, const W& q_default) {
 }
 
 // [mode == manipulate] [|p_obj - p_base| <= radius]           object proximity (0.5)
-inline float object_proximity(const Eigen::Vector3f& object, const Eigen::Vector3f& base, float radius, bool manipulating) {
+inline float object_proximity(const Eigen::Vector3f& object, const Eigen::Vector3f& base,
+                              float radius, bool manipulating) {
   return manipulating && (object - base).norm() <= radius ? 1.0f : 0.0f;
 }
 // [mode >= detach] exp(-2 |p_obj - p_obj_ref|)                 object position (1.0)
-inline float object_position(const Eigen::Vector3f& p, const Eigen::Vector3f& p_ref, bool detaching) {
+inline float object_position(const Eigen::Vector3f& p, const Eigen::Vector3f& p_ref,
+                             bool detaching) {
   return detaching ? std::exp(-2.0f * (p - p_ref).norm()) : 0.0f;
 }
 // [mode >= detach] exp(-2 |v_obj - v_obj_ref|)                 object linear velocity (1.0)
-inline float object_velocity(const Eigen::Vector3f& v, const Eigen::Vector3f& v_ref, bool detaching) {
+inline float object_velocity(const Eigen::Vector3f& v, const Eigen::Vector3f& v_ref,
+                             bool detaching) {
   return detaching ? std::exp(-2.0f * (v - v_ref).norm()) : 0.0f;
 }
 // [mode == manipulate] [|v_obj| <= 0.05]                       object rest penalty (-0.5)

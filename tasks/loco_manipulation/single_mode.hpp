@@ -7,7 +7,8 @@ namespace ogmp::tasks {
 enum class SingleModeEnd { kStays, kHandoff, kFailed };
 
 // mode_before: the mode during the step; mode_after: after the step's transition.
-inline SingleModeEnd single_mode_end(int single_mode, const int* ranks, int mode_before, int mode_after) {
+inline SingleModeEnd single_mode_end(int single_mode, const int* ranks, int mode_before,
+                                     int mode_after) {
   if (mode_before != single_mode || mode_after == single_mode) return SingleModeEnd::kStays;
   return ranks[mode_after] > ranks[single_mode] ? SingleModeEnd::kHandoff : SingleModeEnd::kFailed;
 }

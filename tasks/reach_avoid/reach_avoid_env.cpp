@@ -24,10 +24,12 @@ ReachAvoidSettings ReachAvoidSettings::from_config(const Config& c) {
   const auto goal = c.reals("env.goal_distance");
   const auto frac = c.reals("env.obstacle_fraction");
   if (goal.size() != 2 || !(goal[0] > 0) || goal[1] < goal[0]) {
-    throw Error("config key 'env.goal_distance' (from " + c.origin("env.goal_distance") + ") must be [min, max] with 0 < min <= max");
+    throw Error("config key 'env.goal_distance' (from " + c.origin("env.goal_distance") +
+                ") must be [min, max] with 0 < min <= max");
   }
   if (frac.size() != 2 || frac[0] < 0 || frac[1] > 1 || frac[1] < frac[0]) {
-    throw Error("config key 'env.obstacle_fraction' (from " + c.origin("env.obstacle_fraction") + ") must be [min, max] within [0, 1]");
+    throw Error("config key 'env.obstacle_fraction' (from " + c.origin("env.obstacle_fraction") +
+                ") must be [min, max] within [0, 1]");
   }
   s.goal_distance_min = static_cast<float>(goal[0]);
   s.goal_distance_max = static_cast<float>(goal[1]);
@@ -54,34 +56,48 @@ ReachAvoidSettings ReachAvoidSettings::from_config(const Config& c) {
 
   const auto rho = c.reals("termination.rho");
   if (rho.size() != 2 || !(rho[0] > 0) || !(rho[1] > 0)) {
-    throw Error("config key 'termination.rho' (from " + c.origin("termination.rho") + ") must be two positive bounds [x, y]");
+    throw Error("config key 'termination.rho' (from " + c.origin("termination.rho") +
+                ") must be two positive bounds [x, y]");
   }
   s.rho = Eigen::Vector2f(static_cast<float>(rho[0]), static_cast<float>(rho[1]));
   return s;
 }
 
 ReachAvoidEnv::ReachAvoidEnv(const ReachAvoidSettings& s)
-    : s_(s), oracle_(s.oracle, s.num_envs), driver_("reach-avoid", s.num_envs, kActionDim, s.max_episode_steps, kChunk) {
+    : s_(s),
+      oracle_(s.oracle, s.num_envs),
+      driver_("reach-avoid", s.num_envs, kActionDim, s.max_episode_steps, kChunk) {
   const int n = s.num_envs;
   spec_.num_envs = n;
   spec_.action_dim = kActionDim;
   spec_.max_episode_steps = s.max_episode_steps;
   spec_.control_dt = s.control_dt;
-  describe_tables(spec_, reach_avoid::kRewardTerms, reach_avoid::kObservationSegments, reach_avoid::kEpisodeMetrics, 0);
+  describe_tables(spec_, reach_avoid::kRewardTerms, reach_avoid::kObservationSegments,
+                  reach_avoid::kEpisodeMetrics, 0);
   spec_.mode_names = oracle_.automaton().graph().names();
   spec_.trace_names = {"robot_x", "robot_y", "obstacle_x", "obstacle_y", "goal_x", "goal_y"};
-  spec_.obs_names = {"robot_x", "robot_y", "robot_vx", "robot_vy", "obstacle_minus_robot_x", "obstacle_minus_robot_y",
-                     "goal_minus_robot_x", "goal_minus_robot_y", "phase_sin", "phase_cos"};
+  spec_.obs_names = {"robot_x",
+                     "robot_y",
+                     "robot_vx",
+                     "robot_vy",
+                     "obstacle_minus_robot_x",
+                     "obstacle_minus_robot_y",
+                     "goal_minus_robot_x",
+                     "goal_minus_robot_y",
+                     "phase_sin",
+                     "phase_cos"};
   batch_.trace = Eigen::MatrixXf::Zero(6, n);
 
   batch_.obs = Eigen::MatrixXf::Zero(spec_.obs_dim, n);
   batch_.reward = Eigen::VectorXf::Zero(n);
-  batch_.reward_terms = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.reward_terms.size()), n);
+  batch_.reward_terms =
+      Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.reward_terms.size()), n);
   batch_.terminated = rl::Mask::Zero(n);
   batch_.truncated = rl::Mask::Zero(n);
   batch_.mode_from = Eigen::ArrayXi::Zero(n);
   batch_.mode_to = Eigen::ArrayXi::Zero(n);
-  batch_.episode_metrics = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.episode_metrics.size()), n);
+  batch_.episode_metrics =
+      Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.episode_metrics.size()), n);
   pos_ = vel_ = obstacle_ = goal_ = Eigen::MatrixXf::Zero(2, n);
   reached_goal_ = collided_ = rho_violated_ = rl::Mask::Zero(n);
   rng_.resize(static_cast<size_t>(n));
@@ -89,14 +105,17 @@ ReachAvoidEnv::ReachAvoidEnv(const ReachAvoidSettings& s)
 
 void ReachAvoidEnv::sample_scene(int e) {
   Rng& r = rng_[static_cast<size_t>(e)];
-  const Eigen::Vector2f start(s_.start_position_std * r.normal(), s_.start_position_std * r.normal());
+  const Eigen::Vector2f start(s_.start_position_std * r.normal(),
+                              s_.start_position_std * r.normal());
   const float angle = static_cast<float>(r.uniform(-M_PI, M_PI));
   const float dist = static_cast<float>(r.uniform(s_.goal_distance_min, s_.goal_distance_max));
   const Eigen::Vector2f dir(std::cos(angle), std::sin(angle));
   const Eigen::Vector2f goal = start + dist * dir;
-  const float frac = static_cast<float>(r.uniform(s_.obstacle_fraction_min, s_.obstacle_fraction_max));
+  const float frac =
+      static_cast<float>(r.uniform(s_.obstacle_fraction_min, s_.obstacle_fraction_max));
   const Eigen::Vector2f lateral(-dir.y(), dir.x());
-  const Eigen::Vector2f obstacle = start + frac * dist * dir + s_.obstacle_lateral_std * r.normal() * lateral;
+  const Eigen::Vector2f obstacle =
+      start + frac * dist * dir + s_.obstacle_lateral_std * r.normal() * lateral;
   pos_.col(e) = start;
   vel_.col(e).setZero();
   obstacle_.col(e) = obstacle;
@@ -147,7 +166,8 @@ void ReachAvoidEnv::simulate(const Eigen::MatrixXf& actions) {
   });
 }
 
-bool ReachAvoidEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int /*mode*/, float preference) {
+bool ReachAvoidEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int /*mode*/,
+                           float preference) {
   const bool collided = (pos_.col(e) - obstacle_.col(e)).norm() < s_.collision_radius;
   const bool outside = !evaluation_ && oracle::rho_violated(pos_.col(e), ref.head<2>(), s_.rho);
   if ((pos_.col(e) - goal_.col(e)).norm() < s_.goal_radius) reached_goal_[e] = 1;
@@ -155,8 +175,12 @@ bool ReachAvoidEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int /*mode*/
   collided_[e] = collided ? 1 : 0;
   rho_violated_[e] = outside ? 1 : 0;
 
-  const reach_avoid::StepInputs in{(pos_.col(e) - ref.head<2>()).norm(), (vel_.col(e) - ref.tail<2>()).norm(),
-                                   s_.position_scale, s_.velocity_scale, preference, terminated};
+  const reach_avoid::StepInputs in{(pos_.col(e) - ref.head<2>()).norm(),
+                                   (vel_.col(e) - ref.tail<2>()).norm(),
+                                   s_.position_scale,
+                                   s_.velocity_scale,
+                                   preference,
+                                   terminated};
   auto terms = batch_.reward_terms.col(e);
   write_reward_terms<reach_avoid::kRewardTerms>(s_.weights, in, terms);
   batch_.reward[e] = terms.sum();
@@ -170,13 +194,16 @@ bool ReachAvoidEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int /*mode*/
 
 void ReachAvoidEnv::end_episode(int e, Eigen::MatrixXf::ColXpr metrics) const {
   write_episode_metrics<reach_avoid::kEpisodeMetrics>(
-      reach_avoid::EpisodeInputs{reached_goal_[e] != 0, collided_[e] != 0, rho_violated_[e] != 0}, metrics);
+      reach_avoid::EpisodeInputs{reached_goal_[e] != 0, collided_[e] != 0, rho_violated_[e] != 0},
+      metrics);
 }
 
 void ReachAvoidEnv::write_observations() {
-  const reach_avoid::ObservationInputs in{pos_, vel_, obstacle_, goal_, oracle_.automaton().phase(), s_.oracle.horizon_steps};
+  const reach_avoid::ObservationInputs in{
+      pos_, vel_, obstacle_, goal_, oracle_.automaton().phase(), s_.oracle.horizon_steps};
   for_each_env(spec_.num_envs, kChunk, [&](int e) {
-    write_observation<reach_avoid::kObservationSegments>(in, e, spec_.observation_segments, batch_.obs.col(e));
+    write_observation<reach_avoid::kObservationSegments>(in, e, spec_.observation_segments,
+                                                         batch_.obs.col(e));
   });
 }
 
@@ -188,7 +215,13 @@ std::string ReachAvoidEnv::save_state() const {
     rng[static_cast<Eigen::Index>(2 * e + 1)] = rng_[e].increment();
   }
   const auto& a = oracle_.automaton();
-  w.array(rng).array(pos_).array(vel_).array(obstacle_).array(goal_).array(driver_.episode_step).array(reached_goal_);
+  w.array(rng)
+      .array(pos_)
+      .array(vel_)
+      .array(obstacle_)
+      .array(goal_)
+      .array(driver_.episode_step)
+      .array(reached_goal_);
   w.array(a.mode()).array(a.phase()).array(a.max_rank()).array(batch_.obs);
   // The reference windows, env by env.
   for (int e = 0; e < spec_.num_envs; ++e) w.array(oracle_.window().window(e));
@@ -200,9 +233,17 @@ void ReachAvoidEnv::load_state(std::string_view bytes) {
   ByteReader r(bytes, "reach-avoid env state");
   Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
   auto& a = oracle_.automaton();
-  r.array(rng).array(pos_).array(vel_).array(obstacle_).array(goal_).array(driver_.episode_step).array(reached_goal_);
+  r.array(rng)
+      .array(pos_)
+      .array(vel_)
+      .array(obstacle_)
+      .array(goal_)
+      .array(driver_.episode_step)
+      .array(reached_goal_);
   r.array(a.mutable_mode()).array(a.mutable_phase()).array(a.mutable_max_rank()).array(batch_.obs);
-  for (size_t e = 0; e < rng_.size(); ++e) rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)], rng[static_cast<Eigen::Index>(2 * e + 1)]);
+  for (size_t e = 0; e < rng_.size(); ++e)
+    rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)],
+                    rng[static_cast<Eigen::Index>(2 * e + 1)]);
   const int samples = oracle_.window().samples();
   for (int e = 0; e < spec_.num_envs; ++e) {
     Eigen::MatrixXf win(oracle::ReachAvoidOracle::kRefDim, samples);

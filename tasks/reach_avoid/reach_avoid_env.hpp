@@ -34,9 +34,10 @@ struct ReachAvoidSettings {
   float goal_radius{};
   bool random_initial_episode_length{};
   oracle::ReachAvoidParams oracle;
-  std::array<float, reach_avoid::kRewardTerms.size()> weights{};  // [reward], reach_avoid::kRewardTerms order
-  float position_scale{}, velocity_scale{};                       // the tracking kernels' exp scales
-  Eigen::Vector2f rho = Eigen::Vector2f::Zero();                  // [termination] rho, x and y (m)
+  std::array<float, reach_avoid::kRewardTerms.size()>
+      weights{};                                  // [reward], reach_avoid::kRewardTerms order
+  float position_scale{}, velocity_scale{};       // the tracking kernels' exp scales
+  Eigen::Vector2f rho = Eigen::Vector2f::Zero();  // [termination] rho, x and y (m)
 
   // Reads [env], [oracle], [reward] and [termination] with range checks.
   static ReachAvoidSettings from_config(const Config& c);
@@ -65,7 +66,8 @@ class ReachAvoidEnv final : public rl::VecEnv {
   const Eigen::MatrixXf& goal() const { return goal_; }
   const oracle::ReachAvoidOracle& oracle() const { return oracle_; }
   // Places env e's scene by hand (tests); starts its episode afresh.
-  void place(int e, const Eigen::Vector2f& start, const Eigen::Vector2f& obstacle, const Eigen::Vector2f& goal);
+  void place(int e, const Eigen::Vector2f& start, const Eigen::Vector2f& obstacle,
+             const Eigen::Vector2f& goal);
 
  private:
   friend class StepDriver;

@@ -1,10 +1,9 @@
 #pragma once
 // The reach-avoid task (paper §III) as tables: its reward terms, observation segments and
 // episode metrics, each named once here (tasks/term_table.hpp).
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
-
-#include <Eigen/Core>
 
 #include "tasks/phase_clock.hpp"
 #include "tasks/term_table.hpp"
@@ -16,8 +15,8 @@ struct StepInputs {
   float position_error;  // |p - p_ref| (m)
   float velocity_error;  // |v - v_ref| (m/s)
   float position_scale, velocity_scale;
-  float preference;      // the oracle's preference term, -1 or 0
-  bool terminated;       // by a collision or the rho bound
+  float preference;  // the oracle's preference term, -1 or 0
+  bool terminated;   // by a collision or the rho bound
 };
 
 // Reward terms: reference tracking as exp kernels, the preference, a penalty on failure.
@@ -26,9 +25,10 @@ inline constexpr std::array<RewardTerm<StepInputs>, 4> kRewardTerms{{
      [](const StepInputs& in) { return std::exp(-in.position_scale * in.position_error); }},
     {"tracking_velocity", "reward.velocity_weight",
      [](const StepInputs& in) { return std::exp(-in.velocity_scale * in.velocity_error); }},
-    {"preference", "reward.preference_weight", [](const StepInputs& in) { return in.preference; }, false, 0.0},
-    {"termination", "reward.termination_weight", [](const StepInputs& in) { return in.terminated ? -1.0f : 0.0f; },
+    {"preference", "reward.preference_weight", [](const StepInputs& in) { return in.preference; },
      false, 0.0},
+    {"termination", "reward.termination_weight",
+     [](const StepInputs& in) { return in.terminated ? -1.0f : 0.0f; }, false, 0.0},
 }};
 
 // The whole batch, as the observation segments see it (2 x N each).
@@ -39,14 +39,22 @@ struct ObservationInputs {
 };
 
 inline constexpr std::array<ObservationSegment<ObservationInputs>, 5> kObservationSegments{{
-    {"position", entries(2), [](const ObservationInputs& in, int e, ObservationSlice o) { o = in.position.col(e); }},
-    {"velocity", entries(2), [](const ObservationInputs& in, int e, ObservationSlice o) { o = in.velocity.col(e); }},
+    {"position", entries(2),
+     [](const ObservationInputs& in, int e, ObservationSlice o) { o = in.position.col(e); }},
+    {"velocity", entries(2),
+     [](const ObservationInputs& in, int e, ObservationSlice o) { o = in.velocity.col(e); }},
     {"obstacle_relative", entries(2),
-     [](const ObservationInputs& in, int e, ObservationSlice o) { o = in.obstacle.col(e) - in.position.col(e); }},
+     [](const ObservationInputs& in, int e, ObservationSlice o) {
+       o = in.obstacle.col(e) - in.position.col(e);
+     }},
     {"goal_relative", entries(2),
-     [](const ObservationInputs& in, int e, ObservationSlice o) { o = in.goal.col(e) - in.position.col(e); }},
+     [](const ObservationInputs& in, int e, ObservationSlice o) {
+       o = in.goal.col(e) - in.position.col(e);
+     }},
     {"phase", entries(2),
-     [](const ObservationInputs& in, int e, ObservationSlice o) { write_phase(in.phase[e], in.horizon_steps, o); }},
+     [](const ObservationInputs& in, int e, ObservationSlice o) {
+       write_phase(in.phase[e], in.horizon_steps, o);
+     }},
 }};
 
 // A finished episode, as the metrics see it.
@@ -59,9 +67,12 @@ struct EpisodeInputs {
 inline constexpr std::array<EpisodeMetric<EpisodeInputs>, 4> kEpisodeMetrics{{
     {"success", rl::MetricKind::kSuccess,
      [](const EpisodeInputs& in) { return in.reached_goal && !in.collided ? 1.0f : 0.0f; }},
-    {"collision", rl::MetricKind::kRate, [](const EpisodeInputs& in) { return in.collided ? 1.0f : 0.0f; }},
-    {"goal_reached", rl::MetricKind::kRate, [](const EpisodeInputs& in) { return in.reached_goal ? 1.0f : 0.0f; }},
-    {"rho_terminated", rl::MetricKind::kRate, [](const EpisodeInputs& in) { return in.rho_violated ? 1.0f : 0.0f; }},
+    {"collision", rl::MetricKind::kRate,
+     [](const EpisodeInputs& in) { return in.collided ? 1.0f : 0.0f; }},
+    {"goal_reached", rl::MetricKind::kRate,
+     [](const EpisodeInputs& in) { return in.reached_goal ? 1.0f : 0.0f; }},
+    {"rho_terminated", rl::MetricKind::kRate,
+     [](const EpisodeInputs& in) { return in.rho_violated ? 1.0f : 0.0f; }},
 }};
 
 }  // namespace ogmp::tasks::reach_avoid

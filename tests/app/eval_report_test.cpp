@@ -38,7 +38,8 @@ rl::EvalResult two_episodes() {
 
 }  // namespace
 
-TEST_CASE("the evaluation JSON holds rates, counts, transitions, mode entries and every episode", "[app][eval_report]") {
+TEST_CASE("the evaluation JSON holds rates, counts, transitions, mode entries and every episode",
+          "[app][eval_report]") {
   const nlohmann::json j = app::eval_json(two_episodes(), "soccer-kick", 42);
   CHECK(j["task"] == "soccer-kick");
   CHECK(j["seed"] == 42);

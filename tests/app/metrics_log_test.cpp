@@ -2,10 +2,9 @@
 // resume the rows past the checkpoint dropped (they are trained again).
 #include "app/metrics_log.hpp"
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-
-#include <catch2/catch.hpp>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -18,7 +17,8 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kHeader =
-    "iteration,env_steps,steps_per_s,mean_return,mean_length,episodes,episode/success,reward/goal,reward/effort,"
+    "iteration,env_steps,steps_per_s,mean_return,mean_length,episodes,episode/success,reward/"
+    "goal,reward/effort,"
     "learning_rate,kl,surrogate_loss,value_loss,entropy,clip_fraction,grad_norm,"
     "seconds_env,seconds_physics,seconds_task,seconds_inference,seconds_learner,seconds_total";
 
@@ -68,7 +68,8 @@ TEST_CASE("a new metrics log writes the header, then one row per iteration", "[a
   CHECK(lines[1] == "1,100,2000,0.5,10,3,0.25,1.5,-0.125,0.00100000005,0.01,0,0,0,0,2,0,0,0,0,0,1");
 }
 
-TEST_CASE("a resumed metrics log keeps the rows up to the checkpoint and appends after them", "[app][metrics_log]") {
+TEST_CASE("a resumed metrics log keeps the rows up to the checkpoint and appends after them",
+          "[app][metrics_log]") {
   const fs::path file = test::scratch("resumed_metrics.csv");
   {
     app::MetricsLog log(file, spec(), -1);
@@ -96,10 +97,13 @@ TEST_CASE("a resumed metrics log keeps the rows up to the checkpoint and appends
   }
 }
 
-TEST_CASE("a resumed metrics log refuses another header or a row without an iteration", "[app][metrics_log][bad_input]") {
+TEST_CASE("a resumed metrics log refuses another header or a row without an iteration",
+          "[app][metrics_log][bad_input]") {
   const fs::path file = test::scratch("bad_metrics.csv");
   write_file_atomic(file, "iteration,something_else\n1,2\n");
-  CHECK_THROWS_WITH(app::MetricsLog(file, spec(), 1), Contains("its header is not the one this run writes"));
+  CHECK_THROWS_WITH(app::MetricsLog(file, spec(), 1),
+                    Contains("its header is not the one this run writes"));
   write_file_atomic(file, kHeader + "\n1,100\nx,200\n");
-  CHECK_THROWS_WITH(app::MetricsLog(file, spec(), 1), Contains(file.string() + "':3: no iteration number"));
+  CHECK_THROWS_WITH(app::MetricsLog(file, spec(), 1),
+                    Contains(file.string() + "':3: no iteration number"));
 }

@@ -2,12 +2,11 @@
 // cannot honour with a message naming the flag; nothing is written before create_run_directory.
 #include "app/run_directory.hpp"
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <functional>
 #include <regex>
 #include <vector>
-
-#include <catch2/catch.hpp>
 
 #include "common/error.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -37,7 +36,8 @@ fs::path made_run(const std::string& name, const std::vector<std::string>& sets 
 
 }  // namespace
 
-TEST_CASE("a new run resolves defaults, --set and the shortcut flags, later sources winning", "[app][run_directory]") {
+TEST_CASE("a new run resolves defaults, --set and the shortcut flags, later sources winning",
+          "[app][run_directory]") {
   const fs::path out = test::scratch("new_run");
   app::RunRequest r = reach_avoid(out);
   r.sets = {"train.seed=5", "env.num_envs=50"};
@@ -60,7 +60,8 @@ TEST_CASE("without --out a run goes to runs/<task>/<UTC time>", "[app][run_direc
   CHECK(std::regex_match(s.dir.string(), std::regex(R"(runs/reach-avoid/\d{8}-\d{6})")));
 }
 
-TEST_CASE("a run directory is created once: config.toml, checkpoints/, then refused", "[app][run_directory]") {
+TEST_CASE("a run directory is created once: config.toml, checkpoints/, then refused",
+          "[app][run_directory]") {
   const fs::path dir = made_run("created");
   CHECK(fs::is_directory(dir / "checkpoints"));
   REQUIRE(fs::exists(dir / "config.toml"));
@@ -74,10 +75,12 @@ TEST_CASE("a run directory is created once: config.toml, checkpoints/, then refu
 TEST_CASE("a new run refuses train.init_from set by hand", "[app][run_directory][bad_input]") {
   app::RunRequest r = reach_avoid(test::scratch("init_by_hand"));
   r.sets = {"train.init_from=\"elsewhere\""};
-  CHECK_THROWS_WITH(app::plan_run(r), Contains("recorded by --init-from") && Contains("--init-from elsewhere"));
+  CHECK_THROWS_WITH(app::plan_run(r),
+                    Contains("recorded by --init-from") && Contains("--init-from elsewhere"));
 }
 
-TEST_CASE("a resume keeps the stored config and changes only --iterations and --threads", "[app][run_directory]") {
+TEST_CASE("a resume keeps the stored config and changes only --iterations and --threads",
+          "[app][run_directory]") {
   const fs::path dir = made_run("resumed", {"train.seed=8"});
   app::RunRequest r;
   r.task = "reach-avoid";
@@ -94,14 +97,14 @@ TEST_CASE("a resume keeps the stored config and changes only --iterations and --
   SECTION("any other change is refused") {
     for (auto change : std::vector<std::function<void(app::RunRequest&)>>{
              [](app::RunRequest& q) { q.sets = {"ppo.gamma=0.9"}; },
-             [](app::RunRequest& q) { q.envs = "8"; },
-             [](app::RunRequest& q) { q.seed = "1"; },
+             [](app::RunRequest& q) { q.envs = "8"; }, [](app::RunRequest& q) { q.seed = "1"; },
              [](app::RunRequest& q) { q.robot = "hector_v1"; },
              [](app::RunRequest& q) { q.task_given = true; },
              [](app::RunRequest& q) { q.config_file = "x.toml"; }}) {
       app::RunRequest q = r;
       change(q);
-      CHECK_THROWS_WITH(app::plan_run(q), Contains("--resume continues a run exactly as configured"));
+      CHECK_THROWS_WITH(app::plan_run(q),
+                        Contains("--resume continues a run exactly as configured"));
     }
   }
   SECTION("a directory without config.toml is not a run") {
@@ -114,7 +117,8 @@ TEST_CASE("a resume keeps the stored config and changes only --iterations and --
   }
 }
 
-TEST_CASE("an init-from starts a new run from the source's config with the changes named", "[app][run_directory]") {
+TEST_CASE("an init-from starts a new run from the source's config with the changes named",
+          "[app][run_directory]") {
   const fs::path source = made_run("source", {"train.seed=4"});
   const fs::path out = test::scratch("fine_tuned");
   app::RunRequest r;
@@ -143,7 +147,9 @@ TEST_CASE("an init-from starts a new run from the source's config with the chang
              [](app::RunRequest& p) { p.task_given = true; }}) {
       app::RunRequest p = r;
       change(p);
-      CHECK_THROWS_WITH(app::plan_run(p), Contains("--init-from keeps the source run's task, robot, env count and seed"));
+      CHECK_THROWS_WITH(
+          app::plan_run(p),
+          Contains("--init-from keeps the source run's task, robot, env count and seed"));
     }
   }
 }

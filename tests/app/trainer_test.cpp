@@ -2,11 +2,10 @@
 // callback per iteration, and a resume that continues where the last checkpoint left off.
 #include "app/trainer.hpp"
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <vector>
-
-#include <catch2/catch.hpp>
 
 #include "app/training_progress.hpp"
 #include "common/error.hpp"
@@ -44,13 +43,15 @@ TEST_CASE("checkpoints are due every N iterations and at the last one", "[app][t
   CHECK(app::checkpoint_due(5, 2, 5));
 }
 
-TEST_CASE("durations print as minutes and seconds, from an hour on as hours and minutes", "[app][trainer]") {
+TEST_CASE("durations print as minutes and seconds, from an hour on as hours and minutes",
+          "[app][trainer]") {
   CHECK(app::format_duration(59.6) == "1m00s");
   CHECK(app::format_duration(-3) == "0m00s");
   CHECK(app::format_duration(3725) == "1h02m");
 }
 
-TEST_CASE("the trainer logs and checkpoints every iteration it trains, and a resume continues", "[app][trainer][integration]") {
+TEST_CASE("the trainer logs and checkpoints every iteration it trains, and a resume continues",
+          "[app][trainer][integration]") {
   const fs::path dir = test::scratch("trained");
   std::vector<int> seen;
   {

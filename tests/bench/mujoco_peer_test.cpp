@@ -2,15 +2,15 @@
 // joints, limits, mass, dt) and stand under the engine's PD at the default pose, as the Bullet
 // pool does; an MJCF that differs from the robot in any checked fact is refused, naming the file
 // and the fact.
+#include "bench/mujoco/mujoco_peer.hpp"
+
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
-#include <catch2/catch.hpp>
-
-#include "bench/mujoco/mujoco_peer.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "engine/scene.hpp"
@@ -78,7 +78,8 @@ TEST_CASE("the shipped MJCFs are the engine's robots and stand like them", "[ben
   }
 }
 
-TEST_CASE("an MJCF that is not the robot is refused, naming the file and the fact", "[bench][mujoco][bad_input]") {
+TEST_CASE("an MJCF that is not the robot is refused, naming the file and the fact",
+          "[bench][mujoco][bad_input]") {
   const std::string robot = "berkeley_humanoid";
   const ogmp::engine::SceneSpec scene = ogmp::engine::make_scene(robot, "soccer_ball");
   struct Case {

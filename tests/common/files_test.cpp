@@ -5,11 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <csignal>
 #include <cstring>
 #include <string>
-
-#include <catch2/catch.hpp>
 
 #include "common/dir_lock.hpp"
 #include "common/error.hpp"
@@ -60,8 +59,9 @@ TEST_CASE("a directory lock refuses a second holder and names the first", "[comm
   test::TempDir dir("lock");
   {
     DirLock first(dir.path(), "train in");
-    CHECK_THROWS_WITH(DirLock(dir.path(), "resume"),
-                      Contains("is in use") && Contains(std::to_string(getpid())) && Contains("resume"));
+    CHECK_THROWS_WITH(DirLock(dir.path(), "resume"), Contains("is in use") &&
+                                                         Contains(std::to_string(getpid())) &&
+                                                         Contains("resume"));
   }
   DirLock again(dir.path(), "train in");  // released with the first
 }

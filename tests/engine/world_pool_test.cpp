@@ -191,7 +191,8 @@ TEST_CASE("the benchmark physics levers reach Bullet, and bad values are refused
   auto final_state = [](const SceneSpec& scene) {
     WorldPool pool(scene, 4, 1);  // standing on the default pose after the drop at reset
     RowArrayXXf hold(pool.num_envs(), pool.num_joints());
-    for (int i = 0; i < pool.num_envs(); ++i) hold.row(i) = pool.robot().default_joint_pos.cast<float>().transpose();
+    for (int i = 0; i < pool.num_envs(); ++i)
+      hold.row(i) = pool.robot().default_joint_pos.cast<float>().transpose();
     for (int k = 0; k < 30; ++k) pool.step(hold);
     return pool.state();
   };
@@ -208,16 +209,19 @@ TEST_CASE("the benchmark physics levers reach Bullet, and bad values are refused
   }
   SceneSpec bad = base;
   bad.solver_iterations = 0;
-  REQUIRE_THROWS_WITH(WorldPool(bad, 1, 1), Catch::Contains("solver_iterations must be at least 1"));
+  REQUIRE_THROWS_WITH(WorldPool(bad, 1, 1),
+                      Catch::Contains("solver_iterations must be at least 1"));
   bad = base;
   bad.contact_processing_threshold = -0.01;
   REQUIRE_THROWS_WITH(WorldPool(bad, 1, 1),
                       Catch::Contains("contact_processing_threshold must be >= 0"));
 }
 
-TEST_CASE("a pool too large for memory is refused with its estimate before any world is built", "[pool]") {
+TEST_CASE("a pool too large for memory is refused with its estimate before any world is built",
+          "[pool]") {
   // 2^30 envs used to end in "unexpected error: std::bad_alloc" (or the OOM killer).
-  CHECK_THROWS_WITH(WorldPool(make_scene("hector_v1"), 1 << 30, 1),
-                    Catch::Matchers::Contains("the world pool (env.num_envs) needs about") &&
-                        Catch::Matchers::Contains("1073741824 envs x at least 100 kB per Bullet world"));
+  CHECK_THROWS_WITH(
+      WorldPool(make_scene("hector_v1"), 1 << 30, 1),
+      Catch::Matchers::Contains("the world pool (env.num_envs) needs about") &&
+          Catch::Matchers::Contains("1073741824 envs x at least 100 kB per Bullet world"));
 }

@@ -1,9 +1,8 @@
 // Export -> read back: the graph Isaac Lab's convention asks for (names, shapes, opset 11),
 // onnx.checker's verdict, and bitwise the same actions and memory as rl's inference policy over
 // an observation sequence with episode resets.
-#include <random>
-
 #include <catch2/catch.hpp>
+#include <random>
 
 #include "common/files.hpp"
 #include "interop/onnx_policy.hpp"
@@ -35,20 +34,23 @@ ogmp::rl::Normalizer trained_normalizer(int dim, uint32_t seed) {
   ogmp::rl::Normalizer norm(dim);
   for (int b = 0; b < 3; ++b) {
     Eigen::MatrixXf batch(dim, 50);
-    for (Eigen::Index i = 0; i < batch.size(); ++i) batch.data()[i] = 0.3f * static_cast<float>(i % dim) + (1.0f + static_cast<float>(i % 3)) * n(gen);
+    for (Eigen::Index i = 0; i < batch.size(); ++i)
+      batch.data()[i] =
+          0.3f * static_cast<float>(i % dim) + (1.0f + static_cast<float>(i % 3)) * n(gen);
     norm.update(batch);
   }
   return norm;
 }
 
 bool same_bits(const Eigen::MatrixXf& a, const Eigen::MatrixXf& b) {
-  return a.rows() == b.rows() && a.cols() == b.cols() && std::memcmp(a.data(), b.data(), sizeof(float) * a.size()) == 0;
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(float) * a.size()) == 0;
 }
 
 // Steps both policies over `steps` observation batches for `envs` envs (around the normaliser's
 // statistics), ending some episodes on the way, and requires the same bits throughout.
-void check_same_bits(ogmp::rl::Policy& reference, OnnxPolicy& onnx, const ogmp::rl::Normalizer& norm, int envs, int steps,
-                     uint32_t seed) {
+void check_same_bits(ogmp::rl::Policy& reference, OnnxPolicy& onnx,
+                     const ogmp::rl::Normalizer& norm, int envs, int steps, uint32_t seed) {
   const int o = reference.spec().obs_dim, h = reference.spec().memory_hidden;
   std::mt19937 gen(seed);
   std::normal_distribution<float> n(0.0f, 1.0f);
@@ -60,7 +62,8 @@ void check_same_bits(ogmp::rl::Policy& reference, OnnxPolicy& onnx, const ogmp::
   int resets = 0;
   for (int t = 0; t < steps; ++t) {
     for (int e = 0; e < envs; ++e) {
-      for (int i = 0; i < o; ++i) obs(i, e) = static_cast<float>(norm.mean()[i] + std::sqrt(norm.var()[i]) * 1.5 * n(gen));
+      for (int i = 0; i < o; ++i)
+        obs(i, e) = static_cast<float>(norm.mean()[i] + std::sqrt(norm.var()[i]) * 1.5 * n(gen));
     }
     reference.act(obs, a_ref);
     onnx.act(obs, a_onnx);
@@ -69,10 +72,12 @@ void check_same_bits(ogmp::rl::Policy& reference, OnnxPolicy& onnx, const ogmp::
     if (reference.spec().memory != MemoryKind::kNone) {
       const Eigen::MatrixXf& s = reference.memory_state();
       REQUIRE(same_bits(s.topRows(h), onnx.h_state()));
-      if (reference.spec().memory == MemoryKind::kLstm) REQUIRE(same_bits(s.bottomRows(h), onnx.c_state()));
+      if (reference.spec().memory == MemoryKind::kLstm)
+        REQUIRE(same_bits(s.bottomRows(h), onnx.c_state()));
     }
     // Random episode ends, and env 0's every 11 steps so that even one env sees some.
-    for (int e = 0; e < envs; ++e) resets += dones[e] = done(gen) || (e == 0 && t % 11 == 10) ? 1 : 0;
+    for (int e = 0; e < envs; ++e)
+      resets += dones[e] = done(gen) || (e == 0 && t % 11 == 10) ? 1 : 0;
     reference.reset(dones);
     onnx.reset(dones);
   }
@@ -124,14 +129,17 @@ TEST_CASE("an exported policy has Isaac Lab's names, shapes and opset", "[intero
 TEST_CASE("exported policies pass onnx.checker (python3-onnx)", "[interop][export]") {
   const std::string py = ogmp::test::python_with_onnx();
   if (py.empty()) {
-    WARN("SKIPPED: no python3 with the onnx module (Debian package python3-onnx); onnx.checker not run");
+    WARN(
+        "SKIPPED: no python3 with the onnx module (Debian package python3-onnx); onnx.checker not "
+        "run");
     return;
   }
   const auto dir = ogmp::test::unique_temp_dir("checker");
   for (MemoryKind memory : {MemoryKind::kLstm, MemoryKind::kGru, MemoryKind::kNone}) {
     const ogmp::rl::ActorCriticSpec spec = small_spec(memory);
     const std::filesystem::path file = dir / (ogmp::rl::memory_kind_name(memory) + ".onnx");
-    ogmp::test::write_bytes(file, export_onnx(ogmp::rl::ActorCritic(spec, 5), trained_normalizer(spec.obs_dim, 2)));
+    ogmp::test::write_bytes(
+        file, export_onnx(ogmp::rl::ActorCritic(spec, 5), trained_normalizer(spec.obs_dim, 2)));
     // The checker, plus the names, shapes and opset as onnx itself reads them.
     const std::string script =
         "import onnx, sys\n"
@@ -142,20 +150,24 @@ TEST_CASE("exported policies pass onnx.checker (python3-onnx)", "[interop][expor
         "for v in m.graph.input: print('in', v.name, dims(v))\n"
         "for v in m.graph.output: print('out', v.name, dims(v))\n";
     ogmp::write_file_atomic(dir / "check.py", script);
-    const auto [status, output] = ogmp::test::shell(py + " " + (dir / "check.py").string() + " " + file.string());
+    const auto [status, output] =
+        ogmp::test::shell(py + " " + (dir / "check.py").string() + " " + file.string());
     INFO(output);
     REQUIRE(status == 0);
-    CHECK_THAT(output, Catch::Matchers::Contains("opset 11") && Catch::Matchers::Contains("in obs [1, 7]") &&
+    CHECK_THAT(output, Catch::Matchers::Contains("opset 11") &&
+                           Catch::Matchers::Contains("in obs [1, 7]") &&
                            Catch::Matchers::Contains("out actions [1, 3]"));
     if (memory == MemoryKind::kLstm) {
-      CHECK_THAT(output, Catch::Matchers::Contains("in h_in [1, 1, 16]\nin c_in [1, 1, 16]") &&
-                             Catch::Matchers::Contains("out h_out [1, 1, 16]\nout c_out [1, 1, 16]"));
+      CHECK_THAT(output,
+                 Catch::Matchers::Contains("in h_in [1, 1, 16]\nin c_in [1, 1, 16]") &&
+                     Catch::Matchers::Contains("out h_out [1, 1, 16]\nout c_out [1, 1, 16]"));
     }
   }
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("the ONNX evaluator reproduces rl's inference policy bit for bit, resets included", "[interop][export]") {
+TEST_CASE("the ONNX evaluator reproduces rl's inference policy bit for bit, resets included",
+          "[interop][export]") {
   const auto dir = ogmp::test::unique_temp_dir("bits");
   for (MemoryKind memory : {MemoryKind::kLstm, MemoryKind::kGru, MemoryKind::kNone}) {
     const ogmp::rl::ActorCriticSpec spec = small_spec(memory);
@@ -172,9 +184,11 @@ TEST_CASE("the ONNX evaluator reproduces rl's inference policy bit for bit, rese
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("the committed Berkeley Humanoid soccer-kick policy survives export bit for bit", "[interop][export]") {
+TEST_CASE("the committed Berkeley Humanoid soccer-kick policy survives export bit for bit",
+          "[interop][export]") {
   const std::filesystem::path ckpt =
-      std::filesystem::path(OGMP_SOURCE_DIR) / "results/soccer-kick-berkeley_humanoid-offset-free-ball/checkpoints/latest.ckpt";
+      std::filesystem::path(OGMP_SOURCE_DIR) /
+      "results/soccer-kick-berkeley_humanoid-offset-free-ball/checkpoints/latest.ckpt";
   if (!std::filesystem::exists(ckpt)) {
     WARN("SKIPPED: " << ckpt << " is not in this checkout");
     return;

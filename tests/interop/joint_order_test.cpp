@@ -1,10 +1,11 @@
 // Isaac Lab's joint order (breadth-first over the tree) against ours (depth-first), on the
 // authors' Berkeley Humanoid: every joint mapped exactly once, and the default pose of their
 // configuration lands on ours.
+#include "interop/joint_order.hpp"
+
 #include <catch2/catch.hpp>
 
 #include "common/error.hpp"
-#include "interop/joint_order.hpp"
 #include "interop/run_deployment.hpp"
 #include "tasks/task_factory.hpp"
 
@@ -15,7 +16,8 @@
 using namespace ogmp::interop;
 using Catch::Matchers::Contains;
 
-TEST_CASE("breadth-first order of a small tree and the permutation between two orders", "[interop][joints]") {
+TEST_CASE("breadth-first order of a small tree and the permutation between two orders",
+          "[interop][joints]") {
   // root -> a -> b, root -> c -> d, a -> e: depth-first a b e c d; breadth-first a c b e d.
   const std::vector<std::string> dfs{"a", "b", "e", "c", "d"};
   const std::vector<int> parent{-1, 0, 0, -1, 3};
@@ -23,18 +25,22 @@ TEST_CASE("breadth-first order of a small tree and the permutation between two o
   CHECK(bfs == std::vector<std::string>{"a", "c", "b", "e", "d"});
   const auto perm = joint_permutation(bfs, dfs, "test");
   CHECK(perm == std::vector<int>{0, 2, 3, 1, 4});  // dfs[k] = bfs[perm[k]]
-  CHECK_THROWS_WITH(joint_permutation({"a", "a"}, {"a", "b"}, "dup"), Contains("dup") && Contains("'a' appears twice"));
-  CHECK_THROWS_WITH(joint_permutation({"a", "b"}, {"a", "c"}, "gap"), Contains("gap") && Contains("'b' has no place"));
+  CHECK_THROWS_WITH(joint_permutation({"a", "a"}, {"a", "b"}, "dup"),
+                    Contains("dup") && Contains("'a' appears twice"));
+  CHECK_THROWS_WITH(joint_permutation({"a", "b"}, {"a", "c"}, "gap"),
+                    Contains("gap") && Contains("'b' has no place"));
   CHECK_THROWS_WITH(joint_permutation({"a"}, {"a", "c"}, "short"), Contains("'c' is missing"));
 }
 
 #ifdef OGMP_HAVE_ENGINE
-TEST_CASE("the authors' Berkeley Humanoid joint order maps onto ours, every joint exactly once", "[interop][joints]") {
+TEST_CASE("the authors' Berkeley Humanoid joint order maps onto ours, every joint exactly once",
+          "[interop][joints]") {
   // Isaac Lab's order as the authors' released env.yaml lists the default pose
   // (scene.robot.init_state.joint_pos), with those values.
   const std::vector<std::string> isaac{"LL_HR",  "LR_HR",  "LL_HAA", "LR_HAA", "LL_HFE", "LR_HFE",
                                        "LL_KFE", "LR_KFE", "LL_FFE", "LR_FFE", "LL_FAA", "LR_FAA"};
-  const std::vector<double> isaac_default{-0.071, 0.071, 0.103, -0.103, -0.463, -0.463, 0.983, 0.983, -0.35, -0.35, 0.126, -0.126};
+  const std::vector<double> isaac_default{-0.071, 0.071, 0.103, -0.103, -0.463, -0.463,
+                                          0.983,  0.983, -0.35, -0.35,  0.126,  -0.126};
   CHECK(breadth_first_joint_names("berkeley_humanoid") == isaac);
   const auto robot = ogmp::engine::load_robot("berkeley_humanoid");
   const auto perm = joint_permutation(isaac, robot->joint_names, "berkeley_humanoid");
@@ -44,7 +50,8 @@ TEST_CASE("the authors' Berkeley Humanoid joint order maps onto ours, every join
   CHECK(seen == std::vector<int>(12, 1));
   for (size_t k = 0; k < perm.size(); ++k) {
     CHECK(robot->joint_names[k] == isaac[static_cast<size_t>(perm[k])]);
-    CHECK(robot->default_joint_pos[static_cast<Eigen::Index>(k)] == Approx(isaac_default[static_cast<size_t>(perm[k])]));
+    CHECK(robot->default_joint_pos[static_cast<Eigen::Index>(k)] ==
+          Approx(isaac_default[static_cast<size_t>(perm[k])]));
   }
   // Ours is depth-first: the left leg, then the right.
   CHECK(robot->joint_names[1] == "LL_HAA");
@@ -72,13 +79,15 @@ class EchoJoints : public ogmp::rl::InferencePolicy {
 
 }  // namespace
 
-TEST_CASE("a policy in Isaac Lab's joint order sees its joints in its order and drives ours", "[interop][joints]") {
+TEST_CASE("a policy in Isaac Lab's joint order sees its joints in its order and drives ours",
+          "[interop][joints]") {
   ogmp::Config config = ogmp::tasks::load_task_config("soccer-kick");
   config.set("robot=berkeley_humanoid");
   Eigen::MatrixXf seen;
   auto policy = in_isaac_lab_joint_order(std::make_unique<EchoJoints>(&seen), config);
   Eigen::MatrixXf obs = Eigen::MatrixXf::Zero(41, 2), actions;
-  for (int i = 0; i < 41; ++i) obs.row(i).setConstant(static_cast<float>(100 + i));  // row i holds 100 + i
+  for (int i = 0; i < 41; ++i)
+    obs.row(i).setConstant(static_cast<float>(100 + i));  // row i holds 100 + i
   policy->act(obs, actions);
   // Policy row 6 is Isaac Lab's second joint, LR_HR, our joint 6 (env row 5 + 6); its
   // velocity row 11 + 12 + 1 is our qdot row 11 + 12 + 6. Non-joint rows stay.

@@ -1,14 +1,14 @@
 #pragma once
 // Builds small ONNX models by hand for the reader's tests, and finds a Python with onnx.
+#include <onnx/onnx_pb.h>
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <onnx/onnx_pb.h>
-#include <sys/wait.h>
 
 namespace ogmp::test {
 
@@ -28,7 +28,8 @@ class OnnxBuilder {
     value(model_.mutable_graph()->mutable_output(), name, shape);
     return *this;
   }
-  OnnxBuilder& init(const std::string& name, const std::vector<int64_t>& shape, const std::vector<float>& v) {
+  OnnxBuilder& init(const std::string& name, const std::vector<int64_t>& shape,
+                    const std::vector<float>& v) {
     auto* t = model_.mutable_graph()->add_initializer();
     t->set_name(name);
     t->set_data_type(onnx::TensorProto::FLOAT);
@@ -36,8 +37,8 @@ class OnnxBuilder {
     for (float x : v) t->add_float_data(x);
     return *this;
   }
-  onnx::NodeProto& node(const std::string& op, const std::vector<std::string>& in, const std::vector<std::string>& out,
-                        const std::string& name = "") {
+  onnx::NodeProto& node(const std::string& op, const std::vector<std::string>& in,
+                        const std::vector<std::string>& out, const std::string& name = "") {
     auto* n = model_.mutable_graph()->add_node();
     n->set_op_type(op);
     n->set_name(name.empty() ? op + "_" + std::to_string(model_.graph().node_size()) : name);
@@ -66,8 +67,8 @@ class OnnxBuilder {
   std::string bytes() const { return model_.SerializeAsString(); }
 
  private:
-  static void value(google::protobuf::RepeatedPtrField<onnx::ValueInfoProto>* list, const std::string& name,
-                    const std::vector<int64_t>& shape) {
+  static void value(google::protobuf::RepeatedPtrField<onnx::ValueInfoProto>* list,
+                    const std::string& name, const std::vector<int64_t>& shape) {
     auto* v = list->Add();
     v->set_name(name);
     auto* tt = v->mutable_type()->mutable_tensor_type();
@@ -79,7 +80,8 @@ class OnnxBuilder {
 
 // A fresh directory of its own under the temp directory.
 inline std::filesystem::path unique_temp_dir(const std::string& tag) {
-  std::string pattern = (std::filesystem::temp_directory_path() / ("ogmp_interop_" + tag + "_XXXXXX")).string();
+  std::string pattern =
+      (std::filesystem::temp_directory_path() / ("ogmp_interop_" + tag + "_XXXXXX")).string();
   const char* made = mkdtemp(pattern.data());
   if (made == nullptr) throw std::runtime_error("mkdtemp failed for " + pattern);
   return made;

@@ -1,8 +1,7 @@
 // The ONNX reader on one hand-made graph per supported operator, against outputs computed by
 // hand (or, for the gated layers, from ONNX's operator definitions written out in double).
-#include <cmath>
-
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "interop/onnx_graph.hpp"
 #include "tests/interop/onnx_builder.hpp"
@@ -19,9 +18,13 @@ Tensor tensor(std::vector<int64_t> shape, std::vector<float> v) {
   return t;
 }
 
-std::vector<float> values(const Tensor& t) { return {t.values.data(), t.values.data() + t.values.size()}; }
+std::vector<float> values(const Tensor& t) {
+  return {t.values.data(), t.values.data() + t.values.size()};
+}
 
-double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
+double sigmoid(double x) {
+  return 1.0 / (1.0 + std::exp(-x));
+}
 
 }  // namespace
 
@@ -29,8 +32,10 @@ TEST_CASE("Gemm computes A B^T + C (transB 1) and A B + C (transB 0)", "[interop
   for (int trans_b : {1, 0}) {
     OnnxBuilder b;
     b.input("a", {2, 3}).output("y", {2, 2});
-    if (trans_b) b.init("B", {2, 3}, {1, 0, -1, 0.5f, 0.5f, 0.5f});
-    else b.init("B", {3, 2}, {1, 0.5f, 0, 0.5f, -1, 0.5f});
+    if (trans_b)
+      b.init("B", {2, 3}, {1, 0, -1, 0.5f, 0.5f, 0.5f});
+    else
+      b.init("B", {3, 2}, {1, 0.5f, 0, 0.5f, -1, 0.5f});
     b.init("C", {2}, {10, 20});
     OnnxBuilder::attr(b.node("Gemm", {"a", "B", "C"}, {"y"}), "transB", int64_t{trans_b});
     const OnnxGraph g = OnnxGraph::parse(b.bytes(), "gemm.onnx");
@@ -50,7 +55,8 @@ TEST_CASE("Elu is x for x > 0 and alpha (exp(x) - 1) otherwise", "[interop][onnx
     a->set_name("alpha");
     a->set_type(onnx::AttributeProto::FLOAT);
     a->set_f(alpha);
-    const auto out = OnnxGraph::parse(b.bytes(), "elu.onnx").run({{"x", tensor({1, 4}, {-1, 0, 2, -0.5f})}});
+    const auto out =
+        OnnxGraph::parse(b.bytes(), "elu.onnx").run({{"x", tensor({1, 4}, {-1, 0, 2, -0.5f})}});
     const auto y = values(out.at("y"));
     CHECK(y[0] == Approx(alpha * (std::exp(-1.0) - 1.0)).epsilon(1e-6));
     CHECK(y[1] == 0.0f);
@@ -59,15 +65,21 @@ TEST_CASE("Elu is x for x > 0 and alpha (exp(x) - 1) otherwise", "[interop][onnx
   }
 }
 
-TEST_CASE("Sub and Div broadcast a [1, K] constant over the rows, and Div divides by a graph input", "[interop][onnx]") {
+TEST_CASE("Sub and Div broadcast a [1, K] constant over the rows, and Div divides by a graph input",
+          "[interop][onnx]") {
   OnnxBuilder b;
-  b.input("x", {2, 3}).input("d", {2, 3}).output("s", {2, 3}).output("q", {2, 3}).output("r", {2, 3});
+  b.input("x", {2, 3})
+      .input("d", {2, 3})
+      .output("s", {2, 3})
+      .output("q", {2, 3})
+      .output("r", {2, 3});
   b.init("m", {1, 3}, {1, 2, 3}).init("k", {3}, {2, 4, 0.5f});
   b.node("Sub", {"x", "m"}, {"s"});
   b.node("Div", {"x", "k"}, {"q"});
   b.node("Div", {"x", "d"}, {"r"});
   const auto out = OnnxGraph::parse(b.bytes(), "binary.onnx")
-                       .run({{"x", tensor({2, 3}, {2, 4, 6, 8, 10, 12})}, {"d", tensor({2, 3}, {2, 2, 2, 4, 4, 3})}});
+                       .run({{"x", tensor({2, 3}, {2, 4, 6, 8, 10, 12})},
+                             {"d", tensor({2, 3}, {2, 2, 2, 4, 4, 3})}});
   CHECK(values(out.at("s")) == std::vector<float>{1, 2, 3, 7, 8, 9});
   CHECK(values(out.at("q")) == std::vector<float>{1, 1, 12, 4, 2.5f, 24});
   CHECK(values(out.at("r")) == std::vector<float>{1, 2, 3, 2, 2.5f, 4});
@@ -84,7 +96,8 @@ TEST_CASE("Squeeze and Unsqueeze change the shape and keep the values", "[intero
   CHECK(values(out.at("s")) == std::vector<float>{1, 2, 3});
 }
 
-TEST_CASE("LSTM follows ONNX's gate order i, o, f, c over two steps and two sequences", "[interop][onnx]") {
+TEST_CASE("LSTM follows ONNX's gate order i, o, f, c over two steps and two sequences",
+          "[interop][onnx]") {
   // hidden 1, input 1: each gate has its own weights, so a mix-up of the order shows.
   const double wi = 0.5, wo = -0.3, wf = 0.2, wc = 0.8, ri = 0.1, ro = 0.4, rf = -0.6, rc = 0.25;
   const double bw[4] = {0.1, 0.2, 0.3, 0.4}, br[4] = {0.05, -0.05, 0.1, 0.0};  // i, o, f, c
@@ -94,10 +107,13 @@ TEST_CASE("LSTM follows ONNX's gate order i, o, f, c over two steps and two sequ
   b.init("W", {1, 4, 1}, {float(wi), float(wo), float(wf), float(wc)});
   b.init("R", {1, 4, 1}, {float(ri), float(ro), float(rf), float(rc)});
   b.init("B", {1, 8}, {0.1f, 0.2f, 0.3f, 0.4f, 0.05f, -0.05f, 0.1f, 0.0f});
-  OnnxBuilder::attr(b.node("LSTM", {"x", "W", "R", "B", "", "h0", "c0"}, {"y", "h", "c"}), "hidden_size", int64_t{1});
+  OnnxBuilder::attr(b.node("LSTM", {"x", "W", "R", "B", "", "h0", "c0"}, {"y", "h", "c"}),
+                    "hidden_size", int64_t{1});
   const std::vector<float> x{1, 0.5f, -1, 2}, h0{0.2f, -0.4f}, c0{-0.1f, 0.3f};
   const auto out = OnnxGraph::parse(b.bytes(), "lstm.onnx")
-                       .run({{"x", tensor({2, 2, 1}, x)}, {"h0", tensor({1, 2, 1}, h0)}, {"c0", tensor({1, 2, 1}, c0)}});
+                       .run({{"x", tensor({2, 2, 1}, x)},
+                             {"h0", tensor({1, 2, 1}, h0)},
+                             {"c0", tensor({1, 2, 1}, c0)}});
   REQUIRE(out.at("y").shape == std::vector<int64_t>{2, 1, 2, 1});
   for (int seq = 0; seq < 2; ++seq) {
     double h = h0[seq], c = c0[seq];
@@ -128,7 +144,8 @@ TEST_CASE("GRU follows ONNX's gate order z, r, h with linear_before_reset", "[in
   OnnxBuilder::attr(n, "hidden_size", int64_t{1});
   OnnxBuilder::attr(n, "linear_before_reset", int64_t{1});
   const std::vector<float> x{1, -2};
-  const auto out = OnnxGraph::parse(b.bytes(), "gru.onnx").run({{"x", tensor({2, 1, 1}, x)}, {"h0", tensor({1, 1, 1}, {0.3f})}});
+  const auto out = OnnxGraph::parse(b.bytes(), "gru.onnx")
+                       .run({{"x", tensor({2, 1, 1}, x)}, {"h0", tensor({1, 1, 1}, {0.3f})}});
   double h = 0.3;
   for (int t = 0; t < 2; ++t) {
     const double z = sigmoid(wz * x[t] + bw[0] + rz * h + br[0]);
@@ -145,7 +162,9 @@ TEST_CASE("LSTM without initial state or bias starts from zero", "[interop][onnx
   b.input("x", {1, 1, 1}).output("y", {1, 1, 1, 1});
   b.init("W", {1, 4, 1}, {1, 1, 1, 1}).init("R", {1, 4, 1}, {5, 5, 5, 5});
   OnnxBuilder::attr(b.node("LSTM", {"x", "W", "R"}, {"y"}), "hidden_size", int64_t{1});
-  const auto out = OnnxGraph::parse(b.bytes(), "lstm0.onnx").run({{"x", tensor({1, 1, 1}, {0.5f})}});
-  const double s = sigmoid(0.5), c = s * std::tanh(0.5);  // i = o = f = sigmoid(x), g = tanh(x), c0 = h0 = 0
+  const auto out =
+      OnnxGraph::parse(b.bytes(), "lstm0.onnx").run({{"x", tensor({1, 1, 1}, {0.5f})}});
+  const double s = sigmoid(0.5),
+               c = s * std::tanh(0.5);  // i = o = f = sigmoid(x), g = tanh(x), c0 = h0 = 0
   CHECK(out.at("y").values[0] == Approx(s * std::tanh(c)).epsilon(1e-5));
 }

@@ -47,10 +47,12 @@ TEST_CASE("an operator outside the supported set is refused naming the node", "[
   b.input("x", {1, 2}).output("y", {1, 2});
   b.node("Relu", {"x"}, {"y"}, "/actor/act/Relu");
   const std::string msg = load_error(b.bytes(), "relu.onnx");
-  CHECK_THAT(msg, Contains("relu.onnx") && Contains("/actor/act/Relu") && Contains("'Relu' is not supported") && Contains("Gemm"));
+  CHECK_THAT(msg, Contains("relu.onnx") && Contains("/actor/act/Relu") &&
+                      Contains("'Relu' is not supported") && Contains("Gemm"));
 }
 
-TEST_CASE("unsupported attributes and missing inputs are refused naming the node", "[interop][onnx]") {
+TEST_CASE("unsupported attributes and missing inputs are refused naming the node",
+          "[interop][onnx]") {
   {
     OnnxBuilder b;
     b.input("x", {1, 1, 1}).output("y", {1, 1, 1, 1});
@@ -58,24 +60,28 @@ TEST_CASE("unsupported attributes and missing inputs are refused naming the node
     auto& n = b.node("LSTM", {"x", "W", "R"}, {"y"}, "rnn");
     OnnxBuilder::attr(n, "hidden_size", int64_t{1});
     OnnxBuilder::attr(n, "direction", std::string("bidirectional"));
-    CHECK_THAT(load_error(b.bytes(), "bi.onnx"), Contains("bi.onnx") && Contains("'rnn' (LSTM)") && Contains("forward"));
+    CHECK_THAT(load_error(b.bytes(), "bi.onnx"),
+               Contains("bi.onnx") && Contains("'rnn' (LSTM)") && Contains("forward"));
   }
   {
     OnnxBuilder b;
     b.input("x", {1, 2}).output("y", {1, 2});
     b.node("Sub", {"x", "nowhere"}, {"y"}, "sub");
-    CHECK_THAT(load_error(b.bytes(), "dangling.onnx"), Contains("dangling.onnx") && Contains("'sub'") && Contains("'nowhere'"));
+    CHECK_THAT(load_error(b.bytes(), "dangling.onnx"),
+               Contains("dangling.onnx") && Contains("'sub'") && Contains("'nowhere'"));
   }
   {
     OnnxBuilder b;
     b.input("x", {1, 2}).output("y", {1, 3});
     b.init("B", {3, 2}, {1, 2, 3, 4, 5});  // one value short
     OnnxBuilder::attr(b.node("Gemm", {"x", "B"}, {"y"}, "fc"), "transB", int64_t{1});
-    CHECK_THAT(load_error(b.bytes(), "short.onnx"), Contains("short.onnx") && Contains("tensor 'B'"));
+    CHECK_THAT(load_error(b.bytes(), "short.onnx"),
+               Contains("short.onnx") && Contains("tensor 'B'"));
   }
 }
 
-TEST_CASE("a feed of the wrong shape is refused naming the input and both shapes", "[interop][onnx]") {
+TEST_CASE("a feed of the wrong shape is refused naming the input and both shapes",
+          "[interop][onnx]") {
   const auto dir = ogmp::test::unique_temp_dir("shape");
   export_small_policy(dir / "p.onnx", 5, 2);
   const OnnxGraph g = OnnxGraph::load(dir / "p.onnx");
@@ -85,7 +91,8 @@ TEST_CASE("a feed of the wrong shape is refused naming the input and both shapes
     g.run({{"obs", obs}, {"h_in", h}, {"c_in", c}});
     FAIL("no error");
   } catch (const ogmp::Error& e) {
-    CHECK_THAT(e.what(), Contains("p.onnx") && Contains("'obs'") && Contains("[1, 6]") && Contains("[1, 5]"));
+    CHECK_THAT(e.what(),
+               Contains("p.onnx") && Contains("'obs'") && Contains("[1, 6]") && Contains("[1, 5]"));
   }
   try {
     g.run({{"obs", Tensor::zeros({1, 5})}, {"h_in", Tensor::zeros({1, 1, 3})}, {"c_in", c}});
@@ -96,18 +103,21 @@ TEST_CASE("a feed of the wrong shape is refused naming the input and both shapes
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("a policy whose observation size does not fit the task and robot is refused", "[interop][onnx]") {
+TEST_CASE("a policy whose observation size does not fit the task and robot is refused",
+          "[interop][onnx]") {
   const auto dir = ogmp::test::unique_temp_dir("fit");
   export_small_policy(dir / "p.onnx", 41, 12);
   const ogmp::Config reach = ogmp::tasks::load_task_config("reach-avoid");
-  CHECK_THROWS_WITH(load_onnx_policy_for(dir / "p.onnx", reach),
-                    Contains("p.onnx") && Contains("'obs' has 41") && Contains("task reach-avoid observes 10"));
+  CHECK_THROWS_WITH(
+      load_onnx_policy_for(dir / "p.onnx", reach),
+      Contains("p.onnx") && Contains("'obs' has 41") && Contains("task reach-avoid observes 10"));
 #ifdef OGMP_HAVE_ENGINE
   export_small_policy(dir / "q.onnx", 10, 2);
   ogmp::Config kick = ogmp::tasks::load_task_config("soccer-kick");
   kick.set("robot=berkeley_humanoid");
   CHECK_THROWS_WITH(load_onnx_policy_for(dir / "q.onnx", kick),
-                    Contains("q.onnx") && Contains("'obs' has 10") && Contains("robot berkeley_humanoid observes 41"));
+                    Contains("q.onnx") && Contains("'obs' has 10") &&
+                        Contains("robot berkeley_humanoid observes 41"));
   CHECK_NOTHROW(load_onnx_policy_for(dir / "p.onnx", kick));
 #endif
   std::filesystem::remove_all(dir);
@@ -118,18 +128,21 @@ TEST_CASE("a truncated or corrupt file is refused naming the file", "[interop][o
   export_small_policy(dir / "p.onnx", 5, 2);
   const std::string bytes = ogmp::read_file(dir / "p.onnx");
   // Every cut fails cleanly: protobuf refuses most, the graph checks catch the rest.
-  for (size_t cut : {size_t{0}, size_t{1}, size_t{7}, bytes.size() / 3, bytes.size() / 2, bytes.size() - 9, bytes.size() - 1}) {
+  for (size_t cut : {size_t{0}, size_t{1}, size_t{7}, bytes.size() / 3, bytes.size() / 2,
+                     bytes.size() - 9, bytes.size() - 1}) {
     ogmp::test::write_bytes(dir / "cut.onnx", bytes.substr(0, cut));
     INFO("cut at " << cut << " of " << bytes.size());
     CHECK_THROWS_WITH(OnnxPolicy(dir / "cut.onnx"), Contains("cut.onnx"));
   }
   ogmp::test::write_bytes(dir / "text.onnx", "this is not a model\n");
   CHECK_THROWS_WITH(OnnxPolicy(dir / "text.onnx"), Contains("text.onnx"));
-  CHECK_THROWS_WITH(OnnxPolicy(dir / "absent.onnx"), Contains("absent.onnx") && Contains("does not exist"));
+  CHECK_THROWS_WITH(OnnxPolicy(dir / "absent.onnx"),
+                    Contains("absent.onnx") && Contains("does not exist"));
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("a model whose actions do not have the declared size is refused naming the output", "[interop][onnx]") {
+TEST_CASE("a model whose actions do not have the declared size is refused naming the output",
+          "[interop][onnx]") {
   OnnxBuilder b;
   b.input("obs", {1, 2}).output("actions", {1, 3});  // declared 3 actions, computes 2
   b.init("B", {2, 2}, {1, 0, 0, 1});
@@ -138,6 +151,7 @@ TEST_CASE("a model whose actions do not have the declared size is refused naming
   ogmp::test::write_bytes(dir / "lie.onnx", b.bytes());
   OnnxPolicy policy(dir / "lie.onnx");
   Eigen::MatrixXf actions;
-  CHECK_THROWS_WITH(policy.act(Eigen::MatrixXf::Ones(2, 4), actions), Contains("lie.onnx") && Contains("'actions'"));
+  CHECK_THROWS_WITH(policy.act(Eigen::MatrixXf::Ones(2, 4), actions),
+                    Contains("lie.onnx") && Contains("'actions'"));
   std::filesystem::remove_all(dir);
 }

@@ -8,7 +8,10 @@ namespace {
 
 struct Scene {
   Eigen::MatrixXf robot, obstacle, goal;
-  explicit Scene(int n) : robot(Eigen::MatrixXf::Zero(2, n)), obstacle(Eigen::MatrixXf::Zero(2, n)), goal(Eigen::MatrixXf::Zero(2, n)) {}
+  explicit Scene(int n)
+      : robot(Eigen::MatrixXf::Zero(2, n)),
+        obstacle(Eigen::MatrixXf::Zero(2, n)),
+        goal(Eigen::MatrixXf::Zero(2, n)) {}
   ReachAvoidFeedback fb() const { return {robot, obstacle, goal}; }
 };
 
@@ -75,18 +78,21 @@ TEST_CASE("avoid reference goes around the obstacle on the free side", "[oracle]
   oracle.begin(Mask::Ones(1), s.fb());
   REQUIRE(oracle.automaton().mode()[0] == ReachAvoidOracle::kAvoid);
   const Eigen::Vector4f r0 = oracle.window().at(0, 0);
-  // The velocity is perpendicular to the obstacle direction (no outward tilt here) and to the right.
+  // The velocity is perpendicular to the obstacle direction (no outward tilt here) and to the
+  // right.
   const Eigen::Vector2f to_obstacle(0.5f, 0.1f);
   CHECK(r0.tail<2>().dot(to_obstacle.normalized()) == Approx(0.0f).margin(1e-5));
   CHECK(r0[3] < 0.0f);
   CHECK(r0.tail<2>().norm() == Approx(1.0f));
   // The window never gets closer to the obstacle than where it started.
   for (int k = 0; k <= 10; ++k) {
-    CHECK((oracle.window().at(0, k).head<2>() - s.obstacle.col(0)).norm() >= to_obstacle.norm() - 1e-4f);
+    CHECK((oracle.window().at(0, k).head<2>() - s.obstacle.col(0)).norm() >=
+          to_obstacle.norm() - 1e-4f);
   }
 }
 
-TEST_CASE("update replans on a mode switch and the preference sees ranks", "[oracle][reach_avoid]") {
+TEST_CASE("update replans on a mode switch and the preference sees ranks",
+          "[oracle][reach_avoid]") {
   ReachAvoidOracle oracle(params(), 1);  // reach rank 1, avoid rank 0
   Scene s(1);
   s.goal.col(0) << 5.0f, 0.0f;

@@ -49,7 +49,7 @@ TEST_CASE("guard regions follow the reach and detach distances", "[oracle][rmd]"
   s.object(0, 0) = 0.4f;  // ball at the reach threshold: manipulate
   oracle.region(s.fb(), r);
   CHECK(r[0] == Rmd::kManipulate);
-  s.robot(0, 0) = 2.7f;   // robot within 0.4 m of the target, ball close: detach
+  s.robot(0, 0) = 2.7f;  // robot within 0.4 m of the target, ball close: detach
   s.object(0, 0) = 3.0f;
   oracle.region(s.fb(), r);
   CHECK(r[0] == Rmd::kDetach);
@@ -69,7 +69,8 @@ TEST_CASE("guard regions follow the reach and detach distances", "[oracle][rmd]"
   CHECK(r[0] == Rmd::kDetach);
 }
 
-TEST_CASE("a scripted run through reach, manipulate, detach and back", "[oracle][rmd][preference]") {
+TEST_CASE("a scripted run through reach, manipulate, detach and back",
+          "[oracle][rmd][preference]") {
   Rmd oracle(soccer(), 1);
   Scene s;
   s.object(0, 0) = 1.0f;
@@ -150,7 +151,7 @@ TEST_CASE("detach references: kick, stop and box", "[oracle][rmd]") {
       CHECK(r[Rmd::kObjectPos] == Approx(2.1f));  // the ball is held where it is, at rest
       CHECK(r.segment<3>(Rmd::kObjectVel).norm() == 0.0f);
     } else {
-      CHECK(r[Rmd::kBasePos] == Approx(1.9f));   // the base holds its place
+      CHECK(r[Rmd::kBasePos] == Approx(1.9f));    // the base holds its place
       CHECK(r[Rmd::kObjectPos] == Approx(2.0f));  // the box sits on the target
       CHECK(r[Rmd::kObjectPos + 2] == Approx(0.25f));
       CHECK(r[Rmd::kBaseQuat + 3] == Approx(std::sin(-0.15f)));  // yaw left free: the robot's own

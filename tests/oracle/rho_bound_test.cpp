@@ -5,14 +5,17 @@
 
 using ogmp::oracle::rho_violated;
 
-TEST_CASE("rho bound: a deviation beyond the bound on any checked axis violates it", "[oracle][rho]") {
+TEST_CASE("rho bound: a deviation beyond the bound on any checked axis violates it",
+          "[oracle][rho]") {
   const Eigen::Vector3f ref(1.0f, 2.0f, 0.5f);
   const Eigen::Vector3f rho(0.4f, 0.4f, 0.2f);
-  CHECK_FALSE(rho_violated(Eigen::Vector3f(1.0f, 2.0f, 0.5f), ref, rho));   // on the reference
-  CHECK_FALSE(rho_violated(Eigen::Vector3f(1.25f, 1.75f, 0.375f), ref, rho));  // 0.25, 0.25, 0.125 inside
+  CHECK_FALSE(rho_violated(Eigen::Vector3f(1.0f, 2.0f, 0.5f), ref, rho));  // on the reference
+  CHECK_FALSE(
+      rho_violated(Eigen::Vector3f(1.25f, 1.75f, 0.375f), ref, rho));  // 0.25, 0.25, 0.125 inside
   CHECK(rho_violated(Eigen::Vector3f(1.5f, 2.0f, 0.5f), ref, rho));    // x off by 0.5 > 0.4
-  CHECK(rho_violated(Eigen::Vector3f(1.0f, 1.5f, 0.5f), ref, rho));    // y off by -0.5: the bound is on |.|
-  CHECK(rho_violated(Eigen::Vector3f(1.0f, 2.0f, 0.75f), ref, rho));   // z off by 0.25 > 0.2
+  CHECK(rho_violated(Eigen::Vector3f(1.0f, 1.5f, 0.5f), ref,
+                     rho));  // y off by -0.5: the bound is on |.|
+  CHECK(rho_violated(Eigen::Vector3f(1.0f, 2.0f, 0.75f), ref, rho));  // z off by 0.25 > 0.2
 }
 
 TEST_CASE("rho bound: a deviation equal to the bound is inside it", "[oracle][rho]") {
@@ -35,8 +38,7 @@ TEST_CASE("rho bound: an axis with bound 0 is unchecked", "[oracle][rho]") {
 TEST_CASE("rho bound: works on column slices of batch arrays", "[oracle][rho]") {
   // The tasks pass a column of a 2 x N state and a slice of the reference sample.
   Eigen::MatrixXf state(2, 3), ref = Eigen::MatrixXf::Zero(4, 3);
-  state << 0.1f, 0.7f, 0.0f,
-           0.0f, 0.0f, -0.7f;
+  state << 0.1f, 0.7f, 0.0f, 0.0f, 0.0f, -0.7f;
   const Eigen::Vector2f rho(0.5f, 0.5f);
   CHECK_FALSE(rho_violated(state.col(0), ref.col(0).head<2>(), rho));
   CHECK(rho_violated(state.col(1), ref.col(1).head<2>(), rho));

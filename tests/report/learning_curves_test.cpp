@@ -1,9 +1,8 @@
 // A run's learning curves, drawn from its metrics.csv.
 #include "report/learning_curves.hpp"
 
-#include <filesystem>
-
 #include <catch2/catch.hpp>
+#include <filesystem>
 
 #include "common/files.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -15,8 +14,10 @@ TEST_CASE("learning curves are drawn from a run's metrics.csv", "[report][learni
   const auto run = test::scratch("run");
   std::filesystem::create_directories(run);
   write_file_atomic(run / "metrics.csv",
-                    "iteration,mean_return,mean_length,episode/success,reward/goal\n1,0.5,10,0.25,1\n2,1.5,12,0.75,2\n");
+                    "iteration,mean_return,mean_length,episode/success,reward/"
+                    "goal\n1,0.5,10,0.25,1\n2,1.5,12,0.75,2\n");
   report::write_learning_curves(run);
   const std::string svg = read_file(run / "learning_curves.svg");
-  CHECK_THAT(svg, Contains("Training: run") && Contains("mean return") && Contains("success") && Contains("goal"));
+  CHECK_THAT(svg, Contains("Training: run") && Contains("mean return") && Contains("success") &&
+                      Contains("goal"));
 }

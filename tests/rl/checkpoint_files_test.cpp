@@ -2,9 +2,8 @@
 // the old latest readable, and readers fall back to the newest intact iter_N.ckpt.
 #include "rl/checkpoint_files.hpp"
 
-#include <fstream>
-
 #include <catch2/catch.hpp>
+#include <fstream>
 
 #include "common/files.hpp"
 #include "rl/checkpoint.hpp"
@@ -25,11 +24,14 @@ fs::path write_checkpoint(const fs::path& run, int iteration) {
   return p;
 }
 
-std::string iteration_in(const fs::path& p) { return rl::Checkpoint::read(p).get("iteration"); }
+std::string iteration_in(const fs::path& p) {
+  return rl::Checkpoint::read(p).get("iteration");
+}
 
 }  // namespace
 
-TEST_CASE("latest.ckpt follows the newest checkpoint and survives a torn update", "[rl][checkpoint]") {
+TEST_CASE("latest.ckpt follows the newest checkpoint and survives a torn update",
+          "[rl][checkpoint]") {
   test::TempDir run("ckpt_files");
   fs::create_directories(run / "checkpoints");
   CHECK(rl::iteration_checkpoint(run.path(), 50).filename() == "iter_000050.ckpt");
@@ -46,7 +48,8 @@ TEST_CASE("latest.ckpt follows the newest checkpoint and survives a torn update"
   CHECK(warning.empty());
 }
 
-TEST_CASE("a damaged or missing latest.ckpt falls back to the newest intact iter_N.ckpt", "[rl][checkpoint]") {
+TEST_CASE("a damaged or missing latest.ckpt falls back to the newest intact iter_N.ckpt",
+          "[rl][checkpoint]") {
   test::TempDir run("ckpt_fallback");
   fs::create_directories(run / "checkpoints");
   CHECK_FALSE(rl::find_intact_checkpoint(run.path()).has_value());
@@ -58,14 +61,18 @@ TEST_CASE("a damaged or missing latest.ckpt falls back to the newest intact iter
   // latest (and with it iter 150, the same file) truncated, as a full disk would leave a copy.
   const std::string bytes = read_file(newest);
   fs::remove(run / "checkpoints/latest.ckpt");
-  { std::ofstream(run / "checkpoints/latest.ckpt", std::ios::binary) << bytes.substr(0, bytes.size() / 2); }
+  {
+    std::ofstream(run / "checkpoints/latest.ckpt", std::ios::binary)
+        << bytes.substr(0, bytes.size() / 2);
+  }
   { std::ofstream(newest, std::ios::binary) << bytes.substr(0, 10); }
   { std::ofstream(run / "checkpoints/iter_junk.ckpt") << "x"; }
   std::string warning;
   const auto found = rl::find_intact_checkpoint(run.path(), &warning);
   REQUIRE(found.has_value());
   CHECK(found->filename() == "iter_000100.ckpt");
-  CHECK_THAT(warning, Contains("latest.ckpt") && Contains("truncated") && Contains("iter_000100.ckpt"));
+  CHECK_THAT(warning,
+             Contains("latest.ckpt") && Contains("truncated") && Contains("iter_000100.ckpt"));
   fs::remove(run / "checkpoints/latest.ckpt");
   warning.clear();
   CHECK(rl::find_intact_checkpoint(run.path(), &warning)->filename() == "iter_000100.ckpt");

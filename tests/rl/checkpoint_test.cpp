@@ -2,11 +2,10 @@
 
 #include <sys/stat.h>
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <random>
-
-#include <catch2/catch.hpp>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -22,7 +21,8 @@ namespace {
 
 std::filesystem::path scratch_dir() {
   std::random_device rd;
-  const auto dir = std::filesystem::temp_directory_path() / ("ogmp_checkpoint_test_" + std::to_string(rd()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("ogmp_checkpoint_test_" + std::to_string(rd()));
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -38,8 +38,8 @@ rl::ActorCriticSpec small_spec(int obs, int actions) {
 }
 
 // A checkpoint as training writes it, for `task` on `robot`.
-std::filesystem::path write_policy(const std::filesystem::path& dir, const rl::ActorCriticSpec& spec,
-                                   const std::string& config) {
+std::filesystem::path write_policy(const std::filesystem::path& dir,
+                                   const rl::ActorCriticSpec& spec, const std::string& config) {
   rl::Checkpoint ck;
   rl::write_policy_sections(ck, rl::ActorCritic(spec, 1), rl::Normalizer(spec.obs_dim));
   ck.put("config", config);
@@ -72,7 +72,8 @@ TEST_CASE("checkpoints round-trip and reject damage", "[rl][checkpoint]") {
 
   std::string bytes = read_file(file);
   write_file_atomic(dir / "truncated.ckpt", bytes.substr(0, bytes.size() - 5));
-  CHECK_THROWS_WITH(rl::Checkpoint::read(dir / "truncated.ckpt"), Contains("truncated.ckpt") && Contains("truncated"));
+  CHECK_THROWS_WITH(rl::Checkpoint::read(dir / "truncated.ckpt"),
+                    Contains("truncated.ckpt") && Contains("truncated"));
   bytes[bytes.size() / 2] ^= 0x40;
   write_file_atomic(dir / "corrupt.ckpt", bytes);
   CHECK_THROWS_WITH(rl::Checkpoint::read(dir / "corrupt.ckpt"), Contains("corrupt"));
@@ -82,24 +83,30 @@ TEST_CASE("checkpoints round-trip and reject damage", "[rl][checkpoint]") {
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("a checkpoint path that is not a small regular file is refused before reading", "[rl][checkpoint]") {
+TEST_CASE("a checkpoint path that is not a small regular file is refused before reading",
+          "[rl][checkpoint]") {
   const auto dir = scratch_dir();
   // A directory used to read as "is truncated".
-  CHECK_THROWS_WITH(rl::Checkpoint::read(dir), Contains("checkpoint '" + dir.string() + "' is a directory, not a file"));
+  CHECK_THROWS_WITH(rl::Checkpoint::read(dir),
+                    Contains("checkpoint '" + dir.string() + "' is a directory, not a file"));
   REQUIRE(mkfifo((dir / "pipe.ckpt").c_str(), 0600) == 0);
-  CHECK_THROWS_WITH(rl::Checkpoint::read(dir / "pipe.ckpt"), Contains("is a FIFO (named pipe), not a file"));
+  CHECK_THROWS_WITH(rl::Checkpoint::read(dir / "pipe.ckpt"),
+                    Contains("is a FIFO (named pipe), not a file"));
   CHECK_THROWS_WITH(rl::Checkpoint::read(dir / "absent.ckpt"), Contains("absent.ckpt' not found"));
   // A 3 GB sparse file used to be read whole first; its size alone refuses it now.
   { std::ofstream(dir / "huge.ckpt") << "OGMPCKPT"; }
   std::filesystem::resize_file(dir / "huge.ckpt", uint64_t(3) << 30);
-  CHECK_THROWS_WITH(rl::Checkpoint::read(dir / "huge.ckpt"),
-                    Contains("huge.ckpt' is 3221225472 bytes, more than the 2147483648 a checkpoint can be"));
+  CHECK_THROWS_WITH(
+      rl::Checkpoint::read(dir / "huge.ckpt"),
+      Contains("huge.ckpt' is 3221225472 bytes, more than the 2147483648 a checkpoint can be"));
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("a checkpoint of another task says which task, robot and shape it holds", "[rl][checkpoint]") {
+TEST_CASE("a checkpoint of another task says which task, robot and shape it holds",
+          "[rl][checkpoint]") {
   const auto dir = scratch_dir();
-  const auto file = write_policy(dir, small_spec(5, 3), "task = \"soccer-kick\"\nrobot = \"berkeley_humanoid\"\n");
+  const auto file = write_policy(dir, small_spec(5, 3),
+                                 "task = \"soccer-kick\"\nrobot = \"berkeley_humanoid\"\n");
   // Evaluating it on an env of other sizes: named before any step (it failed deep inside the
   // env with "actions must be 2 x 100").
   rl::Policy policy(file);
@@ -107,34 +114,42 @@ TEST_CASE("a checkpoint of another task says which task, robot and shape it hold
   env.obs_dim = 4;
   env.action_dim = 2;
   CHECK_THROWS_WITH(policy.check_env(env, "task 'reach-avoid'"),
-                    Contains("checkpoint '" + file.string() + "' (task 'soccer-kick', robot 'berkeley_humanoid') holds a "
-                             "policy with 5 observations and 3 actions; task 'reach-avoid' has 4 observations and 2 actions"));
+                    Contains("checkpoint '" + file.string() +
+                             "' (task 'soccer-kick', robot 'berkeley_humanoid') holds a "
+                             "policy with 5 observations and 3 actions; task 'reach-avoid' has 4 "
+                             "observations and 2 actions"));
   Eigen::MatrixXf obs = Eigen::MatrixXf::Zero(4, 2), actions;
-  CHECK_THROWS_WITH(policy.act(obs, actions), Contains("(task 'soccer-kick', robot 'berkeley_humanoid') holds a policy for 5 "
-                                                       "observations, given 4"));
+  CHECK_THROWS_WITH(policy.act(obs, actions),
+                    Contains("(task 'soccer-kick', robot 'berkeley_humanoid') holds a policy for 5 "
+                             "observations, given 4"));
   // Loading it into a network of another shape (resume, --init-from).
   rl::ActorCritic other(small_spec(4, 2), 1);
   rl::Normalizer normalizer(4);
   CHECK_THROWS_WITH(rl::read_policy_sections(rl::Checkpoint::read(file), other, normalizer),
-                    Contains("(task 'soccer-kick', robot 'berkeley_humanoid') holds a network of another shape (obs 5, actions 3") &&
+                    Contains("(task 'soccer-kick', robot 'berkeley_humanoid') holds a network of "
+                             "another shape (obs 5, actions 3") &&
                         Contains("than the configured one (obs 4, actions 2"));
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("a network or rollout too large for memory is refused with its estimate", "[rl][memory]") {
+TEST_CASE("a network or rollout too large for memory is refused with its estimate",
+          "[rl][memory]") {
   // Both used to end in "unexpected error: std::bad_alloc".
   rl::ActorCriticSpec huge = small_spec(10, 2);
   huge.actor_hidden = {1 << 30, 1 << 30};
   CHECK_THROWS_WITH(rl::ActorCritic(huge, 1),
-                    Contains("the policy network (policy.actor_hidden, policy.critic_hidden, policy.memory_hidden) needs about") &&
+                    Contains("the policy network (policy.actor_hidden, policy.critic_hidden, "
+                             "policy.memory_hidden) needs about") &&
                         Contains("GiB of memory"));
-  CHECK_THROWS_WITH(rl::RolloutBuffer(100000, 1 << 20, 1000, 20),
-                    Contains("the rollout buffer (train.steps_per_env x env.num_envs) needs about") &&
-                        Contains("100000 steps x 1048576 envs x 1000 observations"));
+  CHECK_THROWS_WITH(
+      rl::RolloutBuffer(100000, 1 << 20, 1000, 20),
+      Contains("the rollout buffer (train.steps_per_env x env.num_envs) needs about") &&
+          Contains("100000 steps x 1048576 envs x 1000 observations"));
   CHECK_NOTHROW(rl::RolloutBuffer(32, 64, 10, 2));
 }
 
-TEST_CASE("a policy spec with impossible sizes is refused before a network is built", "[rl][checkpoint]") {
+TEST_CASE("a policy spec with impossible sizes is refused before a network is built",
+          "[rl][checkpoint]") {
   const auto dir = scratch_dir();
   const auto with_spec = [&](const std::string& spec) {
     rl::Checkpoint ck;
@@ -142,15 +157,20 @@ TEST_CASE("a policy spec with impossible sizes is refused before a network is bu
     ck.write(dir / "spec.ckpt");
     return rl::read_policy_spec(rl::Checkpoint::read(dir / "spec.ckpt"));
   };
-  CHECK(with_spec("obs_dim 3\naction_dim 2\nactor_hidden 4\ncritic_hidden 4\ninit_noise_std 1\n").actor_hidden ==
-        std::vector<int>{4});
-  CHECK_THROWS_WITH(with_spec("obs_dim 3\naction_dim 2\nactor_hidden -4\ncritic_hidden 4\ninit_noise_std 1\n"),
-                    Contains("malformed policy.spec (hidden layer sizes must be in [1, 2^20])"));
-  CHECK_THROWS_WITH(with_spec("obs_dim 3\naction_dim 2000000000\nactor_hidden 4\ncritic_hidden 4\ninit_noise_std 1\n"),
-                    Contains("obs_dim and action_dim must be in [1, 2^20]"));
-  CHECK_THROWS_WITH(with_spec("obs_dim 3\naction_dim 2\nactor_hidden 4\ncritic_hidden 4\ninit_noise_std 0\n"),
-                    Contains("init_noise_std must be positive and finite"));
-  CHECK_THROWS_WITH(with_spec("obs_dim 3\naction_dim 2\nactor_hidden 4\ncritic_hidden 4\ninit_noise_std 1\nmemory gru\nmemory_hidden 0\n"),
+  CHECK(with_spec("obs_dim 3\naction_dim 2\nactor_hidden 4\ncritic_hidden 4\ninit_noise_std 1\n")
+            .actor_hidden == std::vector<int>{4});
+  CHECK_THROWS_WITH(
+      with_spec("obs_dim 3\naction_dim 2\nactor_hidden -4\ncritic_hidden 4\ninit_noise_std 1\n"),
+      Contains("malformed policy.spec (hidden layer sizes must be in [1, 2^20])"));
+  CHECK_THROWS_WITH(
+      with_spec(
+          "obs_dim 3\naction_dim 2000000000\nactor_hidden 4\ncritic_hidden 4\ninit_noise_std 1\n"),
+      Contains("obs_dim and action_dim must be in [1, 2^20]"));
+  CHECK_THROWS_WITH(
+      with_spec("obs_dim 3\naction_dim 2\nactor_hidden 4\ncritic_hidden 4\ninit_noise_std 0\n"),
+      Contains("init_noise_std must be positive and finite"));
+  CHECK_THROWS_WITH(with_spec("obs_dim 3\naction_dim 2\nactor_hidden 4\ncritic_hidden "
+                              "4\ninit_noise_std 1\nmemory gru\nmemory_hidden 0\n"),
                     Contains("memory_hidden must be in [1, 4096]"));
   std::filesystem::remove_all(dir);
 }

@@ -33,13 +33,14 @@ EnvSpec spec() {
 void record_three_steps(EpisodeStatistics& stats) {
   stats.begin_iteration();
   stats.record(batch(1, 2, false, false));
-  stats.record(batch(3, 4, true, false, 0.5f));  // env 0: return 4, length 2
+  stats.record(batch(3, 4, true, false, 0.5f));       // env 0: return 4, length 2
   stats.record(batch(5, 6, true, true, 0.0f, 1.0f));  // env 0: 5, 1; env 1: 12, 3
 }
 
 }  // namespace
 
-TEST_CASE("episode statistics: window means, episode count and reward-term means", "[rl][episodes]") {
+TEST_CASE("episode statistics: window means, episode count and reward-term means",
+          "[rl][episodes]") {
   EpisodeStatistics stats(spec(), 2);  // a window of the last two episodes
   record_three_steps(stats);
   const EpisodeSummary s = stats.summary(6);

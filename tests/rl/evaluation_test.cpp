@@ -7,8 +7,8 @@
 #include "rl/actor_critic.hpp"
 #include "rl/normalizer.hpp"
 #include "rl/policy.hpp"
-#include "tests/support/scripted_env.hpp"
 #include "tests/support/learner_settings.hpp"
+#include "tests/support/scripted_env.hpp"
 
 using namespace ogmp::rl;
 

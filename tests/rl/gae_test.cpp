@@ -46,7 +46,8 @@ TEST_CASE("GAE keeps envs separate", "[rl][gae]") {
 TEST_CASE("transition probabilities normalise over all steps", "[rl][metrics]") {
   ogmp::rl::EvalResult r;
   r.transition_counts = Eigen::MatrixXd::Zero(3, 3);
-  r.transition_counts(0, 0) = 90;  // 90 reach steps, 1 jump to manipulate, 8 manipulate steps, 1 jump to detach
+  r.transition_counts(0, 0) =
+      90;  // 90 reach steps, 1 jump to manipulate, 8 manipulate steps, 1 jump to detach
   r.transition_counts(0, 1) = 1;
   r.transition_counts(1, 1) = 8;
   r.transition_counts(1, 2) = 1;

@@ -16,7 +16,8 @@ TEST_CASE("Gaussian log-probability, entropy and KL against closed forms", "[rl]
   const double expected = (-0.5 * 1.0 - std::log(0.5) - 0.5 * std::log(2 * M_PI)) +
                           (-0.5 * 0.5625 - std::log(2.0) - 0.5 * std::log(2 * M_PI));
   CHECK(lp[0] == Approx(expected).epsilon(1e-5));
-  CHECK(gaussian_entropy(log_std) == Approx(2 * (0.5 + 0.5 * std::log(2 * M_PI)) + std::log(0.5) + std::log(2.0)).epsilon(1e-5));
+  CHECK(gaussian_entropy(log_std) ==
+        Approx(2 * (0.5 + 0.5 * std::log(2 * M_PI)) + std::log(0.5) + std::log(2.0)).epsilon(1e-5));
   // KL of identical distributions is 0; KL(N(0,1) || N(1,1)) = 1/2 per dim.
   Eigen::VectorXf zero = Eigen::VectorXf::Zero(2), one = Eigen::VectorXf::Ones(2);
   CHECK(gaussian_kl(zero, zero, zero, zero) == Approx(0.0).margin(1e-7));

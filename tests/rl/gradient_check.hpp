@@ -1,15 +1,15 @@
 #pragma once
 // Central finite differences on float parameters, compared entry by entry with an analytic
 // gradient. Float32 networks: step 1e-2 keeps rounding error small against truncation error.
-#include <functional>
-
 #include <Eigen/Core>
 #include <catch2/catch.hpp>
+#include <functional>
 
 namespace ogmp::test {
 
 inline void check_gradient(Eigen::VectorXf& params, const std::function<double()>& loss,
-                           const Eigen::VectorXf& analytic, double step = 1e-2, double tolerance = 2e-2) {
+                           const Eigen::VectorXf& analytic, double step = 1e-2,
+                           double tolerance = 2e-2) {
   REQUIRE(analytic.size() == params.size());
   const double scale = std::max(1e-3, static_cast<double>(analytic.cwiseAbs().maxCoeff()));
   double worst = 0;

@@ -1,8 +1,7 @@
 #include "rl/gru.hpp"
 
-#include <cmath>
-
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "tests/rl/recurrent_check.hpp"
 
@@ -10,7 +9,9 @@ using namespace ogmp;
 using namespace ogmp::rl;
 
 namespace {
-double sigmoid(double v) { return 1.0 / (1.0 + std::exp(-v)); }
+double sigmoid(double v) {
+  return 1.0 / (1.0 + std::exp(-v));
+}
 }  // namespace
 
 TEST_CASE("GRU step matches the equations worked by hand", "[rl][gru]") {

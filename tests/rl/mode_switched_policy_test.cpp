@@ -39,7 +39,8 @@ StepBatch batch_with(const Eigen::MatrixXf& obs, std::initializer_list<int> mode
   return b;
 }
 
-// One policy's action for one env's column after it saw `history` (oldest first) from a zero memory.
+// One policy's action for one env's column after it saw `history` (oldest first) from a zero
+// memory.
 Eigen::VectorXf alone(uint64_t seed, const std::vector<Eigen::VectorXf>& history) {
   auto p = make_policy(seed);
   Eigen::MatrixXf a;
@@ -56,7 +57,8 @@ TEST_CASE("the multi-policy controller acts with the current mode's policy", "[r
   ModeSwitchedPolicy c(std::move(ps));
   REQUIRE(c.num_modes() == 2);
 
-  const Eigen::MatrixXf o0 = Eigen::MatrixXf::Random(3, 2), o1 = Eigen::MatrixXf::Random(3, 2), o2 = Eigen::MatrixXf::Random(3, 2);
+  const Eigen::MatrixXf o0 = Eigen::MatrixXf::Random(3, 2), o1 = Eigen::MatrixXf::Random(3, 2),
+                        o2 = Eigen::MatrixXf::Random(3, 2);
   Eigen::MatrixXf a;
   // Step 0: env 0 in mode 0, env 1 in mode 1; both start from zero memories.
   c.act(batch_with(o0, {0, 1}), a);
@@ -91,14 +93,17 @@ TEST_CASE("the multi-policy controller refuses what it cannot run", "[rl][multi_
     ps.push_back(make_policy(1));
     ActorCriticSpec other = lstm_spec();
     other.action_dim = 4;
-    ps.push_back(std::make_unique<Policy>(other, ActorCritic(other, 2).params().values(), Normalizer(3)));
-    CHECK_THROWS_WITH(ModeSwitchedPolicy(std::move(ps)), Contains("mode 1") && Contains("4 actions"));
+    ps.push_back(
+        std::make_unique<Policy>(other, ActorCritic(other, 2).params().values(), Normalizer(3)));
+    CHECK_THROWS_WITH(ModeSwitchedPolicy(std::move(ps)),
+                      Contains("mode 1") && Contains("4 actions"));
   }
   std::vector<std::unique_ptr<Policy>> ps;
   ps.push_back(make_policy(1));
   ModeSwitchedPolicy c(std::move(ps));
   Eigen::MatrixXf a;
-  CHECK_THROWS_WITH(c.act(batch_with(Eigen::MatrixXf::Zero(3, 2), {0, 2}), a), Contains("env 1") && Contains("mode 2"));
+  CHECK_THROWS_WITH(c.act(batch_with(Eigen::MatrixXf::Zero(3, 2), {0, 2}), a),
+                    Contains("env 1") && Contains("mode 2"));
   StepBatch no_modes;
   no_modes.obs = Eigen::MatrixXf::Zero(3, 2);
   CHECK_THROWS_WITH(c.act(no_modes, a), Contains("no current mode"));

@@ -13,7 +13,8 @@ TEST_CASE("normaliser statistics equal those of all batches together", "[rl][nor
   n.update(a);
   n.update(b);
   const Eigen::VectorXd mean = all.cast<double>().rowwise().mean();
-  const Eigen::VectorXd var = (all.cast<double>().colwise() - mean).array().square().rowwise().mean();
+  const Eigen::VectorXd var =
+      (all.cast<double>().colwise() - mean).array().square().rowwise().mean();
   CHECK(n.mean()[0] == Approx(mean[0]));
   CHECK(n.mean()[1] == Approx(mean[1]));
   CHECK(n.var()[0] == Approx(var[0]));

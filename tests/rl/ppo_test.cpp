@@ -1,7 +1,8 @@
 #include "rl/ppo.hpp"
 
-#include <catch2/catch.hpp>
 #include <tbb/global_control.h>
+
+#include <catch2/catch.hpp>
 
 #include "rl/gaussian.hpp"
 #include "tests/rl/gradient_check.hpp"
@@ -60,10 +61,14 @@ TEST_CASE("PPO loss gradient matches finite differences", "[rl][ppo]") {
   cfg.chunk_size = 5;  // several chunks, exercising the reduction
   Ppo ppo(*f.model, cfg, 1);
   Eigen::VectorXf grad, scratch;
-  const PpoLosses l = ppo.minibatch_gradient(*f.buffer, f.indices.data(), static_cast<Eigen::Index>(f.indices.size()), grad);
+  const PpoLosses l = ppo.minibatch_gradient(*f.buffer, f.indices.data(),
+                                             static_cast<Eigen::Index>(f.indices.size()), grad);
   CHECK(l.clip_fraction > 0.0);
   auto loss = [&] {
-    return ppo.minibatch_gradient(*f.buffer, f.indices.data(), static_cast<Eigen::Index>(f.indices.size()), scratch).total;
+    return ppo
+        .minibatch_gradient(*f.buffer, f.indices.data(),
+                            static_cast<Eigen::Index>(f.indices.size()), scratch)
+        .total;
   };
   test::check_gradient(f.model->params().values(), loss, grad, 1e-2, 2e-2);
 }
@@ -76,13 +81,15 @@ TEST_CASE("PPO gradients do not depend on the thread count", "[rl][ppo][determin
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     Fixture f;
     Ppo ppo(*f.model, cfg, 1);
-    ppo.minibatch_gradient(*f.buffer, f.indices.data(), static_cast<Eigen::Index>(f.indices.size()), g1);
+    ppo.minibatch_gradient(*f.buffer, f.indices.data(), static_cast<Eigen::Index>(f.indices.size()),
+                           g1);
   }
   {
     tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
     Fixture f;
     Ppo ppo(*f.model, cfg, 1);
-    ppo.minibatch_gradient(*f.buffer, f.indices.data(), static_cast<Eigen::Index>(f.indices.size()), g2);
+    ppo.minibatch_gradient(*f.buffer, f.indices.data(), static_cast<Eigen::Index>(f.indices.size()),
+                           g2);
   }
   REQUIRE(g1.size() == g2.size());
   CHECK(std::memcmp(g1.data(), g2.data(), sizeof(float) * static_cast<size_t>(g1.size())) == 0);
@@ -94,7 +101,7 @@ TEST_CASE("adaptive learning rate follows rsl_rl's rule", "[rl][ppo]") {
   CHECK(Ppo::adapt_learning_rate(1e-3f, 0.03, cfg) == Approx(1e-3 / 1.5));
   CHECK(Ppo::adapt_learning_rate(1e-3f, 0.004, cfg) == Approx(1.5e-3));
   CHECK(Ppo::adapt_learning_rate(1e-3f, 0.01, cfg) == Approx(1e-3));
-  CHECK(Ppo::adapt_learning_rate(1e-3f, 0.0, cfg) == Approx(1e-3));  // KL exactly 0: no change
+  CHECK(Ppo::adapt_learning_rate(1e-3f, 0.0, cfg) == Approx(1e-3));    // KL exactly 0: no change
   CHECK(Ppo::adapt_learning_rate(1.2e-5f, 1.0, cfg) == Approx(1e-5));  // floor
   CHECK(Ppo::adapt_learning_rate(9e-3f, 1e-4, cfg) == Approx(1e-2));   // cap
 }
@@ -118,7 +125,8 @@ TEST_CASE("an update moves the policy toward positive advantages", "[rl][ppo]") 
     b.advantages[i] = b.actions(0, i) > b.mu(0, i) ? 1.0f : -1.0f;
     b.values[i] = b.returns[i];
   }
-  b.mu = f.model->actor_forward(f.model->params().data(), b.obs, *std::make_unique<ActorCritic::Workspace>());
+  b.mu = f.model->actor_forward(f.model->params().data(), b.obs,
+                                *std::make_unique<ActorCritic::Workspace>());
   Eigen::VectorXf lp;
   gaussian_log_prob(b.actions, b.mu, b.log_std, lp);
   b.log_prob = lp;

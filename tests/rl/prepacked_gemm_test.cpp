@@ -3,9 +3,8 @@
 // shapes it forwards to Eigen (tiny products, a single column or row).
 #include "rl/prepacked_gemm.hpp"
 
-#include <cstring>
-
 #include <catch2/catch.hpp>
+#include <cstring>
 
 #include "common/rng.hpp"
 #include "rl/gemm_blocking.hpp"
@@ -17,7 +16,8 @@ namespace {
 
 Eigen::MatrixXf random(Eigen::Index r, Eigen::Index c, Rng& rng) {
   Eigen::MatrixXf m(r, c);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(-1.0, 1.0));
+  for (Eigen::Index i = 0; i < m.size(); ++i)
+    m.data()[i] = static_cast<float>(rng.uniform(-1.0, 1.0));
   return m;
 }
 
@@ -27,8 +27,10 @@ bool bitwise_equal(const Eigen::MatrixXf& a, const Eigen::MatrixXf& b) {
 }
 
 // op(W) * B accumulated twice onto C (as two recurrent steps reuse one pack), ours and Eigen's.
-void check_shape(Eigen::Index rows, Eigen::Index depth, Eigen::Index cols, bool transposed, bool expect_blocked) {
-  INFO("op(W) " << rows << " x " << depth << ", B " << depth << " x " << cols << (transposed ? ", W transposed" : ""));
+void check_shape(Eigen::Index rows, Eigen::Index depth, Eigen::Index cols, bool transposed,
+                 bool expect_blocked) {
+  INFO("op(W) " << rows << " x " << depth << ", B " << depth << " x " << cols
+                << (transposed ? ", W transposed" : ""));
   Rng rng(static_cast<uint64_t>(rows * 131 + depth * 7 + cols), 3);
   const Eigen::MatrixXf w_store = transposed ? random(depth, rows, rng) : random(rows, depth, rng);
   const PrepackedGemm::ConstMap w(w_store.data(), w_store.rows(), w_store.cols());
@@ -52,8 +54,10 @@ void check_shape(Eigen::Index rows, Eigen::Index depth, Eigen::Index cols, bool 
   // And the assigning form.
   Eigen::MatrixXf set_ours(rows, cols), set_eigen(rows, cols);
   p.set_product(b1, set_ours);
-  if (transposed) set_eigen.noalias() = w.transpose() * b1;
-  else set_eigen.noalias() = w * b1;
+  if (transposed)
+    set_eigen.noalias() = w.transpose() * b1;
+  else
+    set_eigen.noalias() = w * b1;
   CHECK(bitwise_equal(set_ours, set_eigen));
 }
 
@@ -77,5 +81,6 @@ TEST_CASE("a prepacked product names a shape it was not packed for", "[rl][gemm]
   p.pack(PrepackedGemm::ConstMap(w.data(), 8, 4), false, 6);
   Eigen::MatrixXf c(8, 6);
   const Eigen::MatrixXf wrong = Eigen::MatrixXf::Ones(4, 5);
-  CHECK_THROWS_WITH(p.add_product(wrong, c), Catch::Matchers::Contains("packed for (8 x 4) * (4 x 6)"));
+  CHECK_THROWS_WITH(p.add_product(wrong, c),
+                    Catch::Matchers::Contains("packed for (8 x 4) * (4 x 6)"));
 }

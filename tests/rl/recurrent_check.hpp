@@ -45,7 +45,9 @@ void check_recurrent_gradients(int in, int hidden) {
   Eigen::MatrixXf dx, dstate;
   layer.backward(params.data(), ws, dout, grad.data(), &dx, &dstate);
 
-  SECTION("parameters") { check_gradient(params.values(), loss, grad); }
+  SECTION("parameters") {
+    check_gradient(params.values(), loss, grad);
+  }
   SECTION("inputs") {
     Eigen::VectorXf xv = Eigen::Map<Eigen::VectorXf>(x.data(), x.size());
     auto loss_x = [&] {
@@ -82,11 +84,13 @@ void check_reset_equals_fresh_start(int in, int hidden) {
   reset[kCut] = 1;
   typename Layer::Workspace a, b;
   const Eigen::MatrixXf whole = layer.forward(params.data(), x, 1, state, reset.data(), a);
-  const Eigen::MatrixXf tail = layer.forward(params.data(), x.rightCols(kSteps - kCut), 1, Eigen::MatrixXf(), nullptr, b);
+  const Eigen::MatrixXf tail =
+      layer.forward(params.data(), x.rightCols(kSteps - kCut), 1, Eigen::MatrixXf(), nullptr, b);
   CHECK((whole.rightCols(kSteps - kCut) - tail).cwiseAbs().maxCoeff() == 0.0f);
   // Before the cut the outputs do depend on the initial state.
   typename Layer::Workspace z;
-  const Eigen::MatrixXf from_zero = layer.forward(params.data(), x, 1, Eigen::MatrixXf(), reset.data(), z);
+  const Eigen::MatrixXf from_zero =
+      layer.forward(params.data(), x, 1, Eigen::MatrixXf(), reset.data(), z);
   CHECK((whole.leftCols(kCut) - from_zero.leftCols(kCut)).cwiseAbs().maxCoeff() > 1e-4f);
 }
 

@@ -1,9 +1,9 @@
 // The recurrent learner: the PPO loss gradient through the memories (BPTT with resets at dones),
 // its thread independence, the rollout's hidden-state bookkeeping and the inference policy.
-#include <filesystem>
+#include <tbb/global_control.h>
 
 #include <catch2/catch.hpp>
-#include <tbb/global_control.h>
+#include <filesystem>
 
 #include "rl/gaussian.hpp"
 #include "rl/policy.hpp"
@@ -55,12 +55,15 @@ struct Fixture {
     b.critic_state.leftCols(kN) = test::random_matrix(model->critic_state_rows(), kN, rng, 0.5f);
     std::vector<uint8_t> reset(kT * kN, 0);
     for (int t = 1; t < kT; ++t)
-      for (int e = 0; e < kN; ++e) reset[static_cast<size_t>(b.index(t, e))] = b.dones[b.index(t - 1, e)];
+      for (int e = 0; e < kN; ++e)
+        reset[static_cast<size_t>(b.index(t, e))] = b.dones[b.index(t - 1, e)];
     b.log_std = model->log_std(model->params().data());
     ActorCritic::Workspace ws;
     const float* p = model->params().data();
-    const Eigen::MatrixXf mu = model->actor_forward(p, b.obs, ws, {kN, b.actor_state.data(), reset.data()});
-    const Eigen::MatrixXf v = model->critic_forward(p, b.obs, ws, {kN, b.critic_state.data(), reset.data()});
+    const Eigen::MatrixXf mu =
+        model->actor_forward(p, b.obs, ws, {kN, b.actor_state.data(), reset.data()});
+    const Eigen::MatrixXf v =
+        model->critic_forward(p, b.obs, ws, {kN, b.critic_state.data(), reset.data()});
     for (Eigen::Index i = 0; i < b.size(); ++i) {
       for (int a = 0; a < kAct; ++a) b.actions(a, i) = mu(a, i) + 0.7f * rng.normal();
       b.mu.col(i) = mu.col(i);
@@ -70,7 +73,8 @@ struct Fixture {
     }
     Eigen::VectorXf lp;
     gaussian_log_prob(b.actions, mu, b.log_std, lp);
-    for (Eigen::Index i = 0; i < b.size(); ++i) b.log_prob[i] = lp[i] + (i % 4 == 1 ? -1.0f : 0.05f * rng.normal());
+    for (Eigen::Index i = 0; i < b.size(); ++i)
+      b.log_prob[i] = lp[i] + (i % 4 == 1 ? -1.0f : 0.05f * rng.normal());
   }
 };
 
@@ -93,7 +97,8 @@ TEST_CASE("recurrent PPO loss gradient matches finite differences", "[rl][ppo][r
   }
 }
 
-TEST_CASE("recurrent PPO gradients do not depend on the thread count", "[rl][ppo][recurrent][determinism]") {
+TEST_CASE("recurrent PPO gradients do not depend on the thread count",
+          "[rl][ppo][recurrent][determinism]") {
   PpoConfig cfg = test::test_ppo_config();
   cfg.chunk_size = kT;
   Eigen::VectorXf g1, g2;
@@ -113,12 +118,14 @@ TEST_CASE("recurrent PPO gradients do not depend on the thread count", "[rl][ppo
   CHECK(std::memcmp(g1.data(), g2.data(), sizeof(float) * static_cast<size_t>(g1.size())) == 0);
 }
 
-TEST_CASE("a recurrent update needs at least one env per minibatch", "[rl][ppo][recurrent][bad_input]") {
+TEST_CASE("a recurrent update needs at least one env per minibatch",
+          "[rl][ppo][recurrent][bad_input]") {
   Fixture f(MemoryKind::kGru);
   PpoConfig cfg = test::test_ppo_config();
   cfg.num_mini_batches = kN + 1;
   Ppo ppo(*f.model, cfg, 1);
-  CHECK_THROWS_WITH(ppo.update(*f.buffer), Catch::Contains("num_mini_batches") && Catch::Contains("envs"));
+  CHECK_THROWS_WITH(ppo.update(*f.buffer),
+                    Catch::Contains("num_mini_batches") && Catch::Contains("envs"));
 }
 
 namespace {
@@ -140,7 +147,8 @@ class CountingEnv final : public ogmp::test::ScriptedEnv {
 
 }  // namespace
 
-TEST_CASE("rollouts store each step's memory state and zero it after a done", "[rl][recurrent][runner]") {
+TEST_CASE("rollouts store each step's memory state and zero it after a done",
+          "[rl][recurrent][runner]") {
   CountingEnv env;
   ActorCriticSpec m = recurrent_spec(MemoryKind::kLstm);
   m.obs_dim = 1;
@@ -183,7 +191,8 @@ TEST_CASE("rollouts store each step's memory state and zero it after a done", "[
   runner.model().params().values() = after_update;
 }
 
-TEST_CASE("the inference policy keeps per-env memory and resets it where an episode ended", "[rl][recurrent][policy]") {
+TEST_CASE("the inference policy keeps per-env memory and resets it where an episode ended",
+          "[rl][recurrent][policy]") {
   const ActorCriticSpec spec = recurrent_spec(MemoryKind::kGru);
   ActorCritic model(spec, 3);
   Normalizer norm(kObs);
@@ -203,7 +212,8 @@ TEST_CASE("the inference policy keeps per-env memory and resets it where an epis
   ActorCritic::Workspace ws;
   Eigen::MatrixXf xn;
   norm.normalize(x, xn);
-  const Eigen::MatrixXf mu = model.actor_forward(model.params().data(), xn, ws, {2, nullptr, reset.data()});
+  const Eigen::MatrixXf mu =
+      model.actor_forward(model.params().data(), xn, ws, {2, nullptr, reset.data()});
   CHECK((a0 - mu.middleCols(0, 2)).cwiseAbs().maxCoeff() < 1e-6f);
   CHECK((a1 - mu.middleCols(2, 2)).cwiseAbs().maxCoeff() < 1e-6f);
   CHECK((a2 - mu.middleCols(4, 2)).cwiseAbs().maxCoeff() < 1e-6f);
@@ -235,6 +245,7 @@ TEST_CASE("a recurrent policy round-trips through a checkpoint", "[rl][recurrent
   ff.memory = MemoryKind::kNone;
   ActorCritic other(ff, 4);
   Normalizer n2(kObs);
-  CHECK_THROWS_WITH(read_policy_sections(Checkpoint::read(file), other, n2), Catch::Contains("memory lstm"));
+  CHECK_THROWS_WITH(read_policy_sections(Checkpoint::read(file), other, n2),
+                    Catch::Contains("memory lstm"));
   std::filesystem::remove(file);
 }

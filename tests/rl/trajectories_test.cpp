@@ -33,21 +33,24 @@ Eigen::MatrixXf example_values() {
 
 }  // namespace
 
-TEST_CASE("trajectories are split at dones, padded and masked as rsl_rl does", "[rl][trajectories]") {
+TEST_CASE("trajectories are split at dones, padded and masked as rsl_rl does",
+          "[rl][trajectories]") {
   const Trajectories tr = split_trajectories(example_dones(), kT, kN, 0, kN);
   REQUIRE(tr.count() == 5);
   CHECK(tr.env == std::vector<int>{0, 0, 1, 2, 2});
   CHECK(tr.start == std::vector<int>{0, 2, 0, 0, 1});
   CHECK(tr.length == std::vector<int>{2, 2, 4, 1, 3});
   // masks (t*K + k): row t lists the 5 trajectories.
-  const int expected_masks[kT][5] = {{1, 1, 1, 1, 1}, {1, 1, 1, 0, 1}, {0, 0, 1, 0, 1}, {0, 0, 1, 0, 0}};
+  const int expected_masks[kT][5] = {
+      {1, 1, 1, 1, 1}, {1, 1, 1, 0, 1}, {0, 0, 1, 0, 1}, {0, 0, 1, 0, 0}};
   for (int t = 0; t < kT; ++t)
     for (int k = 0; k < 5; ++k) CHECK(tr.masks[t * 5 + k] == expected_masks[t][k]);
 
   Eigen::MatrixXf padded;
   pad_trajectories(example_values(), tr, padded);
   // Trajectory k's values by step, 0 where padded.
-  const float expected[kT][5] = {{0, 2, 10, 20, 21}, {1, 3, 11, 0, 22}, {0, 0, 12, 0, 23}, {0, 0, 13, 0, 0}};
+  const float expected[kT][5] = {
+      {0, 2, 10, 20, 21}, {1, 3, 11, 0, 22}, {0, 0, 12, 0, 23}, {0, 0, 13, 0, 0}};
   for (int t = 0; t < kT; ++t)
     for (int k = 0; k < 5; ++k) CHECK(padded(0, t * 5 + k) == expected[t][k]);
 
@@ -76,10 +79,12 @@ TEST_CASE("a minibatch of whole envs splits only its own envs", "[rl][trajectori
     CHECK(back(0, t * 2 + 0) == 10.0f + t);
     CHECK(back(0, t * 2 + 1) == 20.0f + t);
   }
-  CHECK_THROWS_WITH(split_trajectories(example_dones(), kT, kN, 2, 2), Catch::Contains("env range"));
+  CHECK_THROWS_WITH(split_trajectories(example_dones(), kT, kN, 2, 2),
+                    Catch::Contains("env range"));
 }
 
-TEST_CASE("the update's reset-masked BPTT equals rsl_rl's split-pad-unpad", "[rl][trajectories][lstm]") {
+TEST_CASE("the update's reset-masked BPTT equals rsl_rl's split-pad-unpad",
+          "[rl][trajectories][lstm]") {
   // The learner runs the memory over env columns with resets after dones. rsl_rl instead runs it
   // over padded trajectories starting from the stored states. With the rollout's rule (the state
   // stored after a done is zero) both give the same outputs and the same gradients.
@@ -101,7 +106,8 @@ TEST_CASE("the update's reset-masked BPTT equals rsl_rl's split-pad-unpad", "[rl
   const Eigen::MatrixXf dout = test::random_matrix(3, kT * kN, rng);
 
   Lstm::Workspace ws_env;
-  const Eigen::MatrixXf by_env = lstm.forward(params.data(), x, kN, stored.leftCols(kN), reset.data(), ws_env);
+  const Eigen::MatrixXf by_env =
+      lstm.forward(params.data(), x, kN, stored.leftCols(kN), reset.data(), ws_env);
   Eigen::VectorXf grad_env = Eigen::VectorXf::Zero(params.size());
   lstm.backward(params.data(), ws_env, dout, grad_env.data(), nullptr, nullptr);
 
@@ -110,7 +116,8 @@ TEST_CASE("the update's reset-masked BPTT equals rsl_rl's split-pad-unpad", "[rl
   pad_trajectories(x, tr, xp);
   trajectory_initial_states(stored, tr, init);
   Lstm::Workspace ws_tr;
-  const Eigen::MatrixXf padded_out = lstm.forward(params.data(), xp, tr.count(), init, nullptr, ws_tr);
+  const Eigen::MatrixXf padded_out =
+      lstm.forward(params.data(), xp, tr.count(), init, nullptr, ws_tr);
   unpad_trajectories(padded_out, tr, out);
   CHECK((out - by_env).cwiseAbs().maxCoeff() < 1e-6f);
   pad_trajectories(dout, tr, dpad);  // the loss gives padded steps a zero gradient

@@ -29,7 +29,8 @@ class ScriptedEnv : public rl::VecEnv {
     batch_.reward_terms = Eigen::MatrixXf::Ones(1, num_envs);
     batch_.terminated = batch_.truncated = rl::Mask::Zero(num_envs);
     batch_.mode_from = batch_.mode_to = batch_.mode = Eigen::ArrayXi::Zero(num_envs);
-    batch_.episode_metrics = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.episode_metrics.size()), num_envs);
+    batch_.episode_metrics =
+        Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.episode_metrics.size()), num_envs);
   }
 
   const rl::EnvSpec& spec() const override { return spec_; }

@@ -1,19 +1,19 @@
 #pragma once
 // A fresh, unique directory under the system's temp directory, removed when the object goes:
 // tests run side by side (ctest -j), so no two may share a fixed path.
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <system_error>
-
-#include <catch2/catch.hpp>
 
 namespace ogmp::test {
 
 class TempDir {
  public:
   explicit TempDir(const std::string& tag = "test") {
-    std::string tmpl = (std::filesystem::temp_directory_path() / ("ogmp_" + tag + "_XXXXXX")).string();
+    std::string tmpl =
+        (std::filesystem::temp_directory_path() / ("ogmp_" + tag + "_XXXXXX")).string();
     REQUIRE(mkdtemp(tmpl.data()) != nullptr);
     path_ = tmpl;
   }

@@ -10,15 +10,19 @@
 #include "tasks/task_factory.hpp"
 
 using namespace ogmp;
+using Catch::Matchers::Contains;
 using tasks::LocoManipulationEnv;
 using tasks::LocoManipulationSettings;
-using Catch::Matchers::Contains;
 using Rmd = oracle::ReachManipulateDetachOracle;
 
 namespace {
 
-int term(const char* name) { return tasks::term_index(tasks::loco_manipulation::kRewardTerms, name); }
-int metric(const char* name) { return tasks::term_index(tasks::loco_manipulation::kEpisodeMetrics, name); }
+int term(const char* name) {
+  return tasks::term_index(tasks::loco_manipulation::kRewardTerms, name);
+}
+int metric(const char* name) {
+  return tasks::term_index(tasks::loco_manipulation::kEpisodeMetrics, name);
+}
 
 LocoManipulationSettings settings(const std::string& task, const std::string& robot, int envs) {
   Config c = tasks::load_task_config(task);
@@ -53,7 +57,7 @@ TEST_CASE("soccer-kick: observation layout and initial scene", "[loco]") {
     return -1;
   };
   CHECK(o(at("base_z"), 0) == Approx(env.pool().robot().spawn_height).margin(0.02));
-  CHECK(o(at("base_quat"), 0) == Approx(1.0f).margin(1e-3));          // facing +x
+  CHECK(o(at("base_quat"), 0) == Approx(1.0f).margin(1e-3));           // facing +x
   CHECK(o(at("object_relative_xy"), 0) == Approx(1.0f).margin(0.05));  // ball 1 m ahead
   CHECK(o(at("target_relative_xy"), 0) == Approx(3.0f).margin(0.05));  // target 3 m ahead
   CHECK(o(at("phase"), 0) == Approx(0.0f));                            // phase 0: sin 0
@@ -62,7 +66,8 @@ TEST_CASE("soccer-kick: observation layout and initial scene", "[loco]") {
   CHECK(env.spec().max_episode_steps == 450);  // 15 s at 30 Hz
 }
 
-TEST_CASE("soccer-kick: every reward term matches the state it was computed from", "[loco][rewards]") {
+TEST_CASE("soccer-kick: every reward term matches the state it was computed from",
+          "[loco][rewards]") {
   LocoManipulationEnv env(settings("soccer-kick", "berkeley_humanoid", 2));
   env.reset(3);
   env.step(default_pose(env));
@@ -71,26 +76,31 @@ TEST_CASE("soccer-kick: every reward term matches the state it was computed from
   const Eigen::VectorXf ref = env.oracle().window().at(0, 1);  // phase 1 after one step
   const Eigen::Vector3f p = st.base_pos.row(0).transpose();
   using namespace tasks::rewards;
-  CHECK(b.reward_terms(term("base_position"), 0) == Approx(0.3f * base_position(p, ref.segment<3>(Rmd::kBasePos))));
+  CHECK(b.reward_terms(term("base_position"), 0) ==
+        Approx(0.3f * base_position(p, ref.segment<3>(Rmd::kBasePos))));
   CHECK(b.reward_terms(term("base_orientation"), 0) ==
-        Approx(0.3f * base_orientation(st.base_quat.row(0).transpose(), ref.segment<4>(Rmd::kBaseQuat))));
+        Approx(0.3f *
+               base_orientation(st.base_quat.row(0).transpose(), ref.segment<4>(Rmd::kBaseQuat))));
   CHECK(b.reward_terms(term("base_linear_velocity"), 0) ==
-        Approx(0.15f * base_linear_velocity(st.base_lin_vel.row(0).transpose(), ref.segment<3>(Rmd::kBaseLinVel))));
+        Approx(0.15f * base_linear_velocity(st.base_lin_vel.row(0).transpose(),
+                                            ref.segment<3>(Rmd::kBaseLinVel))));
   CHECK(b.reward_terms(term("base_angular_velocity"), 0) ==
         Approx(0.15f * base_angular_velocity(st.base_ang_vel.row(0).transpose())));
   // The first step's torque rate is against zero torques.
   const Eigen::ArrayXf tau = st.joint_torque.row(0).transpose();
-  CHECK(b.reward_terms(term("torque_magnitude"), 0) == Approx(0.1f * torque_magnitude(tau, 100.0f)));
+  CHECK(b.reward_terms(term("torque_magnitude"), 0) ==
+        Approx(0.1f * torque_magnitude(tau, 100.0f)));
   CHECK(b.reward_terms(term("torque_rate"), 0) ==
         Approx(0.1f * torque_rate(tau, Eigen::ArrayXf::Zero(12), 100.0f)));
   CHECK(b.reward_terms(term("joint_velocity"), 0) ==
         Approx(0.1f * joint_velocity(Eigen::ArrayXf(st.joint_vel.row(0).transpose()), 84.85f)));
   const Eigen::ArrayXf q0 = env.pool().robot().default_joint_pos.cast<float>().array();
-  CHECK(b.reward_terms(term("default_joint_position"), 0) ==
-        Approx(-0.1f * default_joint_deviation(Eigen::ArrayXf(st.joint_pos.row(0).transpose()), q0)));
+  CHECK(
+      b.reward_terms(term("default_joint_position"), 0) ==
+      Approx(-0.1f * default_joint_deviation(Eigen::ArrayXf(st.joint_pos.row(0).transpose()), q0)));
   // In reach: no preference penalty, no object terms, and the ball at rest is not penalised.
   for (const int t : {term("preference"), term("object_proximity"), term("object_position"),
-                term("object_velocity"), term("object_rest")}) {
+                      term("object_velocity"), term("object_rest")}) {
     CHECK(b.reward_terms(t, 0) == 0.0f);
   }
   CHECK(b.reward[0] == Approx(b.reward_terms.col(0).sum()));
@@ -102,7 +112,7 @@ TEST_CASE("regularisation follows the robot's section (paper Table I)", "[loco][
   env.reset(1);
   env.step(default_pose(env));
   for (const int t : {term("torque_magnitude"), term("torque_rate"), term("joint_velocity"),
-                term("default_joint_position")}) {
+                      term("default_joint_position")}) {
     CHECK(env.batch().reward_terms(t, 0) == 0.0f);
   }
 }
@@ -149,8 +159,11 @@ TEST_CASE("bad task configs are named", "[loco][bad_input]") {
                     Contains("no settings for robot 'atlas'") && Contains("berkeley_humanoid"));
   Config d = tasks::load_task_config("soccer-kick");
   d.set("robots.berkeley_humanoid.target_distance=-3.0");
-  CHECK_THROWS_WITH(LocoManipulationSettings::from_config(d), Contains("target_distance") && Contains("at least 0"));
-  Config e = Config::from_string("task = \"soccer-kick\"\nrobot = \"berkeley_humanoid\"\n[robots.berkeley_humanoid]\n", "partial.toml");
+  CHECK_THROWS_WITH(LocoManipulationSettings::from_config(d),
+                    Contains("target_distance") && Contains("at least 0"));
+  Config e = Config::from_string(
+      "task = \"soccer-kick\"\nrobot = \"berkeley_humanoid\"\n[robots.berkeley_humanoid]\n",
+      "partial.toml");
   CHECK_THROWS_WITH(LocoManipulationSettings::from_config(e), Contains("missing config key"));
   Config f = tasks::load_task_config("move-box");
   f.set("termination.base_rho=[0.4, 0.4]");
@@ -186,7 +199,8 @@ TEST_CASE("the default action holds the default pose: targets = pose + 0.5 a", "
   CHECK(env.batch().terminated[0] == 0);
 }
 
-TEST_CASE("multi-policy baseline: each mode's training starts its episodes in that mode", "[loco][multi_policy]") {
+TEST_CASE("multi-policy baseline: each mode's training starts its episodes in that mode",
+          "[loco][multi_policy]") {
   for (const int mode : {Rmd::kReach, Rmd::kManipulate, Rmd::kDetach}) {
     INFO("mode " << mode);
     LocoManipulationSettings s = settings("soccer-kick", "berkeley_humanoid", 8);
@@ -211,53 +225,70 @@ TEST_CASE("multi-policy baseline: each mode's training starts its episodes in th
         CHECK(to_ball < s.oracle.reach_threshold);
         CHECK(to_ball > 0.2f);
       }
-      max_offset = std::max(max_offset, (Eigen::ArrayXf(st.joint_pos.row(e).transpose()) - q0).abs().maxCoeff());
+      max_offset = std::max(
+          max_offset, (Eigen::ArrayXf(st.joint_pos.row(e).transpose()) - q0).abs().maxCoeff());
     }
     // The manipulate and kick policies start from randomised joints, reach from the pose.
-    if (mode == Rmd::kReach) CHECK(max_offset < 1e-3f);
-    else CHECK((max_offset > 0.02f && max_offset <= 0.1001f));
+    if (mode == Rmd::kReach)
+      CHECK(max_offset < 1e-3f);
+    else
+      CHECK((max_offset > 0.02f && max_offset <= 0.1001f));
   }
 }
 
-TEST_CASE("multi-policy baseline: leaving the mode hands over upwards and fails downwards", "[loco][multi_policy]") {
+TEST_CASE("multi-policy baseline: leaving the mode hands over upwards and fails downwards",
+          "[loco][multi_policy]") {
   using tasks::single_mode_end;
   using tasks::SingleModeEnd;
   const int ranks[3] = {0, 1, 2};
   CHECK(single_mode_end(Rmd::kReach, ranks, Rmd::kReach, Rmd::kReach) == SingleModeEnd::kStays);
-  CHECK(single_mode_end(Rmd::kReach, ranks, Rmd::kReach, Rmd::kManipulate) == SingleModeEnd::kHandoff);
-  CHECK(single_mode_end(Rmd::kManipulate, ranks, Rmd::kManipulate, Rmd::kDetach) == SingleModeEnd::kHandoff);
-  CHECK(single_mode_end(Rmd::kManipulate, ranks, Rmd::kManipulate, Rmd::kReach) == SingleModeEnd::kFailed);
-  CHECK(single_mode_end(Rmd::kDetach, ranks, Rmd::kDetach, Rmd::kManipulate) == SingleModeEnd::kFailed);
+  CHECK(single_mode_end(Rmd::kReach, ranks, Rmd::kReach, Rmd::kManipulate) ==
+        SingleModeEnd::kHandoff);
+  CHECK(single_mode_end(Rmd::kManipulate, ranks, Rmd::kManipulate, Rmd::kDetach) ==
+        SingleModeEnd::kHandoff);
+  CHECK(single_mode_end(Rmd::kManipulate, ranks, Rmd::kManipulate, Rmd::kReach) ==
+        SingleModeEnd::kFailed);
+  CHECK(single_mode_end(Rmd::kDetach, ranks, Rmd::kDetach, Rmd::kManipulate) ==
+        SingleModeEnd::kFailed);
   // Ranks decide, not mode numbers: with reach ranked above manipulate, that drop is a handoff.
   const int swapped[3] = {1, 0, 2};
-  CHECK(single_mode_end(Rmd::kManipulate, swapped, Rmd::kManipulate, Rmd::kReach) == SingleModeEnd::kHandoff);
+  CHECK(single_mode_end(Rmd::kManipulate, swapped, Rmd::kManipulate, Rmd::kReach) ==
+        SingleModeEnd::kHandoff);
 }
 
 TEST_CASE("multi-policy baseline: a bad single mode is named", "[loco][multi_policy][bad_input]") {
   Config c = tasks::load_task_config("soccer-kick");
   c.set("env.single_mode=kick");
-  CHECK_THROWS_WITH(LocoManipulationSettings::from_config(c), Contains("env.single_mode") && Contains("kick"));
+  CHECK_THROWS_WITH(LocoManipulationSettings::from_config(c),
+                    Contains("env.single_mode") && Contains("kick"));
   Config d = tasks::load_task_config("soccer-kick");
   d.set("env.single_mode_base_offset=[0.05]");
-  CHECK_THROWS_WITH(LocoManipulationSettings::from_config(d), Contains("env.single_mode_base_offset"));
+  CHECK_THROWS_WITH(LocoManipulationSettings::from_config(d),
+                    Contains("env.single_mode_base_offset"));
 }
 
-TEST_CASE("loco-manipulation tables: names, sizes, kinds and the spec that follows", "[loco][tables]") {
+TEST_CASE("loco-manipulation tables: names, sizes, kinds and the spec that follows",
+          "[loco][tables]") {
   namespace lm = tasks::loco_manipulation;
   CHECK(tasks::term_names(lm::kRewardTerms) ==
-        std::vector<std::string>{"base_position", "base_orientation", "base_linear_velocity", "base_angular_velocity",
-                                 "torque_magnitude", "torque_rate", "joint_velocity", "default_joint_position",
-                                 "preference", "object_proximity", "object_position", "object_velocity", "object_rest"});
+        std::vector<std::string>{
+            "base_position", "base_orientation", "base_linear_velocity", "base_angular_velocity",
+            "torque_magnitude", "torque_rate", "joint_velocity", "default_joint_position",
+            "preference", "object_proximity", "object_position", "object_velocity", "object_rest"});
   CHECK(tasks::term_names(lm::kEpisodeMetrics) ==
-        std::vector<std::string>{"success", "fall", "contacts", "reached_detach", "rho_terminated", "unstable"});
+        std::vector<std::string>{"success", "fall", "contacts", "reached_detach", "rho_terminated",
+                                 "unstable"});
   CHECK(tasks::metric_kinds(lm::kEpisodeMetrics) ==
-        std::vector<rl::MetricKind>{rl::MetricKind::kSuccess, rl::MetricKind::kRate, rl::MetricKind::kCount,
-                                    rl::MetricKind::kRate, rl::MetricKind::kRate, rl::MetricKind::kRate});
+        std::vector<rl::MetricKind>{rl::MetricKind::kSuccess, rl::MetricKind::kRate,
+                                    rl::MetricKind::kCount, rl::MetricKind::kRate,
+                                    rl::MetricKind::kRate, rl::MetricKind::kRate});
   // Reference §4 for a 12-joint robot: 17 + 2 * 12 entries.
   const auto layout = tasks::observation_layout(lm::kObservationSegments, 12);
   std::vector<std::pair<int, int>> ranges;
   for (const auto& r : layout) ranges.emplace_back(r.offset, r.size);
-  CHECK(ranges == std::vector<std::pair<int, int>>{{0, 1}, {1, 4}, {5, 12}, {17, 3}, {20, 3}, {23, 12}, {35, 2}, {37, 2}, {39, 2}});
+  CHECK(ranges ==
+        std::vector<std::pair<int, int>>{
+            {0, 1}, {1, 4}, {5, 12}, {17, 3}, {20, 3}, {23, 12}, {35, 2}, {37, 2}, {39, 2}});
   CHECK(tasks::observation_size(lm::kObservationSegments, 10) == 37);
   // The regularisation terms are the four the robot's `regularize` switches.
   int regularisation = 0;
@@ -279,7 +310,8 @@ TEST_CASE("loco-manipulation tables: names, sizes, kinds and the spec that follo
   CHECK(env.settings().weights[static_cast<size_t>(term("preference"))] == -5.0f);
 }
 
-TEST_CASE("regularisation weights are zero where the robot is not regularised", "[loco][tables][config]") {
+TEST_CASE("regularisation weights are zero where the robot is not regularised",
+          "[loco][tables][config]") {
   const LocoManipulationSettings hector = settings("soccer-stop", "hector_v1", 1);
   const LocoManipulationSettings berkeley = settings("soccer-stop", "berkeley_humanoid", 1);
   for (size_t k = 0; k < tasks::loco_manipulation::kRewardTerms.size(); ++k) {
@@ -293,7 +325,8 @@ TEST_CASE("regularisation weights are zero where the robot is not regularised", 
   }
 }
 
-TEST_CASE("non-finite, overflowing and out-of-range task values are refused with the key", "[loco][bad_input]") {
+TEST_CASE("non-finite, overflowing and out-of-range task values are refused with the key",
+          "[loco][bad_input]") {
   const auto refused = [](const std::string& assignment, const std::string& what) {
     Config c = tasks::load_task_config("soccer-kick");
     c.set(assignment);
@@ -301,11 +334,15 @@ TEST_CASE("non-finite, overflowing and out-of-range task values are refused with
   };
   // 1e300 s overflowed the step count into 1-step episodes.
   refused("robots.berkeley_humanoid.episode_length_s=1e300",
-          "'robots.berkeley_humanoid.episode_length_s' (from --set robots.berkeley_humanoid.episode_length_s=1e300) = "
+          "'robots.berkeley_humanoid.episode_length_s' (from --set "
+          "robots.berkeley_humanoid.episode_length_s=1e300) = "
           "1e+300 must be at most 3600");
   refused("termination.base_rho=[nan,nan,nan]", "'termination.base_rho'");
   refused("termination.base_rho=[nan,nan,nan]", "entry 1 = nan is not a finite number");
-  refused("reward.base_position=inf", "'reward.base_position' (from --set reward.base_position=inf) = inf is not a finite number");
+  refused(
+      "reward.base_position=inf",
+      "'reward.base_position' (from --set reward.base_position=inf) = inf is not a finite number");
   refused("oracle.ranks=[0, 1, 4294967298]", "'oracle.ranks'");
-  refused("oracle.ranks=[0, 1, 4294967298]", "entry 3 = 4294967298: entries must be at most 2147483647");
+  refused("oracle.ranks=[0, 1, 4294967298]",
+          "entry 3 = 4294967298: entries must be at most 2147483647");
 }

@@ -11,11 +11,16 @@ using tasks::ReachAvoidSettings;
 
 namespace {
 
-int term(const char* name) { return tasks::term_index(tasks::reach_avoid::kRewardTerms, name); }
-int metric(const char* name) { return tasks::term_index(tasks::reach_avoid::kEpisodeMetrics, name); }
+int term(const char* name) {
+  return tasks::term_index(tasks::reach_avoid::kRewardTerms, name);
+}
+int metric(const char* name) {
+  return tasks::term_index(tasks::reach_avoid::kEpisodeMetrics, name);
+}
 
 ReachAvoidSettings default_settings(int envs) {
-  const Config c = Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
+  const Config c =
+      Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
   ReachAvoidSettings s = ReachAvoidSettings::from_config(c);
   s.num_envs = envs;
   return s;
@@ -29,7 +34,8 @@ Eigen::MatrixXf track_reference(const ReachAvoidEnv& env, const ReachAvoidSettin
   for (int e = 0; e < n; ++e) {
     const int k = std::min(oracle.automaton().phase()[e] + 1, s.oracle.horizon_steps);
     const Eigen::Vector4f ref = oracle.window().at(e, k);
-    const Eigen::Vector2f u = 25.0f * (ref.head<2>() - env.position().col(e)) + 8.0f * (ref.tail<2>() - env.velocity().col(e));
+    const Eigen::Vector2f u = 25.0f * (ref.head<2>() - env.position().col(e)) +
+                              8.0f * (ref.tail<2>() - env.velocity().col(e));
     a.col(e) = u / s.max_accel;
   }
   return a;
@@ -62,7 +68,8 @@ TEST_CASE("reach-avoid: a controller tracking the oracle solves the task", "[rea
       }
     }
   }
-  INFO("successes " << successes << " collisions " << collisions << " avoid steps " << avoid_steps << "/" << steps);
+  INFO("successes " << successes << " collisions " << collisions << " avoid steps " << avoid_steps
+                    << "/" << steps);
   CHECK(successes >= 490);
   CHECK(collisions == 0);
 }
@@ -82,7 +89,8 @@ TEST_CASE("reach-avoid: rewards, terminations and metrics by hand", "[reach_avoi
   env.step(a);
   const auto& b = env.batch();
   // env 0 stayed at the origin; the reference moved 0.1 m toward the goal at 1 m/s.
-  CHECK(b.reward_terms(term("tracking_position"), 0) == Approx(s.weights[term("tracking_position")] * std::exp(-s.position_scale * 0.1)));
+  CHECK(b.reward_terms(term("tracking_position"), 0) ==
+        Approx(s.weights[term("tracking_position")] * std::exp(-s.position_scale * 0.1)));
   CHECK(s.weights[term("tracking_position")] == 0.5f);
   CHECK(s.position_scale == 5.0f);
   CHECK(b.reward_terms(term("tracking_velocity"), 0) == Approx(0.5 * std::exp(-1.0 * 1.0)));
@@ -113,7 +121,8 @@ TEST_CASE("reach-avoid: rewards, terminations and metrics by hand", "[reach_avoi
   CHECK(env.batch().episode_metrics(metric("rho_terminated"), 2) == 1.0f);
 }
 
-TEST_CASE("reach-avoid: preference penalty after falling back to avoid", "[reach_avoid][preference]") {
+TEST_CASE("reach-avoid: preference penalty after falling back to avoid",
+          "[reach_avoid][preference]") {
   ReachAvoidSettings s = default_settings(1);
   s.random_initial_episode_length = false;
   ReachAvoidEnv env(s);
@@ -131,22 +140,28 @@ TEST_CASE("reach-avoid: preference penalty after falling back to avoid", "[reach
   CHECK(env.batch().reward_terms(term("preference"), 0) == Approx(-5.0f));
 }
 
-TEST_CASE("reach-avoid: a non-finite action is refused with the env named", "[reach_avoid][bad_input]") {
+TEST_CASE("reach-avoid: a non-finite action is refused with the env named",
+          "[reach_avoid][bad_input]") {
   ReachAvoidEnv env(default_settings(4));
   env.reset(1);
   Eigen::MatrixXf a = Eigen::MatrixXf::Zero(2, 4);
   a(1, 3) = std::numeric_limits<float>::quiet_NaN();
-  CHECK_THROWS_WITH(env.step(a), Catch::Matchers::Contains("env 3") && Catch::Matchers::Contains("non-finite action"));
+  CHECK_THROWS_WITH(env.step(a), Catch::Matchers::Contains("env 3") &&
+                                     Catch::Matchers::Contains("non-finite action"));
 }
 
 TEST_CASE("reach-avoid: bad settings are named", "[reach_avoid][bad_input]") {
   Config c = Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
   c.set("env.goal_distance=[5.0, 4.0]");
-  CHECK_THROWS_WITH(ReachAvoidSettings::from_config(c), Catch::Matchers::Contains("env.goal_distance"));
+  CHECK_THROWS_WITH(ReachAvoidSettings::from_config(c),
+                    Catch::Matchers::Contains("env.goal_distance"));
   Config d = Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
   d.set("termination.rho=[1.0]");
-  CHECK_THROWS_WITH(ReachAvoidSettings::from_config(d), Catch::Matchers::Contains("termination.rho"));
+  CHECK_THROWS_WITH(ReachAvoidSettings::from_config(d),
+                    Catch::Matchers::Contains("termination.rho"));
   Config e = Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
   e.set("env.num_envs=0");
-  CHECK_THROWS_WITH(ReachAvoidSettings::from_config(e), Catch::Matchers::Contains("env.num_envs") && Catch::Matchers::Contains("at least 1"));
+  CHECK_THROWS_WITH(
+      ReachAvoidSettings::from_config(e),
+      Catch::Matchers::Contains("env.num_envs") && Catch::Matchers::Contains("at least 1"));
 }

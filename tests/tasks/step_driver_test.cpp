@@ -2,10 +2,9 @@
 // actions move, with a stub oracle, so that every stage's order and outcome is known on paper.
 #include "tasks/step_driver.hpp"
 
+#include <catch2/catch.hpp>
 #include <limits>
 #include <vector>
-
-#include <catch2/catch.hpp>
 
 using namespace ogmp;
 using Catch::Matchers::Contains;
@@ -93,9 +92,11 @@ class CounterTask {
     batch.obs.row(0) = x_.transpose();
     log.push_back("write_observations");
   }
-  // When end_env_on_transition >= 0, that env's episode ends (truncated) as soon as its mode changes.
+  // When end_env_on_transition >= 0, that env's episode ends (truncated) as soon as its mode
+  // changes.
   void end_on_transition(rl::StepBatch& b, rl::Mask& done) {
-    if (end_env_on_transition >= 0 && b.mode_from[end_env_on_transition] != b.mode_to[end_env_on_transition]) {
+    if (end_env_on_transition >= 0 &&
+        b.mode_from[end_env_on_transition] != b.mode_to[end_env_on_transition]) {
       b.truncated[end_env_on_transition] = 1;
       done[end_env_on_transition] = 1;
     }
@@ -110,7 +111,8 @@ class CounterTask {
 TEST_CASE("step driver: the stages run in the oracle's order", "[tasks][step_driver]") {
   CounterTask task(3, 100);
   task.step(Eigen::MatrixXf::Ones(1, 3));
-  CHECK(task.log == std::vector<std::string>{"simulate", "prepare", "advance_phase", "update", "write_observations"});
+  CHECK(task.log == std::vector<std::string>{"simulate", "prepare", "advance_phase", "update",
+                                             "write_observations"});
   // The kernel saw the reference at the advanced phase (1), and the preference before the update.
   CHECK(task.seen_ref == Eigen::VectorXf::Ones(3));
   CHECK(task.batch.obs == Eigen::MatrixXf::Ones(1, 3));
@@ -144,11 +146,12 @@ TEST_CASE("step driver: terminations, truncation and same-step reset", "[tasks][
   task.step(a);
   CHECK(task.batch.terminated[0] == 1);
   CHECK(task.batch.truncated[0] == 0);
-  CHECK(task.batch.episode_metrics(0, 0) == 12.0f);  // written from the final state, before the reset
-  CHECK(task.batch.obs(0, 0) == 0.0f);                // the new episode's first observation
+  CHECK(task.batch.episode_metrics(0, 0) ==
+        12.0f);                         // written from the final state, before the reset
+  CHECK(task.batch.obs(0, 0) == 0.0f);  // the new episode's first observation
   CHECK(task.driver_.episode_step[0] == 0);
-  CHECK(task.log == std::vector<std::string>{"simulate", "prepare", "advance_phase", "update", "begin_episodes",
-                                             "write_observations"});
+  CHECK(task.log == std::vector<std::string>{"simulate", "prepare", "advance_phase", "update",
+                                             "begin_episodes", "write_observations"});
   task.step(a);
   CHECK(task.batch.truncated[1] == 1);  // the third step of env 1
   CHECK(task.batch.terminated[1] == 0);
@@ -158,7 +161,9 @@ TEST_CASE("step driver: terminations, truncation and same-step reset", "[tasks][
   CHECK(task.driver_.done[0] == 0);
 }
 
-TEST_CASE("step driver: a task may end an episode on its mode change, and batch.mode is after the resets", "[tasks][step_driver]") {
+TEST_CASE(
+    "step driver: a task may end an episode on its mode change, and batch.mode is after the resets",
+    "[tasks][step_driver]") {
   CounterTask task(2, 100);
   task.end_env_on_transition = 0;
   Eigen::MatrixXf a(1, 2);
@@ -169,11 +174,12 @@ TEST_CASE("step driver: a task may end an episode on its mode change, and batch.
   CHECK(task.batch.episode_metrics(0, 0) == 3.0f);
   CHECK(task.batch.truncated[1] == 0);  // env 1 goes on in mode 1
   CHECK(task.batch.mode[1] == 1);
-  CHECK(task.log == std::vector<std::string>{"simulate", "prepare", "advance_phase", "update", "begin_episodes",
-                                             "write_observations"});
+  CHECK(task.log == std::vector<std::string>{"simulate", "prepare", "advance_phase", "update",
+                                             "begin_episodes", "write_observations"});
 }
 
-TEST_CASE("step driver: a termination on the last step is not a truncation", "[tasks][step_driver]") {
+TEST_CASE("step driver: a termination on the last step is not a truncation",
+          "[tasks][step_driver]") {
   CounterTask task(1, 2);
   task.step(Eigen::MatrixXf::Constant(1, 1, 6.0f));
   task.step(Eigen::MatrixXf::Constant(1, 1, 6.0f));  // step 2 = the limit, and 12 > 10
@@ -181,9 +187,11 @@ TEST_CASE("step driver: a termination on the last step is not a truncation", "[t
   CHECK(task.batch.truncated[0] == 0);
 }
 
-TEST_CASE("step driver: bad actions are refused with the task and env named", "[tasks][step_driver][bad_input]") {
+TEST_CASE("step driver: bad actions are refused with the task and env named",
+          "[tasks][step_driver][bad_input]") {
   CounterTask task(3, 10);
-  CHECK_THROWS_WITH(task.step(Eigen::MatrixXf::Zero(2, 3)), Contains("counter") && Contains("1 x 3") && Contains("got 2 x 3"));
+  CHECK_THROWS_WITH(task.step(Eigen::MatrixXf::Zero(2, 3)),
+                    Contains("counter") && Contains("1 x 3") && Contains("got 2 x 3"));
   Eigen::MatrixXf a = Eigen::MatrixXf::Zero(1, 3);
   a(0, 2) = std::numeric_limits<float>::quiet_NaN();
   CHECK_THROWS_WITH(task.step(a), Contains("counter: env 2") && Contains("non-finite action"));

@@ -16,7 +16,7 @@ TEST_CASE("task files on a shared base resolve to every key of the task", "[task
   const ogmp::Config kick = ogmp::tasks::load_task_config("soccer-kick");
   CHECK(kick.string("task") == "soccer-kick");
   CHECK(kick.string("oracle.variant") == "kick");
-  CHECK(kick.real("reward.base_position") == 0.3);          // from the base
+  CHECK(kick.real("reward.base_position") == 0.3);  // from the base
   CHECK(kick.string("robots.unitree_h1.object") == "soccer_ball");
   const ogmp::Config slope = ogmp::tasks::load_task_config("move-box-slope");  // on move-box.toml
   CHECK(slope.string("env.terrain") == "slope");

@@ -3,9 +3,8 @@
 // a hand-made table.
 #include "tasks/term_table.hpp"
 
-#include <set>
-
 #include <catch2/catch.hpp>
+#include <set>
 
 #include "common/error.hpp"
 #include "tasks/reach_avoid/reach_avoid_env.hpp"
@@ -30,8 +29,10 @@ constexpr std::array<tasks::RewardTerm<Toy>, 3> kToyTerms{{
 
 constexpr std::array<tasks::ObservationSegment<Toy>, 3> kToySegments{{
     {"x", tasks::entries(1), [](const Toy& in, int, tasks::ObservationSlice o) { o[0] = in.x; }},
-    {"per_joint", tasks::per_joint(2), [](const Toy& in, int e, tasks::ObservationSlice o) { o.setConstant(in.x + e); }},
-    {"flag", tasks::entries(1), [](const Toy& in, int, tasks::ObservationSlice o) { o[0] = in.flag ? 1.0f : -1.0f; }},
+    {"per_joint", tasks::per_joint(2),
+     [](const Toy& in, int e, tasks::ObservationSlice o) { o.setConstant(in.x + e); }},
+    {"flag", tasks::entries(1),
+     [](const Toy& in, int, tasks::ObservationSlice o) { o[0] = in.flag ? 1.0f : -1.0f; }},
 }};
 
 template <typename Table>
@@ -57,7 +58,8 @@ TEST_CASE("term tables: reward terms are weighted in table order", "[tasks][tabl
 }
 
 TEST_CASE("term tables: weights come from the config under their keys", "[tasks][tables][config]") {
-  const Config c = Config::from_string("[reward]\ndouble = 0.25\nflag = 4.0\nsquare = 1\n", "toy.toml");
+  const Config c =
+      Config::from_string("[reward]\ndouble = 0.25\nflag = 4.0\nsquare = 1\n", "toy.toml");
   const auto w = tasks::read_weights(c, kToyTerms);
   CHECK(w[0] == 0.25f);
   CHECK(w[1] == 4.0f);
@@ -67,8 +69,10 @@ TEST_CASE("term tables: weights come from the config under their keys", "[tasks]
   CHECK(off[0] == 0.25f);
   CHECK(off[1] == 0.0f);
   // A weight below the row's minimum is named with its key and file.
-  const Config bad = Config::from_string("[reward]\ndouble = 0.25\nflag = 4.0\nsquare = -1\n", "bad.toml");
-  CHECK_THROWS_WITH(tasks::read_weights(bad, kToyTerms), Contains("reward.square") && Contains("bad.toml") && Contains("at least 0"));
+  const Config bad =
+      Config::from_string("[reward]\ndouble = 0.25\nflag = 4.0\nsquare = -1\n", "bad.toml");
+  CHECK_THROWS_WITH(tasks::read_weights(bad, kToyTerms),
+                    Contains("reward.square") && Contains("bad.toml") && Contains("at least 0"));
   const Config missing = Config::from_string("[reward]\ndouble = 0.25\n", "short.toml");
   CHECK_THROWS_WITH(tasks::read_weights(missing, kToyTerms), Contains("reward.flag"));
 }
@@ -92,12 +96,14 @@ TEST_CASE("term tables: the observation layout follows the segment sizes", "[tas
 
 TEST_CASE("reach-avoid tables: names, sizes and kinds", "[tasks][tables][reach_avoid]") {
   CHECK(tasks::term_names(ra::kRewardTerms) ==
-        std::vector<std::string>{"tracking_position", "tracking_velocity", "preference", "termination"});
+        std::vector<std::string>{"tracking_position", "tracking_velocity", "preference",
+                                 "termination"});
   CHECK(tasks::term_names(ra::kEpisodeMetrics) ==
         std::vector<std::string>{"success", "collision", "goal_reached", "rho_terminated"});
   const auto layout = tasks::observation_layout(ra::kObservationSegments, 0);
   CHECK(tasks::term_names(ra::kObservationSegments) ==
-        std::vector<std::string>{"position", "velocity", "obstacle_relative", "goal_relative", "phase"});
+        std::vector<std::string>{"position", "velocity", "obstacle_relative", "goal_relative",
+                                 "phase"});
   for (size_t k = 0; k < layout.size(); ++k) {
     CHECK(layout[k].offset == static_cast<int>(2 * k));  // five segments of 2
     CHECK(layout[k].size == 2);
@@ -113,8 +119,10 @@ TEST_CASE("reach-avoid tables: names, sizes and kinds", "[tasks][tables][reach_a
   for (const auto& t : ra::kRewardTerms) CHECK(c.has(t.weight_key));
 }
 
-TEST_CASE("reach-avoid: the spec and the batch follow from the tables", "[tasks][tables][reach_avoid]") {
-  tasks::ReachAvoidSettings s = tasks::ReachAvoidSettings::from_config(tasks::load_task_config("reach-avoid"));
+TEST_CASE("reach-avoid: the spec and the batch follow from the tables",
+          "[tasks][tables][reach_avoid]") {
+  tasks::ReachAvoidSettings s =
+      tasks::ReachAvoidSettings::from_config(tasks::load_task_config("reach-avoid"));
   s.num_envs = 3;
   tasks::ReachAvoidEnv env(s);
   const rl::EnvSpec& spec = env.spec();
@@ -128,7 +136,8 @@ TEST_CASE("reach-avoid: the spec and the batch follow from the tables", "[tasks]
   env.reset(1);
   CHECK(env.batch().obs.rows() == spec.obs_dim);
   CHECK(env.batch().reward_terms.rows() == static_cast<Eigen::Index>(spec.reward_terms.size()));
-  CHECK(env.batch().episode_metrics.rows() == static_cast<Eigen::Index>(spec.episode_metrics.size()));
+  CHECK(env.batch().episode_metrics.rows() ==
+        static_cast<Eigen::Index>(spec.episode_metrics.size()));
   // The weights are the config's, in table order.
   CHECK(s.weights[static_cast<size_t>(tasks::term_index(ra::kRewardTerms, "preference"))] == 5.0f);
 }

@@ -1,15 +1,15 @@
 // The learner on a real task: determinism across thread counts, exact resume, and the
 // rollout's time-out bootstrapping.
-#include <filesystem>
+#include <tbb/global_control.h>
 
 #include <catch2/catch.hpp>
-#include <tbb/global_control.h>
+#include <filesystem>
 
 #include "common/config.hpp"
 #include "rl/runner.hpp"
 #include "tasks/reach_avoid/reach_avoid_env.hpp"
-#include "tests/support/scripted_env.hpp"
 #include "tests/support/learner_settings.hpp"
+#include "tests/support/scripted_env.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace ogmp;
@@ -24,7 +24,8 @@ struct Setup {
 };
 
 Setup small_setup() {
-  const Config c = Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
+  const Config c =
+      Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
   Setup s;
   s.env = tasks::ReachAvoidSettings::from_config(c);
   s.env.num_envs = 300;  // not a multiple of the chunk sizes
@@ -44,19 +45,23 @@ struct Trace {
   Eigen::VectorXf params;
 };
 
-Trace train(const Setup& s, int iterations, int threads, const std::filesystem::path* save_at_half = nullptr,
+Trace train(const Setup& s, int iterations, int threads,
+            const std::filesystem::path* save_at_half = nullptr,
             const std::filesystem::path* resume_from = nullptr) {
-  tbb::global_control gc(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+  tbb::global_control gc(tbb::global_control::max_allowed_parallelism,
+                         static_cast<size_t>(threads));
   tasks::ReachAvoidEnv env(s.env);
   rl::Runner runner(env, s.model, s.ppo, s.runner);
   if (resume_from != nullptr) runner.load(*resume_from);
   Trace t;
   while (runner.iteration() < iterations) {
     const rl::IterationLog log = runner.iterate();
-    t.numbers.insert(t.numbers.end(), {log.mean_return, log.mean_length, log.update.mean.total, log.update.mean.kl,
-                                       static_cast<double>(log.update.learning_rate)});
+    t.numbers.insert(t.numbers.end(),
+                     {log.mean_return, log.mean_length, log.update.mean.total, log.update.mean.kl,
+                      static_cast<double>(log.update.learning_rate)});
     for (double v : log.reward_terms) t.numbers.push_back(v);
-    if (save_at_half != nullptr && runner.iteration() == iterations / 2) runner.save(*save_at_half, "");
+    if (save_at_half != nullptr && runner.iteration() == iterations / 2)
+      runner.save(*save_at_half, "");
   }
   t.params = runner.model().params().values();
   return t;
@@ -70,7 +75,8 @@ TEST_CASE("training is bitwise identical on 1 and 2 threads", "[integration][det
   const Trace two = train(s, 3, 2);
   REQUIRE(one.numbers.size() == two.numbers.size());
   for (size_t i = 0; i < one.numbers.size(); ++i) CHECK(one.numbers[i] == two.numbers[i]);
-  CHECK(std::memcmp(one.params.data(), two.params.data(), sizeof(float) * static_cast<size_t>(one.params.size())) == 0);
+  CHECK(std::memcmp(one.params.data(), two.params.data(),
+                    sizeof(float) * static_cast<size_t>(one.params.size())) == 0);
 }
 
 TEST_CASE("a run stopped and resumed continues bit-exactly", "[integration][checkpoint]") {
@@ -81,8 +87,10 @@ TEST_CASE("a run stopped and resumed continues bit-exactly", "[integration][chec
   // The resumed run logs iterations 3 and 4: compare them with the second half of the straight run.
   REQUIRE(resumed.numbers.size() * 2 == straight.numbers.size());
   const size_t half = straight.numbers.size() / 2;
-  for (size_t i = 0; i < resumed.numbers.size(); ++i) CHECK(resumed.numbers[i] == straight.numbers[half + i]);
-  CHECK(std::memcmp(straight.params.data(), resumed.params.data(), sizeof(float) * static_cast<size_t>(straight.params.size())) == 0);
+  for (size_t i = 0; i < resumed.numbers.size(); ++i)
+    CHECK(resumed.numbers[i] == straight.numbers[half + i]);
+  CHECK(std::memcmp(straight.params.data(), resumed.params.data(),
+                    sizeof(float) * static_cast<size_t>(straight.params.size())) == 0);
   std::filesystem::remove(file);
 }
 
@@ -98,18 +106,21 @@ Setup recurrent_setup(rl::MemoryKind kind) {
 
 }  // namespace
 
-TEST_CASE("recurrent training is bitwise identical on 1 and 2 threads", "[integration][determinism][recurrent]") {
+TEST_CASE("recurrent training is bitwise identical on 1 and 2 threads",
+          "[integration][determinism][recurrent]") {
   for (rl::MemoryKind kind : {rl::MemoryKind::kLstm, rl::MemoryKind::kGru}) {
     const Setup s = recurrent_setup(kind);
     const Trace one = train(s, 3, 1);
     const Trace two = train(s, 3, 2);
     REQUIRE(one.numbers.size() == two.numbers.size());
     for (size_t i = 0; i < one.numbers.size(); ++i) CHECK(one.numbers[i] == two.numbers[i]);
-    CHECK(std::memcmp(one.params.data(), two.params.data(), sizeof(float) * static_cast<size_t>(one.params.size())) == 0);
+    CHECK(std::memcmp(one.params.data(), two.params.data(),
+                      sizeof(float) * static_cast<size_t>(one.params.size())) == 0);
   }
 }
 
-TEST_CASE("a recurrent run stopped and resumed continues bit-exactly", "[integration][checkpoint][recurrent]") {
+TEST_CASE("a recurrent run stopped and resumed continues bit-exactly",
+          "[integration][checkpoint][recurrent]") {
   // The memory states carried across the checkpoint are part of what is saved.
   const Setup s = recurrent_setup(rl::MemoryKind::kLstm);
   const auto file = test::scratch("resume_recurrent_test.ckpt");
@@ -117,8 +128,10 @@ TEST_CASE("a recurrent run stopped and resumed continues bit-exactly", "[integra
   const Trace resumed = train(s, 4, 1, nullptr, &file);
   REQUIRE(resumed.numbers.size() * 2 == straight.numbers.size());
   const size_t half = straight.numbers.size() / 2;
-  for (size_t i = 0; i < resumed.numbers.size(); ++i) CHECK(resumed.numbers[i] == straight.numbers[half + i]);
-  CHECK(std::memcmp(straight.params.data(), resumed.params.data(), sizeof(float) * static_cast<size_t>(straight.params.size())) == 0);
+  for (size_t i = 0; i < resumed.numbers.size(); ++i)
+    CHECK(resumed.numbers[i] == straight.numbers[half + i]);
+  CHECK(std::memcmp(straight.params.data(), resumed.params.data(),
+                    sizeof(float) * static_cast<size_t>(straight.params.size())) == 0);
   std::filesystem::remove(file);
 }
 

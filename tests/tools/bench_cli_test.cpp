@@ -1,11 +1,10 @@
 // `ogmp bench ...` as a user runs it: every bench verb at tiny sizes writes the JSON it
 // promises, with each compared figure a finite ratio measured in the same run; bad input is
 // named. (Timings are never asserted: only that they were measured and are consistent.)
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-
-#include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include "common/files.hpp"
@@ -13,8 +12,8 @@
 
 using Catch::Matchers::Contains;
 using nlohmann::json;
-using ogmp::test::Result;
 using ogmp::test::check_fails_with;
+using ogmp::test::Result;
 using ogmp::test::run_ogmp;
 using ogmp::test::scratch;
 
@@ -25,18 +24,21 @@ json read_json(const std::filesystem::path& file) {
   return json::parse(ogmp::read_file(file));
 }
 
-bool positive_finite(const json& v) { return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() > 0; }
+bool positive_finite(const json& v) {
+  return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() > 0;
+}
 
 }  // namespace
 
 #ifdef OGMP_HAVE_ENGINE
-TEST_CASE("ogmp bench all writes every section, each ratio measured in the run", "[cli][bench][integration]") {
+TEST_CASE("ogmp bench all writes every section, each ratio measured in the run",
+          "[cli][bench][integration]") {
   const auto out = scratch("bench_all.json");
-  const Result r = run_ogmp(
-      "bench all --json " + out.string() +
-      " --robots hector_v1 berkeley_humanoid --threads 2 --engine-envs 8 --engine-steps 3"
-      " --task-envs 8 --task-steps 6 --ppo-envs 16 --mujoco-envs 4 --mujoco-steps 3"
-      " --e2e-envs 16 --e2e-iterations 2");
+  const Result r =
+      run_ogmp("bench all --json " + out.string() +
+               " --robots hector_v1 berkeley_humanoid --threads 2 --engine-envs 8 --engine-steps 3"
+               " --task-envs 8 --task-steps 6 --ppo-envs 16 --mujoco-envs 4 --mujoco-steps 3"
+               " --e2e-envs 16 --e2e-iterations 2");
   INFO(r.output);
   REQUIRE(r.status == 0);
   const json j = read_json(out);
@@ -89,7 +91,8 @@ TEST_CASE("ogmp bench all writes every section, each ratio measured in the run",
                task_s = last.at("seconds_task"), total = last.at("seconds_total");
   CHECK(physics > 0);
   CHECK(physics + task_s <= env * 1.0001);
-  CHECK(env + last.at("seconds_inference").get<double>() + last.at("seconds_learner").get<double>() <=
+  CHECK(env + last.at("seconds_inference").get<double>() +
+            last.at("seconds_learner").get<double>() <=
         total * 1.0001);
   CHECK(positive_finite(last.at("env_steps_per_s_per_core")));
   std::filesystem::remove(out);
@@ -97,8 +100,9 @@ TEST_CASE("ogmp bench all writes every section, each ratio measured in the run",
 
 TEST_CASE("ogmp bench engine and bench task write their JSON", "[cli][bench][integration]") {
   const auto engine_json = scratch("bench_engine.json");
-  Result r = run_ogmp("bench engine --robot unitree_h1 --envs 4 --steps 2 --rounds 1 --threads 2 --json " +
-                      engine_json.string());
+  Result r =
+      run_ogmp("bench engine --robot unitree_h1 --envs 4 --steps 2 --rounds 1 --threads 2 --json " +
+               engine_json.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
   const json e = read_json(engine_json);
@@ -109,8 +113,9 @@ TEST_CASE("ogmp bench engine and bench task write their JSON", "[cli][bench][int
   CHECK(positive_finite(e.at("overhead_ratio")));
 
   const auto task_json = scratch("bench_task.json");
-  r = run_ogmp("bench task --task move-box --robot hector_v1 --envs 4 --steps 3 --threads 1 --json " +
-               task_json.string());
+  r = run_ogmp(
+      "bench task --task move-box --robot hector_v1 --envs 4 --steps 3 --threads 1 --json " +
+      task_json.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
   const json t = read_json(task_json);
@@ -148,21 +153,25 @@ TEST_CASE("bench verbs name bad input", "[cli][bench][bad_input]") {
 
   check_fails_with("bench mujoco --robot hector_v1 --wobble -1", {"--wobble must be >= 0"});
 
-  check_fails_with("bench mujoco --robot hector_v1 --contact-threshold -0.5", {"--contact-threshold"});
+  check_fails_with("bench mujoco --robot hector_v1 --contact-threshold -0.5",
+                   {"--contact-threshold"});
 
   check_fails_with("bench mujoco --robot hector_v1 --solver-iterations 0", {"--solver-iterations"});
 
-  check_fails_with("bench task --task reach-avoid", {"'reach-avoid' is not a loco-manipulation task"});
+  check_fails_with("bench task --task reach-avoid",
+                   {"'reach-avoid' is not a loco-manipulation task"});
 
   check_fails_with("bench ppo --envs 0", {"must be positive"});
 
-  check_fails_with("bench ppo --envs 4 --peer --peer-script /nonexistent/peer.py", {"peer script '/nonexistent/peer.py' not found"});
+  check_fails_with("bench ppo --envs 4 --peer --peer-script /nonexistent/peer.py",
+                   {"peer script '/nonexistent/peer.py' not found"});
 }
 #endif
 
 TEST_CASE("ogmp bench ppo writes its JSON", "[cli][bench]") {
   const auto out = scratch("bench_ppo.json");
-  const Result r = run_ogmp("bench ppo --envs 8 --steps 4 --rounds 1 --threads 1 --memory gru --json " + out.string());
+  const Result r = run_ogmp(
+      "bench ppo --envs 8 --steps 4 --rounds 1 --threads 1 --memory gru --json " + out.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
   const json j = read_json(out);
@@ -175,9 +184,11 @@ TEST_CASE("ogmp bench ppo writes its JSON", "[cli][bench]") {
   std::filesystem::remove(out);
 }
 
-TEST_CASE("ogmp bench ppo --peer compares against PyTorch, or says what it needs", "[cli][bench][integration]") {
+TEST_CASE("ogmp bench ppo --peer compares against PyTorch, or says what it needs",
+          "[cli][bench][integration]") {
   const auto out = scratch("bench_ppo_peer.json");
-  const Result r = run_ogmp("bench ppo --envs 8 --steps 4 --rounds 1 --threads 1 --peer --json " + out.string());
+  const Result r =
+      run_ogmp("bench ppo --envs 8 --steps 4 --rounds 1 --threads 1 --peer --json " + out.string());
   INFO(r.output);
   const bool have_torch = std::system("/usr/bin/python3 -c 'import torch' > /dev/null 2>&1") == 0;
   if (have_torch) {
@@ -192,7 +203,8 @@ TEST_CASE("ogmp bench ppo --peer compares against PyTorch, or says what it needs
     CHECK_THAT(r.output, Contains("the peer failed (needs python3-torch"));
   }
   // A Python that cannot run the peer is reported as such, wherever torch is installed.
-  const Result bad = run_ogmp("bench ppo --envs 8 --steps 4 --rounds 1 --threads 1 --peer --peer-python /bin/false");
+  const Result bad = run_ogmp(
+      "bench ppo --envs 8 --steps 4 --rounds 1 --threads 1 --peer --peer-python /bin/false");
   CHECK(bad.status != 0);
   CHECK_THAT(bad.output, Contains("the peer failed (needs python3-torch"));
   std::filesystem::remove(out);

@@ -1,20 +1,19 @@
 // The `ogmp` command as a user runs it: bad input gives a clear message and a non-zero exit;
 // a short train + eval writes the run directory it promises.
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
-#include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "common/files.hpp"
 #include "run_ogmp.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
-using ogmp::test::Result;
 using ogmp::test::check_fails_with;
+using ogmp::test::Result;
 using ogmp::test::run_ogmp;
 using ogmp::test::scratch;
 
@@ -52,7 +51,8 @@ TEST_CASE("ogmp --help lists the verbs", "[cli]") {
 }
 
 TEST_CASE("an unknown verb is named, with the verbs there are", "[cli][bad_input]") {
-  check_fails_with("foo", {"'foo' is not a verb of `ogmp`", "train", "eval", "bench", "ogmp --help"});
+  check_fails_with("foo",
+                   {"'foo' is not a verb of `ogmp`", "train", "eval", "bench", "ogmp --help"});
   check_fails_with("foo --help", {"'foo' is not a verb of `ogmp`"});
   check_fails_with("bench foo", {"'foo' is not a verb of `ogmp bench`", "ppo"});
   // No verb at all: CLI11's own message.
@@ -68,7 +68,8 @@ TEST_CASE("bad input is named and exits non-zero", "[cli][bad_input]") {
 
   const fs::path unknown = scratch("unknown.toml");
   { std::ofstream(unknown) << "[ppo]\nlearning_rte = 0.1\n"; }
-  check_fails_with("train --config " + unknown.string(), {"unknown config key 'ppo.learning_rte'", unknown.string()});
+  check_fails_with("train --config " + unknown.string(),
+                   {"unknown config key 'ppo.learning_rte'", unknown.string()});
 
   check_fails_with("train --set ppo.bogus=1", {"unknown config key 'ppo.bogus'"});
 
@@ -78,7 +79,8 @@ TEST_CASE("bad input is named and exits non-zero", "[cli][bad_input]") {
 
   check_fails_with("train --set ppo.gamma=1.5", {"ppo.gamma", "at most 1"});
 
-  check_fails_with("train --config /nonexistent/ogmp.toml", {"cannot open config file '/nonexistent/ogmp.toml'"});
+  check_fails_with("train --config /nonexistent/ogmp.toml",
+                   {"cannot open config file '/nonexistent/ogmp.toml'"});
 
   check_fails_with("eval --run /nonexistent/run", {"not a run directory"});
   fs::remove(bad);
@@ -87,15 +89,18 @@ TEST_CASE("bad input is named and exits non-zero", "[cli][bad_input]") {
 
 TEST_CASE("train then eval writes a complete run directory", "[cli][integration]") {
   const fs::path run = scratch("run");
-  Result r = run_ogmp("train --iterations 3 --envs 64 --seed 3 --out " + run.string() + " --set eval.episodes=50");
+  Result r = run_ogmp("train --iterations 3 --envs 64 --seed 3 --out " + run.string() +
+                      " --set eval.episodes=50");
   INFO(r.output);
   REQUIRE(r.status == 0);
-  CHECK_THAT(r.output, Contains("[1/3]") && Contains("steps/s") && Contains("ETA") && Contains("success") && Contains("physics") && Contains("learn"));
+  CHECK_THAT(r.output, Contains("[1/3]") && Contains("steps/s") && Contains("ETA") &&
+                           Contains("success") && Contains("physics") && Contains("learn"));
   CHECK(fs::exists(run / "config.toml"));
   CHECK(fs::exists(run / "checkpoints" / "latest.ckpt"));
   CHECK(fs::exists(run / "checkpoints" / "iter_000003.ckpt"));
   const std::string csv = ogmp::read_file(run / "metrics.csv");
-  CHECK_THAT(csv, Contains("reward/tracking_position") && Contains("reward/preference") && Contains("episode/success"));
+  CHECK_THAT(csv, Contains("reward/tracking_position") && Contains("reward/preference") &&
+                      Contains("episode/success"));
   const auto j = nlohmann::json::parse(ogmp::read_file(run / "eval.json"));
   CHECK(j["episodes"] == 50);
   CHECK(j.contains("success_rate"));
@@ -109,12 +114,14 @@ TEST_CASE("train then eval writes a complete run directory", "[cli][integration]
   const auto e = nlohmann::json::parse(ogmp::read_file(out));
   CHECK(e["episodes"] == 20);
   double total = 0;
-  for (const auto& row : e["transition_matrix"]) for (double v : row) total += v;
+  for (const auto& row : e["transition_matrix"])
+    for (double v : row) total += v;
   CHECK(total == Approx(1.0));
 
   // play: one episode, recorded for replay.
   const fs::path rec = scratch("play.json");
-  r = run_ogmp("play --checkpoint " + (run / "checkpoints" / "latest.ckpt").string() + " --record " + rec.string());
+  r = run_ogmp("play --checkpoint " + (run / "checkpoints" / "latest.ckpt").string() +
+               " --record " + rec.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
   const auto p = nlohmann::json::parse(ogmp::read_file(rec));
@@ -132,8 +139,10 @@ TEST_CASE("train then eval writes a complete run directory", "[cli][integration]
   r = run_ogmp("eval --run " + run.string() + " --episodes 5");
   INFO(r.output);
   CHECK(r.status == 0);
-  CHECK_THAT(r.output, Contains("latest.ckpt") && Contains("truncated") && Contains("using iter_000003.ckpt"));
-  for (const auto& f : fs::directory_iterator(run / "checkpoints")) ogmp::write_file_atomic(f.path(), "junk");
+  CHECK_THAT(r.output, Contains("latest.ckpt") && Contains("truncated") &&
+                           Contains("using iter_000003.ckpt"));
+  for (const auto& f : fs::directory_iterator(run / "checkpoints"))
+    ogmp::write_file_atomic(f.path(), "junk");
   check_fails_with("eval --run " + run.string(), {"no intact checkpoint"});
 
   // Refuses to overwrite a run.
@@ -142,13 +151,16 @@ TEST_CASE("train then eval writes a complete run directory", "[cli][integration]
   fs::remove(out);
 }
 
-TEST_CASE("the same seed gives the same metrics on 1 and 2 threads, and after a resume", "[cli][integration][determinism]") {
+TEST_CASE("the same seed gives the same metrics on 1 and 2 threads, and after a resume",
+          "[cli][integration][determinism]") {
   const fs::path a = scratch("t1"), b = scratch("t2"), c = scratch("resumed");
   const std::string common = " --iterations 4 --envs 100 --seed 11 --no-eval";
   REQUIRE(run_ogmp("train --threads 1 --out " + a.string() + common).status == 0);
   REQUIRE(run_ogmp("train --threads 2 --out " + b.string() + common).status == 0);
   CHECK(metrics_without_timing(a / "metrics.csv") == metrics_without_timing(b / "metrics.csv"));
-  REQUIRE(run_ogmp("train --threads 2 --iterations 2 --envs 100 --seed 11 --no-eval --out " + c.string()).status == 0);
+  REQUIRE(run_ogmp("train --threads 2 --iterations 2 --envs 100 --seed 11 --no-eval --out " +
+                   c.string())
+              .status == 0);
   const Result r = run_ogmp("train --resume " + c.string() + " --iterations 4 --no-eval");
   INFO(r.output);
   REQUIRE(r.status == 0);
@@ -158,19 +170,22 @@ TEST_CASE("the same seed gives the same metrics on 1 and 2 threads, and after a 
   fs::remove_all(c);
 }
 
-TEST_CASE("a resume after a stop between checkpoints drops the rows it trains again", "[cli][integration][determinism]") {
+TEST_CASE("a resume after a stop between checkpoints drops the rows it trains again",
+          "[cli][integration][determinism]") {
   const fs::path straight = scratch("stop_straight"), stopped = scratch("stop_stopped");
-  const std::string common = " --envs 100 --seed 11 --threads 1 --no-eval --set train.checkpoint_every=2";
+  const std::string common =
+      " --envs 100 --seed 11 --threads 1 --no-eval --set train.checkpoint_every=2";
   REQUIRE(run_ogmp("train --iterations 4 --out " + straight.string() + common).status == 0);
   // Stopped after iteration 3: its metrics have three rows, its newest checkpoint is iteration 2's.
   REQUIRE(run_ogmp("train --iterations 3 --out " + stopped.string() + common).status == 0);
-  fs::copy_file(stopped / "checkpoints" / "iter_000002.ckpt", stopped / "checkpoints" / "latest.ckpt",
-                fs::copy_options::overwrite_existing);
+  fs::copy_file(stopped / "checkpoints" / "iter_000002.ckpt",
+                stopped / "checkpoints" / "latest.ckpt", fs::copy_options::overwrite_existing);
   const Result r = run_ogmp("train --resume " + stopped.string() + " --iterations 4 --no-eval");
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.output, Contains("dropped 1 rows past the checkpoint's iteration 2"));
-  CHECK(metrics_without_timing(stopped / "metrics.csv") == metrics_without_timing(straight / "metrics.csv"));
+  CHECK(metrics_without_timing(stopped / "metrics.csv") ==
+        metrics_without_timing(straight / "metrics.csv"));
 
   // A metrics file this run did not write is refused, not appended to.
   std::ofstream(stopped / "metrics.csv") << "iteration,something_else\n1,2\n";
@@ -180,15 +195,19 @@ TEST_CASE("a resume after a stop between checkpoints drops the rows it trains ag
   fs::remove_all(stopped);
 }
 
-TEST_CASE("train --init-from starts a new run from another run's checkpoint, with the changes it names", "[cli][integration]") {
-  const fs::path source = scratch("init_source"), same = scratch("init_same"), changed = scratch("init_changed"),
-                 resumed = scratch("init_resumed");
+TEST_CASE(
+    "train --init-from starts a new run from another run's checkpoint, with the changes it names",
+    "[cli][integration]") {
+  const fs::path source = scratch("init_source"), same = scratch("init_same"),
+                 changed = scratch("init_changed"), resumed = scratch("init_resumed");
   const std::string common = " --threads 1 --no-eval";
-  REQUIRE(run_ogmp("train --iterations 2 --envs 100 --seed 11 --out " + source.string() + common).status == 0);
+  REQUIRE(run_ogmp("train --iterations 2 --envs 100 --seed 11 --out " + source.string() + common)
+              .status == 0);
   fs::copy(source, resumed, fs::copy_options::recursive);
 
   // Without a change it is the source run resumed: the same rows, numbered on from the source.
-  const Result r = run_ogmp("train --init-from " + source.string() + " --iterations 4 --out " + same.string() + common);
+  const Result r = run_ogmp("train --init-from " + source.string() + " --iterations 4 --out " +
+                            same.string() + common);
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.output, Contains("Starting from " + source.string() + " at iteration 2"));
@@ -202,33 +221,42 @@ TEST_CASE("train --init-from starts a new run from another run's checkpoint, wit
 
   // With a change the new run trains under it; the source run is left as it was.
   const std::string source_metrics = ogmp::read_file(source / "metrics.csv");
-  REQUIRE(run_ogmp("train --init-from " + source.string() + " --set reward.preference_weight=0 --iterations 3 --out " +
-                   changed.string() + common)
+  REQUIRE(run_ogmp("train --init-from " + source.string() +
+                   " --set reward.preference_weight=0 --iterations 3 --out " + changed.string() +
+                   common)
               .status == 0);
   CHECK_THAT(ogmp::read_file(changed / "config.toml"), Contains("preference_weight = 0"));
-  CHECK(metrics_without_timing(changed / "metrics.csv") != resumed_tail.substr(0, resumed_tail.find("\n4,") + 1));
+  CHECK(metrics_without_timing(changed / "metrics.csv") !=
+        resumed_tail.substr(0, resumed_tail.find("\n4,") + 1));
   CHECK(ogmp::read_file(source / "metrics.csv") == source_metrics);
   // It resumes as any run does.
   REQUIRE(run_ogmp("train --resume " + changed.string() + " --iterations 4" + common).status == 0);
 
-  check_fails_with("train --init-from " + source.string() + " --resume " + resumed.string(), {"pass only one"});
-  check_fails_with("train --init-from " + source.string() + " --set env.num_envs=50 --out " + scratch("x").string(),
+  check_fails_with("train --init-from " + source.string() + " --resume " + resumed.string(),
+                   {"pass only one"});
+  check_fails_with("train --init-from " + source.string() + " --set env.num_envs=50 --out " +
+                       scratch("x").string(),
                    {"env.num_envs", "must stay", "100"});
-  check_fails_with("train --init-from " + source.string() + " --envs 50 --out " + scratch("x").string(),
-                   {"--init-from keeps"});
+  check_fails_with(
+      "train --init-from " + source.string() + " --envs 50 --out " + scratch("x").string(),
+      {"--init-from keeps"});
   // Even the default task named outright: the source decides the task.
-  check_fails_with("train --init-from " + source.string() + " --task reach-avoid --out " + scratch("x").string(),
-                   {"--init-from keeps"});
-  check_fails_with("train --resume " + resumed.string() + " --task reach-avoid --iterations 5", {"only --iterations"});
+  check_fails_with(
+      "train --init-from " + source.string() + " --task reach-avoid --out " + scratch("x").string(),
+      {"--init-from keeps"});
+  check_fails_with("train --resume " + resumed.string() + " --task reach-avoid --iterations 5",
+                   {"only --iterations"});
   const fs::path not_made = scratch("init_not_made");
-  check_fails_with("train --init-from " + source.string() + " --iterations 2 --out " + not_made.string(),
-                   {"at iteration 2 already", "pass --iterations above it"});
+  check_fails_with(
+      "train --init-from " + source.string() + " --iterations 2 --out " + not_made.string(),
+      {"at iteration 2 already", "pass --iterations above it"});
   CHECK_FALSE(fs::exists(not_made));
   const fs::path missing = scratch("missing");
   check_fails_with("train --init-from " + missing.string() + " --out " + scratch("x").string(),
                    {"'" + missing.string() + "' is not a run directory"});
-  check_fails_with("train --set train.init_from=" + source.string() + " --out " + scratch("x").string(),
-                   {"pass --init-from"});
+  check_fails_with(
+      "train --set train.init_from=" + source.string() + " --out " + scratch("x").string(),
+      {"pass --init-from"});
   for (const fs::path& p : {source, same, changed, resumed}) fs::remove_all(p);
 }
 
@@ -236,22 +264,27 @@ TEST_CASE("train --init-from starts a new run from another run's checkpoint, wit
 // Paper Table I: every task-robot pair trains end to end, and eval prints the table and plots.
 TEST_CASE("every Table I task-robot pair trains and evaluates", "[cli][integration][loco]") {
   const std::vector<std::pair<std::string, std::string>> pairs = {
-      {"soccer-stop", "hector_v1"},        {"soccer-kick", "berkeley_humanoid"}, {"soccer-kick", "unitree_g1"},
-      {"soccer-kick", "unitree_h1"},       {"move-box", "hector_v1"},            {"move-box", "berkeley_humanoid"},
-      {"move-box", "unitree_g1"},          {"move-box", "unitree_h1"}};
+      {"soccer-stop", "hector_v1"},  {"soccer-kick", "berkeley_humanoid"},
+      {"soccer-kick", "unitree_g1"}, {"soccer-kick", "unitree_h1"},
+      {"move-box", "hector_v1"},     {"move-box", "berkeley_humanoid"},
+      {"move-box", "unitree_g1"},    {"move-box", "unitree_h1"}};
   for (const auto& [task, robot] : pairs) {
     const fs::path run = scratch(task + "-" + robot);
-    Result r = run_ogmp("train --task " + task + " --robot " + robot + " --iterations 1 --envs 8 --out " + run.string() +
-                        " --set train.steps_per_env=8 --set eval.episodes=3 --no-eval");
+    Result r =
+        run_ogmp("train --task " + task + " --robot " + robot + " --iterations 1 --envs 8 --out " +
+                 run.string() + " --set train.steps_per_env=8 --set eval.episodes=3 --no-eval");
     INFO(task << " / " << robot << "\n" << r.output);
     REQUIRE(r.status == 0);
     CHECK_THAT(r.output, Contains("Training " + task + " with " + robot));
     const fs::path json = run / "eval.json";
-    r = run_ogmp("eval --run " + run.string() + " --json " + json.string() + " --plots " + (run / "plots").string());
+    r = run_ogmp("eval --run " + run.string() + " --json " + json.string() + " --plots " +
+                 (run / "plots").string());
     REQUIRE(r.status == 0);
-    CHECK_THAT(r.output, Contains("success") && Contains("fall") && Contains("avg contacts") && Contains("mode transitions"));
+    CHECK_THAT(r.output, Contains("success") && Contains("fall") && Contains("avg contacts") &&
+                             Contains("mode transitions"));
     const auto j = nlohmann::json::parse(ogmp::read_file(json));
-    for (const char* key : {"success_rate", "fall_rate", "avg_contacts", "transition_matrix", "modes", "episodes"}) {
+    for (const char* key :
+         {"success_rate", "fall_rate", "avg_contacts", "transition_matrix", "modes", "episodes"}) {
       CHECK(j.contains(key));
     }
     CHECK(j["episodes"] == 3);
@@ -261,7 +294,8 @@ TEST_CASE("every Table I task-robot pair trains and evaluates", "[cli][integrati
     CHECK(fs::exists(run / "plots" / "base_height.svg"));
     if (task == "soccer-kick" && robot == "berkeley_humanoid") {
       const fs::path rec = run / "play.json";
-      r = run_ogmp("play --checkpoint " + (run / "checkpoints" / "latest.ckpt").string() + " --record " + rec.string());
+      r = run_ogmp("play --checkpoint " + (run / "checkpoints" / "latest.ckpt").string() +
+                   " --record " + rec.string());
       REQUIRE(r.status == 0);
       const auto p = nlohmann::json::parse(ogmp::read_file(rec));
       CHECK(p["robot"] == "berkeley_humanoid");

@@ -1,10 +1,9 @@
 // Every run that results/index.json names still loads and evaluates with the current build:
 // a change that breaks a committed checkpoint (a network shape, a config key, the checkpoint
 // format) fails here. Slow (each evaluation builds its worlds): `tools/test --all`.
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-
-#include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include "tests/tools/run_ogmp.hpp"
@@ -43,7 +42,8 @@ TEST_CASE("results/index.json names each row once with a known status", "[tools]
     REQUIRE(entry.contains("run"));
     REQUIRE(entry.contains("status"));
     const std::string status = entry["status"].get<std::string>();
-    CHECK((status == "meets targets" || status == "below targets" || status == "training" || status == "not started"));
+    CHECK((status == "meets targets" || status == "below targets" || status == "training" ||
+           status == "not started"));
     if (!entry["run"].is_null()) CHECK(fs::is_directory(root / entry["run"].get<std::string>()));
     if (status == "not started") CHECK(entry["run"].is_null());
   }

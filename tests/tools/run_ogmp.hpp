@@ -1,13 +1,13 @@
 #pragma once
 // Runs the built `ogmp` command as a user would, for the CLI tests.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <catch2/catch.hpp>
-#include <sys/wait.h>
 
 #include "tests/support/temp_dir.hpp"
 

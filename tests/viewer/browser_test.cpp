@@ -5,7 +5,6 @@
 // Also the command-line errors: three.js not installed, a missing checkpoint, another robot's
 // or a truncated recording.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdlib>
 
@@ -21,7 +20,8 @@ using Catch::Matchers::Contains;
 namespace {
 
 const std::string kCheckpoint =
-    std::string(OGMP_SOURCE_DIR) + "/results/soccer-kick-berkeley_humanoid-offset-free-ball/checkpoints/latest.ckpt";
+    std::string(OGMP_SOURCE_DIR) +
+    "/results/soccer-kick-berkeley_humanoid-offset-free-ball/checkpoints/latest.ckpt";
 
 // The robot's link colour (viewer/page/replay.html, ROBOT), drawn unlit with flat=1.
 struct RedPixels {
@@ -49,7 +49,8 @@ RedPixels red_pixels(const viewer::RgbImage& img) {
 TEST_CASE("the replay page runs in headless Chromium and shows the robot moving", "[browser]") {
   test::ScratchDir dir;
   const auto page = dir / "kick.html", rec = dir / "kick.json";
-  const test::Result r = test::run_ogmp("play --checkpoint " + kCheckpoint + " --record " + rec.string() + " --html " + page.string());
+  const test::Result r = test::run_ogmp("play --checkpoint " + kCheckpoint + " --record " +
+                                        rec.string() + " --html " + page.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
   REQUIRE(std::filesystem::file_size(page) > 1'000'000);  // three.js is inlined
@@ -57,7 +58,8 @@ TEST_CASE("the replay page runs in headless Chromium and shows the robot moving"
   // No error or warning while it loads and draws (the page logs them into #console-errors),
   // and it finished drawing.
   const auto first = dir / "t0.png", later = dir / "t3.png";
-  for (const auto& [hash, png] : {std::pair{"t=0&camera=fixed&flat=1&ui=0", first}, {"t=3&camera=fixed&flat=1&ui=0", later}}) {
+  for (const auto& [hash, png] : {std::pair{"t=0&camera=fixed&flat=1&ui=0", first},
+                                  {"t=3&camera=fixed&flat=1&ui=0", later}}) {
     const std::string dom = viewer::screenshot(page, hash, 320, 240, png);
     INFO(hash << "\n" << dom.substr(0, 300));
     CHECK_THAT(dom, Contains("data-ready=\"1\""));
@@ -69,8 +71,8 @@ TEST_CASE("the replay page runs in headless Chromium and shows the robot moving"
   REQUIRE(a.height == 240);
   CHECK(a.rgb != b.rgb);
   const RedPixels ra = red_pixels(a), rb = red_pixels(b);
-  INFO("red pixels " << ra.count << " at (" << ra.x << ", " << ra.y << "), then " << rb.count << " at (" << rb.x << ", "
-                     << rb.y << ")");
+  INFO("red pixels " << ra.count << " at (" << ra.x << ", " << ra.y << "), then " << rb.count
+                     << " at (" << rb.x << ", " << rb.y << ")");
   CHECK(ra.count >= 20);
   CHECK(rb.count >= 20);
   CHECK(std::hypot(ra.x - rb.x, ra.y - rb.y) > 5.0);
@@ -79,26 +81,33 @@ TEST_CASE("the replay page runs in headless Chromium and shows the robot moving"
 TEST_CASE("play and view report bad input for the replay", "[viewer][cli][bad_input]") {
   test::ScratchDir dir;
   // A missing checkpoint, before anything else.
-  test::check_fails_with("play --checkpoint " + (dir / "none.ckpt").string() + " --html " + (dir / "a.html").string(),
-                         {"none.ckpt", "does not exist"});
+  test::check_fails_with(
+      "play --checkpoint " + (dir / "none.ckpt").string() + " --html " + (dir / "a.html").string(),
+      {"none.ckpt", "does not exist"});
   // three.js not installed: how to install it.
   setenv("OGMP_THREE_DIR", (dir / "no-three").c_str(), 1);
-  test::check_fails_with("play --checkpoint " + kCheckpoint + " --html " + (dir / "a.html").string(),
-                         {"three.js is not installed", "npm install"});
+  test::check_fails_with(
+      "play --checkpoint " + kCheckpoint + " --html " + (dir / "a.html").string(),
+      {"three.js is not installed", "npm install"});
   unsetenv("OGMP_THREE_DIR");
   CHECK_FALSE(std::filesystem::exists(dir / "a.html"));
-  test::check_fails_with("play --checkpoint " + kCheckpoint + " --keyframes 3", {"--keyframes N needs --png"});
+  test::check_fails_with("play --checkpoint " + kCheckpoint + " --keyframes 3",
+                         {"--keyframes N needs --png"});
 
   // A recording of another robot than the one named, and a truncated one.
   const auto rec = dir / "kick.json";
-  const test::Result r = test::run_ogmp("play --checkpoint " + kCheckpoint + " --record " + rec.string());
+  const test::Result r =
+      test::run_ogmp("play --checkpoint " + kCheckpoint + " --record " + rec.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
-  test::check_fails_with("view " + rec.string() + " --robot unitree_h1 --out " + (dir / "b.html").string(),
-                         {"kick.json", "robot 'berkeley_humanoid', not 'unitree_h1'"});
+  test::check_fails_with(
+      "view " + rec.string() + " --robot unitree_h1 --out " + (dir / "b.html").string(),
+      {"kick.json", "robot 'berkeley_humanoid', not 'unitree_h1'"});
   const std::string text = read_file(rec);
   write_file_atomic(rec, text.substr(0, text.size() - 1000));
-  test::check_fails_with("view " + rec.string() + " --out " + (dir / "b.html").string(), {"kick.json", "truncated"});
-  test::check_fails_with("view " + (dir / "none.json").string() + " --out " + (dir / "b.html").string(),
-                         {"none.json", "does not exist"});
+  test::check_fails_with("view " + rec.string() + " --out " + (dir / "b.html").string(),
+                         {"kick.json", "truncated"});
+  test::check_fails_with(
+      "view " + (dir / "none.json").string() + " --out " + (dir / "b.html").string(),
+      {"none.json", "does not exist"});
 }

@@ -1,11 +1,12 @@
 // The PNG codec: an image survives encode + decode; a hand-made file with the Sub and Up
 // filters decodes to the pixels worked out by hand; bad bytes are refused.
-#include <catch2/catch.hpp>
+#include "viewer/png_image.hpp"
 
 #include <zlib.h>
 
+#include <catch2/catch.hpp>
+
 #include "common/error.hpp"
-#include "viewer/png_image.hpp"
 
 using namespace ogmp;
 using Catch::Matchers::Contains;
@@ -41,12 +42,14 @@ TEST_CASE("PNG: encode then decode gives the same pixels", "[viewer][png]") {
 TEST_CASE("PNG: Sub and Up filters of an RGBA file decode as worked out by hand", "[viewer][png]") {
   // 2 x 2 RGBA. Row 0, Sub: raw (10,20,30,255) (5,5,5,0) -> pixels (10,20,30) (15,25,35).
   // Row 1, Up: raw (1,1,1,0) (2,2,2,0) -> pixels (11,21,31) (17,27,37).
-  const std::string raw("\x01\x0a\x14\x1e\xff\x05\x05\x05\x00"
-                        "\x02\x01\x01\x01\x00\x02\x02\x02\x00",
-                        18);
+  const std::string raw(
+      "\x01\x0a\x14\x1e\xff\x05\x05\x05\x00"
+      "\x02\x01\x01\x01\x00\x02\x02\x02\x00",
+      18);
   uLongf len = compressBound(uLong(raw.size()));
   std::string z(len, '\0');
-  REQUIRE(compress(reinterpret_cast<Bytef*>(z.data()), &len, reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size())) == Z_OK);
+  REQUIRE(compress(reinterpret_cast<Bytef*>(z.data()), &len,
+                   reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size())) == Z_OK);
   z.resize(len);
   std::string png("\x89PNG\r\n\x1a\n", 8), ihdr;
   put32(ihdr, 2);
@@ -69,5 +72,6 @@ TEST_CASE("PNG: side by side and bad input", "[viewer][png][bad_input]") {
   CHECK(s.at(2, 0)[0] == 255);  // the gap
   CHECK(s.at(3, 0)[0] == 100);
   CHECK(s.at(3, 1)[0] == 255);  // below the shorter image
-  CHECK_THROWS_WITH(viewer::decode_png("GIF89a", "x.png"), Contains("x.png") && Contains("not a PNG"));
+  CHECK_THROWS_WITH(viewer::decode_png("GIF89a", "x.png"),
+                    Contains("x.png") && Contains("not a PNG"));
 }

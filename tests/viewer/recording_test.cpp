@@ -1,9 +1,8 @@
 // Recordings hold what the engine computed: each step's body poses are the world pool's (and
 // the base's is the pool state's base pose), checked against forward kinematics done here by
 // hand from the joint angles; the scene geometry holds every body, the hulls and the slope.
-#include <catch2/catch.hpp>
-
 #include <Eigen/Geometry>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "common/config.hpp"
@@ -30,7 +29,8 @@ tasks::LocoManipulationSettings settings(const std::string& task, const std::str
 Eigen::Isometry3d pose_of(const json& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() << p[0].get<double>(), p[1].get<double>(), p[2].get<double>();
-  t.linear() = Eigen::Quaterniond(p[3].get<double>(), p[4].get<double>(), p[5].get<double>(), p[6].get<double>())
+  t.linear() = Eigen::Quaterniond(p[3].get<double>(), p[4].get<double>(), p[5].get<double>(),
+                                  p[6].get<double>())
                    .normalized()
                    .toRotationMatrix();
   return t;
@@ -47,7 +47,8 @@ TEST_CASE("recorded link poses are the engine's, step by step", "[viewer][record
   Eigen::MatrixXf actions = Eigen::MatrixXf::Zero(env.spec().action_dim, 2);
   std::vector<engine::FramePose> engine_poses;
   for (int step = 0; step < 6; ++step) {
-    for (int j = 0; j < actions.rows(); ++j) actions(j, 1) = actions(j, 0) = 0.3f * std::sin(0.7f * step + j);
+    for (int j = 0; j < actions.rows(); ++j)
+      actions(j, 1) = actions(j, 0) = 0.3f * std::sin(0.7f * step + j);
     env.step(actions);
     // Through the text of the file, as `ogmp view` reads it.
     const json frame = json::parse(viewer::frame_poses(pool, 1).dump());
@@ -69,8 +70,8 @@ TEST_CASE("recorded link poses are the engine's, step by step", "[viewer][record
       const engine::Body& body = urdf.bodies[b];
       const engine::UrdfJoint& joint = urdf.joints[size_t(body.joint)];
       const double q = st.joint_pos(1, int(b) - 1);
-      const Eigen::Isometry3d expected = pose_of(frame["links"][size_t(body.parent)]) * body.joint_origin *
-                                         Eigen::AngleAxisd(q, joint.axis);
+      const Eigen::Isometry3d expected = pose_of(frame["links"][size_t(body.parent)]) *
+                                         body.joint_origin * Eigen::AngleAxisd(q, joint.axis);
       const Eigen::Isometry3d got = pose_of(frame["links"][b]);
       INFO("step " << step << " body " << body.name);
       CHECK((got.translation() - expected.translation()).norm() < 2e-4);
@@ -79,14 +80,16 @@ TEST_CASE("recorded link poses are the engine's, step by step", "[viewer][record
   }
 }
 
-TEST_CASE("the scene geometry draws every body, the ball and the flat ground", "[viewer][recording]") {
+TEST_CASE("the scene geometry draws every body, the ball and the flat ground",
+          "[viewer][recording]") {
   tasks::LocoManipulationEnv env(settings("soccer-kick", "berkeley_humanoid"));
   env.reset(1);
   const json scene = viewer::scene_json(env.pool());
   const auto& bodies = scene["robot"]["bodies"];
   REQUIRE(bodies.size() == env.pool().robot().urdf.bodies.size());
-  for (const auto& b : bodies) CHECK(b["shapes"].size() >= 1);  // geometry, or bones where the URDF has none
-  CHECK(bodies[0]["shapes"][0]["type"] == "box");                // the torso's box
+  for (const auto& b : bodies)
+    CHECK(b["shapes"].size() >= 1);                // geometry, or bones where the URDF has none
+  CHECK(bodies[0]["shapes"][0]["type"] == "box");  // the torso's box
   CHECK(bodies[0]["shapes"][0]["size"][1].get<double>() == Approx(0.25));
   CHECK(scene["robot"]["name"] == "berkeley_humanoid");
   REQUIRE(scene["object"]["shapes"].size() == 1);
@@ -114,13 +117,15 @@ TEST_CASE("a move-box-slope recording includes the slope", "[viewer][recording]"
   CHECK(std::abs(2 * std::atan2(qy, qw)) == Approx(10.0 * M_PI / 180.0).margin(1e-5));
   const json& plateau = terrain["pieces"][2];
   CHECK(plateau["size"][0].get<double>() == Approx(4.0).margin(0.01));
-  CHECK(plateau["size"][2].get<double>() == Approx(4.0 * std::sin(10.0 * M_PI / 180.0)).margin(0.01));
+  CHECK(plateau["size"][2].get<double>() ==
+        Approx(4.0 * std::sin(10.0 * M_PI / 180.0)).margin(0.01));
   CHECK(viewer::scene_json(env.pool())["object"]["shapes"][0]["type"] == "box");
 }
 
 TEST_CASE("a mesh is drawn as its convex hull, triangulated", "[viewer][recording]") {
   // merge.urdf's mesh is a cube (cube.obj, scaled 0.5): its hull has 8 corners, 12 triangles.
-  const engine::UrdfModel urdf = engine::import_urdf(std::string(OGMP_SOURCE_DIR) + "/tests/engine/data/merge.urdf");
+  const engine::UrdfModel urdf =
+      engine::import_urdf(std::string(OGMP_SOURCE_DIR) + "/tests/engine/data/merge.urdf");
   engine::RobotModel robot;
   robot.name = "merge";
   robot.urdf = urdf;

@@ -1,17 +1,17 @@
 #pragma once
 // A unique temporary folder per test, removed at the end.
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-
-#include <catch2/catch.hpp>
 
 namespace ogmp::test {
 
 struct ScratchDir {
   std::filesystem::path path;
   ScratchDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "ogmp-viewer-test-XXXXXX").string();
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "ogmp-viewer-test-XXXXXX").string();
     REQUIRE(mkdtemp(pattern.data()) != nullptr);
     path = pattern;
   }
