@@ -1,6 +1,7 @@
 #include "engine/robot_model.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <limits>
 #include <regex>
 
@@ -26,12 +27,45 @@ std::vector<std::string> string_list(const Config& config, const std::string& ke
   return out;
 }
 
-void read_actuators(const Config& config, const std::string& file, RobotModel& robot) {
+// An actuator profile ([actuator_profiles.<name>.<group>]) replaces the gains of named groups,
+// e.g. the reference implementation's gains for running its released policy. Only kp and kd:
+// limits, friction and armature describe the motor, not the controller.
+void check_profile(const Config& config, const std::string& file, const std::string& profile) {
+  if (profile.empty() || profile == "default") return;
+  const std::string table = "actuator_profiles." + profile;
+  if (!config.has(table)) {
+    std::string known = "default";
+    if (config.has("actuator_profiles"))
+      for (const std::string& p : config.table_keys("actuator_profiles")) known += ", " + p;
+    throw Error(file + ": no actuator profile '" + profile + "' (known: " + known + ")");
+  }
+  const std::vector<std::string> groups = config.table_keys("actuators");
+  for (const std::string& group : config.table_keys(table)) {
+    if (std::find(groups.begin(), groups.end(), group) == groups.end())
+      throw Error(file + ": '" + table + "." + group + "' names no [actuators." + group +
+                  "] group");
+    for (const std::string& field : config.table_keys(table + "." + group))
+      if (field != "kp" && field != "kd")
+        throw Error(file + ": '" + table + "." + group + "." + field +
+                    "': a profile sets only kp and kd");
+  }
+}
+
+void read_actuators(const Config& config, const std::string& file, const std::string& profile,
+                    RobotModel& robot) {
+  check_profile(config, file, profile);
   const int J = robot.num_joints();
   robot.actuators.assign(J, JointActuator{});
   std::vector<std::string> group_of(J);
   for (const std::string& group : config.table_keys("actuators")) {
     const std::string key = "actuators." + group;
+    const std::string override_key = "actuator_profiles." + profile + "." + group;
+    auto gain = [&](const char* name) {
+      const std::string k = override_key + "." + name;
+      return (profile.empty() || profile == "default" || !config.has(k))
+                 ? config.real(key + "." + name, 0)
+                 : config.real(k, 0);
+    };
     std::regex pattern;
     try {
       pattern = std::regex(config.string(key + ".joints"));
@@ -39,8 +73,8 @@ void read_actuators(const Config& config, const std::string& file, RobotModel& r
       throw Error(file + ": '" + key + ".joints' is not a valid regular expression: " + e.what());
     }
     JointActuator a;
-    a.kp = config.real(key + ".kp", 0);
-    a.kd = config.real(key + ".kd", 0);
+    a.kp = gain("kp");
+    a.kd = gain("kd");
     const bool has_effort = config.has(key + ".effort");
     if (has_effort) a.effort = config.real(key + ".effort", 0);
     if (config.has(key + ".saturation")) a.saturation = config.real(key + ".saturation", 0);
@@ -104,7 +138,8 @@ std::filesystem::path robot_toml_path(const std::string& name_or_toml) {
   return asset_dir() / "robots" / (name_or_toml + ".toml");
 }
 
-std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml) {
+std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml,
+                                             const std::string& actuator_profile) {
   const std::filesystem::path toml_path = robot_toml_path(name_or_toml);
   if (!std::filesystem::is_regular_file(toml_path)) {
     throw Error("robot '" + name_or_toml + "': no robot file '" + toml_path.string() + "'");
@@ -145,7 +180,8 @@ std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml) {
     robot->joint_lower(j) = joint.has_limits ? joint.lower : -inf;
     robot->joint_upper(j) = joint.has_limits ? joint.upper : inf;
   }
-  read_actuators(config, file, *robot);
+  read_actuators(config, file, actuator_profile, *robot);
+  robot->actuator_profile = actuator_profile.empty() ? "default" : actuator_profile;
   for (int j = 0; j < J; ++j) add_armature(robot->urdf, j, robot->actuators[j].armature);
 
   robot->foot_links = string_list(config, "feet", file);

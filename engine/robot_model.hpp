@@ -35,6 +35,7 @@ struct RobotModel {
   UrdfModel urdf;
   std::vector<std::string> joint_names;      // actuated joints in body order (J)
   std::vector<JointActuator> actuators;      // (J)
+  std::string actuator_profile = "default";  // which gains `actuators` holds (load_robot)
   Eigen::VectorXd default_joint_pos;         // (J) rad
   Eigen::VectorXd joint_lower, joint_upper;  // (J) position limits (±inf for continuous)
   double action_clamp = 3.14;                // |q*| clamp (rad), reference-implementation §4
@@ -53,8 +54,11 @@ struct RobotModel {
 
 // Loads assets/robots/<name>.toml (or a TOML path) and the URDF it names (relative to it).
 // Throws ogmp::Error naming the file and key on any problem (unknown joint, a joint in no
-// actuator group or in two, a foot link that does not exist, ...).
-std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml);
+// actuator group or in two, a foot link that does not exist, ...). `actuator_profile` other
+// than "default" takes kp and kd from the file's [actuator_profiles.<profile>] where it names
+// a group (an unknown profile is an error naming the known ones).
+std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml,
+                                             const std::string& actuator_profile = "default");
 
 // The TOML path a robot name resolves to (a path is returned unchanged).
 std::filesystem::path robot_toml_path(const std::string& name_or_toml);

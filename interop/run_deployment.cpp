@@ -33,7 +33,9 @@ DeploymentInfo run_deployment_info(const Config& config, const rl::ActorCriticSp
   if (!config.has("robot")) return d;
   d.robot = config.string("robot");
 #ifdef OGMP_HAVE_ENGINE
-  const auto robot = engine::load_robot(d.robot);
+  // The gains the policy was trained with: the run's actuator profile.
+  const auto robot = engine::load_robot(
+      d.robot, config.has("env.actuators") ? config.string("env.actuators") : "default");
   d.joint_names = robot->joint_names;
   const bool offset =
       config.has("env.action_offset_default") && config.boolean("env.action_offset_default");

@@ -13,6 +13,7 @@ ogmp_packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libmujoco-dev  # the MuJoCo peer of `ogmp bench mujoco` (optional: ogmp builds without it)
   zlib1g-dev     # the replay viewer's PNG writer
+  ffmpeg         # `--video` (optional: only videos need it) and its test (ctest -L viewer)
   chromium       # headless, for keyframe pictures and the replay page's tests (ctest -L viewer)
   libonnx-dev libprotobuf-dev  # `ogmp export`, `--policy FILE.onnx` (optional: interop/)
   python3-onnx  # the tests check exports with onnx.checker (skipped without it)

@@ -26,7 +26,7 @@ Eigen::Map<const Eigen::MatrixXf> cols(const RowArr& a) {
 
 LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s)
     : s_(s),
-      robot_(engine::load_robot(s.robot)),
+      robot_(engine::load_robot(s.robot, s.actuators)),
       oracle_(s.oracle, s.num_envs),
       driver_(s.task, s.num_envs, robot_->num_joints(), s.max_episode_steps, kChunk) {
   const int n = s.num_envs;
@@ -85,6 +85,7 @@ void LocoManipulationEnv::set_evaluation(bool on) {
 
 void LocoManipulationEnv::build_pool() {
   engine::SceneSpec scene = engine::make_scene(s_.robot, s_.object, s_.terrain);
+  scene.robot = robot_;  // with the configured actuator profile
   scene.physics_dt = s_.physics_dt;
   scene.decimation = s_.decimation;
   const bool randomised_start =

@@ -53,6 +53,7 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   s.physics_dt = c.real("env.physics_dt", 1e-5, 0.1);
   s.decimation = static_cast<int>(c.integer("env.decimation", 1, 1000));
   s.terrain = c.string("env.terrain");
+  s.actuators = c.string("env.actuators");
   const auto heading = c.reals("env.heading_range_deg");
   if (heading.size() != 2 || heading[1] < heading[0]) {
     throw Error("config key 'env.heading_range_deg' (from " + c.origin("env.heading_range_deg") +

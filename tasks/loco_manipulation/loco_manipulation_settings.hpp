@@ -18,6 +18,7 @@ namespace ogmp::tasks {
 // file on top of it); the defaults live there only.
 struct LocoManipulationSettings {
   std::string task, robot, object, terrain;
+  std::string actuators;  // the robot's actuator profile (engine::load_robot)
   int num_envs{};
   double physics_dt{};
   int decimation{};

@@ -6,6 +6,7 @@ ogmp_test(engine_tests
     urdf_errors_test.cpp
     urdf_strict_test.cpp
     robot_assets_test.cpp
+    actuator_profile_test.cpp
     kinematics_test.cpp
     physics_test.cpp
     pd_actuator_test.cpp

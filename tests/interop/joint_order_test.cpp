@@ -100,3 +100,21 @@ TEST_CASE("a policy in Isaac Lab's joint order sees its joints in its order and 
   for (int k = 0; k < 12; ++k) CHECK(actions(k, 0) == static_cast<float>(105 + k));
 }
 #endif
+
+TEST_CASE("the deployment sidecar carries the gains of the run's actuator profile",
+          "[interop][joints]") {
+  ogmp::Config config = ogmp::tasks::load_task_config("soccer-kick");
+  config.set("robot=berkeley_humanoid");
+  ogmp::rl::ActorCriticSpec spec;
+  spec.obs_dim = 41;
+  spec.action_dim = 12;
+  const auto ours = ogmp::interop::run_deployment_info(config, spec);
+  config.set("env.actuators=\"reference\"");
+  const auto ref = ogmp::interop::run_deployment_info(config, spec);
+  REQUIRE(ref.kp.size() == 12);
+  REQUIRE(ref.joint_names[3] == "LL_KFE");
+  CHECK(ours.kp[3] == 100.0);  // our knee
+  CHECK(ref.kp[3] == 15.0);    // the reference's knee
+  CHECK(ref.kd[5] == 0.01);    // the reference's ankle roll
+  CHECK(ref.effort_limit == ours.effort_limit);
+}

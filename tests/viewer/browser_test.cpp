@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 
 #include "common/files.hpp"
 #include "scratch_dir.hpp"
@@ -29,12 +30,17 @@ struct RedPixels {
   double x = 0, y = 0;  // centroid
 };
 
-RedPixels red_pixels(const viewer::RgbImage& img) {
+// lit = false: the flat colour within 6 levels; lit = true (shaded, or through a video codec):
+// any strongly red pixel (nothing else in the scene is red).
+RedPixels red_pixels(const viewer::RgbImage& img, bool lit = false) {
   RedPixels r;
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
       const uint8_t* p = img.at(x, y);
-      if (std::abs(p[0] - 0xd0) <= 6 && std::abs(p[1] - 0x30) <= 6 && std::abs(p[2] - 0x30) <= 6) {
+      const bool red = lit ? (p[0] > 90 && p[0] > 2 * p[1] && p[0] > 2 * p[2])
+                           : (std::abs(p[0] - 0xd0) <= 6 && std::abs(p[1] - 0x30) <= 6 &&
+                              std::abs(p[2] - 0x30) <= 6);
+      if (red) {
         ++r.count;
         r.x += x;
         r.y += y;
@@ -110,4 +116,69 @@ TEST_CASE("play and view report bad input for the replay", "[viewer][cli][bad_in
   test::check_fails_with(
       "view " + (dir / "none.json").string() + " --out " + (dir / "b.html").string(),
       {"none.json", "does not exist"});
+}
+
+namespace {
+
+// Runs a shell command, returning its standard output (empty when it failed).
+std::string shell_output(const std::string& command) {
+  std::string out;
+  if (FILE* p = popen(command.c_str(), "r")) {
+    char buf[256];
+    while (fgets(buf, sizeof buf, p)) out += buf;
+    if (pclose(p) != 0) out.clear();
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("view --video encodes one frame per 1/fps of the replay, and the frames move",
+          "[browser]") {
+  if (shell_output("command -v ffmpeg").empty() || shell_output("command -v ffprobe").empty())
+    FAIL("ffmpeg and ffprobe are needed (apt-get install ffmpeg; tools/bootstrap.sh does)");
+  test::ScratchDir dir;
+  const auto rec = dir / "kick.json", cut = dir / "cut.json", mp4 = dir / "kick.mp4";
+  const test::Result r =
+      test::run_ogmp("play --checkpoint " + kCheckpoint + " --record " + rec.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  // The first 1.5 s of the episode: at 2 frames per second, frames at t = 0, 0.5, 1 and 1.5
+  // (each frame is one headless-browser screenshot, so the test keeps them few).
+  nlohmann::json replay = nlohmann::json::parse(read_file(rec));
+  nlohmann::json frames = nlohmann::json::array();
+  for (const auto& f : replay["frames"])
+    if (f["t"].get<double>() <= 1.51) frames.push_back(f);  // t is a float sum of 1/30 s steps
+  REQUIRE(frames.back()["t"].get<double>() == Approx(1.5).margin(1e-4));
+  replay["frames"] = frames;
+  write_file_atomic(cut, replay.dump());
+
+  const test::Result v = test::run_ogmp("view " + cut.string() + " --video " + mp4.string() +
+                                        " --video-fps 2 --size 200");
+  INFO(v.output);
+  REQUIRE(v.status == 0);
+  REQUIRE(std::filesystem::exists(mp4));
+  // ffprobe counts the decoded frames; width 200, height 5/6 of it rounded to even by the
+  // encoder's scale filter.
+  const std::string probe = shell_output(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,width,height,nb_read_frames -of csv=p=0 '" +
+      mp4.string() + "'");
+  INFO("ffprobe: " << probe);
+  CHECK(probe.rfind("h264,200,166,4", 0) == 0);
+
+  // First and last frame decoded back to PNG: the picture changed, and the robot's red links
+  // are in both, in other places (the fixed camera; the robot walks towards the ball).
+  REQUIRE(std::system(("ffmpeg -v error -i '" + mp4.string() + "' '" +
+                       (dir / "frame_%d.png").string() + "'")
+                          .c_str()) == 0);
+  const viewer::RgbImage a = viewer::read_png(dir / "frame_1.png"),
+                         b = viewer::read_png(dir / "frame_4.png");
+  CHECK(a.rgb != b.rgb);
+  const RedPixels ra = red_pixels(a, true), rb = red_pixels(b, true);
+  INFO("red pixels " << ra.count << " at (" << ra.x << ", " << ra.y << "), then " << rb.count
+                     << " at (" << rb.x << ", " << rb.y << ")");
+  CHECK(ra.count >= 10);
+  CHECK(rb.count >= 10);
+  CHECK(std::hypot(ra.x - rb.x, ra.y - rb.y) > 2.0);
 }

@@ -1,0 +1,88 @@
+// Actuator profiles: `load_robot(robot, "reference")` takes kp and kd from the robot file's
+// [actuator_profiles.reference] for the groups it names and keeps everything else; bad
+// profiles are refused naming the file and what is wrong.
+#include <catch2/catch.hpp>
+#include <fstream>
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "engine/robot_model.hpp"
+#include "test_paths.hpp"
+#include "tests/support/temp_dir.hpp"
+
+using namespace ogmp;
+using namespace ogmp::engine;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const JointActuator& actuator(const RobotModel& r, const std::string& joint) {
+  for (int j = 0; j < r.num_joints(); ++j)
+    if (r.joint_names[j] == joint) return r.actuators[j];
+  FAIL("no joint " << joint);
+  return r.actuators[0];
+}
+
+// berkeley_humanoid.toml with `extra` appended, its URDF named by absolute path.
+std::string robot_file(const ogmp::test::TempDir& dir, const std::string& extra) {
+  const std::string src = std::string(OGMP_SOURCE_DIR) + "/assets/robots/berkeley_humanoid.toml";
+  std::string text = read_file(src);
+  const std::string line = "urdf = \"berkeley_humanoid.urdf\"";
+  text.replace(text.find(line), line.size(),
+               "urdf = \"" + engine::test::robot_urdf("berkeley_humanoid") + "\"");
+  const auto path = dir / "bh.toml";
+  write_file_atomic(path, text + "\n" + extra);
+  return path.string();
+}
+
+}  // namespace
+
+TEST_CASE("the reference actuator profile of Berkeley Humanoid has the authors' gains",
+          "[assets]") {
+  const auto ours = load_robot("berkeley_humanoid");
+  const auto ref = load_robot("berkeley_humanoid", "reference");
+  CHECK(ours->actuator_profile == "default");
+  CHECK(ref->actuator_profile == "reference");
+  // The authors' Isaac Lab configuration: hips 10 / 1.5, HFE and KFE 15 / 1.5, ankles 1 / 0.01.
+  const struct {
+    const char* joint;
+    double kp, kd;
+  } expected[] = {{"LL_HR", 10, 1.5},  {"LR_HAA", 10, 1.5}, {"LL_HFE", 15, 1.5},
+                  {"LR_KFE", 15, 1.5}, {"LL_FFE", 1, 0.01}, {"LR_FAA", 1, 0.01}};
+  for (const auto& e : expected) {
+    INFO(e.joint);
+    const JointActuator& a = actuator(*ref, e.joint);
+    const JointActuator& b = actuator(*ours, e.joint);
+    CHECK(a.kp == e.kp);
+    CHECK(a.kd == e.kd);
+    // Everything but the gains is the motor's and stays.
+    CHECK(a.effort == b.effort);
+    CHECK(a.saturation == b.saturation);
+    CHECK(a.armature == b.armature);
+    CHECK(a.static_friction == b.static_friction);
+    CHECK(a.dynamic_friction == b.dynamic_friction);
+    CHECK(a.velocity_limit == b.velocity_limit);
+  }
+  CHECK(actuator(*ours, "LR_KFE").kp == 100.0);  // our own gains where no profile is named
+}
+
+TEST_CASE("bad actuator profiles are refused naming the file and the key", "[assets][bad_input]") {
+  ogmp::test::TempDir dir;
+  CHECK_THROWS_WITH(load_robot("berkeley_humanoid", "stiff"),
+                    Contains("berkeley_humanoid.toml") &&
+                        Contains("no actuator profile 'stiff' (known: default, reference)"));
+  CHECK_THROWS_WITH(
+      load_robot(robot_file(dir, "[actuator_profiles.soft.elbow]\nkp = 1.0\n"), "soft"),
+      Contains("bh.toml") && Contains("'actuator_profiles.soft.elbow' names no [actuators.elbow]"));
+  CHECK_THROWS_WITH(
+      load_robot(robot_file(dir, "[actuator_profiles.soft.knee]\neffort = 1.0\n"), "soft"),
+      Contains("'actuator_profiles.soft.knee.effort': a profile sets only kp and kd"));
+  CHECK_THROWS_WITH(
+      load_robot(robot_file(dir, "[actuator_profiles.soft.knee]\nkp = -1.0\n"), "soft"),
+      Contains("actuator_profiles.soft.knee.kp"));
+  // A profile that names nothing wrong loads, with its gain where it says.
+  const auto soft =
+      load_robot(robot_file(dir, "[actuator_profiles.soft.knee]\nkp = 7.0\n"), "soft");
+  CHECK(actuator(*soft, "LL_KFE").kp == 7.0);
+  CHECK(actuator(*soft, "LL_KFE").kd == 1.5);
+}
