@@ -18,6 +18,8 @@ rl::ActorCriticSpec policy_spec_from(const Config& c, int obs_dim, int action_di
   s.init_noise_std = static_cast<float>(c.real("policy.init_noise_std", 1e-6));
   s.memory = rl::memory_kind_from_name(c.choice("policy.memory", {"none", "lstm", "gru"}));
   s.memory_hidden = static_cast<int>(c.integer("policy.memory_hidden", 1, 4096));
+  s.products.backend = rl::gemm_backend_from_name(c.choice("learner.gemm", {"eigen", "onednn"}));
+  s.products.precision = rl::precision_from_name(c.choice("learner.precision", {"fp32", "bf16"}));
   return s;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// Reads the learner's sections of a task config: [policy], [ppo] and [train].
+// Reads the learner's sections of a task config: [policy] (with [learner]'s products), [ppo]
+// and [train].
 #include "common/config.hpp"
 #include "rl/actor_critic.hpp"
 #include "rl/ppo.hpp"

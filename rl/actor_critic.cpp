@@ -77,6 +77,11 @@ ActorCritic::ActorCritic(const ActorCriticSpec& spec, uint64_t seed) : spec_(spe
   params_.values()
       .segment(log_std_offset_, spec.action_dim)
       .setConstant(std::log(spec.init_noise_std));
+  spec_.products = resolve_learner_products(spec.products);
+  actor_memory_.set_products(spec_.products);
+  actor_.set_products(spec_.products);
+  critic_memory_.set_products(spec_.products);
+  critic_.set_products(spec_.products);
 }
 
 const Eigen::MatrixXf& ActorCritic::actor_forward(const float* params, const MatRef& obs,

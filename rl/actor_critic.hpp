@@ -21,6 +21,9 @@ struct ActorCriticSpec {
   float init_noise_std = 0.0f;
   MemoryKind memory = MemoryKind::kNone;  // kNone: plain MLPs
   int memory_hidden = 0;                  // units of the recurrent layer (memory != kNone)
+  // How the products are computed ([learner]); not part of the policy's function, so policy
+  // files do not store it and a loaded policy runs Eigen f32.
+  LearnerProducts products;
 };
 
 // How a batch of observations is laid out for a recurrent network: T blocks of `batch`
@@ -73,6 +76,7 @@ class ActorCritic {
   // Parameters [0, critic_offset) belong to the actor (incl. log-std), the rest to the critic.
   Eigen::Index critic_offset() const { return critic_offset_; }
 
+  // The spec as run: its products resolved for this build and CPU (resolve_learner_products).
   const ActorCriticSpec& spec() const { return spec_; }
   ParameterSet& params() { return params_; }
   const ParameterSet& params() const { return params_; }

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include "common/rng.hpp"
+#include "rl/learner_products.hpp"
 #include "rl/parameters.hpp"
 
 namespace ogmp::rl {
@@ -22,6 +23,9 @@ class Linear {
   void backward(const float* params, const MatRef& x, const MatRef& dy, float* grad,
                 Eigen::MatrixXf* dx) const;
 
+  // Eigen (the default) or oneDNN at fp32 / bf16 (rl/learner_products.hpp).
+  void set_products(const LearnerProducts& p) { products_ = p; }
+
   int in() const { return in_; }
   int out() const { return out_; }
   Eigen::Index weight_offset() const { return w_; }
@@ -30,6 +34,7 @@ class Linear {
  private:
   int in_ = 0, out_ = 0;
   Eigen::Index w_ = 0, b_ = 0;
+  LearnerProducts products_;
 };
 
 }  // namespace ogmp::rl

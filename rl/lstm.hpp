@@ -54,6 +54,9 @@ class Lstm {
   void backward(const float* params, Workspace& ws, const MatRef& dout, float* grad,
                 Eigen::MatrixXf* dx, Eigen::MatrixXf* dstate) const;
 
+  // Eigen (the default) or oneDNN at fp32 / bf16 (rl/learner_products.hpp).
+  void set_products(const LearnerProducts& p) { products_ = p; }
+
   int in() const { return in_; }
   int hidden() const { return hidden_; }
   int state_rows() const { return 2 * hidden_; }
@@ -61,6 +64,7 @@ class Lstm {
  private:
   int in_ = 0, hidden_ = 0;
   RecurrentWeights weights_;
+  LearnerProducts products_;
 };
 
 }  // namespace ogmp::rl

@@ -33,6 +33,11 @@ class Memory {
   // Parameter gradients only: stored states are inputs, and rollout observations need none.
   void backward(const float* params, Workspace& ws, const MatRef& dout, float* grad) const;
 
+  void set_products(const LearnerProducts& p) {
+    lstm_.set_products(p);
+    gru_.set_products(p);
+  }
+
   MemoryKind kind() const { return kind_; }
   bool active() const { return kind_ != MemoryKind::kNone; }
   int hidden() const { return hidden_; }

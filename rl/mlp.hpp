@@ -34,6 +34,10 @@ class Mlp {
   void backward(const float* params, Workspace& ws, const MatRef& dout, float* grad,
                 Eigen::MatrixXf* dx) const;
 
+  void set_products(const LearnerProducts& p) {
+    for (auto& l : layers_) l.set_products(p);
+  }
+
   int in() const { return layers_.front().in(); }
   int out() const { return layers_.back().out(); }
   const std::vector<Linear>& layers() const { return layers_; }

@@ -67,6 +67,9 @@ void add_bench_ppo_command(CLI::App& bench_app) {
   cmd->add_option("--rounds", flags->options.rounds,
                   "Timed iterations after one warm-up; medians are reported")
       ->capture_default_str();
+  cmd->add_option("--products", flags->options.products,
+                  "Learner products to time in the same rounds: eigen, onednn-fp32, onednn-bf16 "
+                  "(comma-separated; default every one this build and CPU runs)");
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->add_flag("--peer", flags->options.peer,
                 "Also run the PyTorch peer (bench/peers/ppo_torch.py) and print ours over theirs");

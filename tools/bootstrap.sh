@@ -11,6 +11,7 @@ ogmp_packages=(
   libeigen3-dev libtbb-dev catch2
   libbullet-dev liburdfdom-dev libtinyxml-dev libassimp-dev valgrind
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
+  libdnnl-dev    # oneDNN: learner.gemm = "onednn" and bf16 (optional: ogmp builds without it)
   libmujoco-dev  # the MuJoCo peer of `ogmp bench mujoco` (optional: ogmp builds without it)
   zlib1g-dev     # the replay viewer's PNG writer
   chromium       # headless, for keyframe pictures and the replay page's tests (ctest -L viewer)

@@ -19,6 +19,7 @@
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/rng.hpp"
+#include "rl/onednn_gemm.hpp"
 #include "rl/runner.hpp"
 
 namespace ogmp::bench {
@@ -168,6 +169,37 @@ nlohmann::json run_peer(const PpoBenchOptions& f, int threads) {
   return j;
 }
 
+struct Variant {
+  std::string name;
+  rl::LearnerProducts products;
+};
+
+Variant variant_from_name(const std::string& name) {
+  if (name == "eigen") return {name, {}};
+  if (name == "onednn-fp32") return {name, {rl::GemmBackend::kOnednn, rl::Precision::kFp32}};
+  if (name == "onednn-bf16") return {name, {rl::GemmBackend::kOnednn, rl::Precision::kBf16}};
+  throw Error("bench ppo: unknown --products entry '" + name +
+              "' (expected eigen, onednn-fp32 or onednn-bf16)");
+}
+
+std::vector<Variant> variants_from(const std::string& list) {
+  std::vector<Variant> out;
+  if (list.empty()) {
+    out.push_back(variant_from_name("eigen"));
+    if (rl::onednn_built()) out.push_back(variant_from_name("onednn-fp32"));
+    if (rl::onednn_built() && rl::onednn_native_bf16())
+      out.push_back(variant_from_name("onednn-bf16"));
+    return out;
+  }
+  size_t begin = 0;
+  while (begin <= list.size()) {
+    const size_t end = std::min(list.find(',', begin), list.size());
+    out.push_back(variant_from_name(list.substr(begin, end - begin)));
+    begin = end + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
@@ -180,6 +212,7 @@ nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
   }
   if (f.envs < f.minibatches)
     throw Error("bench ppo: --envs must be at least --minibatches (minibatches are whole envs)");
+  const std::vector<Variant> variants = variants_from(f.products);
   if (f.peer) peer_script(f);  // fail before the minutes of our own run
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
@@ -211,20 +244,35 @@ nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
   rl::RunnerConfig rc;
   rc.steps_per_env = f.steps;
 
-  SyntheticEnv env(f.envs, f.obs, f.actions, f.episode_steps);
-  rl::Runner runner(env, spec, ppo, rc);
+  // One runner per variant, each on its own synthetic env with the same seed; the rounds run
+  // them one after another so that every ratio compares iterations taken under the same load
+  // (these machines are shared).
+  std::vector<std::unique_ptr<SyntheticEnv>> envs;
+  std::vector<std::unique_ptr<rl::Runner>> runners;
+  for (const Variant& v : variants) {
+    spec.products = v.products;
+    envs.push_back(std::make_unique<SyntheticEnv>(f.envs, f.obs, f.actions, f.episode_steps));
+    runners.push_back(std::make_unique<rl::Runner>(*envs.back(), spec, ppo, rc));
+  }
+  spec.products = variants.front().products;
   // The GEMM peak is measured next to every timed iteration, so that the fraction compares
-  // two figures taken under the same load (these machines are shared).
-  std::vector<double> learn, infer, peaks;
+  // two figures taken under the same load.
+  const size_t nv = variants.size();
+  std::vector<std::vector<double>> learn_v(nv), infer_v(nv);
+  std::vector<double> peaks;
   for (int r = 0; r <= f.rounds; ++r) {
     std::fprintf(stderr, "bench ppo: iteration %d/%d%s\n", r + 1, f.rounds + 1,
                  r == 0 ? " (warm-up)" : "");
     if (r > 0) peaks.push_back(gemm_peak_gflops(threads));
-    const rl::IterationLog log = runner.iterate();
-    if (r == 0) continue;
-    learn.push_back(log.seconds_learner);
-    infer.push_back(log.seconds_inference);
+    for (size_t k = 0; k < nv; ++k) {
+      const rl::IterationLog log = runners[k]->iterate();
+      if (r == 0) continue;
+      learn_v[k].push_back(log.seconds_learner);
+      infer_v[k].push_back(log.seconds_inference);
+    }
   }
+  const std::vector<double>& learn = learn_v.front();
+  const std::vector<double>& infer = infer_v.front();
   const double samples = static_cast<double>(f.envs) * f.steps;
   const double used = static_cast<double>(f.envs / f.minibatches) * f.minibatches *
                       f.steps;  // remainder envs left out
@@ -260,6 +308,41 @@ nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
   j["gemm_peak_gflops_all"] = peaks;
   j["inference_seconds_median"] = t_infer;
   j["inference_samples_per_s"] = samples / t_infer;
+  j["products"] = variants.front().name;
+
+  // Every variant against the first, as medians over rounds of the per-round ratio.
+  nlohmann::json all = nlohmann::json::array();
+  for (size_t k = 0; k < nv; ++k) {
+    std::vector<double> up, inf;
+    for (size_t r = 0; r < learn.size(); ++r) {
+      up.push_back(learn[r] / learn_v[k][r]);
+      inf.push_back(infer[r] / infer_v[k][r]);
+    }
+    nlohmann::json v;
+    v["name"] = variants[k].name;
+    v["update_seconds_median"] = median(learn_v[k]);
+    v["inference_seconds_median"] = median(infer_v[k]);
+    v["update_seconds_all"] = learn_v[k];
+    v["inference_seconds_all"] = infer_v[k];
+    v["update_speedup"] = median(up);  // over the first variant, same rounds
+    v["inference_speedup"] = median(inf);
+    all.push_back(v);
+  }
+  j["variants"] = all;
+  if (rl::onednn_built()) {
+    nlohmann::json o;
+    o["version"] = rl::onednn_version();
+    o["isa"] = rl::onednn_isa_name();
+    o["native_bf16"] = rl::onednn_native_bf16();
+    // The implementation picked for the MLP's first layer over one update chunk.
+    const Eigen::Index cols = static_cast<Eigen::Index>(f.chunk_envs) * f.steps;
+    o["impl_shape"] = "200x" + std::to_string(f.hidden) + " * " + std::to_string(f.hidden) + "x" +
+                      std::to_string(cols);
+    o["impl_fp32"] = rl::onednn_impl_info(rl::Precision::kFp32, 200, f.hidden, cols);
+    if (rl::onednn_native_bf16())
+      o["impl_bf16"] = rl::onednn_impl_info(rl::Precision::kBf16, 200, f.hidden, cols);
+    j["onednn"] = o;
+  }
 
   if (f.peer) {
     const nlohmann::json peer = run_peer(f, threads);
@@ -267,6 +350,10 @@ nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
     j["peer_update_ratio"] = samples / t_learn / peer.at("update_samples_per_s").get<double>();
     j["peer_inference_ratio"] =
         samples / t_infer / peer.at("inference_samples_per_s").get<double>();
+    for (auto& v : j["variants"]) {
+      v["peer_update_ratio"] = samples / v.at("update_seconds_median").get<double>() /
+                               peer.at("update_samples_per_s").get<double>();
+    }
   }
   return j;
 }
@@ -289,6 +376,28 @@ void print_ppo_bench(const nlohmann::json& j) {
   std::printf("  fraction of peak       %8.3f     target >= 0.5 (median over rounds)\n",
               j.at("fraction_of_peak").get<double>());
   std::printf("  rollout inference      %8.3f s   %10.0f samples/s\n", t_infer, samples / t_infer);
+  if (j.contains("onednn")) {
+    const nlohmann::json& o = j["onednn"];
+    std::printf("  oneDNN %s, ISA %s (bf16 dot products: %s)\n",
+                o.at("version").get<std::string>().c_str(), o.at("isa").get<std::string>().c_str(),
+                o.at("native_bf16").get<bool>() ? "yes" : "no");
+    std::printf("  oneDNN impl (%s): fp32 %s%s%s\n", o.at("impl_shape").get<std::string>().c_str(),
+                o.at("impl_fp32").get<std::string>().c_str(),
+                o.contains("impl_bf16") ? ", bf16 " : "",
+                o.contains("impl_bf16") ? o["impl_bf16"].get<std::string>().c_str() : "");
+  }
+  if (j.contains("variants") && j["variants"].size() > 1) {
+    std::printf(
+        "  products (same rounds)  update s  inference s  update x  inference x  (x: over %s)\n",
+        j.at("products").get<std::string>().c_str());
+    for (const auto& v : j["variants"]) {
+      std::printf("    %-20s %8.3f   %8.3f     %6.2f    %6.2f\n",
+                  v.at("name").get<std::string>().c_str(),
+                  v.at("update_seconds_median").get<double>(),
+                  v.at("inference_seconds_median").get<double>(),
+                  v.at("update_speedup").get<double>(), v.at("inference_speedup").get<double>());
+    }
+  }
   if (j.contains("peer")) {
     const nlohmann::json& peer = j["peer"];
     std::printf("  PyTorch %s (BLAS: %s, torch threads %d, BLAS threads %s)\n",
@@ -303,6 +412,10 @@ void print_ppo_bench(const nlohmann::json& j) {
     std::printf("  ours / peer: update    %8.2fx    target >= 2\n",
                 j["peer_update_ratio"].get<double>());
     std::printf("  ours / peer: inference %8.2fx\n", j["peer_inference_ratio"].get<double>());
+    for (const auto& v : j["variants"]) {
+      std::printf("  ours / peer: update, %-12s %6.2fx\n", v.at("name").get<std::string>().c_str(),
+                  v.at("peer_update_ratio").get<double>());
+    }
   }
 }
 

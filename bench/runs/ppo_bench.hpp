@@ -9,8 +9,10 @@
 //
 // Reported, all measured in this run: update samples/s, achieved GFLOP/s of the update against
 // an Eigen sgemm peak (200x128 * 128x4096 on every thread at once), and rollout-inference
-// samples/s. --peer runs bench/peers/ppo_torch.py (the same network and update in PyTorch) on
-// the same sizes and thread count and prints ours over theirs.
+// samples/s; with oneDNN in the build, the same learner on oneDNN's products (f32, and bf16 where
+// the CPU has bf16 dot products) timed in the same rounds, as speed-ups over Eigen, with the
+// instruction set and implementation oneDNN picked. --peer runs bench/peers/ppo_torch.py (the same
+// network and update in PyTorch) on the same sizes and thread count and prints ours over theirs.
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -24,6 +26,10 @@ struct PpoBenchOptions {
   int hidden = 128;
   int epochs = 5, minibatches = 4, chunk_envs = 64, rounds = 3;
   int episode_steps = 450;  // BH soccer: 15 s at 30 Hz
+  // The learner's products to time, interleaved round by round: "eigen", "onednn-fp32",
+  // "onednn-bf16" (comma-separated); "" = every one this build and CPU can run. The first is
+  // the one the top-level figures describe.
+  std::string products;
   bool peer = false;
   std::string peer_script,
       peer_python = "/usr/bin/python3";  // script "" = bench/peers/ppo_torch.py

@@ -16,4 +16,11 @@ ogmp_test(rl_tests SOURCES
   checkpoint_test.cpp
   checkpoint_files_test.cpp
   episode_statistics_test.cpp
+  onednn_gemm_test.cpp
   LIBS ogmp::rl)
+# bf16 where oneDNN's instruction set has no bf16 dot products: capped to AVX-512 without them,
+# learner.precision = "bf16" must fall back to f32 (on any CPU, also one with AVX512-BF16).
+add_test(NAME "onednn: bf16 falls back to f32 under ONEDNN_MAX_CPU_ISA=AVX512_CORE"
+  COMMAND rl_tests "[onednn-fallback]" --warn NoTests)
+set_tests_properties("onednn: bf16 falls back to f32 under ONEDNN_MAX_CPU_ISA=AVX512_CORE"
+  PROPERTIES ENVIRONMENT "ONEDNN_MAX_CPU_ISA=AVX512_CORE" LABELS unit)

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "rl/gaussian.hpp"
+#include "rl/onednn_gemm.hpp"
 #include "tests/rl/gradient_check.hpp"
 #include "tests/support/learner_settings.hpp"
 
@@ -19,7 +20,8 @@ struct Fixture {
   std::unique_ptr<RolloutBuffer> buffer;
   std::vector<Eigen::Index> indices;
 
-  Fixture() {
+  explicit Fixture(const LearnerProducts& products = {}) {
+    spec.products = products;
     spec.obs_dim = 3;
     spec.action_dim = 2;
     spec.actor_hidden = {6};
@@ -52,10 +54,8 @@ struct Fixture {
   }
 };
 
-}  // namespace
-
-TEST_CASE("PPO loss gradient matches finite differences", "[rl][ppo]") {
-  Fixture f;
+void check_ppo_gradient(const LearnerProducts& products) {
+  Fixture f(products);
   PpoConfig cfg = test::test_ppo_config();
   cfg.entropy_coef = 0.01f;
   cfg.chunk_size = 5;  // several chunks, exercising the reduction
@@ -73,26 +73,46 @@ TEST_CASE("PPO loss gradient matches finite differences", "[rl][ppo]") {
   test::check_gradient(f.model->params().values(), loss, grad, 1e-2, 2e-2);
 }
 
-TEST_CASE("PPO gradients do not depend on the thread count", "[rl][ppo][determinism]") {
+void check_thread_independence(const LearnerProducts& products) {
   PpoConfig cfg = test::test_ppo_config();
   cfg.chunk_size = 2;
   Eigen::VectorXf g1, g2;
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-    Fixture f;
+    Fixture f(products);
     Ppo ppo(*f.model, cfg, 1);
     ppo.minibatch_gradient(*f.buffer, f.indices.data(), static_cast<Eigen::Index>(f.indices.size()),
                            g1);
   }
   {
     tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
-    Fixture f;
+    Fixture f(products);
     Ppo ppo(*f.model, cfg, 1);
     ppo.minibatch_gradient(*f.buffer, f.indices.data(), static_cast<Eigen::Index>(f.indices.size()),
                            g2);
   }
   REQUIRE(g1.size() == g2.size());
   CHECK(std::memcmp(g1.data(), g2.data(), sizeof(float) * static_cast<size_t>(g1.size())) == 0);
+}
+
+}  // namespace
+
+TEST_CASE("PPO loss gradient matches finite differences", "[rl][ppo]") {
+  check_ppo_gradient({});
+}
+
+TEST_CASE("PPO gradients do not depend on the thread count", "[rl][ppo][determinism]") {
+  check_thread_independence({});
+}
+
+TEST_CASE(
+    "PPO on the oneDNN path: gradients match finite differences (f32), and no precision "
+    "depends on the thread count",
+    "[rl][ppo][onednn][determinism]") {
+  if (!onednn_built()) return;
+  check_ppo_gradient({GemmBackend::kOnednn, Precision::kFp32});
+  check_thread_independence({GemmBackend::kOnednn, Precision::kFp32});
+  check_thread_independence({GemmBackend::kOnednn, Precision::kBf16});
 }
 
 TEST_CASE("adaptive learning rate follows rsl_rl's rule", "[rl][ppo]") {

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "common/rng.hpp"
+#include "rl/learner_products.hpp"
 #include "tests/rl/gradient_check.hpp"
 
 namespace ogmp::test {
@@ -17,12 +18,13 @@ inline Eigen::MatrixXf random_matrix(int rows, int cols, Rng& rng, float scale =
 }
 
 // Layer is Lstm or Gru. T = 5 steps, B = 3 sequences; sequence 0 is reset before step 2,
-// sequence 2 before steps 1 and 4; sequence 1 runs through.
+// sequence 2 before steps 1 and 4; sequence 1 runs through. `products`: Eigen or oneDNN.
 template <typename Layer>
-void check_recurrent_gradients(int in, int hidden) {
+void check_recurrent_gradients(int in, int hidden, const rl::LearnerProducts& products = {}) {
   constexpr int kSteps = 5, kBatch = 3;
   rl::ParameterSet params;
   Layer layer(params, in, hidden);
+  layer.set_products(products);
   Rng rng(7, 2);
   layer.init(params.data(), rng);
   Eigen::MatrixXf x = random_matrix(in, kSteps * kBatch, rng);

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "rl/gaussian.hpp"
+#include "rl/onednn_gemm.hpp"
 #include "rl/policy.hpp"
 #include "rl/ppo.hpp"
 #include "rl/runner.hpp"
@@ -40,8 +41,10 @@ struct Fixture {
   std::unique_ptr<ActorCritic> model;
   std::unique_ptr<RolloutBuffer> buffer;
 
-  explicit Fixture(MemoryKind kind) {
-    model = std::make_unique<ActorCritic>(recurrent_spec(kind), 11);
+  explicit Fixture(MemoryKind kind, const LearnerProducts& products = {}) {
+    ActorCriticSpec spec = recurrent_spec(kind);
+    spec.products = products;
+    model = std::make_unique<ActorCritic>(spec, 11);
     buffer = std::make_unique<RolloutBuffer>(kT, kN, kObs, kAct);
     RolloutBuffer& b = *buffer;
     b.allocate_states(model->actor_state_rows(), model->critic_state_rows());
@@ -78,12 +81,10 @@ struct Fixture {
   }
 };
 
-}  // namespace
-
-TEST_CASE("recurrent PPO loss gradient matches finite differences", "[rl][ppo][recurrent]") {
+void check_recurrent_ppo_gradient(const LearnerProducts& products) {
   for (MemoryKind kind : {MemoryKind::kLstm, MemoryKind::kGru}) {
     INFO("memory " << memory_kind_name(kind));
-    Fixture f(kind);
+    Fixture f(kind, products);
     PpoConfig cfg = test::test_ppo_config();
     cfg.entropy_coef = 0.01f;
     cfg.chunk_size = kT;  // one env per chunk: several chunks in the minibatch
@@ -97,25 +98,47 @@ TEST_CASE("recurrent PPO loss gradient matches finite differences", "[rl][ppo][r
   }
 }
 
-TEST_CASE("recurrent PPO gradients do not depend on the thread count",
-          "[rl][ppo][recurrent][determinism]") {
+void check_recurrent_thread_independence(MemoryKind kind, const LearnerProducts& products) {
   PpoConfig cfg = test::test_ppo_config();
   cfg.chunk_size = kT;
   Eigen::VectorXf g1, g2;
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-    Fixture f(MemoryKind::kLstm);
+    Fixture f(kind, products);
     Ppo ppo(*f.model, cfg, 1);
     ppo.recurrent_minibatch_gradient(*f.buffer, 0, kN, g1);
   }
   {
     tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
-    Fixture f(MemoryKind::kLstm);
+    Fixture f(kind, products);
     Ppo ppo(*f.model, cfg, 1);
     ppo.recurrent_minibatch_gradient(*f.buffer, 0, kN, g2);
   }
   REQUIRE(g1.size() == g2.size());
   CHECK(std::memcmp(g1.data(), g2.data(), sizeof(float) * static_cast<size_t>(g1.size())) == 0);
+}
+
+}  // namespace
+
+TEST_CASE("recurrent PPO loss gradient matches finite differences", "[rl][ppo][recurrent]") {
+  check_recurrent_ppo_gradient({});
+}
+
+TEST_CASE("recurrent PPO gradients do not depend on the thread count",
+          "[rl][ppo][recurrent][determinism]") {
+  check_recurrent_thread_independence(MemoryKind::kLstm, {});
+}
+
+TEST_CASE(
+    "recurrent PPO on the oneDNN path: gradients match finite differences (f32), and no "
+    "precision depends on the thread count",
+    "[rl][ppo][recurrent][onednn][determinism]") {
+  if (!onednn_built()) return;
+  check_recurrent_ppo_gradient({GemmBackend::kOnednn, Precision::kFp32});
+  for (MemoryKind kind : {MemoryKind::kLstm, MemoryKind::kGru}) {
+    check_recurrent_thread_independence(kind, {GemmBackend::kOnednn, Precision::kFp32});
+    check_recurrent_thread_independence(kind, {GemmBackend::kOnednn, Precision::kBf16});
+  }
 }
 
 TEST_CASE("a recurrent update needs at least one env per minibatch",

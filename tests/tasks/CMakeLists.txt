@@ -2,6 +2,7 @@ set(tasks_test_sources
   reach_avoid_env_test.cpp
   task_factory_test.cpp
   training_test.cpp
+  onednn_training_test.cpp
   reward_terms_test.cpp
   step_driver_test.cpp
   term_table_test.cpp)

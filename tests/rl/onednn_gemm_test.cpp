@@ -1,0 +1,238 @@
+// The oneDNN products (learner.gemm = "onednn") against a plain reference product, and the
+// layers' gradients on that path. Skipped, with a warning, in a build without oneDNN.
+#include "rl/onednn_gemm.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "common/error.hpp"
+#include "rl/learner_products.hpp"
+#include "rl/gru.hpp"
+#include "rl/lstm.hpp"
+#include "rl/mlp.hpp"
+#include "tests/rl/gradient_check.hpp"
+#include "tests/rl/recurrent_check.hpp"
+
+using namespace ogmp;
+using namespace ogmp::rl;
+
+namespace {
+
+bool have_onednn() {
+  if (onednn_built()) return true;
+  WARN("built without oneDNN: nothing to test");
+  return false;
+}
+
+float bf16_round(float x) {  // round to nearest even, the value a bf16 operand holds
+  uint32_t u;
+  std::memcpy(&u, &x, 4);
+  u = (u + 0x7fffu + ((u >> 16) & 1u)) & 0xffff0000u;
+  float r;
+  std::memcpy(&r, &u, 4);
+  return r;
+}
+
+struct Case {
+  int m, k, n;
+  bool ta, tb, accumulate;
+};
+
+// op(A) op(B) (+ C) in double from the stored matrices, and the sum of |terms| for a bound.
+void reference(const Case& c, const Eigen::MatrixXf& a, const Eigen::MatrixXf& b,
+               const Eigen::MatrixXf& c0, bool bf16, Eigen::MatrixXd& out, Eigen::MatrixXd& mag) {
+  out.resize(c.m, c.n);
+  mag.resize(c.m, c.n);
+  const auto q = [bf16](float v) { return static_cast<double>(bf16 ? bf16_round(v) : v); };
+  for (int i = 0; i < c.m; ++i) {
+    for (int j = 0; j < c.n; ++j) {
+      double s = c.accumulate ? c0(i, j) : 0.0, abs = c.accumulate ? std::abs(c0(i, j)) : 0.0;
+      for (int p = 0; p < c.k; ++p) {
+        const double t = q(c.ta ? a(p, i) : a(i, p)) * q(c.tb ? b(j, p) : b(p, j));
+        s += t;
+        abs += std::abs(t);
+      }
+      out(i, j) = s;
+      mag(i, j) = abs;
+    }
+  }
+}
+
+// Runs one case on blocks of larger matrices (outer stride > rows), as the layers pass them.
+void check_case(const Case& c, Precision precision) {
+  INFO("(" << c.m << " x " << c.k << ") * (" << c.k << " x " << c.n << ")" << (c.ta ? " A^T" : "")
+           << (c.tb ? " B^T" : "") << (c.accumulate ? " accumulate" : "") << " "
+           << precision_name(precision));
+  Rng rng(static_cast<uint64_t>(c.m * 131 + c.k * 17 + c.n), 3);
+  const int ar = c.ta ? c.k : c.m, ac = c.ta ? c.m : c.k;
+  const int br = c.tb ? c.n : c.k, bc = c.tb ? c.k : c.n;
+  const Eigen::MatrixXf big_a = test::random_matrix(ar + 3, ac, rng);
+  const Eigen::MatrixXf big_b = test::random_matrix(br + 2, bc, rng);
+  Eigen::MatrixXf big_c = test::random_matrix(c.m + 5, c.n, rng);
+  const Eigen::MatrixXf a = big_a.topRows(ar), b = big_b.topRows(br), c0 = big_c.topRows(c.m);
+  auto block_c = big_c.topRows(c.m);
+  onednn_gemm(precision, GemmOperand{big_a.data(), ar, ac, big_a.rows(), c.ta},
+              GemmOperand{big_b.data(), br, bc, big_b.rows(), c.tb}, big_c.data(), big_c.rows(),
+              c.accumulate);
+  const bool bf16 = precision == Precision::kBf16;
+  Eigen::MatrixXd want, mag;
+  reference(c, a, b, c0, bf16, want, mag);
+  // f32 sums in any order: each of the k terms (and C) can pick up one rounding of the running
+  // sum, so k+1 units of 2^-24 of the sum of |terms| bound the error. bf16: the same bound
+  // holds against the product of the bf16-rounded operands, since those products are exact.
+  double worst = 0;
+  for (int i = 0; i < c.m; ++i) {
+    for (int j = 0; j < c.n; ++j) {
+      const double bound = (c.k + 1) * std::ldexp(1.0, -24) * mag(i, j) + 1e-30;
+      worst = std::max(worst, std::abs(block_c(i, j) - want(i, j)) / bound);
+    }
+  }
+  CHECK(worst <= 1.0);
+  // Rows of C outside the block are left alone.
+  const Eigen::MatrixXf untouched = big_c.bottomRows(5);
+  Rng again(static_cast<uint64_t>(c.m * 131 + c.k * 17 + c.n), 3);
+  test::random_matrix(ar + 3, ac, again);
+  test::random_matrix(br + 2, bc, again);
+  CHECK(untouched == test::random_matrix(c.m + 5, c.n, again).bottomRows(5));
+}
+
+const Case kCases[] = {
+    {1, 1, 1, false, false, false},   {1, 1, 1, true, true, true},
+    {5, 1, 7, false, false, false},   {5, 1, 7, false, true, true},
+    {17, 33, 19, false, false, false}, {17, 33, 19, true, false, true},
+    {17, 33, 19, false, true, false}, {17, 33, 19, true, true, true},
+    {1, 45, 3, false, false, true},   {23, 45, 1, true, false, false},
+    {100, 200, 37, false, false, false}, {512, 41, 31, false, false, true},
+};
+
+}  // namespace
+
+TEST_CASE("oneDNN products match a plain product on odd shapes, f32 and bf16",
+          "[rl][onednn]") {
+  if (!have_onednn()) return;
+  for (const Case& c : kCases) {
+    check_case(c, Precision::kFp32);
+    check_case(c, Precision::kBf16);
+  }
+}
+
+TEST_CASE("a oneDNN f32 product with one term is exact", "[rl][onednn]") {
+  if (!have_onednn()) return;
+  // K = 1 without accumulation: each entry is one product, rounded once, as the plain one.
+  Rng rng(4, 4);
+  const Eigen::MatrixXf a = test::random_matrix(9, 1, rng), b = test::random_matrix(1, 13, rng);
+  Eigen::MatrixXf c(9, 13);
+  onednn_gemm(Precision::kFp32, gemm_operand(a), gemm_operand(b), c, false);
+  const Eigen::MatrixXf want = (a.col(0) * b.row(0)).eval();
+  CHECK(std::memcmp(c.data(), want.data(), sizeof(float) * 9 * 13) == 0);
+}
+
+TEST_CASE("oneDNN products give the same bits on every call and on a copy of the operands",
+          "[rl][onednn][determinism]") {
+  if (!have_onednn()) return;
+  Rng rng(8, 1);
+  const Eigen::MatrixXf a = test::random_matrix(64, 77, rng), b = test::random_matrix(77, 50, rng);
+  for (Precision p : {Precision::kFp32, Precision::kBf16}) {
+    Eigen::MatrixXf c1(64, 50), c2(64, 50);
+    onednn_gemm(p, gemm_operand(a), gemm_operand(b), c1, false);
+    const Eigen::MatrixXf a2 = a, b2 = b;
+    onednn_gemm(p, gemm_operand(a2), gemm_operand(b2), c2, false);
+    CHECK(std::memcmp(c1.data(), c2.data(), sizeof(float) * 64 * 50) == 0);
+  }
+}
+
+TEST_CASE("a oneDNN product refuses operands whose inner sizes differ", "[rl][onednn][bad_input]") {
+  if (!have_onednn()) return;
+  const Eigen::MatrixXf a = Eigen::MatrixXf::Ones(3, 4), b = Eigen::MatrixXf::Ones(5, 2);
+  Eigen::MatrixXf c(3, 2);
+  CHECK_THROWS_WITH(onednn_gemm(Precision::kFp32, gemm_operand(a), gemm_operand(b), c, false),
+                    Catch::Contains("inner sizes differ"));
+}
+
+TEST_CASE("learner products: names, and what a build or CPU cannot run is refused or falls back",
+          "[rl][onednn][onednn-fallback]") {
+  CHECK(gemm_backend_from_name("onednn") == GemmBackend::kOnednn);
+  CHECK(precision_from_name("bf16") == Precision::kBf16);
+  CHECK_THROWS_WITH(precision_from_name("fp16"), Catch::Contains("learner.precision"));
+  CHECK_THROWS_WITH(resolve_learner_products({GemmBackend::kEigen, Precision::kBf16}),
+                    Catch::Contains("learner.gemm = \"onednn\""));
+  CHECK(resolve_learner_products({}) == LearnerProducts{});
+  if (!onednn_built()) {
+    CHECK_THROWS_WITH(resolve_learner_products({GemmBackend::kOnednn, Precision::kFp32}),
+                      Catch::Contains("without oneDNN"));
+    return;
+  }
+  // bf16 runs where oneDNN's instruction set has bf16 dot products, f32 (with a warning) where
+  // not; ctest also runs this case with ONEDNN_MAX_CPU_ISA=AVX512_CORE for the second branch.
+  const LearnerProducts bf16{GemmBackend::kOnednn, Precision::kBf16};
+  const LearnerProducts run = resolve_learner_products(bf16);
+  INFO("oneDNN ISA " << onednn_isa_name());
+  const char* cap = std::getenv("ONEDNN_MAX_CPU_ISA");
+  if (cap != nullptr && std::string(cap) == "AVX512_CORE") CHECK_FALSE(onednn_native_bf16());
+  CHECK(run.backend == GemmBackend::kOnednn);
+  CHECK(run.precision == (onednn_native_bf16() ? Precision::kBf16 : Precision::kFp32));
+}
+
+TEST_CASE("MLP gradients on the oneDNN f32 path match finite differences", "[rl][onednn][mlp]") {
+  if (!have_onednn()) return;
+  ParameterSet params;
+  Mlp mlp(params, 4, {8, 6}, 3);
+  mlp.set_products({GemmBackend::kOnednn, Precision::kFp32});
+  Rng rng(2, 3);
+  mlp.init(params.data(), rng);
+  Eigen::MatrixXf x = test::random_matrix(4, 7, rng);
+  const Eigen::MatrixXf c = test::random_matrix(3, 7, rng);
+  auto loss = [&] {
+    Mlp::Workspace w;
+    const Eigen::MatrixXf& out = mlp.forward(params.data(), x, w);
+    return static_cast<double>((out.array() * c.array()).sum() + 0.5 * out.array().square().sum());
+  };
+  Mlp::Workspace ws;
+  const Eigen::MatrixXf out = mlp.forward(params.data(), x, ws);
+  const Eigen::MatrixXf dout = c + out;
+  Eigen::VectorXf grad = Eigen::VectorXf::Zero(params.size());
+  Eigen::MatrixXf dx;
+  mlp.backward(params.data(), ws, dout, grad.data(), &dx);
+  test::check_gradient(params.values(), loss, grad);
+  Eigen::VectorXf xv = Eigen::Map<Eigen::VectorXf>(x.data(), x.size());
+  auto loss_x = [&] {
+    x = Eigen::Map<Eigen::MatrixXf>(xv.data(), 4, 7);
+    return loss();
+  };
+  test::check_gradient(xv, loss_x, Eigen::Map<const Eigen::VectorXf>(dx.data(), dx.size()));
+}
+
+TEST_CASE("LSTM gradients on the oneDNN f32 path match finite differences", "[rl][onednn][lstm]") {
+  if (!have_onednn()) return;
+  test::check_recurrent_gradients<Lstm>(3, 4, {GemmBackend::kOnednn, Precision::kFp32});
+}
+
+TEST_CASE("GRU gradients on the oneDNN f32 path match finite differences", "[rl][onednn][gru]") {
+  if (!have_onednn()) return;
+  test::check_recurrent_gradients<Gru>(3, 4, {GemmBackend::kOnednn, Precision::kFp32});
+}
+
+TEST_CASE("layers on the oneDNN path agree with Eigen (f32 closely, bf16 within its rounding)",
+          "[rl][onednn]") {
+  if (!have_onednn()) return;
+  ParameterSet params;
+  Lstm lstm(params, 41, 32);
+  Rng rng(6, 6);
+  lstm.init(params.data(), rng);
+  const Eigen::MatrixXf x = test::random_matrix(41, 8 * 19, rng);
+  const Eigen::MatrixXf state = test::random_matrix(64, 19, rng, 0.5f);
+  Lstm::Workspace ws;
+  const Eigen::MatrixXf eigen = lstm.forward(params.data(), x, 19, state, nullptr, ws);
+  for (Precision p : {Precision::kFp32, Precision::kBf16}) {
+    lstm.set_products({GemmBackend::kOnednn, p});
+    const Eigen::MatrixXf onednn = lstm.forward(params.data(), x, 19, state, nullptr, ws);
+    // Outputs are in (-1, 1); f32 differs by reassociation only, bf16 by 8-bit operands
+    // (relative 2^-9 each) over 73 terms of size ~0.2, through 8 steps.
+    const float tolerance = p == Precision::kFp32 ? 1e-5f : 3e-2f;
+    INFO(precision_name(p) << ": max |difference| " << (onednn - eigen).cwiseAbs().maxCoeff());
+    CHECK((onednn - eigen).cwiseAbs().maxCoeff() < tolerance);
+  }
+}
