@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <oneapi/dnnl/dnnl.hpp>
@@ -29,7 +30,8 @@ struct Key {
 struct KeyHash {
   size_t operator()(const Key& k) const {
     size_t h = 1469598103934665603ull;
-    for (Index v : {k.m, k.n, k.k, k.lda, k.ldb, k.ldc}) h = (h ^ static_cast<size_t>(v)) * 1099511628211ull;
+    for (Index v : {k.m, k.n, k.k, k.lda, k.ldb, k.ldc})
+      h = (h ^ static_cast<size_t>(v)) * 1099511628211ull;
     const unsigned flags = (k.ta ? 1u : 0u) | (k.tb ? 2u : 0u) | (k.accumulate ? 4u : 0u) |
                            (k.precision == Precision::kBf16 ? 8u : 0u);
     return (h ^ flags) * 1099511628211ull;
@@ -152,8 +154,8 @@ void onednn_gemm(Precision precision, const GemmOperand& a, const GemmOperand& b
   e.src.set_data_handle(const_cast<void*>(b_data));
   e.weights.set_data_handle(const_cast<void*>(a_data));
   e.dst.set_data_handle(c);
-  e.primitive.execute(ctx.stream,
-                      {{DNNL_ARG_SRC, e.src}, {DNNL_ARG_WEIGHTS, e.weights}, {DNNL_ARG_DST, e.dst}});
+  e.primitive.execute(
+      ctx.stream, {{DNNL_ARG_SRC, e.src}, {DNNL_ARG_WEIGHTS, e.weights}, {DNNL_ARG_DST, e.dst}});
   ctx.stream.wait();
 }
 

@@ -24,8 +24,9 @@ command -v valgrind >/dev/null || { echo "perf check: valgrind is missing (tools
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DOGMP_ARCH= -DOGMP_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build" -j "$(nproc)" --target ogmp_perf >&2
 
-# oneDNN (the ppo-recurrent-minibatch-onednn workload) picks its instruction set at run time:
-# capped at AVX2, which valgrind executes, so the count does not depend on the host's AVX-512/AMX.
+# The workloads run the learner on Eigen (learner.gemm's default). oneDNN, where a workload or a
+# changed default reaches it, picks its instruction set at run time: capped here at AVX2, which
+# valgrind executes, so that a count never depends on the host's AVX-512 or AMX.
 export ONEDNN_MAX_CPU_ISA=AVX2
 
 out="$(mktemp -d)"

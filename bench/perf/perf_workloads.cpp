@@ -17,7 +17,6 @@
 #include "engine/scene.hpp"
 #include "engine/world_pool.hpp"
 #include "oracle/reach_manipulate_detach.hpp"
-#include "rl/onednn_gemm.hpp"
 #include "rl/ppo.hpp"
 #include "tasks/reach_avoid/reach_avoid_env.hpp"
 #include "tasks/task_factory.hpp"
@@ -137,9 +136,8 @@ void ppo_workload() {
 
 // One recurrent PPO minibatch of the paper's network (LSTM-128 + MLP [200, 100], separate
 // actor and critic memories): 16 envs x 32 steps, BPTT over the whole rollout.
-void recurrent_ppo_workload(const rl::LearnerProducts& products = {}) {
+void recurrent_ppo_workload() {
   rl::ActorCriticSpec spec;
-  spec.products = products;
   spec.obs_dim = 41;
   spec.action_dim = 12;
   spec.actor_hidden = {200, 100};
@@ -167,8 +165,6 @@ void recurrent_ppo_workload(const rl::LearnerProducts& products = {}) {
   cfg.chunk_size = 256;
   rl::Ppo ppo(model, cfg, 1);
   Eigen::VectorXf grad;
-  // oneDNN generates its kernels on a primitive's first use; that is not the product's cost.
-  if (products.onednn()) ppo.recurrent_minibatch_gradient(b, 0, 16, grad);
   Measured m;
   ppo.recurrent_minibatch_gradient(b, 0, 16, grad);
 }
@@ -188,26 +184,16 @@ void reach_avoid_workload() {
 }
 
 const std::map<std::string, std::function<void()>>& workloads() {
-  static const std::map<std::string, std::function<void()>> w = [] {
-    std::map<std::string, std::function<void()>> all = {
-        {"engine-hector_v1", [] { engine_workload("hector_v1"); }},
-        {"engine-berkeley_humanoid", [] { engine_workload("berkeley_humanoid"); }},
-        {"engine-unitree_g1", [] { engine_workload("unitree_g1"); }},
-        {"engine-unitree_h1", [] { engine_workload("unitree_h1"); }},
-        {"oracle-reach-manipulate-detach", oracle_workload},
-        {"ppo-minibatch", ppo_workload},
-        {"ppo-recurrent-minibatch", [] { recurrent_ppo_workload(); }},
-        {"reach-avoid-step", reach_avoid_workload},
-    };
-    // The same minibatch on oneDNN's f32 products, where the build has oneDNN. check.sh caps
-    // oneDNN at AVX2 (ONEDNN_MAX_CPU_ISA): valgrind cannot run its AVX-512 or AMX kernels.
-    if (rl::onednn_built()) {
-      all["ppo-recurrent-minibatch-onednn"] = [] {
-        recurrent_ppo_workload({rl::GemmBackend::kOnednn, rl::Precision::kFp32});
-      };
-    }
-    return all;
-  }();
+  static const std::map<std::string, std::function<void()>> w = {
+      {"engine-hector_v1", [] { engine_workload("hector_v1"); }},
+      {"engine-berkeley_humanoid", [] { engine_workload("berkeley_humanoid"); }},
+      {"engine-unitree_g1", [] { engine_workload("unitree_g1"); }},
+      {"engine-unitree_h1", [] { engine_workload("unitree_h1"); }},
+      {"oracle-reach-manipulate-detach", oracle_workload},
+      {"ppo-minibatch", ppo_workload},
+      {"ppo-recurrent-minibatch", recurrent_ppo_workload},
+      {"reach-avoid-step", reach_avoid_workload},
+  };
   return w;
 }
 

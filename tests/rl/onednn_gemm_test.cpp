@@ -9,8 +9,8 @@
 #include <string>
 
 #include "common/error.hpp"
-#include "rl/learner_products.hpp"
 #include "rl/gru.hpp"
+#include "rl/learner_products.hpp"
 #include "rl/lstm.hpp"
 #include "rl/mlp.hpp"
 #include "tests/rl/gradient_check.hpp"
@@ -100,18 +100,17 @@ void check_case(const Case& c, Precision precision) {
 }
 
 const Case kCases[] = {
-    {1, 1, 1, false, false, false},   {1, 1, 1, true, true, true},
-    {5, 1, 7, false, false, false},   {5, 1, 7, false, true, true},
-    {17, 33, 19, false, false, false}, {17, 33, 19, true, false, true},
-    {17, 33, 19, false, true, false}, {17, 33, 19, true, true, true},
-    {1, 45, 3, false, false, true},   {23, 45, 1, true, false, false},
+    {1, 1, 1, false, false, false},      {1, 1, 1, true, true, true},
+    {5, 1, 7, false, false, false},      {5, 1, 7, false, true, true},
+    {17, 33, 19, false, false, false},   {17, 33, 19, true, false, true},
+    {17, 33, 19, false, true, false},    {17, 33, 19, true, true, true},
+    {1, 45, 3, false, false, true},      {23, 45, 1, true, false, false},
     {100, 200, 37, false, false, false}, {512, 41, 31, false, false, true},
 };
 
 }  // namespace
 
-TEST_CASE("oneDNN products match a plain product on odd shapes, f32 and bf16",
-          "[rl][onednn]") {
+TEST_CASE("oneDNN products match a plain product on odd shapes, f32 and bf16", "[rl][onednn]") {
   if (!have_onednn()) return;
   for (const Case& c : kCases) {
     check_case(c, Precision::kFp32);
@@ -234,5 +233,8 @@ TEST_CASE("layers on the oneDNN path agree with Eigen (f32 closely, bf16 within 
     const float tolerance = p == Precision::kFp32 ? 1e-5f : 3e-2f;
     INFO(precision_name(p) << ": max |difference| " << (onednn - eigen).cwiseAbs().maxCoeff());
     CHECK((onednn - eigen).cwiseAbs().maxCoeff() < tolerance);
+    // Where bf16 runs, it rounds: the products are not f32 ones.
+    if (p == Precision::kBf16 && onednn_native_bf16())
+      CHECK((onednn - eigen).cwiseAbs().maxCoeff() > 1e-4f);
   }
 }
