@@ -12,9 +12,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-# The instruction set, -march=<OGMP_ARCH>. "native" (default): this host's vector units; Eigen's
-# float GEMM is ~3.5x faster than without (DESIGN.md, performance model), and AVX-512 where the
-# host has it. A fixed level such as x86-64-v3 compiles the same arithmetic for every machine
+# The instruction set, -march=<OGMP_ARCH>. "native" (default): this host's vector units (AVX-512
+# where it has them), the fastest build (docs/performance.md, "Native against a fixed
+# instruction set"). A fixed level such as x86-64-v3 compiles the same arithmetic for every machine
 # of that level, so a run reproduces bit for bit on any of them (README, "Reproducibility");
 # empty: the compiler's default (baseline x86-64).
 set(OGMP_ARCH "native" CACHE STRING "Instruction set: -march=<value>; empty for the compiler's default")

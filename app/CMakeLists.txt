@@ -1,7 +1,7 @@
 # The application layer behind the `ogmp` verbs: run directories and their start rules, the
 # training loop and its checkpoint cadence, metrics.csv, the evaluation report, the run config
-# and the learner's settings, the multi-policy baseline's per-mode runs. May use tasks, rl,
-# engine, oracle, report and common.
+# and the learner's settings, the multi-policy baseline's per-mode runs, one played episode.
+# May use tasks, rl, engine, oracle, viewer, report and common.
 add_library(ogmp_app STATIC
   run_config.cpp
   run_directory.cpp
@@ -18,3 +18,8 @@ add_library(ogmp::app ALIAS ogmp_app)
 target_include_directories(ogmp_app PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(ogmp_app PUBLIC ogmp::tasks ogmp::rl ogmp::oracle ogmp::report ogmp::common
   nlohmann_json::nlohmann_json TBB::tbb)
+# A played episode records the 3-D scene where the replay viewer is built (zlib).
+if(TARGET ogmp_viewer)
+  target_link_libraries(ogmp_app PUBLIC ogmp::viewer)
+  set_source_files_properties(play_episode.cpp PROPERTIES COMPILE_DEFINITIONS OGMP_HAVE_VIEWER=1)
+endif()

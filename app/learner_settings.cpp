@@ -44,6 +44,8 @@ rl::RunnerConfig runner_config_from(const Config& c) {
   r.steps_per_env = static_cast<int>(c.integer("train.steps_per_env", 1, 100000));
   r.seed = static_cast<uint64_t>(c.integer("train.seed", 0));
   r.empirical_normalization = c.boolean("train.empirical_normalization");
+  r.inference_chunk = static_cast<int>(c.integer("train.inference_chunk", 1, 1 << 20));
+  r.episode_window = static_cast<int>(c.integer("train.episode_window", 1, 1 << 20));
   return r;
 }
 

@@ -1,23 +1,58 @@
 #include "app/play_episode.hpp"
 
+#include <vector>
+
 #include "common/error.hpp"
-#include "rl/policy.hpp"
 #include "tasks/task_factory.hpp"
+#ifdef OGMP_HAVE_VIEWER
+#include "tasks/loco_manipulation/loco_manipulation_env.hpp"
+#include "viewer/replay_recording.hpp"
+#endif
 
 namespace ogmp::app {
 
-PlayedEpisode play_episode(const std::string& checkpoint, long long seed) {
-  rl::Policy policy(checkpoint);
-  if (policy.config_toml().empty())
-    throw Error("checkpoint '" + checkpoint + "' holds no run configuration");
-  const Config stored = Config::from_string(policy.config_toml(), checkpoint + " (stored config)");
-  Config config = tasks::load_task_config(stored.string("task"));
-  config.overlay_string(policy.config_toml(), checkpoint + " (stored config)");
+bool replay_scenes_available() {
+#ifdef OGMP_HAVE_VIEWER
+  return true;
+#else
+  return false;
+#endif
+}
+
+PlayedEpisode play_episode(const Config& config, rl::InferencePolicy& policy, long long seed,
+                           bool need_scene) {
+  if (need_scene && !replay_scenes_available())
+    throw Error("the replay viewer is not built here (it needs zlib: tools/bootstrap.sh)");
   auto env = tasks::make_env(config, 1);
   const rl::EnvSpec& spec = env->spec();
   env->set_evaluation(true);
   env->reset(static_cast<uint64_t>(seed));
+  policy.check_env(spec, config.string("task"));
   policy.reset_all();
+
+  // The 3-D replay: the scene once, then every step's body poses as the engine left them.
+  nlohmann::json replay;
+#ifdef OGMP_HAVE_VIEWER
+  const auto* loco = dynamic_cast<const tasks::LocoManipulationEnv*>(env.get());
+  if (loco) {
+    replay["format"] = viewer::kReplayFormat;
+    replay["format_version"] = viewer::kReplayFormatVersion;
+    replay["geometry"] = viewer::scene_json(loco->pool());
+    replay["target"] =
+        viewer::target_json(loco->target().col(0), loco->settings().success.detach_threshold);
+    nlohmann::json initial = viewer::frame_poses(loco->pool(), 0);
+    initial["t"] = 0.0;
+    initial["mode"] = env->batch().mode_to[0];
+    replay["initial"] = initial;
+  }
+  const bool has_scene = loco != nullptr;
+#else
+  const bool has_scene = false;
+#endif
+  if (need_scene && !has_scene) {
+    throw Error("the replay viewer draws the loco-manipulation tasks; '" + config.string("task") +
+                "' has no 3-D scene");
+  }
 
   nlohmann::json frames = nlohmann::json::array();
   Eigen::MatrixXf actions;
@@ -32,8 +67,15 @@ PlayedEpisode play_episode(const std::string& checkpoint, long long seed) {
     frames.push_back({{"t", (steps + 1) * spec.control_dt},
                       {"mode_from", b.mode_from[0]},
                       {"mode_to", b.mode_to[0]},
+                      {"mode", b.mode_to[0]},
                       {"state", row}});
-    if (b.terminated[0] || b.truncated[0]) break;
+    const bool done = b.terminated[0] || b.truncated[0];
+#ifdef OGMP_HAVE_VIEWER
+    // A finished env has already begun its next episode (same-step reset): its poses are no
+    // longer this episode's, so the last frame carries the trace only.
+    if (loco && !done) frames.back().update(viewer::frame_poses(loco->pool(), 0));
+#endif
+    if (done) break;
   }
   const rl::StepBatch& b = env->batch();
   nlohmann::json metrics = nlohmann::json::object();
@@ -49,7 +91,6 @@ PlayedEpisode play_episode(const std::string& checkpoint, long long seed) {
   nlohmann::json& j = p.record;
   j["task"] = p.task;
   if (config.has("robot")) j["robot"] = config.string("robot");
-  j["checkpoint"] = checkpoint;
   j["seed"] = seed;
   j["dt"] = spec.control_dt;
   j["modes"] = spec.mode_names;
@@ -57,6 +98,8 @@ PlayedEpisode play_episode(const std::string& checkpoint, long long seed) {
   j["frames"] = frames;
   j["episode_metrics"] = metrics;
   j["return"] = ret;
+  j["outcome"] = p.terminated ? "terminated" : "time limit";
+  if (!replay.is_null()) j.update(replay);
   return p;
 }
 

@@ -1,8 +1,11 @@
 #pragma once
-// One episode of a trained policy (inference only, no oracle in the policy), its states
-// recorded step by step for replay: what `ogmp play` runs.
+// One episode of a policy (inference only, no oracle in the policy), its states recorded step
+// by step for replay: what `ogmp play` runs, for a checkpoint or an external policy alike.
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "common/config.hpp"
+#include "rl/inference_policy.hpp"
 
 namespace ogmp::app {
 
@@ -12,13 +15,19 @@ struct PlayedEpisode {
   double seconds = 0;
   double ret = 0;
   bool terminated = false;  // false: the time limit
-  // task, robot, checkpoint, seed, dt, modes, state_names, frames (t, mode_from, mode_to,
-  // state), episode_metrics, return.
+  // task, robot, seed, dt, modes, state_names, frames (t, mode_from, mode_to, mode, state),
+  // episode_metrics, return, outcome; where the replay viewer is built and the task has a 3-D
+  // scene, also the replay format, the scene's geometry, the target and every step's poses
+  // (docs/replay-format.md). The caller adds where the policy came from.
   nlohmann::json record;
 };
 
-// The checkpoint's stored config, read against its task's defaults so the schema still
-// applies; one env, reset with `seed`.
-PlayedEpisode play_episode(const std::string& checkpoint, long long seed);
+// Whether the replay viewer was built (zlib), so that play_episode records 3-D scenes.
+bool replay_scenes_available();
+
+// Plays one evaluation episode of `config`'s task (one env, reset with `seed`). With
+// `need_scene`, a task or build that cannot record the 3-D scene is refused before playing.
+PlayedEpisode play_episode(const Config& config, rl::InferencePolicy& policy, long long seed,
+                           bool need_scene);
 
 }  // namespace ogmp::app

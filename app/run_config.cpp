@@ -42,4 +42,23 @@ Config load_run_config(const std::string& run_dir) {
   return c;
 }
 
+Config load_stored_config(const std::string& toml, const std::string& origin) {
+  const Config stored = Config::from_string(toml, origin);
+  Config c = tasks::load_task_config(stored.string("task"));
+  c.overlay_string(toml, origin);
+  return c;
+}
+
+Config task_config(const std::string& task, const std::string& robot,
+                   const std::vector<std::string>& sets) {
+  ConfigSources src;
+  src.task = task;
+  src.sets = sets;
+  if (!robot.empty()) {
+    src.shortcuts.emplace_back("robot", "--robot " + robot);
+    src.shortcut_values.push_back(robot);
+  }
+  return resolve_config(src);
+}
+
 }  // namespace ogmp::app

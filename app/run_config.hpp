@@ -21,5 +21,12 @@ struct ConfigSources {
 Config resolve_config(const ConfigSources& sources);
 // A run directory's config.toml read against its task's defaults (so the schema still applies).
 Config load_run_config(const std::string& run_dir);
+// A configuration stored as text (a checkpoint's), read the same way; `origin` names it in
+// messages.
+Config load_stored_config(const std::string& toml, const std::string& origin);
+// What an external policy (`--policy FILE.onnx --task T [--robot R] [--set k=v ...]`) runs on:
+// the task's defaults, the overrides, then the robot (empty: the task's default robot).
+Config task_config(const std::string& task, const std::string& robot,
+                   const std::vector<std::string>& sets);
 
 }  // namespace ogmp::app

@@ -8,7 +8,7 @@ namespace ogmp::engine {
 namespace {
 
 // The reference (Isaac/PhysX) combines friction and restitution by averaging
-// (reference-implementation §2, "combine mode average"); Bullet's default is the product.
+// (Isaac's "combine mode average", docs/reference-settings.md); Bullet's default is the product.
 btScalar average_friction(const btCollisionObject* a, const btCollisionObject* b) {
   return btScalar(0.5) * (a->getFriction() + b->getFriction());
 }

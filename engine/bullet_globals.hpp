@@ -1,7 +1,7 @@
 #pragma once
-// Bullet's process-wide state (performance-anchors §4.2): the material-combine callbacks are
-// globals read on every contact, so they are set here once, before any worker thread steps a
-// world, and never per world or per thread. Nothing else global is touched: no contact
+// Bullet's process-wide state (docs/performance.md, "Bullet's global state"): the material-combine
+// callbacks are globals read on every contact, so they are set here once, before any worker thread
+// steps a world, and never per world or per thread. Nothing else global is touched: no contact
 // callbacks, no debug drawer (debugDrawWorld writes gDisableDeactivation), sleeping is disabled
 // per body instead, and every world keeps the default EPA penetration solver.
 namespace ogmp::engine {

@@ -190,7 +190,7 @@ void EnvWorld::substep(const float* targets, float* torque_out) {
     robot_->addJointTorque(j, btScalar(tau));
     torque_out[j] = float(tau);
   }
-  if (object_drag_ > 0) {  // reference-implementation §2: F = -0.5 v|v| per horizontal axis
+  if (object_drag_ > 0) {  // the reference's drag: F = -c v|v| per horizontal axis
     const btVector3& v = object_->getLinearVelocity();
     object_->applyCentralForce(
         btVector3(-object_drag_ * v.x() * btFabs(v.x()), -object_drag_ * v.y() * btFabs(v.y()), 0));

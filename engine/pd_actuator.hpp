@@ -1,7 +1,8 @@
 #pragma once
 // Explicit joint-space PD with the DC-motor model of the reference's IdentifiedActuator
-// (reference-implementation §4): tau = clip(Kp (q* - q) - Kd qdot) - fs tanh(qdot / 0.1) - fd qdot,
-// where the clip is the effort limit, narrowed by the torque-speed line when a stall torque
+// (docs/reference-settings.md, "Observations and actions"): tau = clip(Kp (q* - q) - Kd qdot) - fs
+// tanh(qdot / 0.1) - fd qdot, where the clip is the effort limit, narrowed by the torque-speed line
+// when a stall torque
 // ("saturation") is given, as in Isaac Lab's DCMotor:
 //   tau_hi = clamp(sat (1 - qdot / v_max), 0, effort), tau_lo = clamp(sat (-1 - qdot / v_max),
 //   -effort, 0).
@@ -12,7 +13,7 @@
 
 namespace ogmp::engine {
 
-// Isaac Lab's friction activation velocity (robots.md §2): rad/s.
+// Isaac Lab's friction activation velocity (docs/robots.md, Berkeley Humanoid): rad/s.
 inline constexpr double kFrictionActivationVelocity = 0.1;
 
 inline double pd_torque(const JointActuator& a, double target, double q, double qdot) {

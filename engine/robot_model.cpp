@@ -124,7 +124,7 @@ std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml) {
   robot->action_clamp = config.real("action_clamp", 0.0);
   robot->tau_max = config.real("tau_max", 1e-9);
   robot->qdot_max = config.real("qdot_max", 1e-9);
-  if (config.has("friction")) robot->friction = config.real("friction", 0.0);
+  robot->friction = config.real("friction", 0.0);
 
   robot->default_joint_pos = Eigen::VectorXd::Zero(J);
   if (config.has("default_joint_pos")) {

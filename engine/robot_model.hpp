@@ -12,8 +12,8 @@
 
 namespace ogmp::engine {
 
-// Explicit PD with optional DC-motor limits and friction, per joint (reference-implementation
-// §4): tau = clamp(Kp (q* - q) - Kd qdot, torque-speed box) - fs tanh(qdot / v_act) - fd qdot.
+// Explicit PD with optional DC-motor limits and friction, per joint (engine/pd_actuator.hpp): tau =
+// clamp(Kp (q* - q) - Kd qdot, torque-speed box) - fs tanh(qdot / v_act) - fd qdot.
 struct JointActuator {
   double kp = 0;
   double kd = 0;
@@ -37,12 +37,12 @@ struct RobotModel {
   std::vector<JointActuator> actuators;      // (J)
   Eigen::VectorXd default_joint_pos;         // (J) rad
   Eigen::VectorXd joint_lower, joint_upper;  // (J) position limits (±inf for continuous)
-  double action_clamp = 3.14;                // |q*| clamp (rad), reference-implementation §4
-  double nominal_height = 0;                 // base z reference (m), reference §7
+  double action_clamp = 0;                   // |q*| clamp (rad)
+  double nominal_height = 0;                 // base z reference (m)
   double spawn_height = 0;                   // base z at reset (m)
-  double tau_max = 1;                        // reward normalisers, reference §5
-  double qdot_max = 1;
-  double friction = 1.0;  // contact friction of every robot collider
+  double tau_max = 0;                        // reward normalisers (docs/reference-settings.md)
+  double qdot_max = 0;
+  double friction = 0;  // contact friction of every robot collider
   std::vector<std::string> foot_links;
   std::vector<int> foot_bodies;  // body index of each foot link
   std::vector<std::string> hand_links;

@@ -14,8 +14,8 @@ namespace ogmp::engine {
 // A free rigid object from assets/objects/<name>.toml + the one-link URDF it names.
 struct ObjectSpec {
   std::string name;
-  UrdfModel urdf;         // bodies[0] holds mass, inertia and shapes
-  double friction = 0.5;  // Bullet combines with the other body's (average)
+  UrdfModel urdf;       // bodies[0] holds mass, inertia and shapes
+  double friction = 0;  // Bullet combines with the other body's (average)
   double restitution = 0;
   double rolling_friction = 0;
   double drag_coefficient = 0;  // F = -c v|v| per horizontal axis, every substep
@@ -27,9 +27,9 @@ enum class TerrainType { kPlane, kSlope };
 // The ground: an infinite plane at z = 0, optionally with a ramp rising along +x from
 // `slope_start` at `slope_angle` for `slope_length` (along the incline), then a plateau.
 struct TerrainSpec {
-  std::string name = "flat_ground";
+  std::string name;
   TerrainType type = TerrainType::kPlane;
-  double friction = 1.0;  // reference-implementation §2: ground 1.0, restitution 0
+  double friction = 0;  // assets/objects/<terrain>.toml (docs/reference-settings.md)
   double restitution = 0;
   double slope_angle = 0;     // rad
   double slope_start = 0;     // m along +x where the incline begins
@@ -42,7 +42,7 @@ struct SceneSpec {
   std::shared_ptr<const RobotModel> robot;
   std::shared_ptr<const ObjectSpec> object;  // null: no object
   TerrainSpec terrain;
-  double physics_dt = 1.0 / 120.0;  // reference-implementation §2: 120 Hz physics
+  double physics_dt = 1.0 / 120.0;  // 120 Hz physics, as the reference
   int decimation = 4;               // substeps per env step: 30 Hz control
   int solver_iterations = 10;
   // Bullet drops a manifold point from the solver when it is farther apart than this (m); its

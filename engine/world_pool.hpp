@@ -30,7 +30,7 @@ using EnvMask = Eigen::Array<bool, Eigen::Dynamic, 1>;  // (N)
 
 // Where reset puts an env's object: position of its link origin in the env's world frame and a
 // yaw about z. The robot always starts at the origin, facing +x, at its default pose
-// (reference-implementation §2).
+// (as the reference implementation: docs/reference-settings.md).
 struct ObjectPlacement {
   Eigen::Vector3f position = Eigen::Vector3f::Zero();
   float yaw = 0;

@@ -476,23 +476,39 @@ void check_inputs(const onnx::NodeProto& p, const std::string& where, int min, i
   }
 }
 
-// The checks LSTM and GRU share: one forward direction, the default activations, no clip,
-// no per-sequence lengths, the [seq, batch, feature] layout.
-int recurrent_hidden(const onnx::NodeProto& p, const Attributes& a, const std::string& where,
-                     const std::vector<std::string>& default_activations) {
+// What the supported recurrent operators differ in: the one attribute of their own and the
+// only value of it supported, their default activations, their most inputs, and the ONNX
+// gate block that holds each of rl's gate blocks.
+struct RecurrentOp {
+  std::string attribute;
+  int64_t supported = 0;
+  std::string unsupported;  // the message when `attribute` differs
+  std::vector<std::string> activations;
+  int max_inputs = 0;
+  std::vector<int> onnx_block;
+};
+
+// An LSTM or GRU node checked and read: one forward direction, the default activations, no
+// clip, no per-sequence lengths, the [seq, batch, feature] layout, then the operator's own.
+RecurrentWeights read_recurrent_node(const onnx::NodeProto& p, const NodeContext& ctx,
+                                     const std::string& where, const RecurrentOp& op) {
+  Attributes a(p, where,
+               {"hidden_size", "direction", "activations", "clip", op.attribute, "layout"});
+  check_inputs(p, where, 3, op.max_inputs);
   const int64_t hidden = a.integer("hidden_size", 0);
   if (hidden < 1) throw Error(where + ": needs a positive 'hidden_size'");
   if (a.string("direction", "forward") != "forward")
     throw Error(where + ": only direction 'forward' is supported");
   const auto acts = a.strings("activations");
-  if (!acts.empty() && acts != default_activations)
+  if (!acts.empty() && acts != op.activations)
     throw Error(where + ": only the default activations are supported");
   if (a.has("clip")) throw Error(where + ": attribute 'clip' is not supported");
   if (a.integer("layout", 0) != 0)
     throw Error(where + ": only layout 0 ([seq, batch, feature]) is supported");
   if (p.input_size() > 4 && !p.input(4).empty())
     throw Error(where + ": input 'sequence_lens' is not supported");
-  return static_cast<int>(hidden);
+  if (a.integer(op.attribute, 0) != op.supported) throw Error(where + ": " + op.unsupported);
+  return read_recurrent(p, ctx, where, static_cast<int>(hidden), op.onnx_block);
 }
 
 }  // namespace
@@ -550,25 +566,18 @@ std::unique_ptr<OnnxGraph::Node> make_node(const onnx::NodeProto& p, int index,
     check_inputs(p, where, 1, 2);
     node = std::make_unique<Reshape>(op == "Squeeze", axes_of(p, a, ctx, where, op == "Unsqueeze"));
   } else if (op == "LSTM") {
-    Attributes a(p, where,
-                 {"hidden_size", "direction", "activations", "clip", "input_forget", "layout"});
-    check_inputs(p, where, 3, 7);  // an 8th input would be the peepholes P
-    const int hidden = recurrent_hidden(p, a, where, {"Sigmoid", "Tanh", "Tanh"});
-    if (a.integer("input_forget", 0) != 0)
-      throw Error(where + ": input_forget = 1 is not supported");
-    // ONNX stores the gates i, o, f, c; rl (and PyTorch) i, f, g, o.
-    node = std::make_unique<Lstm>(read_recurrent(p, ctx, where, hidden, {0, 2, 3, 1}));
+    // ONNX stores the gates i, o, f, c; rl (and PyTorch) i, f, g, o. An 8th input would be
+    // the peepholes P.
+    static const RecurrentOp lstm{
+        "input_forget", 0, "input_forget = 1 is not supported", {"Sigmoid", "Tanh", "Tanh"}, 7,
+        {0, 2, 3, 1}};
+    node = std::make_unique<Lstm>(read_recurrent_node(p, ctx, where, lstm));
   } else if (op == "GRU") {
-    Attributes a(
-        p, where,
-        {"hidden_size", "direction", "activations", "clip", "linear_before_reset", "layout"});
-    check_inputs(p, where, 3, 6);
-    const int hidden = recurrent_hidden(p, a, where, {"Sigmoid", "Tanh"});
-    if (a.integer("linear_before_reset", 0) != 1) {
-      throw Error(where + ": only linear_before_reset = 1 (PyTorch's GRU) is supported");
-    }
     // ONNX stores the gates z, r, h; rl (and PyTorch) r, z, n.
-    node = std::make_unique<Gru>(read_recurrent(p, ctx, where, hidden, {1, 0, 2}));
+    static const RecurrentOp gru{
+        "linear_before_reset", 1, "only linear_before_reset = 1 (PyTorch's GRU) is supported",
+        {"Sigmoid", "Tanh"},   6, {1, 0, 2}};
+    node = std::make_unique<Gru>(read_recurrent_node(p, ctx, where, gru));
   } else {
     std::string list;
     for (const auto& s : supported_ops()) list += (list.empty() ? "" : ", ") + s;

@@ -1,5 +1,5 @@
 #pragma once
-// The loco-manipulation oracle (paper §IV-B; reference-implementation.md §1): one hybrid
+// The loco-manipulation oracle (paper §IV-B; docs/reference-settings.md, "Oracle"): one hybrid
 // automaton for soccer and for moving boxes.
 //
 // Modes and ranks: reach 0, manipulate 1, detach 2. Permitted jumps 0->1, 0->2, 1->0, 1->2, 2->1.

@@ -29,6 +29,8 @@ Runner::Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& 
       buffer_(cfg.steps_per_env, env.spec().num_envs, model_spec.obs_dim, model_spec.action_dim),
       episodes_(env.spec(), cfg.episode_window) {
   const EnvSpec& s = env.spec();
+  if (cfg.steps_per_env < 1 || cfg.inference_chunk < 1 || cfg.episode_window < 1)
+    throw Error("train.steps_per_env, inference_chunk and episode_window must be >= 1");
   if (s.obs_dim != model_spec.obs_dim || s.action_dim != model_spec.action_dim) {
     throw Error("policy dimensions do not match the task's observation/action sizes");
   }

@@ -20,12 +20,13 @@
 
 namespace ogmp::rl {
 
+// No defaults here: the task TOMLs' [train] section holds them (app::runner_config_from).
 struct RunnerConfig {
-  int steps_per_env = 24;
-  uint64_t seed = 1;
-  bool empirical_normalization = true;
-  int inference_chunk = 256;  // envs per thread task during rollouts (fixed for determinism)
-  int episode_window = 200;   // finished episodes averaged in the logs (rsl_rl keeps 100)
+  int steps_per_env = 0;
+  uint64_t seed = 0;
+  bool empirical_normalization = false;
+  int inference_chunk = 0;  // envs per thread task during rollouts (fixed for determinism)
+  int episode_window = 0;   // finished episodes averaged in the logs
 };
 
 struct IterationLog {

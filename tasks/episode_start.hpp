@@ -15,7 +15,8 @@ inline void seed_reset_streams(uint64_t seed, std::vector<Rng>& rng) {
   for (size_t e = 0; e < rng.size(); ++e) rng[e] = Rng::stream(seed, StreamFamily::kEnvReset, e);
 }
 
-// Starts each env at a random step of its first episode (reference §2), so that time-outs, and
+// Starts each env at a random step of its first episode (as the reference implementation does:
+// docs/reference-settings.md, "Environment"), so that time-outs, and
 // with them the episode boundaries inside rollouts, are not synchronised across envs.
 inline void spread_first_timeouts(std::vector<Rng>& rng, Eigen::ArrayXi& episode_step,
                                   int max_episode_steps) {

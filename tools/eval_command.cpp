@@ -88,14 +88,7 @@ void eval_onnx(const EvalFlags& f) {
 #ifndef OGMP_HAVE_ONNX
   throw Error(std::string("--policy: ") + kOnnxMissing);
 #else
-  app::ConfigSources src;
-  src.task = f.task;
-  src.sets = f.sets;
-  if (!f.robot.empty()) {
-    src.shortcuts.emplace_back("robot", "--robot " + f.robot);
-    src.shortcut_values.push_back(f.robot);
-  }
-  const Config config = app::resolve_config(src);
+  const Config config = app::task_config(f.task, f.robot, f.sets);
   const app::EvalRequest req = eval_request(f, config);
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Cube 1.5 m, 15 kg (reference-implementation.md §2, box_1p5m.usd). Inertia m s^2 / 6. -->
+<!-- Cube 1.5 m, 15 kg (the reference's box_1p5m.usd, docs/reference-settings.md). Inertia m s^2 / 6. -->
 <robot name="box_1p5m">
   <link name="box">
     <inertial>

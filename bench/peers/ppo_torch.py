@@ -13,7 +13,7 @@ normal observations, episodes ending with probability 1 / --episode-steps.
 
 Timed: the rollout inference (per step: observation normalisation, actor + critic memory
 steps, sampling, hidden-state storage, resets) and the update (GAE + epochs). Medians of
---rounds after one warm-up. Thread settings (perf-anchors.md §7): torch.set_num_threads(K);
+--rounds after one warm-up. Thread settings (docs/performance.md, "rsl_rl and PyTorch on this machine"): torch.set_num_threads(K);
 Debian's torch does not pass that on to OpenBLAS, so OPENBLAS_NUM_THREADS must be set by the
 caller (the C++ bench sets it to 1, the fastest setting measured on these machines).
 """

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Installs the PyTorch peer's dependencies from Debian: python3-torch, and OpenBLAS so that
-# torch's libblas.so.3 is not the (10x slower) reference BLAS (perf-anchors.md §7).
+# torch's libblas.so.3 is not the (10x slower) reference BLAS (docs/performance.md).
 # Kept out of tools/bootstrap.sh: only the learner benchmark needs it.
 set -eu
 SUDO=""

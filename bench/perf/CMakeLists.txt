@@ -4,5 +4,5 @@
 if(TARGET ogmp_engine)
   add_executable(ogmp_perf perf_workloads.cpp)
   target_include_directories(ogmp_perf PRIVATE ${CMAKE_SOURCE_DIR})
-  target_link_libraries(ogmp_perf PRIVATE ogmp::engine ogmp::tasks ogmp::oracle ogmp::rl TBB::tbb)
+  target_link_libraries(ogmp_perf PRIVATE ogmp::app ogmp::engine ogmp::tasks ogmp::oracle ogmp::rl TBB::tbb)
 endif()

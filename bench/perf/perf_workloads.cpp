@@ -13,11 +13,13 @@
 #include <map>
 #include <string>
 
+#include "app/learner_settings.hpp"
 #include "common/rng.hpp"
 #include "engine/scene.hpp"
 #include "engine/world_pool.hpp"
 #include "oracle/reach_manipulate_detach.hpp"
 #include "rl/ppo.hpp"
+#include "tasks/loco_manipulation/loco_manipulation_settings.hpp"
 #include "tasks/reach_avoid/reach_avoid_env.hpp"
 #include "tasks/task_factory.hpp"
 
@@ -30,6 +32,13 @@ struct Measured {
   Measured() { CALLGRIND_START_INSTRUMENTATION; }
   ~Measured() { CALLGRIND_STOP_INSTRUMENTATION; }
 };
+
+// Berkeley Humanoid soccer-kick's resolved settings (assets/tasks/loco_manipulation.toml under
+// soccer-kick.toml): the oracle, network and PPO settings of the workloads below.
+const Config& soccer_kick_config() {
+  static const Config c = tasks::load_task_config("soccer-kick");
+  return c;
+}
 
 // 32 envs x 40 control steps (160 substeps each) at the default pose with a fixed wobble.
 void engine_workload(const std::string& robot) {
@@ -47,22 +56,12 @@ void engine_workload(const std::string& robot) {
   for (const auto& p : plan) pool.step(p.data());
 }
 
-// The loco-manipulation oracle kernel on 4096 envs for 60 steps of scripted feedback.
+// The loco-manipulation oracle kernel on 4096 envs for 60 steps of scripted feedback, with
+// Berkeley Humanoid soccer-kick's oracle settings as `ogmp train` reads them.
 void oracle_workload() {
   const int n = 4096;
-  // Berkeley Humanoid soccer-kick's values (assets/tasks/loco_manipulation.toml).
-  oracle::RmdParams params;
-  params.variant = oracle::DetachVariant::kKick;
-  params.reach_threshold = params.detach_threshold = 0.4f;
-  params.speed = 0.8f;
-  params.kick_speed = 1.5f;
-  params.nominal_height = 0.5f;
-  params.object_height = 0.07f;
-  params.horizon_s = 1.0f;
-  params.horizon_steps = 30;
-  params.ranks[0] = 0;
-  params.ranks[1] = 1;
-  params.ranks[2] = 2;
+  const oracle::RmdParams params =
+      tasks::LocoManipulationSettings::from_config(soccer_kick_config()).oracle;
   oracle::ReachManipulateDetachOracle o(params, n);
   Eigen::MatrixXf robot = Eigen::MatrixXf::Zero(3, n), object = Eigen::MatrixXf::Zero(3, n),
                   target(2, n);
@@ -83,35 +82,11 @@ void oracle_workload() {
   }
 }
 
-// The PPO settings of both PPO workloads (rl::PpoConfig carries no defaults); the counts in
-// baseline.json were measured with these.
-rl::PpoConfig workload_ppo_config() {
-  rl::PpoConfig cfg;
-  cfg.clip_param = 0.2f;
-  cfg.gamma = 0.99f;
-  cfg.lam = 0.95f;
-  cfg.value_loss_coef = 1.0f;
-  cfg.entropy_coef = 0.0f;
-  cfg.learning_rate = 1e-3f;
-  cfg.adaptive_lr = true;
-  cfg.desired_kl = 0.01f;
-  cfg.max_grad_norm = 1.0f;
-  cfg.use_clipped_value_loss = true;
-  cfg.num_learning_epochs = 5;
-  cfg.num_mini_batches = 4;
-  cfg.chunk_size = 512;
-  return cfg;
-}
-
 // One PPO minibatch (forward, losses, backward, fixed-order reduction) of 2048 samples on
-// the paper's MLP head sizes.
+// the paper's MLP head sizes (soccer-kick's network without its memory).
 void ppo_workload() {
-  rl::ActorCriticSpec spec;
-  spec.obs_dim = 41;
-  spec.action_dim = 12;
-  spec.actor_hidden = {200, 100};
-  spec.critic_hidden = {200, 100};
-  spec.init_noise_std = 1.0f;
+  rl::ActorCriticSpec spec = app::policy_spec_from(soccer_kick_config(), 41, 12);
+  spec.memory = rl::MemoryKind::kNone;
   rl::ActorCritic model(spec, 1);
   rl::RolloutBuffer b(32, 64, 41, 12);
   Rng rng(9, 9);
@@ -125,7 +100,7 @@ void ppo_workload() {
     b.returns[i] = rng.normal();
     b.advantages[i] = rng.normal();
   }
-  const rl::PpoConfig cfg = workload_ppo_config();
+  const rl::PpoConfig cfg = app::ppo_config_from(soccer_kick_config());
   rl::Ppo ppo(model, cfg, 1);
   std::vector<Eigen::Index> idx(static_cast<size_t>(b.size()));
   for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<Eigen::Index>(i);
@@ -137,14 +112,7 @@ void ppo_workload() {
 // One recurrent PPO minibatch of the paper's network (LSTM-128 + MLP [200, 100], separate
 // actor and critic memories): 16 envs x 32 steps, BPTT over the whole rollout.
 void recurrent_ppo_workload() {
-  rl::ActorCriticSpec spec;
-  spec.obs_dim = 41;
-  spec.action_dim = 12;
-  spec.actor_hidden = {200, 100};
-  spec.critic_hidden = {200, 100};
-  spec.memory = rl::MemoryKind::kLstm;
-  spec.memory_hidden = 128;
-  spec.init_noise_std = 1.0f;
+  const rl::ActorCriticSpec spec = app::policy_spec_from(soccer_kick_config(), 41, 12);
   rl::ActorCritic model(spec, 1);
   rl::RolloutBuffer b(32, 16, 41, 12);
   b.allocate_states(model.actor_state_rows(), model.critic_state_rows());
@@ -161,8 +129,7 @@ void recurrent_ppo_workload() {
     b.returns[i] = rng.normal();
     b.advantages[i] = rng.normal();
   }
-  rl::PpoConfig cfg = workload_ppo_config();
-  cfg.chunk_size = 256;
+  const rl::PpoConfig cfg = app::ppo_config_from(soccer_kick_config());
   rl::Ppo ppo(model, cfg, 1);
   Eigen::VectorXf grad;
   Measured m;

@@ -1,13 +1,14 @@
 # The measuring code of the `ogmp bench` verbs, one benchmark per file: each run_*_bench returns
 # the JSON its verb writes with --json, each print_*_bench its table; `ogmp bench all` runs them
-# in one process. Without the engine only the learner's benchmark builds.
-add_library(ogmp_bench STATIC ppo_bench.cpp)
+# in one process; bench_table prints every table alike. Without the engine only the learner's
+# benchmark builds.
+add_library(ogmp_bench STATIC bench_table.cpp ppo_bench.cpp)
 add_library(ogmp::bench ALIAS ogmp_bench)
 target_include_directories(ogmp_bench PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(ogmp_bench PUBLIC ogmp::rl ogmp::common nlohmann_json::nlohmann_json PRIVATE TBB::tbb)
+target_link_libraries(ogmp_bench PUBLIC ogmp::app ogmp::tasks ogmp::rl ogmp::common nlohmann_json::nlohmann_json PRIVATE TBB::tbb)
 if(TARGET ogmp_engine)
   target_sources(ogmp_bench PRIVATE engine_bench.cpp task_bench.cpp mujoco_bench.cpp all_bench.cpp)
-  target_link_libraries(ogmp_bench PUBLIC ogmp::app ogmp::tasks ogmp::engine)
+  target_link_libraries(ogmp_bench PUBLIC ogmp::engine)
   # The MuJoCo peer (bench/mujoco) exists only where libmujoco-dev does.
   if(TARGET ogmp_bench_mujoco)
     target_link_libraries(ogmp_bench PRIVATE ogmp::bench_mujoco)

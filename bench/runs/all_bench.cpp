@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/learner_settings.hpp"
+#include "bench/runs/bench_table.hpp"
 #include "bench/runs/engine_bench.hpp"
 #include "bench/runs/load_average.hpp"
 #include "bench/runs/mujoco_bench.hpp"
@@ -78,26 +79,30 @@ nlohmann::json run_end_to_end(const AllBenchOptions& f, int threads) {
 void print_end_to_end(const nlohmann::json& j) {
   const nlohmann::json& l = j["last"];
   const double total = l["seconds_total"].get<double>();
-  std::printf(
-      "bench all: end to end, %s with %s, %d envs x %d steps, %s policy, %d threads (last of %zu "
-      "iterations)\n",
-      j["task"].get<std::string>().c_str(), j["robot"].get<std::string>().c_str(),
-      j["envs"].get<int>(), j["steps_per_env"].get<int>(), j["memory"].get<std::string>().c_str(),
-      j["threads"].get<int>(), j["iterations"].size());
-  std::printf("  iteration            %8.2f s\n", total);
-  std::printf("  env (physics+task)   %8.2f s  %5.1f %%", l["seconds_env"].get<double>(),
-              100 * l["seconds_env"].get<double>() / total);
+  char title[256];
+  std::snprintf(title, sizeof title,
+                "bench all: end to end, %s with %s, %d envs x %d steps, %s policy, %d threads "
+                "(last of %zu iterations)",
+                j["task"].get<std::string>().c_str(), j["robot"].get<std::string>().c_str(),
+                j["envs"].get<int>(), j["steps_per_env"].get<int>(),
+                j["memory"].get<std::string>().c_str(), j["threads"].get<int>(),
+                j["iterations"].size());
+  const auto share = [&](const char* key) {
+    return fixed(100 * l[key].get<double>() / total, 1) + " %";
+  };
+  std::string env_note = share("seconds_env");
   if (l.contains("seconds_physics")) {
-    std::printf("   (physics %.2f s, oracle+obs+reward %.2f s)", l["seconds_physics"].get<double>(),
-                l["seconds_task"].get<double>());
+    env_note += "   (physics " + fixed(l["seconds_physics"], 2) + " s, oracle+obs+reward " +
+                fixed(l["seconds_task"], 2) + " s)";
   }
-  std::printf("\n  inference            %8.2f s  %5.1f %%\n", l["seconds_inference"].get<double>(),
-              100 * l["seconds_inference"].get<double>() / total);
-  std::printf("  learner (PPO update) %8.2f s  %5.1f %%\n", l["seconds_learner"].get<double>(),
-              100 * l["seconds_learner"].get<double>() / total);
-  std::printf("  env steps/s          %8.0f\n", l["env_steps_per_s"].get<double>());
-  std::printf("  env steps/s per core %8.0f     target >= 8000\n",
-              l["env_steps_per_s_per_core"].get<double>());
+  BenchTable(title)
+      .row("iteration", fixed(total, 2) + " s")
+      .row("env (physics+task)", fixed(l["seconds_env"], 2) + " s", env_note)
+      .row("inference", fixed(l["seconds_inference"], 2) + " s", share("seconds_inference"))
+      .row("learner (PPO update)", fixed(l["seconds_learner"], 2) + " s", share("seconds_learner"))
+      .row("env steps/s", fixed(l["env_steps_per_s"], 0))
+      .row("env steps/s per core", fixed(l["env_steps_per_s_per_core"], 0), "target >= 8000")
+      .print();
 }
 
 }  // namespace

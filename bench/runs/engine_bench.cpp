@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "bench/runs/bench_table.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "engine/bullet_world.hpp"
@@ -117,26 +118,25 @@ nlohmann::json run_engine_bench(const EngineBenchOptions& f) {
 }
 
 void print_engine_bench(const nlohmann::json& j) {
-  const int threads = j["threads"].get<int>();
-  std::printf(
-      "ogmp bench engine: %s + %s, %d envs, %d steps x %d substeps (dt %.5f s), best of %d\n",
+  const std::string threads = std::to_string(j["threads"].get<int>());
+  char title[256];
+  std::snprintf(
+      title, sizeof title,
+      "ogmp bench engine: %s + %s, %d envs, %d steps x %d substeps (dt %.5f s), best of %d",
       j["robot"].get<std::string>().c_str(), j["object"].get<std::string>().c_str(),
       j["envs"].get<int>(), j["steps"].get<int>(), j["decimation"].get<int>(),
       j["physics_dt"].get<double>(), j["rounds"].get<int>());
-  std::printf("  env steps/s (%d threads)        %12.0f\n", threads,
-              j["env_steps_per_s"].get<double>());
-  std::printf("  substeps/s  (%d threads)        %12.0f\n", threads,
-              j["substeps_per_s"].get<double>());
-  std::printf("  us per substep per env (%d thr)  %12.2f\n", threads,
-              j["us_per_substep_per_env"].get<double>());
-  std::printf("  us per substep per env (1 thr)  %12.2f\n",
-              j["us_per_substep_per_env_1_thread"].get<double>());
-  std::printf("  overhead_ratio (pool / bare)    %12.3f   target <= 1.05\n",
-              j["overhead_ratio"].get<double>());
-  std::printf("  thread_scaling (%d vs 1)         %12.3f   target >= 1.85 at 2\n", threads,
-              j["thread_scaling"].get<double>());
-  std::printf("  bytes_per_env                   %12.0f   (%.2f GiB for 4096 envs, target <= 4)\n",
-              j["bytes_per_env"].get<double>(), j["gib_for_4096_envs"].get<double>());
+  BenchTable(title)
+      .row("env steps/s (" + threads + " threads)", fixed(j["env_steps_per_s"], 0))
+      .row("substeps/s (" + threads + " threads)", fixed(j["substeps_per_s"], 0))
+      .row("us per substep per env (" + threads + " thr)", fixed(j["us_per_substep_per_env"], 2))
+      .row("us per substep per env (1 thr)", fixed(j["us_per_substep_per_env_1_thread"], 2))
+      .row("overhead_ratio (pool / bare)", fixed(j["overhead_ratio"], 3), "target <= 1.05")
+      .row("thread_scaling (" + threads + " vs 1)", fixed(j["thread_scaling"], 3),
+           "target >= 1.85 at 2")
+      .row("bytes_per_env", fixed(j["bytes_per_env"], 0),
+           "(" + fixed(j["gib_for_4096_envs"], 2) + " GiB for 4096 envs, target <= 4)")
+      .print();
 }
 
 }  // namespace ogmp::bench

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/runs/bench_table.hpp"
 #include "bench/runs/load_average.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -188,37 +189,38 @@ void print_mujoco_bench(const nlohmann::json& j) {
     return;
   }
   const nlohmann::json& h = j["base_height"];
-  std::printf(
-      "ogmp bench mujoco: %s + soccer ball, %d envs, %d steps x %d substeps (dt %.5f s), wobble "
-      "%.2f rad, "
-      "1 thread each, best of %d\n",
-      j["robot"].get<std::string>().c_str(), j["envs"].get<int>(), j["steps"].get<int>(),
-      j["decimation"].get<int>(), j["physics_dt"].get<double>(), j["wobble_rad"].get<double>(),
-      j["rounds"].get<int>());
-  std::printf("  MuJoCo %s, %s\n", j["mujoco_version"].get<std::string>().c_str(),
-              j["mjcf"].get<std::string>().c_str());
+  char title[256], stand[256];
+  std::snprintf(title, sizeof title,
+                "ogmp bench mujoco: %s + soccer ball, %d envs, %d steps x %d substeps (dt %.5f s), "
+                "wobble %.2f rad, 1 thread each, best of %d",
+                j["robot"].get<std::string>().c_str(), j["envs"].get<int>(), j["steps"].get<int>(),
+                j["decimation"].get<int>(), j["physics_dt"].get<double>(),
+                j["wobble_rad"].get<double>(), j["rounds"].get<int>());
+  std::snprintf(stand, sizeof stand,
+                "base height, 10 s stand check (nominal %.3f m): Bullet min %.3f, end %.3f; MuJoCo "
+                "min %.3f, end %.3f -> %s",
+                h["nominal"].get<double>(), h["bullet_min_10s"].get<double>(),
+                h["bullet_mean_at_10s"].get<double>(), h["mujoco_min_10s"].get<double>(),
+                h["mujoco_mean_at_10s"].get<double>(),
+                j["both_stand"].get<bool>()
+                    ? "both stand"
+                    : "NOT BOTH STANDING: the comparison is not like for like");
   const nlohmann::json& threshold = j["bullet_contact_threshold"];
-  if (threshold.is_string()) {
-    std::printf("  Bullet: %d solver iterations, contact processing threshold Bullet's default\n",
-                j["bullet_solver_iterations"].get<int>());
-  } else {
-    std::printf("  Bullet: %d solver iterations, contact processing threshold %g m\n",
-                j["bullet_solver_iterations"].get<int>(), threshold.get<double>());
-  }
-  std::printf("  Bullet (WorldPool) us per substep per env %8.2f\n",
-              j["bullet_us_per_substep_per_env"].get<double>());
-  std::printf("  MuJoCo             us per substep per env %8.2f\n",
-              j["mujoco_us_per_substep_per_env"].get<double>());
-  std::printf("  ours / MuJoCo                             %8.3f   target <= 1.5\n",
-              j["ours_over_mujoco"].get<double>());
-  std::printf(
-      "  base height, 10 s stand check (nominal %.3f m): Bullet min %.3f, end %.3f; MuJoCo min "
-      "%.3f, end %.3f -> %s\n",
-      h["nominal"].get<double>(), h["bullet_min_10s"].get<double>(),
-      h["bullet_mean_at_10s"].get<double>(), h["mujoco_min_10s"].get<double>(),
-      h["mujoco_mean_at_10s"].get<double>(),
-      j["both_stand"].get<bool>() ? "both stand"
-                                  : "NOT BOTH STANDING: the comparison is not like for like");
+  char threshold_m[64] = "Bullet's default";
+  if (!threshold.is_string())
+    std::snprintf(threshold_m, sizeof threshold_m, "%g m", threshold.get<double>());
+  const std::string levers = "Bullet: " + std::to_string(j["bullet_solver_iterations"].get<int>()) +
+                             " solver iterations, contact processing threshold " + threshold_m;
+  BenchTable(title)
+      .line("MuJoCo " + j["mujoco_version"].get<std::string>() + ", " +
+            j["mjcf"].get<std::string>())
+      .line(levers)
+      .row("Bullet (WorldPool) us per substep per env",
+           fixed(j["bullet_us_per_substep_per_env"], 2))
+      .row("MuJoCo us per substep per env", fixed(j["mujoco_us_per_substep_per_env"], 2))
+      .row("ours / MuJoCo", fixed(j["ours_over_mujoco"], 3), "target <= 1.5")
+      .line(stand)
+      .print();
 }
 
 }  // namespace ogmp::bench

@@ -16,10 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "app/learner_settings.hpp"
+#include "bench/runs/bench_table.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/rng.hpp"
 #include "rl/runner.hpp"
+#include "tasks/task_factory.hpp"
 
 namespace ogmp::bench {
 namespace {
@@ -146,9 +149,10 @@ nlohmann::json run_peer(const PpoBenchOptions& f, int threads) {
   const std::filesystem::path script = peer_script(f);
   const auto out = std::filesystem::temp_directory_path() /
                    ("ogmp_ppo_peer_" + std::to_string(::getpid()) + ".json");
-  // perf-anchors §7: Debian's torch.set_num_threads does not reach OpenBLAS; K torch threads
-  // over 1 BLAS thread was the fastest setting on these machines. OMP_WAIT_POLICY=PASSIVE:
-  // on a shared machine spinning OpenMP workers made torch's 2-thread update ~20x slower.
+  // docs/performance.md, "rsl_rl and PyTorch on this machine": Debian's torch.set_num_threads does
+  // not reach OpenBLAS; K torch threads over 1 BLAS thread was the fastest setting on these
+  // machines. OMP_WAIT_POLICY=PASSIVE: on a shared machine spinning OpenMP workers made torch's
+  // 2-thread update ~20x slower.
   const std::string cmd =
       "OPENBLAS_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=" + std::to_string(threads) +
       " " + f.peer_python + " '" + script.string() + "' --envs " + std::to_string(f.envs) +
@@ -185,30 +189,18 @@ nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<size_t>(threads));
 
-  rl::ActorCriticSpec spec;
-  spec.obs_dim = f.obs;
-  spec.action_dim = f.actions;
-  spec.actor_hidden = {200, 100};
-  spec.critic_hidden = {200, 100};
+  // The loco-manipulation tasks' learner settings, as `ogmp train` reads them
+  // (assets/tasks/loco_manipulation.toml), at this benchmark's sizes.
+  const Config task = tasks::load_task_config("soccer-kick");
+  rl::ActorCriticSpec spec = app::policy_spec_from(task, f.obs, f.actions);
   spec.memory = rl::memory_kind_from_name(f.memory);
   if (spec.memory == rl::MemoryKind::kNone) throw Error("bench ppo: --memory must be lstm or gru");
   spec.memory_hidden = f.hidden;
-  spec.init_noise_std = 1.0f;
-  rl::PpoConfig ppo;  // reference-implementation.md §6
-  ppo.clip_param = 0.2f;
-  ppo.gamma = 0.99f;
-  ppo.lam = 0.95f;
-  ppo.value_loss_coef = 1.0f;
-  ppo.use_clipped_value_loss = true;
-  ppo.max_grad_norm = 1.0f;
-  ppo.adaptive_lr = true;
-  ppo.learning_rate = 1e-4f;
-  ppo.desired_kl = 0.008f;
-  ppo.entropy_coef = 0.0f;
+  rl::PpoConfig ppo = app::ppo_config_from(task);
   ppo.num_learning_epochs = f.epochs;
   ppo.num_mini_batches = f.minibatches;
   ppo.chunk_size = f.chunk_envs * f.steps;
-  rl::RunnerConfig rc;
+  rl::RunnerConfig rc = app::runner_config_from(task);
   rc.steps_per_env = f.steps;
 
   SyntheticEnv env(f.envs, f.obs, f.actions, f.episode_steps);
@@ -274,36 +266,41 @@ nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
 void print_ppo_bench(const nlohmann::json& j) {
   const double samples = j.at("envs").get<double>() * j.at("steps").get<double>();
   const double t_learn = j.at("update_seconds_median"), t_infer = j.at("inference_seconds_median");
-  std::printf(
-      "ogmp bench ppo: %s-%d + MLP [200, 100], %d envs x %d steps, obs %d, actions %d, %d threads, "
-      "%d epochs x %d minibatches, median of %d\n",
-      j.at("memory").get<std::string>().c_str(), j.at("memory_hidden").get<int>(),
-      j.at("envs").get<int>(), j.at("steps").get<int>(), j.at("obs").get<int>(),
-      j.at("actions").get<int>(), j.at("threads").get<int>(), j.at("epochs").get<int>(),
-      j.at("minibatches").get<int>(), j.at("rounds").get<int>());
-  std::printf("  update                 %8.3f s   %10.0f samples/s\n", t_learn, samples / t_learn);
-  std::printf("  update GFLOP/s         %8.1f     (%.1f GFLOP per update, GEMM FLOPs only)\n",
-              j.at("gflops").get<double>(), j.at("update_gflop").get<double>());
-  std::printf("  Eigen sgemm peak       %8.1f     (200x128 * 128x4096 on %d threads)\n",
-              j.at("gemm_peak_gflops").get<double>(), j.at("threads").get<int>());
-  std::printf("  fraction of peak       %8.3f     target >= 0.5 (median over rounds)\n",
-              j.at("fraction_of_peak").get<double>());
-  std::printf("  rollout inference      %8.3f s   %10.0f samples/s\n", t_infer, samples / t_infer);
+  std::string mlp;
+  for (const auto& n : j.at("mlp_hidden")) mlp += (mlp.empty() ? "" : ", ") + n.dump();
+  char title[256];
+  std::snprintf(title, sizeof title,
+                "ogmp bench ppo: %s-%d + MLP [%s], %d envs x %d steps, obs %d, actions %d, %d "
+                "threads, %d epochs x %d minibatches, median of %d",
+                j.at("memory").get<std::string>().c_str(), j.at("memory_hidden").get<int>(),
+                mlp.c_str(), j.at("envs").get<int>(), j.at("steps").get<int>(),
+                j.at("obs").get<int>(), j.at("actions").get<int>(), j.at("threads").get<int>(),
+                j.at("epochs").get<int>(), j.at("minibatches").get<int>(),
+                j.at("rounds").get<int>());
+  BenchTable table(title);
+  table.row("update", fixed(t_learn, 3) + " s", fixed(samples / t_learn, 0) + " samples/s")
+      .row("update GFLOP/s", fixed(j.at("gflops"), 1),
+           "(" + fixed(j.at("update_gflop"), 1) + " GFLOP per update, GEMM FLOPs only)")
+      .row("Eigen sgemm peak", fixed(j.at("gemm_peak_gflops"), 1),
+           "(200x128 * 128x4096 on " + std::to_string(j.at("threads").get<int>()) + " threads)")
+      .row("fraction of peak", fixed(j.at("fraction_of_peak"), 3),
+           "target >= 0.5 (median over rounds)")
+      .row("rollout inference", fixed(t_infer, 3) + " s",
+           fixed(samples / t_infer, 0) + " samples/s");
   if (j.contains("peer")) {
     const nlohmann::json& peer = j["peer"];
-    std::printf("  PyTorch %s (BLAS: %s, torch threads %d, BLAS threads %s)\n",
-                peer.value("torch_version", "?").c_str(), peer.value("blas", "?").c_str(),
-                peer.value("torch_threads", 0), peer.value("blas_threads", "?").c_str());
-    std::printf("  peer update            %8.3f s   %10.0f samples/s\n",
-                peer.at("update_seconds_median").get<double>(),
-                peer.at("update_samples_per_s").get<double>());
-    std::printf("  peer rollout inference %8.3f s   %10.0f samples/s\n",
-                peer.at("inference_seconds_median").get<double>(),
-                peer.at("inference_samples_per_s").get<double>());
-    std::printf("  ours / peer: update    %8.2fx    target >= 2\n",
-                j["peer_update_ratio"].get<double>());
-    std::printf("  ours / peer: inference %8.2fx\n", j["peer_inference_ratio"].get<double>());
+    table
+        .line("PyTorch " + peer.value("torch_version", "?") + " (BLAS: " + peer.value("blas", "?") +
+              ", torch threads " + std::to_string(peer.value("torch_threads", 0)) +
+              ", BLAS threads " + peer.value("blas_threads", "?") + ")")
+        .row("peer update", fixed(peer.at("update_seconds_median"), 3) + " s",
+             fixed(peer.at("update_samples_per_s"), 0) + " samples/s")
+        .row("peer rollout inference", fixed(peer.at("inference_seconds_median"), 3) + " s",
+             fixed(peer.at("inference_samples_per_s"), 0) + " samples/s")
+        .row("ours / peer: update", fixed(j["peer_update_ratio"], 2) + "x", "target >= 2")
+        .row("ours / peer: inference", fixed(j["peer_inference_ratio"], 2) + "x");
   }
+  table.print();
 }
 
 }  // namespace ogmp::bench

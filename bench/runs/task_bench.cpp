@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "bench/runs/bench_table.hpp"
 #include "common/files.hpp"
 #include "tasks/loco_manipulation/loco_manipulation_env.hpp"
 #include "tasks/task_factory.hpp"
@@ -56,15 +57,16 @@ nlohmann::json run_task_bench(const TaskBenchOptions& f) {
 }
 
 void print_task_bench(const nlohmann::json& j) {
-  std::printf("bench task: %s with %s, %d envs x %d steps, %d threads\n",
-              j["task"].get<std::string>().c_str(), j["robot"].get<std::string>().c_str(),
-              j["envs"].get<int>(), j["steps"].get<int>(), j["threads"].get<int>());
-  std::printf("  physics              %8.2f us per env step\n",
-              j["physics_us_per_env_step"].get<double>());
-  std::printf("  oracle+obs+reward    %8.2f us per env step\n",
-              j["task_us_per_env_step"].get<double>());
-  std::printf("  task / physics       %8.2f %%   (target <= 3 %%)\n",
-              100.0 * j["task_over_physics"].get<double>());
+  char title[256];
+  std::snprintf(title, sizeof title, "bench task: %s with %s, %d envs x %d steps, %d threads",
+                j["task"].get<std::string>().c_str(), j["robot"].get<std::string>().c_str(),
+                j["envs"].get<int>(), j["steps"].get<int>(), j["threads"].get<int>());
+  BenchTable(title)
+      .row("physics", fixed(j["physics_us_per_env_step"], 2), "us per env step")
+      .row("oracle+obs+reward", fixed(j["task_us_per_env_step"], 2), "us per env step")
+      .row("task / physics", fixed(100.0 * j["task_over_physics"].get<double>(), 2) + " %",
+           "(target <= 3 %)")
+      .print();
 }
 
 }  // namespace ogmp::bench

@@ -1,8 +1,8 @@
 #pragma once
 // Soccer (kick, stop) and move-box on the Bullet world pool, guided by the
-// reach-manipulate-detach oracle (paper §IV; reference-implementation.md §2-§5).
+// reach-manipulate-detach oracle (paper §IV; docs/reference-settings.md).
 //
-// Observation (17 + 2J, reference §4), rewards (paper Table II) and metrics: the tables in
+// Observation (17 + 2J), rewards (paper Table II) and metrics: the tables in
 //   tasks/loco_manipulation/loco_manipulation_terms.hpp.
 // Action (J): joint position targets q* = action_scale * a (+ default pose if
 //   action_offset_default), clamped by the engine to the robot's action clamp.

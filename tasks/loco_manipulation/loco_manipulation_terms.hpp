@@ -93,7 +93,7 @@ struct ObservationInputs {
   int horizon_steps;
 };
 
-// 17 + 2J entries (reference §4); velocities in the world frame.
+// 17 + 2J entries (docs/reference-settings.md, "Observations"); velocities in the world frame.
 inline constexpr std::array<ObservationSegment<ObservationInputs>, 9> kObservationSegments{{
     {"base_z", entries(1),
      [](const ObservationInputs& in, int e, ObservationSlice o) {

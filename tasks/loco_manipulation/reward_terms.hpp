@@ -1,6 +1,6 @@
 #pragma once
 // The reward terms of the paper's Table II with the normalising constants of the reference
-// implementation (reference-implementation.md §5), one function per term, unweighted. Norms
+// implementation (docs/reference-settings.md, "Rewards"), one function per term, unweighted. Norms
 // are 3-D L2 norms in the world frame; "normalised" terms divide by the robot's tau_max or
 // qdot_max. Weights are applied by the task from its config.
 #include <Eigen/Core>

@@ -1,8 +1,9 @@
 # The application layer in process: run directories and their rules, metrics.csv, the trainer,
-# the evaluation report.
+# the evaluation report, one played episode.
 ogmp_test(app_tests SOURCES
   run_directory_test.cpp
   metrics_log_test.cpp
   eval_report_test.cpp
   trainer_test.cpp
+  play_episode_test.cpp
   LIBS ogmp::app)

@@ -1,4 +1,4 @@
-// The four robot assets: DOF, total mass and joint order as robots.md gives them, and a robot
+// The four robot assets: DOF, total mass and joint order as docs/robots.md gives them, and a robot
 // TOML that loads (gains for every joint, feet that exist, default pose within the limits).
 #include <catch2/catch.hpp>
 
@@ -13,13 +13,13 @@ namespace {
 struct Expected {
   const char* name;
   int dof;
-  double total_mass;  // kg, robots.md: URDF totals
+  double total_mass;  // kg, docs/robots.md: URDF totals
   const char* first_joint;
   const char* last_joint;
 };
 
-// robots.md: HECTOR 11.689 (§1), Berkeley 16.057 (§2), G1 23-DOF rev_1_0 32.107 (§3.1),
-// H1 2024-2025 masses 51.60 (§4.1).
+// docs/robots.md: HECTOR 11.689, Berkeley 16.057, G1 23-DOF rev_1_0 32.107,
+// H1 2024-2025 masses 51.60.
 const Expected kRobots[] = {
     {"hector_v1", 10, 11.689, "L_hip_joint", "R_toe_joint"},
     {"berkeley_humanoid", 12, 16.057, "LL_HR", "LR_FAA"},
@@ -29,7 +29,7 @@ const Expected kRobots[] = {
 
 }  // namespace
 
-TEST_CASE("robot URDFs have the DOF and total mass of robots.md", "[assets]") {
+TEST_CASE("robot URDFs have the DOF and total mass of docs/robots.md", "[assets]") {
   for (const Expected& e : kRobots) {
     INFO(e.name);
     const UrdfModel m = import_urdf(test::robot_urdf(e.name));
@@ -59,7 +59,7 @@ TEST_CASE("robot TOMLs load with gains, feet and a default pose within limits", 
   }
 }
 
-TEST_CASE("the G1 joint order follows robots.md §3.2", "[assets]") {
+TEST_CASE("the G1 joint order follows docs/robots.md", "[assets]") {
   const UrdfModel m = import_urdf(test::robot_urdf("unitree_g1"));
   const std::vector<std::string> expected = {"left_hip_pitch_joint",
                                              "left_hip_roll_joint",

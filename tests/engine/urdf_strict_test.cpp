@@ -7,12 +7,12 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <string>
 
 #include "common/error.hpp"
 #include "engine/urdf_import.hpp"
 #include "engine/urdf_validate.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -67,10 +67,7 @@ void require_error(const std::string& xml, const std::string& what) {
 }
 
 fs::path scratch_dir() {
-  std::random_device rd;
-  const fs::path dir = fs::temp_directory_path() / ("ogmp_urdf_strict_" + std::to_string(rd()));
-  fs::create_directories(dir);
-  return dir;
+  return ogmp::test::fresh_dir("urdf_strict");
 }
 
 }  // namespace

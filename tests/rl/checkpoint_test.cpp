@@ -5,7 +5,6 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-#include <random>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -13,6 +12,7 @@
 #include "rl/normalizer.hpp"
 #include "rl/policy.hpp"
 #include "rl/rollout_buffer.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace ogmp;
 using Catch::Matchers::Contains;
@@ -20,11 +20,7 @@ using Catch::Matchers::Contains;
 namespace {
 
 std::filesystem::path scratch_dir() {
-  std::random_device rd;
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("ogmp_checkpoint_test_" + std::to_string(rd()));
-  std::filesystem::create_directories(dir);
-  return dir;
+  return ogmp::test::fresh_dir("checkpoint");
 }
 
 rl::ActorCriticSpec small_spec(int obs, int actions) {

@@ -155,7 +155,7 @@ TEST_CASE("rollouts store each step's memory state and zero it after a done",
   m.action_dim = 1;
   PpoConfig ppo = test::test_ppo_config();
   ppo.num_mini_batches = 1;
-  RunnerConfig rc;
+  RunnerConfig rc = test::test_runner_config();
   rc.steps_per_env = 7;
   rc.empirical_normalization = false;
   Runner runner(env, m, ppo, rc);

@@ -1,9 +1,11 @@
-// The PPO settings the learner tests were written against. rl::PpoConfig carries no defaults
-// (the project's live in the task TOMLs), so each test starts from these and changes what it
-// checks; they are rsl_rl's usual values with 5 epochs x 4 minibatches.
+// The learner settings the tests were written against. rl::PpoConfig and rl::RunnerConfig carry
+// no defaults (the project's live in the task TOMLs), so each test starts from these and changes
+// what it checks: rsl_rl's usual PPO values with 5 epochs x 4 minibatches, and the runner's
+// reach-avoid [train] values.
 #pragma once
 
 #include "rl/ppo.hpp"
+#include "rl/runner.hpp"
 
 namespace ogmp::test {
 
@@ -23,6 +25,16 @@ inline rl::PpoConfig test_ppo_config() {
   p.num_mini_batches = 4;
   p.chunk_size = 512;
   return p;
+}
+
+inline rl::RunnerConfig test_runner_config() {
+  rl::RunnerConfig r;
+  r.steps_per_env = 24;
+  r.seed = 1;
+  r.empirical_normalization = true;
+  r.inference_chunk = 256;
+  r.episode_window = 200;
+  return r;
 }
 
 }  // namespace ogmp::test

@@ -43,4 +43,12 @@ inline std::filesystem::path scratch(const std::string& name) {
   return p;
 }
 
+// A fresh, unique directory in the process's own directory (removed with it when the process
+// ends), for tests that make several.
+inline std::filesystem::path fresh_dir(const std::string& tag) {
+  std::string tmpl = (process_temp_dir() / (tag + "_XXXXXX")).string();
+  REQUIRE(mkdtemp(tmpl.data()) != nullptr);
+  return tmpl;
+}
+
 }  // namespace ogmp::test

@@ -45,7 +45,7 @@ Eigen::MatrixXf default_pose(const LocoManipulationEnv& env) {
 
 TEST_CASE("soccer-kick: observation layout and initial scene", "[loco]") {
   LocoManipulationEnv env(settings("soccer-kick", "berkeley_humanoid", 2));
-  REQUIRE(env.spec().obs_dim == 41);  // 17 + 2 * 12, reference §4
+  REQUIRE(env.spec().obs_dim == 41);  // 17 + 2 * 12 (docs/reference-settings.md)
   REQUIRE(env.spec().action_dim == 12);
   env.reset(3);
   const auto& o = env.batch().obs;

@@ -20,7 +20,7 @@ struct Setup {
   tasks::ReachAvoidSettings env;
   rl::ActorCriticSpec model;
   rl::PpoConfig ppo = test::test_ppo_config();
-  rl::RunnerConfig runner;
+  rl::RunnerConfig runner = test::test_runner_config();
 };
 
 Setup small_setup() {
@@ -159,7 +159,7 @@ TEST_CASE("time-outs are bootstrapped with gamma * V(s_t)", "[rl][gae]") {
   m.init_noise_std = 1.0f;
   rl::PpoConfig ppo = test::test_ppo_config();
   ppo.num_mini_batches = 1;
-  rl::RunnerConfig rc;
+  rl::RunnerConfig rc = test::test_runner_config();
   rc.steps_per_env = 4;
   rl::Runner runner(env, m, ppo, rc);
   runner.iterate();

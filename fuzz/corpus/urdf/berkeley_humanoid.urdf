@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- Berkeley Humanoid (HybridRobotics), legs only, 12 DOF. Simplified from the facts in
-     shared/reference/robots.md section 2 (berkeley_humanoid_description, BSD-3-Clause).
+     docs/robots.md (berkeley_humanoid_description, BSD-3-Clause).
      Every joint frame is aligned with the base frame at q = 0 and the axes are given in
      it (HR and HAA are tilted 45 deg, as in the Onshape export). Both sides use the same
      axes, so a mirrored pose negates HR, HAA and FAA. Only torso, shanks and soles collide. -->

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Cube 0.5 m, 5 kg (reference-implementation.md §2, box_0p5m.usd). Inertia m s^2 / 6. -->
+<!-- Cube 0.5 m, 5 kg (the reference's box_0p5m.usd, docs/reference-settings.md). Inertia m s^2 / 6. -->
 <robot name="box_0p5m">
   <link name="box">
     <inertial>

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Cube 1.0 m, 10 kg (reference-implementation.md §2, box_1m.usd). Inertia m s^2 / 6. -->
+<!-- Cube 1.0 m, 10 kg (the reference's box_1m.usd, docs/reference-settings.md). Inertia m s^2 / 6. -->
 <robot name="box_1m">
   <link name="box">
     <inertial>

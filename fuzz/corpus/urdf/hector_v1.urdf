@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- HECTOR v1 (USC DRCL), legs only, 10 DOF. Simplified from the facts in
-     shared/reference/robots.md section 1 (DRCL-USC/Hector_Simulation, ROS_Simulation
+     docs/robots.md (DRCL-USC/Hector_Simulation, ROS_Simulation
      branch, BSD-3-Clause). q = 0 is the nominal crouched stance: the 45 deg thigh,
      -90 deg knee and +45 deg toe offsets are in the joint origins. Motor links are
      fixed to their parents and merge into them. Only trunk, calves and feet collide. -->

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Soccer ball: sphere r = 0.07 m, 1.0 kg (reference-implementation.md §2). Inertia of a solid
+<!-- Soccer ball: sphere r = 0.07 m, 1.0 kg (docs/reference-settings.md). Inertia of a solid
      sphere, 2/5 m r^2, which is what PhysX derives from the reference's sphere collider. -->
 <robot name="soccer_ball">
   <link name="ball">

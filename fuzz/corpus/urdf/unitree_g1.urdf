@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- Unitree G1, 23-DOF variant (legs 12, waist yaw, arms 10; no hand joints). Simplified
-     from the facts in shared/reference/robots.md section 3 (unitree_ros g1_23dof_rev_1_0,
+     from the facts in docs/robots.md (unitree_ros g1_23dof_rev_1_0,
      BSD-3-Clause). Masses are the rev_1_0 link masses (total 32.107 kg); inertias are
      estimated from the mesh bounding boxes. Only torso, shanks, feet and hands collide. -->
 <robot name="unitree_g1">

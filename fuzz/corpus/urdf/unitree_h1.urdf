@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- Unitree H1, 19 DOF (legs 10, torso, arms 8). Simplified from the facts in
-     shared/reference/robots.md section 4 (unitree_ros h1_description, BSD-3-Clause), with
+     docs/robots.md (unitree_ros h1_description, BSD-3-Clause), with
      the 2024-2025 link masses that Isaac Lab and rl_gym derive from (total 51.60 kg);
      inertias are estimated from the mesh bounding boxes. Only torso, shanks, feet and
      hands collide. -->
