@@ -92,8 +92,8 @@ void print_end_to_end(const nlohmann::json& j) {
   };
   std::string env_note = share("seconds_env");
   if (l.contains("seconds_physics")) {
-    env_note += "   (physics " + fixed(l["seconds_physics"], 2) + " s, oracle+obs+reward " +
-                fixed(l["seconds_task"], 2) + " s)";
+    env_note += cat("   (physics ", fixed(l["seconds_physics"], 2), " s, oracle+obs+reward ",
+                    fixed(l["seconds_task"], 2), " s)");
   }
   BenchTable(title)
       .row("iteration", fixed(total, 2) + " s")

@@ -45,6 +45,8 @@ std::string BenchTable::str() const {
   return out;
 }
 
-void BenchTable::print() const { std::fputs(str().c_str(), stdout); }
+void BenchTable::print() const {
+  std::fputs(str().c_str(), stdout);
+}
 
 }  // namespace ogmp::bench

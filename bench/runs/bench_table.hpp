@@ -10,6 +10,15 @@ namespace ogmp::bench {
 // `value` with `decimals` digits after the point, e.g. fixed(2.345, 2) == "2.35".
 std::string fixed(double value, int decimals);
 
+// The parts one after the other (appended, which also keeps GCC 12's -Wrestrict false positive
+// on "literal" + std::string&& away).
+template <class... Parts>
+std::string cat(const Parts&... parts) {
+  std::string s;
+  (s.append(parts), ...);
+  return s;
+}
+
 class BenchTable {
  public:
   explicit BenchTable(std::string title);

@@ -135,7 +135,7 @@ void print_engine_bench(const nlohmann::json& j) {
       .row("thread_scaling (" + threads + " vs 1)", fixed(j["thread_scaling"], 3),
            "target >= 1.85 at 2")
       .row("bytes_per_env", fixed(j["bytes_per_env"], 0),
-           "(" + fixed(j["gib_for_4096_envs"], 2) + " GiB for 4096 envs, target <= 4)")
+           cat("(", fixed(j["gib_for_4096_envs"], 2), " GiB for 4096 envs, target <= 4)"))
       .print();
 }
 

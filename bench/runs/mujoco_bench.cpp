@@ -209,11 +209,12 @@ void print_mujoco_bench(const nlohmann::json& j) {
   char threshold_m[64] = "Bullet's default";
   if (!threshold.is_string())
     std::snprintf(threshold_m, sizeof threshold_m, "%g m", threshold.get<double>());
-  const std::string levers = "Bullet: " + std::to_string(j["bullet_solver_iterations"].get<int>()) +
-                             " solver iterations, contact processing threshold " + threshold_m;
+  const std::string levers =
+      cat("Bullet: ", std::to_string(j["bullet_solver_iterations"].get<int>()),
+          " solver iterations, contact processing threshold ", std::string(threshold_m));
   BenchTable(title)
-      .line("MuJoCo " + j["mujoco_version"].get<std::string>() + ", " +
-            j["mjcf"].get<std::string>())
+      .line(cat("MuJoCo ", j["mujoco_version"].get<std::string>(), ", ",
+                j["mjcf"].get<std::string>()))
       .line(levers)
       .row("Bullet (WorldPool) us per substep per env",
            fixed(j["bullet_us_per_substep_per_env"], 2))

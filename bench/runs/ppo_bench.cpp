@@ -280,9 +280,9 @@ void print_ppo_bench(const nlohmann::json& j) {
   BenchTable table(title);
   table.row("update", fixed(t_learn, 3) + " s", fixed(samples / t_learn, 0) + " samples/s")
       .row("update GFLOP/s", fixed(j.at("gflops"), 1),
-           "(" + fixed(j.at("update_gflop"), 1) + " GFLOP per update, GEMM FLOPs only)")
+           cat("(", fixed(j.at("update_gflop"), 1), " GFLOP per update, GEMM FLOPs only)"))
       .row("Eigen sgemm peak", fixed(j.at("gemm_peak_gflops"), 1),
-           "(200x128 * 128x4096 on " + std::to_string(j.at("threads").get<int>()) + " threads)")
+           cat("(200x128 * 128x4096 on ", std::to_string(j.at("threads").get<int>()), " threads)"))
       .row("fraction of peak", fixed(j.at("fraction_of_peak"), 3),
            "target >= 0.5 (median over rounds)")
       .row("rollout inference", fixed(t_infer, 3) + " s",
@@ -290,9 +290,9 @@ void print_ppo_bench(const nlohmann::json& j) {
   if (j.contains("peer")) {
     const nlohmann::json& peer = j["peer"];
     table
-        .line("PyTorch " + peer.value("torch_version", "?") + " (BLAS: " + peer.value("blas", "?") +
-              ", torch threads " + std::to_string(peer.value("torch_threads", 0)) +
-              ", BLAS threads " + peer.value("blas_threads", "?") + ")")
+        .line(cat("PyTorch ", peer.value("torch_version", "?"), " (BLAS: ", peer.value("blas", "?"),
+                  ", torch threads ", std::to_string(peer.value("torch_threads", 0)),
+                  ", BLAS threads ", peer.value("blas_threads", "?"), ")"))
         .row("peer update", fixed(peer.at("update_seconds_median"), 3) + " s",
              fixed(peer.at("update_samples_per_s"), 0) + " samples/s")
         .row("peer rollout inference", fixed(peer.at("inference_seconds_median"), 3) + " s",

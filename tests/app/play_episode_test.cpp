@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "app/run_config.hpp"
 #include "tasks/task_factory.hpp"
 
 using namespace ogmp;
