@@ -52,6 +52,7 @@ TrainSettings train_settings_from(const Config& c) {
   t.iterations = static_cast<int>(c.integer("train.iterations", 1, 100000000));
   t.threads = static_cast<int>(c.integer("train.threads", 0, 4096));
   t.checkpoint_every = static_cast<int>(c.integer("train.checkpoint_every", 1));
+  t.rank_timeout_s = c.real("train.rank_timeout_s", 1.0);
   return t;
 }
 

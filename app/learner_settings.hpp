@@ -11,6 +11,7 @@ struct TrainSettings {
   int iterations = 0;
   int threads = 0;
   int checkpoint_every = 0;
+  double rank_timeout_s = 0;  // data-parallel runs: the longest wait for another rank
 };
 
 rl::ActorCriticSpec policy_spec_from(const Config& c, int obs_dim, int action_dim);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 
 #include "common/error.hpp"
 #include "common/stop_request.hpp"
@@ -30,7 +31,7 @@ void check_checkpoint_belongs(const fs::path& ckpt, const Config& run_config,
     Config stored = tasks::load_task_config(run_config.string("task"));
     stored.overlay_string(ck.get("config"), "checkpoint " + ckpt.string());
     Config expected = run_config;
-    for (const char* key : {"train.iterations=0", "train.threads=0"}) {
+    for (const char* key : {"train.iterations=0", "train.threads=0", "train.rank_timeout_s=1"}) {
       stored.set(key, "ignored");
       expected.set(key, "ignored");
     }
@@ -51,7 +52,12 @@ void check_checkpoint_belongs(const fs::path& ckpt, const Config& run_config,
   }
 }
 
-Trainer::Trainer(RunSetup setup) : setup_(std::move(setup)) {
+Trainer::Trainer(RunSetup setup, Communicator* comm)
+    : comm_(comm != nullptr ? comm : &single_), setup_(std::move(setup)) {
+  // Rank 0's run directory on every rank (a default one is named by the clock).
+  std::string dir = setup_.dir.string();
+  comm_->broadcast(dir);
+  setup_.dir = dir;
   const Config& config = setup_.config;
   settings_ = train_settings_from(config);
   ppo_ = ppo_config_from(config);
@@ -60,22 +66,42 @@ Trainer::Trainer(RunSetup setup) : setup_(std::move(setup)) {
   threads_ = settings_.threads > 0 ? settings_.threads : tbb::info::default_concurrency();
   parallelism_ = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                        static_cast<size_t>(threads_));
-  env_ = tasks::make_env(config);
+  if (comm_->size() == 1) {
+    env_ = tasks::make_env(config);
+  } else {
+    const int total = static_cast<int>(config.integer("env.num_envs"));
+    const rl::EnvBlocks share = rl::EnvBlocks::rank_share(total, runner_config_.inference_chunk,
+                                                          comm_->rank(), comm_->size());
+    if (share.local_envs < 1) {
+      throw Error("env.num_envs = " + std::to_string(total) + " leaves rank " +
+                  std::to_string(comm_->rank()) + " of " + std::to_string(comm_->size()) +
+                  " without envs: a rank holds whole blocks of " +
+                  std::to_string(runner_config_.inference_chunk) + " envs, so use at least " +
+                  std::to_string(runner_config_.inference_chunk * (comm_->size() - 1) + 1));
+    }
+    env_ = tasks::make_env(config, share.local_envs, share.first_env);
+  }
   const rl::ActorCriticSpec model =
       policy_spec_from(config, env_->spec().obs_dim, env_->spec().action_dim);
-  runner_ = std::make_unique<rl::Runner>(*env_, model, ppo_, runner_config_);
+  runner_ = std::make_unique<rl::Runner>(*env_, model, ppo_, runner_config_, comm_);
+  // Rank 0 finds and checks the checkpoint; every rank loads it (rl::Runner::load).
+  std::string ckpt;
   if (setup_.start == RunStart::kResume) {
-    lock_ = std::make_unique<DirLock>(setup_.dir, "resume");
-    if (!rl::find_intact_checkpoint(setup_.dir)) {
-      restarted_ =
-          true;  // killed before its first checkpoint: nothing was learned that could be kept
-    } else {
-      const fs::path ckpt = rl::latest_checkpoint(setup_.dir);
-      check_checkpoint_belongs(ckpt, config, setup_.dir);
-      runner_->load(ckpt);
+    if (writes()) {
+      lock_ = std::make_unique<DirLock>(setup_.dir, "resume");
+      // Killed before its first checkpoint: nothing was learned that could be kept.
+      if (rl::find_intact_checkpoint(setup_.dir)) {
+        ckpt = rl::latest_checkpoint(setup_.dir).string();
+        check_checkpoint_belongs(ckpt, config, setup_.dir);
+      }
     }
+    comm_->broadcast(ckpt);
+    restarted_ = ckpt.empty();
+    if (!restarted_) runner_->load(ckpt);
   } else if (setup_.start == RunStart::kInitFrom) {
-    runner_->load(rl::latest_checkpoint(setup_.source));
+    if (writes()) ckpt = rl::latest_checkpoint(setup_.source).string();
+    comm_->broadcast(ckpt);
+    runner_->load(ckpt);
     if (runner_->iteration() >= settings_.iterations) {
       throw Error("--init-from " + setup_.source.string() + ": that run is at iteration " +
                   std::to_string(runner_->iteration()) + " already; pass --iterations above it");
@@ -84,16 +110,36 @@ Trainer::Trainer(RunSetup setup) : setup_(std::move(setup)) {
 }
 
 int Trainer::open_run_directory() {
+  if (!writes()) {  // another rank: nothing to write
+    install_stop_request_handlers();
+    opened_ = true;
+    return 0;
+  }
   const bool resuming = setup_.start == RunStart::kResume;
   if (!resuming) lock_ = create_run_directory(setup_.dir, setup_.config);
   metrics_ = std::make_unique<MetricsLog>(setup_.dir / "metrics.csv", env_->spec(),
                                           resuming ? runner_->iteration() : -1);
   install_stop_request_handlers();
+  opened_ = true;
   return metrics_->dropped_rows();
 }
 
+// A stop signal any rank received (mpirun and Slurm signal every rank, not all at once): all
+// ranks stop after the same iteration.
+int Trainer::stop_signal() {
+  int sig = stop_requested();
+  if (comm_->size() == 1) return sig;
+  for (const std::string& s :
+       comm_->all_gather(std::string(reinterpret_cast<const char*>(&sig), sizeof(sig)))) {
+    int theirs = 0;
+    std::memcpy(&theirs, s.data(), sizeof(theirs));
+    if (sig == 0) sig = theirs;
+  }
+  return sig;
+}
+
 Trainer::Summary Trainer::train(const std::function<void(const Progress&)>& on_iteration) {
-  if (!metrics_) throw Error("Trainer::train: open_run_directory() first");
+  if (!opened_) throw Error("Trainer::train: open_run_directory() first");
   const std::string config_toml = setup_.config.to_toml();
   const auto t_start = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
@@ -102,19 +148,21 @@ Trainer::Summary Trainer::train(const std::function<void(const Progress&)>& on_i
   const int first = runner_->iteration();
   while (runner_->iteration() < settings_.iterations) {
     const rl::IterationLog log = runner_->iterate();
-    metrics_->append(log);
-    if (on_iteration) on_iteration({log, first, settings_.iterations, elapsed()});
-    if (checkpoint_due(log.iteration, settings_.checkpoint_every, settings_.iterations)) {
-      const fs::path ckpt = rl::iteration_checkpoint(setup_.dir, log.iteration);
+    if (metrics_) metrics_->append(log);
+    if (on_iteration && writes()) on_iteration({log, first, settings_.iterations, elapsed()});
+    const fs::path ckpt = rl::iteration_checkpoint(setup_.dir, log.iteration);
+    // Saving is collective (rank 0 gathers the ranks' envs and writes).
+    const bool due =
+        checkpoint_due(log.iteration, settings_.checkpoint_every, settings_.iterations);
+    if (due) {
       runner_->save(ckpt, config_toml);
-      rl::publish_latest(setup_.dir, ckpt);
+      if (writes()) rl::publish_latest(setup_.dir, ckpt);
     }
-    if (const int sig = stop_requested()) {
+    if (const int sig = stop_signal()) {
       // SIGINT/SIGTERM: keep this iteration, then stop with a non-zero status.
-      const fs::path ckpt = rl::iteration_checkpoint(setup_.dir, log.iteration);
-      if (!fs::exists(ckpt)) {
+      if (!due) {
         runner_->save(ckpt, config_toml);
-        rl::publish_latest(setup_.dir, ckpt);
+        if (writes()) rl::publish_latest(setup_.dir, ckpt);
       }
       throw Error(std::string(sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)") +
                   " after iteration " + std::to_string(log.iteration) + ": checkpoint " +
@@ -122,7 +170,17 @@ Trainer::Summary Trainer::train(const std::function<void(const Progress&)>& on_i
                   setup_.dir.string());
     }
   }
-  return {runner_->iteration() - first, runner_->env_steps(), elapsed()};
+  Summary done{runner_->iteration() - first, runner_->env_steps(), elapsed(), {}};
+  if (comm_->size() > 1) {
+    const long long mine = comm_->bytes_sent();
+    for (const std::string& s :
+         comm_->all_gather(std::string(reinterpret_cast<const char*>(&mine), sizeof(mine)))) {
+      long long theirs = 0;
+      std::memcpy(&theirs, s.data(), sizeof(theirs));
+      done.rank_bytes_sent.push_back(theirs);
+    }
+  }
+  return done;
 }
 
 }  // namespace ogmp::app

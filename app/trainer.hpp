@@ -8,11 +8,13 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "app/eval_report.hpp"
 #include "app/learner_settings.hpp"
 #include "app/metrics_log.hpp"
 #include "app/run_directory.hpp"
+#include "common/communicator.hpp"
 #include "common/dir_lock.hpp"
 #include "rl/runner.hpp"
 
@@ -33,7 +35,11 @@ class Trainer {
   // checkpoint (of the run, or of the source run, which must be below train.iterations). A
   // resumed run is locked; one killed before its first checkpoint starts again (restarted()).
   // Writes nothing.
-  explicit Trainer(RunSetup setup);
+  //
+  // Data-parallel runs (`comm`, common/communicator.hpp; nullptr: this process alone): every
+  // rank builds its share of env.num_envs (rl/env_blocks.hpp) and trains the one policy; rank 0
+  // alone decides the run directory, locks and writes it (metrics, checkpoints).
+  explicit Trainer(RunSetup setup, Communicator* comm = nullptr);
 
   // Creates and locks a new run's directory (create_run_directory), opens metrics.csv (a
   // resumed run's rows past its checkpoint are dropped; returns how many) and installs the
@@ -50,6 +56,7 @@ class Trainer {
     int iterations_trained = 0;
     long long env_steps = 0;  // in total, from the run's start
     double seconds = 0;
+    std::vector<long long> rank_bytes_sent;  // data-parallel runs: each rank's, this sitting
   };
   // Iterates up to train.iterations; open_run_directory() first.
   Summary train(const std::function<void(const Progress&)>& on_iteration);
@@ -66,7 +73,14 @@ class Trainer {
   int iteration() const { return runner_->iteration(); }
   long long env_steps() const { return runner_->env_steps(); }
 
+  bool writes() const { return comm_->is_root(); }  // this rank writes the run directory
+  Communicator& comm() { return *comm_; }
+
  private:
+  int stop_signal();
+
+  SingleProcess single_;
+  Communicator* comm_;
   RunSetup setup_;
   TrainSettings settings_;
   rl::PpoConfig ppo_;
@@ -74,6 +88,7 @@ class Trainer {
   EvalRequest eval_;
   int threads_ = 0;
   bool restarted_ = false;
+  bool opened_ = false;
   std::unique_ptr<DirLock> lock_;
   std::unique_ptr<tbb::global_control> parallelism_;
   std::unique_ptr<rl::VecEnv> env_;

@@ -39,7 +39,17 @@ std::string progress_line(const rl::EnvSpec& spec, const Trainer::Progress& p) {
                 100.0 * success_or_nan(spec, log), log.update.learning_rate, log.update.mean.kl,
                 log.seconds_physics, log.seconds_task, log.seconds_inference, log.seconds_learner,
                 format_duration(eta).c_str());
-  return buf;
+  std::string line = buf;
+  // Data-parallel runs: each rank's own rollout rate, so that a slow rank shows.
+  if (!log.rank_steps_per_s.empty()) {
+    line += " | ranks";
+    for (double r : log.rank_steps_per_s) {
+      std::snprintf(buf, sizeof(buf), " %.0f", r);
+      line += buf;
+    }
+    line += " steps/s";
+  }
+  return line;
 }
 
 }  // namespace ogmp::app

@@ -59,7 +59,7 @@ void PoolState::resize(int N, int J, int F) {
   engine_reset.setZero(N);
 }
 
-WorldPool::WorldPool(SceneSpec scene, int num_envs, uint64_t seed)
+WorldPool::WorldPool(SceneSpec scene, int num_envs, uint64_t seed, int first_env)
     : scene_(std::move(scene)), num_envs_(num_envs) {
   if (!scene_.robot) throw Error("WorldPool: the scene has no robot");
   if (num_envs < 1)
@@ -86,7 +86,7 @@ WorldPool::WorldPool(SceneSpec scene, int num_envs, uint64_t seed)
                     [&](int i) { worlds_[i] = std::make_unique<EnvWorld>(scene_, *shapes_); });
   rngs_.reserve(num_envs);
   for (int i = 0; i < num_envs; ++i)
-    rngs_.push_back(Rng::stream(seed, StreamFamily::kEngine, uint64_t(i)));
+    rngs_.push_back(Rng::stream(seed, StreamFamily::kEngine, uint64_t(first_env) + uint64_t(i)));
   ObjectPlacement default_placement;
   if (scene_.object) default_placement.position = scene_.object->default_position.cast<float>();
   placements_.assign(num_envs, default_placement);

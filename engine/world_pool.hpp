@@ -53,8 +53,9 @@ struct FramePose {
 class WorldPool {
  public:
   // Builds num_envs worlds (in parallel) and resets them all. Env i draws its reset
-  // randomisation from Rng::stream(seed, StreamFamily::kEngine, i).
-  WorldPool(SceneSpec scene, int num_envs, uint64_t seed);
+  // randomisation from Rng::stream(seed, StreamFamily::kEngine, first_env + i) (first_env: the
+  // global index of env 0 where ranks share a run).
+  WorldPool(SceneSpec scene, int num_envs, uint64_t seed, int first_env = 0);
   ~WorldPool();
   WorldPool(const WorldPool&) = delete;
   WorldPool& operator=(const WorldPool&) = delete;

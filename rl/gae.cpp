@@ -22,13 +22,29 @@ void compute_advantages(RolloutBuffer& b, float gamma, float lambda) {
 }
 
 void normalize_advantages(RolloutBuffer& b) {
-  const double n = static_cast<double>(b.advantages.size());
-  double sum = 0.0;
-  for (Eigen::Index i = 0; i < b.advantages.size(); ++i) sum += b.advantages[i];
-  const double mean = sum / n;
-  double sq = 0.0;
-  for (Eigen::Index i = 0; i < b.advantages.size(); ++i)
-    sq += (b.advantages[i] - mean) * (b.advantages[i] - mean);
+  SingleProcess one;
+  normalize_advantages(b, EnvBlocks::whole(b.envs, b.envs), one);
+}
+
+void normalize_advantages(RolloutBuffer& b, const EnvBlocks& blocks, Communicator& comm) {
+  const double n = static_cast<double>(blocks.total_envs) * b.steps;
+  const auto block_sums = [&](auto&& term) {
+    Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(1, blocks.local_blocks());
+    for (int blk = 0; blk < blocks.local_blocks(); ++blk) {
+      double s = 0.0;
+      for (int t = 0; t < b.steps; ++t) {
+        const int begin = blocks.block_begin(blk);
+        for (int e = begin; e < begin + blocks.block_size(blk); ++e)
+          s += term(b.advantages[b.index(t, e)]);
+      }
+      sums(0, blk) = s;
+    }
+    Eigen::VectorXd total;
+    comm.ordered_sum(sums, total);
+    return total[0];
+  };
+  const double mean = block_sums([](double a) { return a; }) / n;
+  const double sq = block_sums([mean](double a) { return (a - mean) * (a - mean); });
   // torch.std is unbiased (n - 1).
   const double std = std::sqrt(sq / std::max(1.0, n - 1.0));
   b.advantages = ((b.advantages.array().cast<double>() - mean) / (std + 1e-8)).cast<float>();

@@ -10,13 +10,31 @@ class Normalizer {
   explicit Normalizer(int dim = 0, float eps = 1e-2f)
       : eps_(eps), mean_(Eigen::VectorXd::Zero(dim)), var_(Eigen::VectorXd::Ones(dim)) {}
 
-  // Merges the statistics of a batch (dim x B).
-  void update(const Eigen::MatrixXf& batch) {
-    const double n = static_cast<double>(batch.cols());
-    if (n == 0) return;
+  // A batch's own statistics; merging them (in a fixed order: data-parallel ranks merge every
+  // block's, in block order) is what update() does with one batch.
+  struct Moments {
+    double count = 0;
+    Eigen::VectorXd mean, var;
+  };
+  static Moments moments(const Eigen::MatrixXf& batch) {
+    Moments m;
+    m.count = static_cast<double>(batch.cols());
+    if (m.count == 0) return m;
     const Eigen::MatrixXd x = batch.cast<double>();
-    const Eigen::VectorXd batch_mean = x.rowwise().mean();
-    const Eigen::VectorXd batch_var = (x.colwise() - batch_mean).array().square().rowwise().mean();
+    m.mean = x.rowwise().mean();
+    m.var = (x.colwise() - m.mean).array().square().rowwise().mean();
+    return m;
+  }
+
+  // Merges the statistics of a batch (dim x B).
+  void update(const Eigen::MatrixXf& batch) { merge(moments(batch)); }
+
+  // Chan et al.'s merge of a batch's statistics into the running ones.
+  void merge(const Moments& m) {
+    const double n = m.count;
+    if (n == 0) return;
+    const Eigen::VectorXd& batch_mean = m.mean;
+    const Eigen::VectorXd& batch_var = m.var;
     const double total = count_ + n;
     const Eigen::VectorXd delta = batch_mean - mean_;
     mean_ += delta * (n / total);

@@ -12,8 +12,15 @@
 
 namespace ogmp::rl {
 
-Ppo::Ppo(ActorCritic& model, const PpoConfig& cfg, uint64_t seed)
-    : model_(model), cfg_(cfg), seed_(seed), lr_(cfg.learning_rate), adam_(model.params().size()) {
+Ppo::Ppo(ActorCritic& model, const PpoConfig& cfg, uint64_t seed, const EnvBlocks& blocks,
+         Communicator* comm)
+    : model_(model),
+      cfg_(cfg),
+      seed_(seed),
+      lr_(cfg.learning_rate),
+      adam_(model.params().size()),
+      blocks_(blocks),
+      comm_(comm) {
   // PpoConfig carries no defaults: a config left unset is refused here, not trained on.
   if (!(cfg.learning_rate > 0.0f)) throw Error("ppo.learning_rate must be positive");
   if (cfg.num_learning_epochs < 1) throw Error("ppo.num_learning_epochs must be >= 1");
@@ -157,23 +164,66 @@ void Ppo::resize_chunks(Eigen::Index num_chunks) {
     chunks_.resize(static_cast<size_t>(num_chunks));
 }
 
-PpoLosses Ppo::reduce_chunks(Eigen::Index num_chunks, double inv_batch, Eigen::VectorXf& grad) {
-  // Fixed-order reduction.
-  grad.setZero(model_.params().size());
-  PpoLosses sum;
-  for (Eigen::Index k = 0; k < num_chunks; ++k) {
-    const Chunk& c = chunks_[static_cast<size_t>(k)];
-    grad += c.grad;
-    sum.surrogate += c.partial.surrogate;
-    sum.value += c.partial.value;
-    sum.kl += c.partial.kl;
-    sum.clip_fraction += c.partial.clip_fraction;
+Communicator& Ppo::comm() {
+  return comm_ != nullptr ? *comm_ : single_;
+}
+
+PpoLosses Ppo::blocks_gradient(const RolloutBuffer& b, const std::vector<BlockShare>& shares,
+                               bool recurrent, double inv_batch, Eigen::VectorXf& grad) {
+  // Each block's share in chunks (a chunk never spans two blocks): chunk_size samples, or
+  // chunk_size / T whole envs (at least one).
+  struct Task {
+    size_t block;
+    Eigen::Index begin, count;
+  };
+  std::vector<Task> tasks;
+  const Eigen::Index step = recurrent ? std::max(1, cfg_.chunk_size / b.steps) : cfg_.chunk_size;
+  for (size_t j = 0; j < shares.size(); ++j) {
+    const Eigen::Index n =
+        recurrent ? shares[j].env_count : static_cast<Eigen::Index>(shares[j].indices.size());
+    for (Eigen::Index begin = 0; begin < n; begin += step)
+      tasks.push_back({j, begin, std::min(step, n - begin)});
   }
+  resize_chunks(static_cast<Eigen::Index>(tasks.size()));
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, tasks.size(), 1),
+      [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t k = r.begin(); k < r.end(); ++k) {
+          const Task& task = tasks[k];
+          const BlockShare& share = shares[task.block];
+          if (recurrent) {
+            run_recurrent_chunk(chunks_[k], b, share.env_begin + static_cast<int>(task.begin),
+                                static_cast<int>(task.count), inv_batch);
+          } else {
+            run_chunk(chunks_[k], b, share.indices.data() + task.begin, task.count, inv_batch);
+          }
+        }
+      },
+      tbb::simple_partitioner());
+
+  // Fixed-order reduction: chunks in order within each block, then the blocks in order (of
+  // every rank, by the communicator).
+  const auto blocks = static_cast<Eigen::Index>(shares.size());
+  block_grads_.setZero(model_.params().size(), blocks);
+  block_losses_.setZero(4, blocks);
+  for (size_t k = 0; k < tasks.size(); ++k) {
+    const Chunk& c = chunks_[k];
+    const auto j = static_cast<Eigen::Index>(tasks[k].block);
+    block_grads_.col(j) += c.grad;
+    block_losses_(0, j) += c.partial.surrogate;
+    block_losses_(1, j) += c.partial.value;
+    block_losses_(2, j) += c.partial.kl;
+    block_losses_(3, j) += c.partial.clip_fraction;
+  }
+  Eigen::VectorXd sum;
+  comm().ordered_sum(block_grads_, grad);
+  comm().ordered_sum(block_losses_, sum);
+
   PpoLosses mean;
-  mean.surrogate = sum.surrogate * inv_batch;
-  mean.value = sum.value * inv_batch;
-  mean.kl = sum.kl * inv_batch;
-  mean.clip_fraction = sum.clip_fraction * inv_batch;
+  mean.surrogate = sum[0] * inv_batch;
+  mean.value = sum[1] * inv_batch;
+  mean.kl = sum[2] * inv_batch;
+  mean.clip_fraction = sum[3] * inv_batch;
   const Eigen::VectorXf log_std = model_.log_std(model_.params().data());
   mean.entropy = gaussian_entropy(log_std);
   // The entropy bonus -c_e * H has gradient -c_e with respect to every log sigma.
@@ -185,58 +235,40 @@ PpoLosses Ppo::reduce_chunks(Eigen::Index num_chunks, double inv_batch, Eigen::V
 
 PpoLosses Ppo::minibatch_gradient(const RolloutBuffer& b, const Eigen::Index* indices,
                                   Eigen::Index count, Eigen::VectorXf& grad) {
-  const Eigen::Index cs = cfg_.chunk_size;
-  const Eigen::Index num_chunks = (count + cs - 1) / cs;
-  resize_chunks(num_chunks);
-  const double inv_batch = 1.0 / static_cast<double>(count);
-  tbb::parallel_for(
-      tbb::blocked_range<Eigen::Index>(0, num_chunks, 1),
-      [&](const tbb::blocked_range<Eigen::Index>& r) {
-        for (Eigen::Index k = r.begin(); k < r.end(); ++k) {
-          const Eigen::Index begin = k * cs;
-          run_chunk(chunks_[static_cast<size_t>(k)], b, indices + begin,
-                    std::min(cs, count - begin), inv_batch);
-        }
-      },
-      tbb::simple_partitioner());
-  return reduce_chunks(num_chunks, inv_batch, grad);
+  std::vector<BlockShare> one(1);
+  one[0].indices.assign(indices, indices + count);
+  return blocks_gradient(b, one, false, 1.0 / static_cast<double>(count), grad);
 }
 
 PpoLosses Ppo::recurrent_minibatch_gradient(const RolloutBuffer& b, int env_begin, int env_count,
                                             Eigen::VectorXf& grad) {
-  // A chunk holds whole envs: chunk_size samples' worth, at least one env.
-  const int ce = std::max(1, cfg_.chunk_size / b.steps);
-  const Eigen::Index num_chunks = (env_count + ce - 1) / ce;
-  resize_chunks(num_chunks);
-  const double inv_batch = 1.0 / (static_cast<double>(env_count) * b.steps);
-  tbb::parallel_for(
-      tbb::blocked_range<Eigen::Index>(0, num_chunks, 1),
-      [&](const tbb::blocked_range<Eigen::Index>& r) {
-        for (Eigen::Index k = r.begin(); k < r.end(); ++k) {
-          const int begin = static_cast<int>(k) * ce;
-          run_recurrent_chunk(chunks_[static_cast<size_t>(k)], b, env_begin + begin,
-                              std::min(ce, env_count - begin), inv_batch);
-        }
-      },
-      tbb::simple_partitioner());
-  return reduce_chunks(num_chunks, inv_batch, grad);
+  std::vector<BlockShare> one(1);
+  one[0].env_begin = env_begin;
+  one[0].env_count = env_count;
+  return blocks_gradient(b, one, true, 1.0 / (static_cast<double>(env_count) * b.steps), grad);
 }
 
 UpdateStats Ppo::update(const RolloutBuffer& b) {
   const bool recurrent = model_.recurrent();
-  const Eigen::Index n = b.size();
+  const EnvBlocks blocks = blocks_.total_envs > 0 ? blocks_ : EnvBlocks::whole(b.envs, b.envs);
+  const long long total = blocks.total_envs;
   Eigen::Index mb = 0;
-  int mb_envs = 0;
+  int mb_envs = 0;  // recurrent: envs per minibatch over all blocks of all ranks
   if (recurrent) {
-    // rsl_rl's recurrent generator: whole envs in env order, the remainder left out.
-    mb_envs = b.envs / cfg_.num_mini_batches;
+    // rsl_rl's recurrent generator (whole envs in env order, the remainder left out), on each
+    // block: minibatch k takes the k-th slice of every block.
+    const int full = blocks.total_envs / blocks.block_envs;
+    mb_envs = full * (blocks.block_envs / cfg_.num_mini_batches) +
+              (blocks.total_envs % blocks.block_envs) / cfg_.num_mini_batches;
     if (mb_envs < 1) {
       throw Error("ppo.num_mini_batches (" + std::to_string(cfg_.num_mini_batches) +
-                  ") exceeds the number of envs (" + std::to_string(b.envs) +
+                  ") exceeds the number of envs (" + std::to_string(blocks.total_envs) +
                   ") of a recurrent policy");
     }
   } else {
-    // One permutation per update, shared by its epochs (as rsl_rl does).
+    // One permutation of the whole run's samples per update, shared by its epochs (as rsl_rl
+    // does); sample (t, e) of the whole run is t * total + e.
+    const Eigen::Index n = static_cast<Eigen::Index>(total) * b.steps;
     permutation_.resize(static_cast<size_t>(n));
     for (Eigen::Index i = 0; i < n; ++i) permutation_[static_cast<size_t>(i)] = i;
     Rng rng = Rng::stream(seed_, StreamFamily::kMinibatch, updates_);
@@ -246,14 +278,37 @@ UpdateStats Ppo::update(const RolloutBuffer& b) {
     }
     mb = n / cfg_.num_mini_batches;
   }
+  // This rank's blocks' shares of minibatch k.
+  const auto share_minibatch = [&](int k) {
+    shares_.resize(static_cast<size_t>(blocks.local_blocks()));
+    for (int blk = 0; blk < blocks.local_blocks(); ++blk) {
+      BlockShare& s = shares_[static_cast<size_t>(blk)];
+      s.indices.clear();
+      if (recurrent) {
+        const int per = blocks.block_size(blk) / cfg_.num_mini_batches;
+        s.env_begin = blocks.block_begin(blk) + k * per;
+        s.env_count = per;
+      }
+    }
+    if (recurrent) return;
+    for (Eigen::Index i = k * mb; i < (k + 1) * mb; ++i) {
+      const Eigen::Index g = permutation_[static_cast<size_t>(i)];
+      const auto e = static_cast<int>(g % total);
+      if (!blocks.holds(e)) continue;
+      const int local = e - blocks.first_env;
+      shares_[static_cast<size_t>(blocks.block_of(local))].indices.push_back(
+          b.index(static_cast<int>(g / total), local));
+    }
+  };
+  const double inv_batch =
+      recurrent ? 1.0 / (static_cast<double>(mb_envs) * b.steps) : 1.0 / static_cast<double>(mb);
 
   UpdateStats stats;
   int steps = 0;
   for (int epoch = 0; epoch < cfg_.num_learning_epochs; ++epoch) {
     for (int k = 0; k < cfg_.num_mini_batches; ++k) {
-      const PpoLosses l = recurrent
-                              ? recurrent_minibatch_gradient(b, k * mb_envs, mb_envs, grad_)
-                              : minibatch_gradient(b, permutation_.data() + k * mb, mb, grad_);
+      share_minibatch(k);
+      const PpoLosses l = blocks_gradient(b, shares_, recurrent, inv_batch, grad_);
       if (cfg_.adaptive_lr) lr_ = adapt_learning_rate(lr_, l.kl, cfg_);
       // As rsl_rl: the actor's and the critic's gradients are clipped separately, so a large
       // value gradient does not shrink the policy step.

@@ -15,10 +15,21 @@
 // which is rsl_rl's split-pad-unpad computation without the padding (rl/trajectories.hpp; the
 // equivalence is tested). BPTT is truncated at the rollout length and no gradient reaches the
 // stored states.
+//
+// Blocks and ranks (rl/env_blocks.hpp): a minibatch's samples are grouped by the block of envs
+// they came from (in minibatch order within a block), chunked within their block, summed chunk
+// by chunk within the block, and the blocks' sums are summed in block order. The gradient is
+// therefore the same whether one process holds every block or R ranks hold R shares of them
+// (data parallelism, common/communicator.hpp): each rank computes its blocks' sums and the
+// communicator adds them up in order. The minibatches are those of the whole run: one
+// permutation of all ranks' samples (feedforward), or the same share of every block's envs
+// (recurrent: minibatch k is the k-th of num_mini_batches slices of each block).
 #include <vector>
 
+#include "common/communicator.hpp"
 #include "rl/actor_critic.hpp"
 #include "rl/adam.hpp"
+#include "rl/env_blocks.hpp"
 #include "rl/rollout_buffer.hpp"
 
 namespace ogmp::rl {
@@ -57,7 +68,9 @@ struct UpdateStats {
 
 class Ppo {
  public:
-  Ppo(ActorCritic& model, const PpoConfig& cfg, uint64_t seed);
+  // `blocks` and `comm` default to one process holding the buffer's envs in one block.
+  Ppo(ActorCritic& model, const PpoConfig& cfg, uint64_t seed, const EnvBlocks& blocks = {},
+      Communicator* comm = nullptr);
 
   // Runs the epochs x minibatches update on a collected rollout (advantages computed).
   UpdateStats update(const RolloutBuffer& buffer);
@@ -98,9 +111,17 @@ class Ppo {
   // Surrogate, value loss and KL of the chunk's m samples; d loss / d (mu, V) into c.dmu, c.dv.
   void chunk_losses(Chunk& c, const RolloutBuffer& b, Eigen::Index m, const Eigen::MatrixXf& mu,
                     const Eigen::MatrixXf& v, float scale);
-  // Sums the first num_chunks chunks in order into grad and returns the minibatch's mean losses.
-  PpoLosses reduce_chunks(Eigen::Index num_chunks, double inv_batch, Eigen::VectorXf& grad);
+  // One block's share of a minibatch: sample indices (feedforward) or whole envs (recurrent).
+  struct BlockShare {
+    std::vector<Eigen::Index> indices;
+    int env_begin = 0, env_count = 0;
+  };
+  // The minibatch's gradient (into grad) and mean losses from this rank's block shares and the
+  // other ranks': within a block chunk by chunk, then block by block in order.
+  PpoLosses blocks_gradient(const RolloutBuffer& b, const std::vector<BlockShare>& shares,
+                            bool recurrent, double inv_batch, Eigen::VectorXf& grad);
   void resize_chunks(Eigen::Index num_chunks);
+  Communicator& comm();
 
   ActorCritic& model_;
   PpoConfig cfg_;
@@ -108,7 +129,13 @@ class Ppo {
   float lr_;
   Adam adam_;
   uint64_t updates_ = 0;
+  EnvBlocks blocks_;  // total_envs == 0: the buffer's envs, one block
+  Communicator* comm_;
+  SingleProcess single_;
   std::vector<Chunk> chunks_;
+  std::vector<BlockShare> shares_;
+  Eigen::MatrixXf block_grads_;   // P x local blocks
+  Eigen::MatrixXd block_losses_;  // (surrogate, value, kl, clip fraction) x local blocks
   std::vector<Eigen::Index> permutation_;
   Eigen::VectorXf grad_;
 };

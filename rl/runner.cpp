@@ -3,7 +3,11 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <cstring>
+
+#include "common/bytes.hpp"
 #include "common/error.hpp"
+#include "common/files.hpp"
 #include "rl/checkpoint.hpp"
 #include "rl/gae.hpp"
 #include "rl/gaussian.hpp"
@@ -17,17 +21,55 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+template <typename T>
+std::string to_bytes(const T* p, size_t n) {
+  return std::string(reinterpret_cast<const char*>(p), n * sizeof(T));
+}
+template <typename T>
+std::vector<T> from_bytes(const std::string& s) {
+  std::vector<T> v(s.size() / sizeof(T));
+  std::memcpy(v.data(), s.data(), v.size() * sizeof(T));
+  return v;
+}
+
+// Where this rank's envs sit among all ranks' (rank order), checked against the blocks: every
+// rank but the last holds whole blocks, so that the blocks are the same as in one process.
+EnvBlocks rank_blocks(Communicator& comm, int local_envs, int block_envs,
+                      std::vector<int>& rank_envs) {
+  rank_envs.clear();
+  for (const std::string& s : comm.all_gather(to_bytes(&local_envs, 1)))
+    rank_envs.push_back(from_bytes<int>(s).at(0));
+  EnvBlocks b;
+  b.local_envs = local_envs;
+  b.block_envs = block_envs;
+  for (int r = 0; r < comm.size(); ++r) {
+    const int n = rank_envs[static_cast<size_t>(r)];
+    if (r + 1 < comm.size() && (n < 1 || n % block_envs != 0)) {
+      throw Error("rank " + std::to_string(r) + " of " + std::to_string(comm.size()) + " holds " +
+                  std::to_string(n) + " envs: every rank but the last must hold a multiple of " +
+                  std::to_string(block_envs) +
+                  " envs (the reduction block), so env.num_envs should be at least that many "
+                  "per rank");
+    }
+    if (r < comm.rank()) b.first_env += n;
+    b.total_envs += n;
+  }
+  return b;
+}
+
 }  // namespace
 
 Runner::Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& ppo,
-               const RunnerConfig& cfg)
+               const RunnerConfig& cfg, Communicator* comm)
     : env_(env),
       cfg_(cfg),
+      comm_(comm != nullptr ? *comm : single_),
+      blocks_(rank_blocks(comm_, env.spec().num_envs, cfg.inference_chunk, rank_envs_)),
       model_(model_spec, cfg.seed),
-      ppo_(model_, ppo, cfg.seed),
+      ppo_(model_, ppo, cfg.seed, blocks_, &comm_),
       normalizer_(model_spec.obs_dim),
       buffer_(cfg.steps_per_env, env.spec().num_envs, model_spec.obs_dim, model_spec.action_dim),
-      episodes_(env.spec(), cfg.episode_window) {
+      episodes_(env.spec(), cfg.episode_window, blocks_, &comm_) {
   const EnvSpec& s = env.spec();
   if (s.obs_dim != model_spec.obs_dim || s.action_dim != model_spec.action_dim) {
     throw Error("policy dimensions do not match the task's observation/action sizes");
@@ -40,9 +82,16 @@ Runner::Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& 
                 std::to_string(ppo.num_mini_batches) + ") exceeds env.num_envs (" +
                 std::to_string(s.num_envs) + ")");
   }
+  // Rank 0's initial parameters on every rank (the same seed gives the same ones; this makes it
+  // so whatever the ranks' builds).
+  std::string params =
+      to_bytes(model_.params().data(), static_cast<size_t>(model_.params().size()));
+  comm_.broadcast(params);
+  std::memcpy(model_.params().data(), params.data(), params.size());
+  // By global env index: env e of this rank is env first_env + e of the run.
   for (int e = 0; e < s.num_envs; ++e)
-    action_rng_.push_back(
-        Rng::stream(cfg.seed, StreamFamily::kActionNoise, static_cast<uint64_t>(e)));
+    action_rng_.push_back(Rng::stream(cfg.seed, StreamFamily::kActionNoise,
+                                      static_cast<uint64_t>(blocks_.first_env + e)));
   const int chunks = (s.num_envs + cfg.inference_chunk - 1) / cfg.inference_chunk;
   workspaces_.resize(static_cast<size_t>(chunks));
   actions_.resize(s.action_dim, s.num_envs);
@@ -156,7 +205,7 @@ void Runner::collect() {
   for (int t = 0; t < cfg_.steps_per_env; ++t) {
     auto t0 = Clock::now();
     const Eigen::MatrixXf& obs = env_.batch().obs;
-    if (cfg_.empirical_normalization) normalizer_.update(obs);
+    if (cfg_.empirical_normalization) update_normalizer(obs);
     normalizer_.normalize(obs, obs_norm_);
     act(obs_norm_, t);
     seconds_inference_ += seconds_since(t0);
@@ -171,7 +220,55 @@ void Runner::collect() {
   const auto t0 = Clock::now();
   bootstrap_values();
   seconds_inference_ += seconds_since(t0);
-  env_steps_ += static_cast<long long>(env_.spec().num_envs) * cfg_.steps_per_env;
+  env_steps_ += static_cast<long long>(blocks_.total_envs) * cfg_.steps_per_env;
+}
+
+// Every block's statistics (of every rank), merged in block order: rsl_rl's normaliser on the
+// whole run's batch, the same on every rank.
+void Runner::update_normalizer(const Eigen::MatrixXf& obs) {
+  std::vector<double> mine;
+  for (int blk = 0; blk < blocks_.local_blocks(); ++blk) {
+    const Normalizer::Moments m =
+        Normalizer::moments(obs.middleCols(blocks_.block_begin(blk), blocks_.block_size(blk)));
+    mine.push_back(m.count);
+    mine.insert(mine.end(), m.mean.data(), m.mean.data() + m.mean.size());
+    mine.insert(mine.end(), m.var.data(), m.var.data() + m.var.size());
+  }
+  const Eigen::Index dim = obs.rows();
+  for (const std::string& part : comm_.all_gather(to_bytes(mine.data(), mine.size()))) {
+    const std::vector<double> v = from_bytes<double>(part);
+    for (size_t at = 0; at + 1 + 2 * static_cast<size_t>(dim) <= v.size(); at += 1 + 2 * dim) {
+      Normalizer::Moments m;
+      m.count = v[at];
+      m.mean = Eigen::Map<const Eigen::VectorXd>(v.data() + at + 1, dim);
+      m.var = Eigen::Map<const Eigen::VectorXd>(v.data() + at + 1 + dim, dim);
+      normalizer_.merge(m);
+    }
+  }
+}
+
+void Runner::check_ranks_agree() {
+  if (comm_.size() == 1) return;
+  // FNV-1a of the parameters and the learning rate.
+  uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](const void* p, size_t n) {
+    for (size_t i = 0; i < n; ++i) {
+      h ^= static_cast<const unsigned char*>(p)[i];
+      h *= 1099511628211ULL;
+    }
+  };
+  mix(model_.params().data(), sizeof(float) * static_cast<size_t>(model_.params().size()));
+  const float lr = ppo_.learning_rate();
+  mix(&lr, sizeof(lr));
+  const std::vector<std::string> all = comm_.all_gather(to_bytes(&h, 1));
+  for (size_t r = 1; r < all.size(); ++r) {
+    if (all[r] != all[0]) {
+      comm_.abort("after iteration " + std::to_string(iteration_) + " the parameters of rank " +
+                  std::to_string(r) +
+                  " differ from rank 0's: the ranks must run the same ogmp build on CPUs of the "
+                  "same instruction set (-DOGMP_ARCH, README)");
+    }
+  }
 }
 
 IterationLog Runner::iterate() {
@@ -181,9 +278,10 @@ IterationLog Runner::iterate() {
   collect();
   auto t0 = Clock::now();
   compute_advantages(buffer_, ppo_.config().gamma, ppo_.config().lam);
-  normalize_advantages(buffer_);
+  normalize_advantages(buffer_, blocks_, comm_);
   IterationLog log;
   log.update = ppo_.update(buffer_);
+  check_ranks_agree();
   log.seconds_learner = seconds_since(t0);
   ++iteration_;
 
@@ -195,10 +293,16 @@ IterationLog Runner::iterate() {
   log.seconds_task = env_.timing().task - timing_start.task;
   log.seconds_inference = seconds_inference_;
   log.seconds_total = seconds_since(t_start);
-  log.steps_per_s =
-      static_cast<double>(s.num_envs) * cfg_.steps_per_env / std::max(1e-9, log.seconds_total);
-  EpisodeSummary episodes =
-      episodes_.summary(static_cast<long long>(s.num_envs) * cfg_.steps_per_env);
+  const long long steps = static_cast<long long>(blocks_.total_envs) * cfg_.steps_per_env;
+  log.steps_per_s = static_cast<double>(steps) / std::max(1e-9, log.seconds_total);
+  if (comm_.size() > 1) {
+    // Each rank's own rollout rate (its env steps over its env and inference time).
+    const double mine = static_cast<double>(s.num_envs) * cfg_.steps_per_env /
+                        std::max(1e-9, log.seconds_env + log.seconds_inference);
+    for (const std::string& r : comm_.all_gather(to_bytes(&mine, 1)))
+      log.rank_steps_per_s.push_back(from_bytes<double>(r).at(0));
+  }
+  EpisodeSummary episodes = episodes_.summary(steps);
   log.mean_return = episodes.mean_return;
   log.mean_length = episodes.mean_length;
   log.episodes_finished = episodes.episodes_finished;
@@ -211,7 +315,7 @@ void Runner::save(const std::filesystem::path& file, const std::string& config_t
   Checkpoint ck;
   write_policy_sections(ck, model_, normalizer_);
   ck.put("config", config_toml);
-  // Optimiser and schedule.
+  // Optimiser and schedule (the same on every rank).
   Ppo& ppo = ppo_;
   ck.put_array("adam.m", ppo.optimizer().first_moment());
   ck.put_array("adam.v", ppo.optimizer().second_moment());
@@ -222,24 +326,71 @@ void Runner::save(const std::filesystem::path& file, const std::string& config_t
   ck.put_array("env_steps", steps);
   Eigen::Matrix<float, 1, 1> lr(ppo_.learning_rate());
   ck.put_array("learning_rate", lr);
-  // Random streams and episode bookkeeping.
+  episodes_.save_window(ck);
+
+  // The per-env state of every rank, joined in rank order on rank 0: random streams, running
+  // episodes, memory states, the env's own state.
+  const Eigen::Index s_actor = actor_state_.rows(), s_critic = critic_state_.rows();
+  ByteWriter w;
   Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * action_rng_.size());
   for (size_t e = 0; e < action_rng_.size(); ++e) {
     rng[static_cast<Eigen::Index>(2 * e)] = action_rng_[e].state();
     rng[static_cast<Eigen::Index>(2 * e + 1)] = action_rng_[e].increment();
   }
-  ck.put_array("action_rng", rng);
-  episodes_.save(ck);
-  if (model_.recurrent()) {
-    ck.put_array("memory.actor_state", actor_state_);
-    ck.put_array("memory.critic_state", critic_state_);
+  w.array(rng).array(episodes_.running_return()).array(episodes_.running_length());
+  if (model_.recurrent()) w.array(actor_state_).array(critic_state_);
+  const std::vector<std::string> parts = comm_.gather(std::move(w).str());
+  const std::vector<std::string> env_parts = comm_.gather(env_.save_state());
+  if (!comm_.is_root()) return;
+  const Eigen::Index total = blocks_.total_envs;
+  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> all_rng(2 * total);
+  Eigen::VectorXd all_return(total);
+  Eigen::VectorXi all_length(total);
+  Eigen::MatrixXf all_actor(s_actor, total), all_critic(s_critic, total);
+  Eigen::Index first = 0;
+  for (size_t r = 0; r < parts.size(); ++r) {
+    const Eigen::Index n = rank_envs_[r];
+    ByteReader in(parts[r], "rank " + std::to_string(r) + "'s state");
+    Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> part_rng(2 * n);
+    Eigen::VectorXd part_return(n);
+    Eigen::VectorXi part_length(n);
+    in.array(part_rng).array(part_return).array(part_length);
+    all_rng.segment(2 * first, 2 * n) = part_rng;
+    all_return.segment(first, n) = part_return;
+    all_length.segment(first, n) = part_length;
+    if (model_.recurrent()) {
+      Eigen::MatrixXf a(s_actor, n), c(s_critic, n);
+      in.array(a).array(c);
+      all_actor.middleCols(first, n) = a;
+      all_critic.middleCols(first, n) = c;
+    }
+    first += n;
   }
-  ck.put("env_state", env_.save_state());
+  ck.put_array("action_rng", all_rng);
+  ck.put_array("running_return", all_return);
+  ck.put_array("running_length", all_length);
+  if (model_.recurrent()) {
+    ck.put_array("memory.actor_state", all_actor);
+    ck.put_array("memory.critic_state", all_critic);
+  }
+  ck.put("env_state", env_.merge_states(env_parts, rank_envs_));
   ck.write(file);
 }
 
 void Runner::load(const std::filesystem::path& file) {
-  const Checkpoint ck = Checkpoint::read(file);
+  // Rank 0 reads (and checks) the file; every rank parses the same bytes.
+  Checkpoint ck;
+  if (comm_.size() == 1) {
+    ck = Checkpoint::read(file);
+  } else {
+    std::string bytes;
+    if (comm_.is_root()) {
+      (void)Checkpoint::read(file);
+      bytes = read_file(file);
+    }
+    comm_.broadcast(bytes);
+    ck = Checkpoint::parse(bytes, file);
+  }
   read_policy_sections(ck, model_, normalizer_);
   ck.get_array("adam.m", ppo_.optimizer().first_moment());
   ck.get_array("adam.v", ppo_.optimizer().second_moment());
@@ -254,18 +405,30 @@ void Runner::load(const std::filesystem::path& file) {
   Eigen::Matrix<float, 1, 1> lr;
   ck.get_array("learning_rate", lr);
   ppo_.set_learning_rate(lr[0]);
-  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * action_rng_.size());
+  episodes_.load_window(ck);
+
+  // The whole run's per-env state; this rank takes its envs' share.
+  const Eigen::Index total = blocks_.total_envs, first = blocks_.first_env, n = blocks_.local_envs;
+  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * total);
   ck.get_array("action_rng", rng);
-  for (size_t e = 0; e < action_rng_.size(); ++e) {
-    action_rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)],
-                           rng[static_cast<Eigen::Index>(2 * e + 1)]);
+  for (Eigen::Index e = 0; e < n; ++e) {
+    action_rng_[static_cast<size_t>(e)].restore(rng[2 * (first + e)], rng[2 * (first + e) + 1]);
   }
-  episodes_.load(ck);
+  Eigen::VectorXd running_return(total);
+  Eigen::VectorXi running_length(total);
+  ck.get_array("running_return", running_return);
+  ck.get_array("running_length", running_length);
+  episodes_.running_return() = running_return.segment(first, n);
+  episodes_.running_length() = running_length.segment(first, n);
   if (model_.recurrent()) {
-    ck.get_array("memory.actor_state", actor_state_);
-    ck.get_array("memory.critic_state", critic_state_);
+    Eigen::MatrixXf a(actor_state_.rows(), total), c(critic_state_.rows(), total);
+    ck.get_array("memory.actor_state", a);
+    ck.get_array("memory.critic_state", c);
+    actor_state_ = a.middleCols(first, n);
+    critic_state_ = c.middleCols(first, n);
   }
-  env_.load_state(ck.get("env_state"));
+  env_.load_state(env_.slice_state(ck.get("env_state"), static_cast<int>(total),
+                                   static_cast<int>(first), static_cast<int>(n)));
 }
 
 }  // namespace ogmp::rl

@@ -5,11 +5,20 @@
 // Three jobs in three places, as in rsl_rl: the loop (collect, iterate), the algorithm's side of
 // a step (act: sample actions; store_step: time-out bootstrap, dones, memory resets) and the
 // episode bookkeeping of the logs (rl/episode_statistics.hpp).
+//
+// Data parallelism (`mpirun -np R ogmp train`): each rank's runner steps its own envs (its
+// VecEnv holds envs [first, first + N) of the run, drawing their random streams by global env
+// index) and all ranks' runners run one PPO: the normaliser's statistics, the advantages' mean
+// and spread, every minibatch's gradient and losses and the logs' episode figures are reduced
+// over the ranks in block order (rl/env_blocks.hpp), so R ranks of N envs compute bit for bit
+// what one process of R * N envs does. Checkpoints hold the whole run (rank 0 writes them);
+// any rank count with the same total resumes from them.
 #include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "common/communicator.hpp"
 #include "common/rng.hpp"
 #include "rl/actor_critic.hpp"
 #include "rl/episode_statistics.hpp"
@@ -24,7 +33,8 @@ struct RunnerConfig {
   int steps_per_env = 24;
   uint64_t seed = 1;
   bool empirical_normalization = true;
-  int inference_chunk = 256;  // envs per thread task during rollouts (fixed for determinism)
+  int inference_chunk = 256;  // envs per thread task during rollouts and per reduction block
+                              // (fixed for determinism; a rank holds a multiple of it)
   int episode_window = 200;   // finished episodes averaged in the logs (rsl_rl keeps 100)
 };
 
@@ -39,12 +49,15 @@ struct IterationLog {
   UpdateStats update;
   double seconds_env = 0, seconds_inference = 0, seconds_learner = 0, seconds_total = 0;
   double seconds_physics = 0, seconds_task = 0;  // the env's own split of seconds_env
+  std::vector<double> rank_steps_per_s;  // data-parallel runs: each rank's own env steps / s
 };
 
 class Runner {
  public:
+  // `comm`: the ranks of a data-parallel run (nullptr: this process alone); env holds this
+  // rank's share of the envs, in rank order.
   Runner(VecEnv& env, const ActorCriticSpec& model_spec, const PpoConfig& ppo,
-         const RunnerConfig& cfg);
+         const RunnerConfig& cfg, Communicator* comm = nullptr);
 
   // One iteration: rollout, GAE, PPO update.
   IterationLog iterate();
@@ -58,7 +71,11 @@ class Runner {
   const Eigen::MatrixXf& actor_state() const { return actor_state_; }
   const Eigen::MatrixXf& critic_state() const { return critic_state_; }
 
-  // Everything needed for exact resume; `config_toml` is stored for reference.
+  const EnvBlocks& blocks() const { return blocks_; }
+
+  // Everything needed for exact resume; `config_toml` is stored for reference. Collective in a
+  // data-parallel run: rank 0 gathers the whole run's state and writes the file; on load, rank 0
+  // reads it and every rank takes its envs' share.
   void save(const std::filesystem::path& file, const std::string& config_toml);
   void load(const std::filesystem::path& file);
 
@@ -67,9 +84,16 @@ class Runner {
   void act(const Eigen::MatrixXf& obs_norm, int t);
   void store_step(const StepBatch& b, int t);
   void bootstrap_values();
+  void update_normalizer(const Eigen::MatrixXf& obs);
+  // Ends the job where the ranks' parameters differ (a rank built or running differently).
+  void check_ranks_agree();
 
   VecEnv& env_;
   RunnerConfig cfg_;
+  SingleProcess single_;
+  Communicator& comm_;
+  std::vector<int> rank_envs_;  // every rank's env count, rank order
+  EnvBlocks blocks_;
   ActorCritic model_;
   Ppo ppo_;
   Normalizer normalizer_;

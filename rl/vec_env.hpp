@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/error.hpp"
+
 namespace ogmp::rl {
 
 using Mask = Eigen::Array<uint8_t, Eigen::Dynamic, 1>;
@@ -91,6 +93,24 @@ class VecEnv {
   virtual std::string save_state() const = 0;
   virtual void load_state(std::string_view bytes) = 0;
   virtual EnvTiming timing() const { return {}; }
+
+  // Data-parallel runs (common/communicator.hpp), where each rank holds a block of the envs:
+  // the state of the whole run from the ranks' save_state() (rank order; parts[k] holds
+  // envs[k] envs), and the share of envs [first, first + count) of a whole run's state. Both
+  // are byte for byte what one process holding every env saves. The defaults suit a state that
+  // does not depend on the envs a process holds.
+  virtual std::string merge_states(const std::vector<std::string>& parts,
+                                   const std::vector<int>& envs) const {
+    (void)envs;
+    for (const std::string& p : parts) {
+      if (p != parts.front()) throw Error("the ranks' env states differ where they must agree");
+    }
+    return parts.front();
+  }
+  virtual std::string slice_state(std::string_view whole, int total, int first, int count) const {
+    (void)total, (void)first, (void)count;
+    return std::string(whole);
+  }
 };
 
 }  // namespace ogmp::rl

@@ -10,9 +10,12 @@
 
 namespace ogmp::tasks {
 
-// One reset stream per env, seeded from (seed, env): the same draws whatever the thread count.
-inline void seed_reset_streams(uint64_t seed, std::vector<Rng>& rng) {
-  for (size_t e = 0; e < rng.size(); ++e) rng[e] = Rng::stream(seed, StreamFamily::kEnvReset, e);
+// One reset stream per env, seeded from (seed, global env index): the same draws whatever the
+// thread count, and whatever the rank (env e of a rank whose first env is first_env is env
+// first_env + e of the whole run).
+inline void seed_reset_streams(uint64_t seed, std::vector<Rng>& rng, int first_env = 0) {
+  for (size_t e = 0; e < rng.size(); ++e)
+    rng[e] = Rng::stream(seed, StreamFamily::kEnvReset, static_cast<uint64_t>(first_env) + e);
 }
 
 // Starts each env at a random step of its first episode (reference §2), so that time-outs, and

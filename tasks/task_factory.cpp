@@ -30,18 +30,20 @@ Config load_task_config(const std::string& task) {
   return Config::from_file(task_defaults_path(task));
 }
 
-std::unique_ptr<rl::VecEnv> make_env(const Config& config, int num_envs) {
+std::unique_ptr<rl::VecEnv> make_env(const Config& config, int num_envs, int first_env) {
   const std::string task = config.string("task");
   (void)task_defaults_path(task);  // validates the name
   if (task == "reach-avoid") {
     ReachAvoidSettings s = ReachAvoidSettings::from_config(config);
     if (num_envs > 0) s.num_envs = num_envs;
+    s.first_env = first_env;
     return std::make_unique<ReachAvoidEnv>(s);
   }
 #ifdef OGMP_HAVE_ENGINE
   if (is_loco_manipulation_task(task)) {
     LocoManipulationSettings s = LocoManipulationSettings::from_config(config);
     if (num_envs > 0) s.num_envs = num_envs;
+    s.first_env = first_env;
     return std::make_unique<LocoManipulationEnv>(s);
   }
 #endif

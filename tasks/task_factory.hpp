@@ -15,7 +15,8 @@ std::vector<std::string> known_tasks();
 std::filesystem::path task_defaults_path(const std::string& task);
 // Loads a task's defaults.
 Config load_task_config(const std::string& task);
-// Builds the VecEnv the config describes; num_envs > 0 overrides env.num_envs (evaluation).
-std::unique_ptr<rl::VecEnv> make_env(const Config& config, int num_envs = 0);
+// Builds the VecEnv the config describes; num_envs > 0 overrides env.num_envs (evaluation, or a
+// rank's share); first_env is the global index of its env 0 (a rank's first env).
+std::unique_ptr<rl::VecEnv> make_env(const Config& config, int num_envs = 0, int first_env = 0);
 
 }  // namespace ogmp::tasks

@@ -22,7 +22,7 @@ function(ogmp_test target)
     EXTRA_ARGS --warn NoTests PROPERTIES LABELS slow)
 endfunction()
 
-foreach(dir common report oracle rl tasks engine app tools bench viewer interop)
+foreach(dir common report oracle rl tasks engine app tools bench viewer interop mpi)
   if(dir STREQUAL "engine" AND NOT TARGET ogmp_engine)
     continue()
   endif()

@@ -15,6 +15,7 @@ ogmp_packages=(
   zlib1g-dev     # the replay viewer's PNG writer
   chromium       # headless, for keyframe pictures and the replay page's tests (ctest -L viewer)
   libonnx-dev libprotobuf-dev  # `ogmp export`, `--policy FILE.onnx` (optional: interop/)
+  libopenmpi-dev openmpi-bin  # `mpirun -np R ogmp train` (optional: ogmp builds without MPI)
   python3-onnx  # the tests check exports with onnx.checker (skipped without it)
   clang libclang-rt-14-dev  # fuzz/run.sh: clang with libFuzzer and its ASan/UBSan runtimes
 )

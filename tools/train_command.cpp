@@ -7,6 +7,7 @@
 #include "app/run_directory.hpp"
 #include "app/trainer.hpp"
 #include "app/training_progress.hpp"
+#include "common/communicator.hpp"
 #include "common/files.hpp"
 #include "report/learning_curves.hpp"
 #include "rl/policy.hpp"
@@ -22,8 +23,13 @@ struct TrainFlags {
   bool no_eval = false;
 };
 
-void train(const TrainFlags& f) {
-  app::Trainer trainer(app::plan_run(f.request));
+void train(app::RunSetup plan, const TrainFlags& f, Communicator& comm) {
+  app::Trainer trainer(std::move(plan), &comm);
+  if (!trainer.writes()) {  // another rank of a data-parallel run: it trains and prints nothing
+    (void)trainer.open_run_directory();
+    (void)trainer.train(nullptr);
+    return;
+  }
   const app::RunSetup& run = trainer.setup();
   const Config& config = trainer.config();
   if (run.start == app::RunStart::kResume && trainer.restarted()) {
@@ -47,9 +53,13 @@ void train(const TrainFlags& f) {
   const std::string what = config.has("robot") ? task + " with " + config.string("robot") : task;
   std::printf(
       "Training %s: %d envs x %d steps per iteration, %d iterations, %d threads, seed %llu -> %s\n",
-      what.c_str(), trainer.spec().num_envs, trainer.runner_config().steps_per_env,
-      trainer.settings().iterations, trainer.threads(),
+      what.c_str(), static_cast<int>(config.integer("env.num_envs")),
+      trainer.runner_config().steps_per_env, trainer.settings().iterations, trainer.threads(),
       static_cast<unsigned long long>(trainer.runner_config().seed), run.dir.string().c_str());
+  if (comm.size() > 1) {
+    std::printf("Data-parallel over %d MPI ranks: %d envs and %d threads on each\n", comm.size(),
+                trainer.spec().num_envs, trainer.threads());
+  }
   std::fflush(stdout);
 
   const app::Trainer::Summary done = trainer.train([&](const app::Trainer::Progress& p) {
@@ -58,6 +68,14 @@ void train(const TrainFlags& f) {
   });
   std::printf("Trained %d iterations (%lld env steps) in %s\n", done.iterations_trained,
               done.env_steps, app::format_duration(done.seconds).c_str());
+  if (!done.rank_bytes_sent.empty() && done.iterations_trained > 0) {
+    // What the ranks exchanged (MPI payload, the broadcast and checkpoints included).
+    std::printf("MPI traffic: bytes sent per iteration by rank");
+    for (size_t r = 0; r < done.rank_bytes_sent.size(); ++r) {
+      std::printf(" %zu: %lld", r, done.rank_bytes_sent[r] / done.iterations_trained);
+    }
+    std::printf("\n");
+  }
 
   report::write_learning_curves(run.dir);
   if (f.no_eval) return;
@@ -100,7 +118,17 @@ void add_train_command(CLI::App& app) {
   cmd->add_flag("--no-eval", flags->no_eval, "Skip the evaluation after training");
   cmd->callback([flags, task] {
     flags->request.task_given = task->count() > 0;
-    train(*flags);
+    // The ranks of `mpirun -np R ogmp train` (one process otherwise); MPI starts here, with the
+    // run's timeout for silent ranks.
+    const app::RunSetup plan = app::plan_run(flags->request);
+    std::unique_ptr<Communicator> comm =
+        make_world_communicator(app::train_settings_from(plan.config).rank_timeout_s);
+    if (comm->size() == 1) return train(plan, *flags, *comm);
+    try {
+      train(plan, *flags, *comm);
+    } catch (const std::exception& e) {
+      comm->abort(e.what());  // a rank that cannot go on ends the job, naming itself
+    }
   });
 }
 

@@ -92,7 +92,7 @@ void LocoManipulationEnv::build_pool() {
   scene.joint_offset_range = evaluation_        ? s_.eval_joint_offset
                              : randomised_start ? s_.single_mode_joint_offset
                                                 : s_.train_joint_offset;
-  pool_ = std::make_unique<engine::WorldPool>(std::move(scene), s_.num_envs, seed_);
+  pool_ = std::make_unique<engine::WorldPool>(std::move(scene), s_.num_envs, seed_, s_.first_env);
 }
 
 oracle::RmdFeedback LocoManipulationEnv::feedback() const {
@@ -129,7 +129,6 @@ void LocoManipulationEnv::begin_episodes(const rl::Mask& envs) {
   pool_->reset(envs.cast<bool>(), placements_);
   compute_robot_yaw();
   oracle_.begin(envs, feedback());
-  ++resets_;
 }
 
 // The robot always starts at the origin facing +x (engine/world_pool.hpp), so its floating base
@@ -181,7 +180,7 @@ void LocoManipulationEnv::reset(uint64_t seed) {
     seed_ = seed;
     build_pool();
   }
-  seed_reset_streams(seed, rng_);
+  seed_reset_streams(seed, rng_, s_.first_env);
   begin_episodes(rl::Mask::Ones(s_.num_envs));
   if (s_.random_initial_episode_length && !evaluation_) {
     spread_first_timeouts(rng_, driver_.episode_step, s_.max_episode_steps);
@@ -192,6 +191,7 @@ void LocoManipulationEnv::reset(uint64_t seed) {
 
 void LocoManipulationEnv::simulate(const Eigen::MatrixXf& actions) {
   // Joint targets; the pool clamps them to the robot's action clamp.
+  ++steps_;
   targets_ = actions * s_.action_scale;
   if (s_.action_offset_default) targets_.colwise() += default_pos_.matrix();
   pool_->step(targets_.data());
@@ -282,19 +282,21 @@ void LocoManipulationEnv::write_observations() {
 
 std::string LocoManipulationEnv::save_state() const {
   ByteWriter w;
-  w.value(seed_).value(resets_).value(static_cast<uint8_t>(evaluation_));
+  w.value(seed_).value(steps_).value(static_cast<uint8_t>(evaluation_));
   return std::move(w).str();
 }
 
 void LocoManipulationEnv::load_state(std::string_view bytes) {
   ByteReader r(bytes, s_.task + " env state");
-  uint64_t seed = 0, resets = 0;
+  uint64_t seed = 0, steps = 0;
   uint8_t eval = 0;
-  r.value(seed).value(resets).value(eval);
+  r.value(seed).value(steps).value(eval);
   evaluation_ = eval != 0;
-  // Fresh episodes from a seed derived from the saved one, so a resumed run does not replay
-  // the episodes it already saw.
-  reset(splitmix64(seed ^ (resets * 0x9e3779b97f4a7c15ULL)));
+  // Fresh episodes from a seed derived from the saved one and the steps taken, so a resumed run
+  // does not replay the episodes it already saw. (Steps, not resets: every rank of a
+  // data-parallel run counts the same steps, and the state stays that of the whole run.)
+  reset(splitmix64(seed ^ (steps * 0x9e3779b97f4a7c15ULL)));
+  steps_ = steps;
 }
 
 }  // namespace ogmp::tasks

@@ -80,7 +80,7 @@ class LocoManipulationEnv final : public rl::VecEnv {
   StepDriver driver_;
   bool evaluation_ = false;
   uint64_t seed_ = 0;
-  uint64_t resets_ = 0;
+  uint64_t steps_ = 0;  // control steps taken since construction (the resume seed derives from it)
   int num_joints_ = 0;
   std::vector<Rng> rng_;
   std::vector<engine::ObjectPlacement> placements_;

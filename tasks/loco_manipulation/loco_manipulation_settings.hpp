@@ -19,6 +19,7 @@ namespace ogmp::tasks {
 struct LocoManipulationSettings {
   std::string task, robot, object, terrain;
   int num_envs{};
+  int first_env = 0;  // global index of env 0 (data-parallel ranks), not a config key
   double physics_dt{};
   int decimation{};
   int max_episode_steps{};

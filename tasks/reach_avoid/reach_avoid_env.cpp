@@ -5,6 +5,7 @@
 #include "common/bytes.hpp"
 #include "common/error.hpp"
 #include "oracle/rho_bound.hpp"
+#include "tasks/env_state_columns.hpp"
 #include "tasks/episode_start.hpp"
 
 namespace ogmp::tasks {
@@ -147,7 +148,7 @@ void ReachAvoidEnv::place(int e, const Eigen::Vector2f& start, const Eigen::Vect
 }
 
 void ReachAvoidEnv::reset(uint64_t seed) {
-  seed_reset_streams(seed, rng_);
+  seed_reset_streams(seed, rng_, s_.first_env);
   begin_episodes(rl::Mask::Ones(spec_.num_envs));
   if (s_.random_initial_episode_length && !evaluation_) {
     spread_first_timeouts(rng_, driver_.episode_step, s_.max_episode_steps);
@@ -205,6 +206,20 @@ void ReachAvoidEnv::write_observations() {
     write_observation<reach_avoid::kObservationSegments>(in, e, spec_.observation_segments,
                                                          batch_.obs.col(e));
   });
+}
+
+// save_state()'s layout by env: rng, pos, vel, obstacle, goal, episode step, reached goal, mode,
+// phase, max rank, observation; each env's reference window; the evaluation flag.
+const EnvStateColumns kStateColumns{{8, 4, 4, 4, 4, 4, 1, 4, 4, 4, 4}, 4, 1};
+
+std::string ReachAvoidEnv::merge_states(const std::vector<std::string>& parts,
+                                        const std::vector<int>& envs) const {
+  return kStateColumns.merge(parts, envs, "reach-avoid env state");
+}
+
+std::string ReachAvoidEnv::slice_state(std::string_view whole, int total, int first,
+                                       int count) const {
+  return kStateColumns.slice(whole, total, first, count, "reach-avoid env state");
 }
 
 std::string ReachAvoidEnv::save_state() const {

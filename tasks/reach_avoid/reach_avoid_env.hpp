@@ -23,6 +23,7 @@ namespace ogmp::tasks {
 // Every value comes from assets/tasks/reach-avoid.toml (the defaults live there only).
 struct ReachAvoidSettings {
   int num_envs{};
+  int first_env = 0;  // global index of env 0 (data-parallel ranks), not a config key
   float control_dt{};
   int max_episode_steps{};
   float max_accel{};
@@ -57,6 +58,9 @@ class ReachAvoidEnv final : public rl::VecEnv {
   void set_evaluation(bool on) override { evaluation_ = on; }
   std::string save_state() const override;
   void load_state(std::string_view bytes) override;
+  std::string merge_states(const std::vector<std::string>& parts,
+                           const std::vector<int>& envs) const override;
+  std::string slice_state(std::string_view whole, int total, int first, int count) const override;
   rl::EnvTiming timing() const override { return driver_.timing; }
 
   // Read-only state for tests and tools (2 x N each).

@@ -4,7 +4,8 @@ set(tasks_test_sources
   training_test.cpp
   reward_terms_test.cpp
   step_driver_test.cpp
-  term_table_test.cpp)
+  term_table_test.cpp
+  rank_share_test.cpp)
 if(TARGET ogmp_engine)
   list(APPEND tasks_test_sources loco_manipulation_env_test.cpp)
 endif()
