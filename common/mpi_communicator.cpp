@@ -37,7 +37,9 @@ MpiCommunicator::MpiCommunicator(double timeout_s) : timeout_(timeout_s) {
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
-MpiCommunicator::~MpiCommunicator() { MPI_Finalize(); }
+MpiCommunicator::~MpiCommunicator() {
+  MPI_Finalize();
+}
 
 void MpiCommunicator::abort(const std::string& message) {
   std::fprintf(stderr, "ogmp: rank %d of %d: %s\n", rank_, size_, message.c_str());
@@ -90,13 +92,16 @@ std::vector<std::string> MpiCommunicator::exchange(std::vector<Send> sends,
       std::string missing;
       for (size_t k = 0; k < sources.size(); ++k)
         if (!have[k]) missing += (missing.empty() ? "" : ", ") + std::to_string(sources[k]);
-      abort(std::string(what) + ": no answer within " + std::to_string(timeout_.count()) +
+      char seconds[32];
+      std::snprintf(seconds, sizeof(seconds), "%g", timeout_.count());
+      abort(std::string(what) + ": no answer within " + seconds +
             " s (train.rank_timeout_s) from rank " +
             (missing.empty() ? std::string("(a receiver of this rank's data)") : missing) +
             ", which died or hangs; ending the job");
     }
     // Spin briefly (a reply is usually close), then yield the core to the rank's own threads.
-    if (polls > 2000) std::this_thread::sleep_for(std::chrono::microseconds(polls > 20000 ? 500 : 20));
+    if (polls > 2000)
+      std::this_thread::sleep_for(std::chrono::microseconds(polls > 20000 ? 500 : 20));
   }
   return received;
 }
@@ -119,7 +124,8 @@ void MpiCommunicator::ordered_sum_impl(
     peers.push_back(q);
   }
   std::vector<std::string> parts = exchange(std::move(sends), peers, "reduction");
-  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> mine = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>::Zero(count(rank_));
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> mine =
+      Eigen::Matrix<Scalar, Eigen::Dynamic, 1>::Zero(count(rank_));
   size_t next = 0;
   for (int q = 0; q < size_; ++q) {
     if (q == rank_) {

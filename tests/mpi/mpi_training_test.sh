@@ -11,7 +11,7 @@
 # Exits 77 (ctest: skipped) where mpirun is missing.
 set -euo pipefail
 case_name="$1"
-bin="$2/ogmp"
+bin="$(cd "$2" && pwd)/ogmp"
 mpirun="${3:-mpirun}"
 command -v "$mpirun" >/dev/null 2>&1 || { echo "mpirun not found: skipped"; exit 77; }
 
@@ -79,7 +79,9 @@ case "$case_name" in
     mpi 2 "$bin" train "${reach[@]}" --envs 512 --iterations 4 --out "$work/two" >/dev/null
     mpi 2 "$bin" train "${reach[@]}" --envs 512 --iterations 2 --out "$work/mixed" >/dev/null
     "$bin" train --resume "$work/mixed" --iterations 4 --no-eval >/dev/null
-    same_run "$work/two" "$work/mixed"
+    # The first sitting's checkpoints store its train.iterations (2): compare the resumed ones.
+    rm "$work/mixed"/checkpoints/iter_00000[12].ckpt
+    same_run "$work/mixed" "$work/two"
     ;;
   rank_killed | rank_hangs)
     # Rank 1 kills (or stops) itself once the run has its second checkpoint.

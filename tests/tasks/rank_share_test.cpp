@@ -39,7 +39,7 @@ TEST_CASE("rank shares: whole blocks, as evenly as they go, the short block last
   };
   CHECK(share(512, 0, 2) == std::pair(0, 256));
   CHECK(share(512, 1, 2) == std::pair(256, 256));
-  CHECK(share(1000, 0, 3) == std::pair(0, 256));    // 4 blocks over 3 ranks: 1, 1, 2
+  CHECK(share(1000, 0, 3) == std::pair(0, 256));  // 4 blocks over 3 ranks: 1, 1, 2
   CHECK(share(1000, 1, 3) == std::pair(256, 256));
   CHECK(share(1000, 2, 3) == std::pair(512, 488));  // the last block holds 232 envs
   CHECK(share(300, 0, 1) == std::pair(0, 300));
