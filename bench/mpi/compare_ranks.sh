@@ -36,7 +36,15 @@ for round in $(seq "$ROUNDS"); do
   one=$(rate "$tmp/one-$round")
   two=$(rate "$tmp/two-$round")
   bytes=$(sed -n 's/^MPI traffic: //p' "$tmp/two.log")
-  cmp -s "$tmp/one-$round/checkpoints/latest.ckpt" "$tmp/two-$round/checkpoints/latest.ckpt" &&
-    same="identical" || same="DIFFERENT"
-  python3 -c "print(f'round $round: 1 rank x 2 threads {float($one):9.0f} steps/s | 2 ranks x 1 thread {float($two):9.0f} steps/s | ratio {float($two)/float($one):.3f} | $bytes | final checkpoints $same')"
+  # The same training: every metric but the wall-time ones agrees (the checkpoints differ only
+  # in the stored train.threads).
+  same=$(python3 - "$tmp/one-$round/metrics.csv" "$tmp/two-$round/metrics.csv" <<'PY'
+import csv, sys
+def untimed(f):
+    rows = list(csv.DictReader(open(f)))
+    return [{k: v for k, v in r.items() if k != "steps_per_s" and not k.startswith("seconds_")} for r in rows]
+print("same metrics" if untimed(sys.argv[1]) == untimed(sys.argv[2]) else "METRICS DIFFER")
+PY
+)
+  python3 -c "print(f'round $round: 1 rank x 2 threads {float($one):9.0f} steps/s | 2 ranks x 1 thread {float($two):9.0f} steps/s | ratio {float($two)/float($one):.3f} | $bytes | $same')"
 done
