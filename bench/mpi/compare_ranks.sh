@@ -29,6 +29,7 @@ rows = list(csv.DictReader(open(sys.argv[1])))[1:]
 print(sum(float(r["steps_per_s"]) for r in rows) / len(rows))
 PY
 }
+[[ $TASK == reach-avoid ]] && ROBOT=""
 echo "task $TASK${ROBOT:+ ($ROBOT)}, $ENVS envs, $ITERATIONS iterations, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 for round in $(seq "$ROUNDS"); do
   "$OGMP" "${args[@]}" --threads 2 --out "$tmp/one-$round" > "$tmp/one.log"
