@@ -20,6 +20,7 @@ struct LocoManipulationSettings {
   std::string task, robot, object, terrain;
   std::string actuators;  // the robot's actuator profile (engine::load_robot)
   int num_envs{};
+  int first_env = 0;  // global index of env 0 (data-parallel ranks), not a config key
   double physics_dt{};
   int decimation{};
   int max_episode_steps{};
