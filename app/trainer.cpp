@@ -72,10 +72,10 @@ Trainer::Trainer(RunSetup setup) : setup_(std::move(setup)) {
     } else {
       const fs::path ckpt = rl::latest_checkpoint(setup_.dir);
       check_checkpoint_belongs(ckpt, config, setup_.dir);
-      runner_->load(ckpt);
+      resume_warning_ = runner_->load(ckpt);
     }
   } else if (setup_.start == RunStart::kInitFrom) {
-    runner_->load(rl::latest_checkpoint(setup_.source));
+    resume_warning_ = runner_->load(rl::latest_checkpoint(setup_.source));
     if (runner_->iteration() >= settings_.iterations) {
       throw Error("--init-from " + setup_.source.string() + ": that run is at iteration " +
                   std::to_string(runner_->iteration()) + " already; pass --iterations above it");

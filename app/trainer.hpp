@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "app/eval_report.hpp"
 #include "app/learner_settings.hpp"
@@ -63,6 +64,9 @@ class Trainer {
   int threads() const { return threads_; }
   // A resumed run without an intact checkpoint, trained again from iteration 0.
   bool restarted() const { return restarted_; }
+  // Why the checkpoint's episodes could not be continued exactly ("" when they were): e.g. a
+  // checkpoint of an older build without the worlds' state (rl::Runner::load).
+  const std::string& resume_warning() const { return resume_warning_; }
   int iteration() const { return runner_->iteration(); }
   long long env_steps() const { return runner_->env_steps(); }
 
@@ -74,6 +78,7 @@ class Trainer {
   EvalRequest eval_;
   int threads_ = 0;
   bool restarted_ = false;
+  std::string resume_warning_;
   std::unique_ptr<DirLock> lock_;
   std::unique_ptr<tbb::global_control> parallelism_;
   std::unique_ptr<rl::VecEnv> env_;

@@ -27,6 +27,7 @@ add_library(ogmp_engine
   collision_shapes.cpp
   bullet_world.cpp
   world_pool.cpp
+  world_pool_resume.cpp
 )
 add_library(ogmp::engine ALIAS ogmp_engine)
 target_include_directories(ogmp_engine PUBLIC ${CMAKE_SOURCE_DIR})

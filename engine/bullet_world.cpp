@@ -1,7 +1,9 @@
 #include "engine/bullet_world.hpp"
 
 #include <cmath>
+#include <string>
 
+#include "common/error.hpp"
 #include "engine/pd_actuator.hpp"
 
 namespace ogmp::engine {
@@ -197,6 +199,7 @@ void EnvWorld::substep(const float* targets, float* torque_out) {
   }
   // maxSubSteps = 0: exactly one internal step of dt, no interpolation.
   world_->stepSimulation(dt_, 0, dt_);
+  stepped_since_teleport_ = true;
 }
 
 SubstepContacts EnvWorld::contacts() const {
@@ -226,6 +229,8 @@ SubstepContacts EnvWorld::contacts() const {
 
 void EnvWorld::set_state(const btTransform& base_link_pose, const double* q,
                          const btTransform& object_pose) {
+  if (object_ && stepped_since_teleport_) inertia_basis_ = object_->getWorldTransform().getBasis();
+  stepped_since_teleport_ = false;
   const btTransform base_link_from_com = base_com_from_link_.inverse();
   robot_->setBaseWorldTransform(base_link_pose * base_link_from_com);
   robot_->setBaseVel(btVector3(0, 0, 0));
@@ -254,6 +259,60 @@ void EnvWorld::set_state(const btTransform& base_link_pose, const double* q,
     btCollisionObject* o = world_->getCollisionObjectArray()[i];
     if (o->getBroadphaseHandle() != nullptr)
       pairs->cleanProxyFromPairs(o->getBroadphaseHandle(), dispatcher_.get());
+  }
+}
+
+void EnvWorld::object_inertia_basis(double* out) const {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out[3 * r + c] = double(inertia_basis_[r][c]);
+  }
+}
+
+void EnvWorld::restore_object_inertia_basis(const double* b) {
+  // btScalar -> double -> btScalar is exact.
+  inertia_basis_.setValue(btScalar(b[0]), btScalar(b[1]), btScalar(b[2]), btScalar(b[3]),
+                          btScalar(b[4]), btScalar(b[5]), btScalar(b[6]), btScalar(b[7]),
+                          btScalar(b[8]));
+  stepped_since_teleport_ = false;
+  // setCenterOfMassTransform recomputes the world inertia from the basis, as a substep does.
+  if (object_) object_->setCenterOfMassTransform(btTransform(inertia_basis_, btVector3(0, 0, 0)));
+}
+
+void EnvWorld::overlapping_pairs(std::vector<int32_t>& out) const {
+  const btBroadphasePairArray& pairs =
+      broadphase_->getOverlappingPairCache()->getOverlappingPairArray();
+  out.clear();
+  for (int p = 0; p < pairs.size(); ++p) {
+    for (const btBroadphaseProxy* proxy : {pairs[p].m_pProxy0, pairs[p].m_pProxy1}) {
+      out.push_back(
+          static_cast<const btCollisionObject*>(proxy->m_clientObject)->getWorldArrayIndex());
+    }
+  }
+}
+
+void EnvWorld::restore_overlapping_pairs(const std::vector<int32_t>& pairs) {
+  btOverlappingPairCache* cache = broadphase_->getOverlappingPairCache();
+  const btCollisionObjectArray& objects = world_->getCollisionObjectArray();
+  for (int i = 0; i < objects.size(); ++i) {
+    if (objects[i]->getBroadphaseHandle() != nullptr)
+      cache->removeOverlappingPairsContainingProxy(objects[i]->getBroadphaseHandle(),
+                                                   dispatcher_.get());
+  }
+  if (pairs.size() % 2 != 0) throw Error("overlapping pairs: an odd number of indices");
+  for (size_t k = 0; k < pairs.size(); k += 2) {
+    const int32_t a = pairs[k], b = pairs[k + 1];
+    if (a < 0 || b < 0 || a >= objects.size() || b >= objects.size() || a == b) {
+      throw Error("overlapping pairs: pair (" + std::to_string(a) + ", " + std::to_string(b) +
+                  ") names no two of the world's " + std::to_string(objects.size()) +
+                  " collision objects");
+    }
+    btBroadphaseProxy* pa = objects[a]->getBroadphaseHandle();
+    btBroadphaseProxy* pb = objects[b]->getBroadphaseHandle();
+    if (pa == nullptr || pb == nullptr || cache->findPair(pa, pb) != nullptr ||
+        cache->addOverlappingPair(pa, pb) == nullptr) {
+      throw Error("overlapping pairs: objects " + std::to_string(a) + " and " + std::to_string(b) +
+                  " do not form a pair in this world");
+    }
   }
 }
 

@@ -11,6 +11,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -45,6 +46,25 @@ class EnvWorld {
   // positions `q` (J); the object to `object_pose` at rest. Drops cached contacts.
   void set_state(const btTransform& base_link_pose, const double* q,
                  const btTransform& object_pose);
+
+  // What a teleport leaves of a world's past: Bullet's overlapping pairs, whose order decides
+  // the order in which contacts are created and solved (it depends on when each pair first
+  // overlapped). As indices into the world's collision objects, two per pair, in Bullet's order.
+  void overlapping_pairs(std::vector<int32_t>& out) const;
+  // Replaces the world's pairs by `pairs` (from overlapping_pairs, right after a teleport), so
+  // that this world continues exactly as the one they were read from. Throws ogmp::Error on an
+  // index that names no collision object or a pair Bullet would not form.
+  void restore_overlapping_pairs(const std::vector<int32_t>& pairs);
+  int num_collision_objects() const { return world_->getNumCollisionObjects(); }
+  // The other thing a teleport leaves: the object's world inverse inertia, which Bullet updates
+  // only when it integrates (a teleport keeps the one of the orientation before it). Kept as
+  // the orientation it was computed from: the object's basis after the last substep before the
+  // last teleport (identity if the world has not stepped).
+  // Row-major into `out` (9).
+  void object_inertia_basis(double* out) const;
+  // Makes the object's inertia that of `basis` (9, from object_inertia_basis); call before the
+  // teleport of a replay.
+  void restore_object_inertia_basis(const double* basis);
 
   // Base link frame (URDF base link), world.
   btTransform base_link_pose() const;
@@ -83,6 +103,8 @@ class EnvWorld {
   std::unique_ptr<btRigidBody> object_;
   std::vector<std::unique_ptr<btRigidBody>> terrain_;
   std::unique_ptr<btMultiBodyDynamicsWorld> world_;
+  btMatrix3x3 inertia_basis_ = btMatrix3x3::getIdentity();
+  bool stepped_since_teleport_ = false;
   // Scratch for forward kinematics on teleport (sized once).
   btAlignedObjectArray<btQuaternion> scratch_rot_;
   btAlignedObjectArray<btVector3> scratch_pos_;

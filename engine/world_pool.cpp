@@ -136,10 +136,24 @@ void WorldPool::step(const float* joint_targets) {
 }
 
 void WorldPool::step_env(int i, const float* targets) {
-  EnvWorld& world = *worlds_[i];
   const float clamp = float(scene_.robot->action_clamp);
   float* clamped = clamped_targets_.row(i).data();
   for (int j = 0; j < num_joints_; ++j) clamped[j] = std::clamp(targets[j], -clamp, clamp);
+  if (recording_) {
+    std::vector<float>& log = stretches_[size_t(i)].targets;
+    log.insert(log.end(), clamped, clamped + num_joints_);
+  }
+  advance_env(i, clamped);
+  if (!is_sane(i)) {
+    reset_env(i, placements_[i]);
+    state_.engine_reset(i) = 1;
+    unstable_count_(i) += 1;
+  }
+}
+
+// One control step of env i towards already clamped targets: the substeps and the state rows.
+void WorldPool::advance_env(int i, const float* clamped) {
+  EnvWorld& world = *worlds_[i];
   float* torque = state_.joint_torque.row(i).data();
 
   bool touching = state_.object_contact(i) != 0;
@@ -156,11 +170,6 @@ void WorldPool::step_env(int i, const float* targets) {
   state_.object_contact(i) = touching;
   state_.contact_onsets(i) = onsets;
   state_.engine_reset(i) = 0;
-  if (!is_sane(i)) {
-    reset_env(i, placements_[i]);
-    state_.engine_reset(i) = 1;
-    unstable_count_(i) += 1;
-  }
 }
 
 void WorldPool::reset_all() {
@@ -189,7 +198,6 @@ void WorldPool::reset(const EnvMask& mask, std::span<const ObjectPlacement> plac
 
 void WorldPool::reset_env(int i, const ObjectPlacement& placement) {
   const RobotModel& robot = *scene_.robot;
-  placements_[i] = placement;
   Rng& rng = rngs_[i];
   double* q = reset_q_.row(i).data();
   for (int j = 0; j < num_joints_; ++j) {
@@ -199,8 +207,21 @@ void WorldPool::reset_env(int i, const ObjectPlacement& placement) {
     q[j] =
         std::clamp(robot.default_joint_pos(j) + offset, robot.joint_lower(j), robot.joint_upper(j));
   }
+  teleport(i, q, placement);
+  if (recording_) {
+    Stretch& stretch = stretches_[size_t(i)];
+    stretch.reset_q.assign(q, q + num_joints_);
+    stretch.placement = placement;
+    worlds_[i]->overlapping_pairs(stretch.pairs);
+    worlds_[i]->object_inertia_basis(stretch.inertia_basis);
+    stretch.targets.clear();
+  }
+}
+
+void WorldPool::teleport(int i, const double* q, const ObjectPlacement& placement) {
+  placements_[i] = placement;
   const btTransform base(btQuaternion::getIdentity(),
-                         btVector3(0, 0, btScalar(robot.spawn_height)));
+                         btVector3(0, 0, btScalar(scene_.robot->spawn_height)));
   worlds_[i]->set_state(base, q, yaw_pose(placement.position, placement.yaw));
   write_state(i);
   state_.joint_torque.row(i).setZero();

@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/rng.hpp"
@@ -93,13 +95,38 @@ class WorldPool {
   int num_feet() const { return static_cast<int>(scene_.robot->foot_bodies.size()); }
   double env_dt() const { return scene_.physics_dt * scene_.decimation; }
 
+  // Exact resume. A world's state cannot be read out of Bullet whole (contact manifolds, their
+  // warm-start impulses, the pair order), but a world is deterministic given its history since
+  // a reset: so while recording, each env keeps the reset that began its current stretch (joint
+  // positions, object placement, and what Bullet carries through a teleport: the overlapping
+  // pairs and the object's world inertia, EnvWorld) and every joint target applied since.
+  // save_state() writes that plus the reset streams, counters and state arrays; load_state()
+  // rebuilds each world by replaying its stretch (in parallel) and checks that the replay lands on
+  // the saved state arrays bit for bit. A stretch ends at every reset, so a task that resets its
+  // episodes keeps at most an episode's targets per env. Each env's log keeps its capacity across
+  // resets, so after the longest stretch a recording pool allocates nothing more. Recording is off
+  // until record_history() turns it on, before the first step (a benchmark that never resets would
+  // grow its logs without bound).
+  void record_history();
+  bool recording_history() const { return recording_; }
+  // Throws ogmp::Error unless recording.
+  std::string save_state() const;
+  // Throws ogmp::Error naming what differs when the bytes are not a pool of this scene's shape
+  // or when a replay does not reproduce the saved state (another build's arithmetic); the
+  // pool's state is then unspecified (reset it). Turns recording on.
+  void load_state(std::string_view bytes);
+
   // The Bullet world of env i, for benchmarks (a bare stepping loop) and tests (fault
   // injection). Tasks should not need it.
   EnvWorld& env_world(int i) { return *worlds_[i]; }
 
  private:
   void step_env(int i, const float* targets);
+  void advance_env(int i, const float* clamped_targets);
   void reset_env(int i, const ObjectPlacement& placement);
+  // Joint positions q (J), zero velocities, the object at `placement`; the state rows of a reset.
+  void teleport(int i, const double* q, const ObjectPlacement& placement);
+  void replay_stretch(int i);
   void write_state(int i);
   bool is_sane(int i) const;
 
@@ -115,6 +142,16 @@ class WorldPool {
   Eigen::Array<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> reset_q_;  // (N x J)
   Eigen::Array<uint64_t, Eigen::Dynamic, 1> unstable_count_;                       // per env (N)
   PoolCounters counters_;
+  // Per env, while recording: the stretch since its last reset (see record_history).
+  struct Stretch {
+    std::vector<double> reset_q;  // joint positions set at the reset (J)
+    ObjectPlacement placement;
+    std::vector<int32_t> pairs;  // EnvWorld::overlapping_pairs right after the teleport
+    double inertia_basis[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // EnvWorld::object_inertia_basis
+    std::vector<float> targets;  // clamped joint targets of every step since (J per step)
+  };
+  bool recording_ = false;
+  std::vector<Stretch> stretches_;
   tbb::affinity_partitioner partitioner_;  // keeps env i on the same core across steps
 };
 

@@ -23,6 +23,10 @@ class ReferenceWindow {
   // Env `env`'s whole window (D x (H+1)).
   auto window(int env) const { return data_.middleCols(env * samples_, samples_); }
 
+  // Every window (D x ((H+1)·N)), for checkpoints.
+  const Eigen::MatrixXf& data() const { return data_; }
+  Eigen::MatrixXf& data() { return data_; }
+
   // Gathers each env's sample at its own phase into out (D x N).
   template <typename PhaseArray>
   void gather(const PhaseArray& phase, Eigen::MatrixXf& out) const {

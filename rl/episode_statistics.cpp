@@ -71,6 +71,11 @@ void EpisodeStatistics::save(Checkpoint& ck) const {
   ck.put("episode_window", win.str());
 }
 
+void EpisodeStatistics::forget_running_episodes() {
+  running_return_.setZero();
+  running_length_.setZero();
+}
+
 void EpisodeStatistics::load(const Checkpoint& ck) {
   ck.get_array("running_return", running_return_);
   ck.get_array("running_length", running_length_);

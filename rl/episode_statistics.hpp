@@ -34,6 +34,8 @@ class EpisodeStatistics {
   // running_return, running_length, episode_window).
   void save(Checkpoint& ck) const;
   void load(const Checkpoint& ck);
+  // The envs started new episodes outside record() (a resume without their state).
+  void forget_running_episodes();
 
  private:
   size_t num_metrics_;

@@ -238,7 +238,7 @@ void Runner::save(const std::filesystem::path& file, const std::string& config_t
   ck.write(file);
 }
 
-void Runner::load(const std::filesystem::path& file) {
+std::string Runner::load(const std::filesystem::path& file) {
   const Checkpoint ck = Checkpoint::read(file);
   read_policy_sections(ck, model_, normalizer_);
   ck.get_array("adam.m", ppo_.optimizer().first_moment());
@@ -265,7 +265,14 @@ void Runner::load(const std::filesystem::path& file) {
     ck.get_array("memory.actor_state", actor_state_);
     ck.get_array("memory.critic_state", critic_state_);
   }
-  env_.load_state(ck.get("env_state"));
+  const std::string not_restored = env_.load_state(ck.get("env_state"));
+  if (!not_restored.empty()) {
+    // The episodes in progress are gone: what the learner carried of them goes too.
+    actor_state_.setZero();
+    critic_state_.setZero();
+    episodes_.forget_running_episodes();
+  }
+  return not_restored;
 }
 
 }  // namespace ogmp::rl

@@ -60,7 +60,10 @@ class Runner {
 
   // Everything needed for exact resume; `config_toml` is stored for reference.
   void save(const std::filesystem::path& file, const std::string& config_toml);
-  void load(const std::filesystem::path& file);
+  // Returns "" when the run continues exactly as if it had not stopped; else the env could not
+  // restore its episodes (VecEnv::load_state) and the text says why, for a warning: the envs
+  // then start new episodes, with zero memory and empty running returns.
+  std::string load(const std::filesystem::path& file);
 
  private:
   void collect();

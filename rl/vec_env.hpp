@@ -87,9 +87,11 @@ class VecEnv {
   virtual const StepBatch& batch() const = 0;
   // Evaluation mode: reference (rho) terminations off, no random initial episode length.
   virtual void set_evaluation(bool on) = 0;
-  // Everything needed to continue bit-exactly after a resume (random streams, episode state).
+  // Everything needed to continue bit-exactly after a resume (random streams, episode state,
+  // the simulator's state). load_state returns "" when the envs continue exactly; else it has
+  // started new episodes and returns why (a checkpoint of an older build), for a warning.
   virtual std::string save_state() const = 0;
-  virtual void load_state(std::string_view bytes) = 0;
+  virtual std::string load_state(std::string_view bytes) = 0;
   virtual EnvTiming timing() const { return {}; }
 };
 

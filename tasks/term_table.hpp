@@ -24,6 +24,9 @@
 
 namespace ogmp::tasks {
 
+// A weight's magnitude beyond this is a typo, and beyond float's range it would become inf.
+inline constexpr double kMaxRewardWeight = 1e6;
+
 // One reward term: logged as `name`, weighted by the config value at `weight_key`, computed
 // unweighted by `fn` from the task's per-env inputs `In`.
 template <typename In>
@@ -32,7 +35,7 @@ struct RewardTerm {
   std::string_view weight_key;
   float (*fn)(const In&);
   bool regularisation = false;  // off (weight 0) where the task's robot is not regularised
-  double weight_min = -std::numeric_limits<double>::infinity();  // config range check
+  double weight_min = -kMaxRewardWeight;  // config range check (at most kMaxRewardWeight)
 };
 
 // A segment's length: fixed entries plus entries per robot joint.
@@ -95,7 +98,8 @@ std::array<float, N> read_weights(const Config& c, const std::array<RewardTerm<I
   std::array<float, N> w{};
   const float reg = regularize ? 1.0f : 0.0f;
   for (size_t k = 0; k < N; ++k) {
-    const float v = static_cast<float>(c.real(table[k].weight_key, table[k].weight_min));
+    const float v =
+        static_cast<float>(c.real(table[k].weight_key, table[k].weight_min, kMaxRewardWeight));
     w[k] = table[k].regularisation ? reg * v : v;
   }
   return w;

@@ -35,7 +35,8 @@ struct EvalFlags {
 
 app::EvalRequest eval_request(const EvalFlags& f, const Config& config) {
   app::EvalRequest req;
-  req.episodes = f.episodes > 0 ? f.episodes : static_cast<int>(config.integer("eval.episodes", 1));
+  req.episodes =
+      f.episodes > 0 ? f.episodes : static_cast<int>(config.integer("eval.episodes", 1, 1 << 20));
   req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed)
                          : static_cast<uint64_t>(config.integer("eval.seed", 0));
   return req;
@@ -50,8 +51,8 @@ void eval_mode_policies(const EvalFlags& f) {
           ? app::read_mode_policies_dir(f.run)
           : app::resolve_mode_policies(app::parse_mode_policy_flags(f.mode_policies));
   app::EvalRequest req;
-  req.episodes =
-      f.episodes > 0 ? f.episodes : static_cast<int>(mp.config.integer("eval.episodes", 1));
+  req.episodes = f.episodes > 0 ? f.episodes
+                                : static_cast<int>(mp.config.integer("eval.episodes", 1, 1 << 20));
   req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed)
                          : static_cast<uint64_t>(mp.config.integer("eval.seed", 0));
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();

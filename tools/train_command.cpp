@@ -36,6 +36,8 @@ void train(const TrainFlags& f) {
     std::printf("Starting from %s at iteration %d (%lld env steps)\n", run.source.string().c_str(),
                 trainer.iteration(), trainer.env_steps());
   }
+  if (!trainer.resume_warning().empty())
+    std::fprintf(stderr, "warning: %s\n", trainer.resume_warning().c_str());
   const int dropped = trainer.open_run_directory();
   if (dropped > 0) {
     std::printf(

@@ -63,7 +63,7 @@ class SyntheticEnv final : public rl::VecEnv {
   const rl::StepBatch& batch() const override { return batch_; }
   void set_evaluation(bool) override {}
   std::string save_state() const override { return {}; }
-  void load_state(std::string_view) override {}
+  std::string load_state(std::string_view) override { return {}; }
 
  private:
   void fill(bool dones) {

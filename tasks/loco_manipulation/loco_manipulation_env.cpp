@@ -1,6 +1,7 @@
 #include "tasks/loco_manipulation/loco_manipulation_env.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 #include "common/bytes.hpp"
 #include "common/error.hpp"
@@ -93,6 +94,7 @@ void LocoManipulationEnv::build_pool() {
                              : randomised_start ? s_.single_mode_joint_offset
                                                 : s_.train_joint_offset;
   pool_ = std::make_unique<engine::WorldPool>(std::move(scene), s_.num_envs, seed_);
+  pool_->record_history();  // for exact resume (save_state)
 }
 
 oracle::RmdFeedback LocoManipulationEnv::feedback() const {
@@ -280,20 +282,118 @@ void LocoManipulationEnv::write_observations() {
   });
 }
 
+// The task's own per-env state, then the world pool's (which replays each world on load).
+// Checkpoints of builds before exact resume hold only the first three values (kLegacyBytes).
+namespace {
+constexpr uint64_t kStateMagic = 0x32564E454D4C504FULL;  // "OPLMENV2", little-endian
+constexpr size_t kLegacyBytes = 2 * sizeof(uint64_t) + 1;
+}  // namespace
+
+template <typename Io, typename Env>
+void LocoManipulationEnv::serialise(Io& io, Env& env) {
+  auto& a = env.oracle_.automaton();
+  io.array(env.target_)
+      .array(env.heading_)
+      .array(env.robot_yaw_)
+      .array(env.targets_)
+      .array(env.torque_prev_)
+      .array(env.contacts_in_manipulate_)
+      .array(env.rho_violated_)
+      .array(env.fell_)
+      .array(env.handed_over_)
+      .array(env.driver_.episode_step)
+      .array(env.driver_.done)
+      .array(env.driver_.preference);
+  if constexpr (std::is_const_v<Env>) {
+    io.array(a.mode()).array(a.phase()).array(a.max_rank()).array(env.oracle_.window().data());
+  } else {
+    io.array(a.mutable_mode())
+        .array(a.mutable_phase())
+        .array(a.mutable_max_rank())
+        .array(env.oracle_.mutable_window().data());
+  }
+  auto& b = env.batch_;
+  io.array(b.obs)
+      .array(b.reward)
+      .array(b.reward_terms)
+      .array(b.terminated)
+      .array(b.truncated)
+      .array(b.mode_from)
+      .array(b.mode_to)
+      .array(b.mode)
+      .array(b.episode_metrics)
+      .array(b.trace);
+}
+
 std::string LocoManipulationEnv::save_state() const {
   ByteWriter w;
-  w.value(seed_).value(resets_).value(static_cast<uint8_t>(evaluation_));
+  w.value(kStateMagic).value(seed_).value(resets_).value(static_cast<uint8_t>(evaluation_));
+  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
+  Eigen::MatrixXf placements(4, s_.num_envs);
+  for (size_t e = 0; e < rng_.size(); ++e) {
+    rng[static_cast<Eigen::Index>(2 * e)] = rng_[e].state();
+    rng[static_cast<Eigen::Index>(2 * e + 1)] = rng_[e].increment();
+    placements.col(static_cast<Eigen::Index>(e)) << placements_[e].position, placements_[e].yaw;
+  }
+  w.array(rng).array(placements);
+  serialise(w, *this);
+  w.bytes(pool_->save_state());
   return std::move(w).str();
 }
 
-void LocoManipulationEnv::load_state(std::string_view bytes) {
-  ByteReader r(bytes, s_.task + " env state");
-  uint64_t seed = 0, resets = 0;
+std::string LocoManipulationEnv::load_state(std::string_view bytes) {
+  const std::string what = s_.task + " env state";
+  if (bytes.size() == kLegacyBytes) {
+    ByteReader r(bytes, what);
+    uint64_t seed = 0, resets = 0;
+    uint8_t eval = 0;
+    r.value(seed).value(resets).value(eval);
+    restart_episodes(seed, resets, eval != 0);
+    return "the checkpoint holds no Bullet world state (an older build wrote it): the " +
+           std::to_string(s_.num_envs) +
+           " envs start new episodes, so this run no longer follows "
+           "the uninterrupted one exactly";
+  }
+  ByteReader r(bytes, what);
+  uint64_t magic = 0, seed = 0, resets = 0;
   uint8_t eval = 0;
+  r.value(magic);
+  if (magic != kStateMagic) throw Error(what + ": not a saved " + s_.task + " env");
   r.value(seed).value(resets).value(eval);
-  evaluation_ = eval != 0;
-  // Fresh episodes from a seed derived from the saved one, so a resumed run does not replay
-  // the episodes it already saw.
+  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
+  Eigen::MatrixXf placements(4, s_.num_envs);
+  r.array(rng).array(placements);
+  serialise(r, *this);
+  std::string_view pool_bytes;
+  r.bytes(pool_bytes);
+  if (!r.done()) throw Error(what + ": unexpected trailing bytes");
+  for (size_t e = 0; e < rng_.size(); ++e) {
+    rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)],
+                    rng[static_cast<Eigen::Index>(2 * e + 1)]);
+    const auto col = placements.col(static_cast<Eigen::Index>(e));
+    placements_[e].position = col.head<3>();
+    placements_[e].yaw = col[3];
+  }
+  resets_ = resets;
+  if (!pool_ || seed != seed_ || (eval != 0) != evaluation_) {
+    seed_ = seed;
+    evaluation_ = eval != 0;
+    build_pool();
+  }
+  try {
+    pool_->load_state(pool_bytes);
+  } catch (const Error& e) {
+    restart_episodes(seed, resets, eval != 0);
+    return std::string(e.what()) + ": the " + std::to_string(s_.num_envs) +
+           " envs start new episodes, so this run no longer follows the uninterrupted one exactly";
+  }
+  return {};
+}
+
+// Fresh episodes from a seed derived from the saved one, so a resumed run does not replay the
+// episodes it already saw.
+void LocoManipulationEnv::restart_episodes(uint64_t seed, uint64_t resets, bool evaluation) {
+  evaluation_ = evaluation;
   reset(splitmix64(seed ^ (resets * 0x9e3779b97f4a7c15ULL)));
 }
 

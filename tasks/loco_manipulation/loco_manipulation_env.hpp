@@ -38,10 +38,11 @@ class LocoManipulationEnv final : public rl::VecEnv {
   void step(const Eigen::MatrixXf& actions) override { driver_.step(*this, actions, batch_); }
   const rl::StepBatch& batch() const override { return batch_; }
   void set_evaluation(bool on) override;
-  // Bullet's contact caches cannot be restored, so a resumed run restarts its episodes from
-  // the saved seed and episode count: the learner resumes exactly, the envs statistically.
+  // Exact: the task's per-env state as it is, the worlds replayed by the pool
+  // (engine::WorldPool::save_state). A checkpoint of an older build, or one whose replay does
+  // not reproduce its worlds, starts new episodes instead and says so.
   std::string save_state() const override;
-  void load_state(std::string_view bytes) override;
+  std::string load_state(std::string_view bytes) override;
 
   rl::EnvTiming timing() const override { return driver_.timing; }
 
@@ -68,6 +69,10 @@ class LocoManipulationEnv final : public rl::VecEnv {
   void end_on_transition(rl::StepBatch& batch, rl::Mask& done);
 
   void build_pool();
+  void restart_episodes(uint64_t seed, uint64_t resets, bool evaluation);
+  // Reads (ByteReader) or writes (ByteWriter) the per-env arrays, in one order for both.
+  template <typename Io, typename Env>
+  static void serialise(Io& io, Env& env);
   void compute_robot_yaw();
   oracle::RmdFeedback feedback() const;
 

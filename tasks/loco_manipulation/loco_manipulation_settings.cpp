@@ -22,8 +22,9 @@ Eigen::Matrix<float, N, 1> bounds(const Config& c, const std::string& key) {
   }
   Eigen::Matrix<float, N, 1> out;
   for (int i = 0; i < N; ++i) {
-    if (v[static_cast<size_t>(i)] < 0)
-      throw Error("config key '" + key + "' (from " + c.origin(key) + ") must not be negative");
+    if (v[static_cast<size_t>(i)] < 0 || v[static_cast<size_t>(i)] > 1e3)
+      throw Error("config key '" + key + "' (from " + c.origin(key) +
+                  ") must hold bounds in [0, 1000] (m)");
     out[i] = static_cast<float>(v[static_cast<size_t>(i)]);
   }
   return out;
@@ -54,9 +55,9 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   s.decimation = static_cast<int>(c.integer("env.decimation", 1, 1000));
   s.terrain = c.string("env.terrain");
   const auto heading = c.reals("env.heading_range_deg");
-  if (heading.size() != 2 || heading[1] < heading[0]) {
+  if (heading.size() != 2 || heading[1] < heading[0] || heading[0] < -720 || heading[1] > 720) {
     throw Error("config key 'env.heading_range_deg' (from " + c.origin("env.heading_range_deg") +
-                ") must be [min, max]");
+                ") must be [min, max] within [-720, 720]");
   }
   s.heading_min = static_cast<float>(heading[0] * kDeg);
   s.heading_max = static_cast<float>(heading[1] * kDeg);
@@ -103,7 +104,7 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   o.object_height = f(c, r + "object_height", 0.0);
   o.horizon_s = f(c, "oracle.horizon_s", 1e-3);
   o.horizon_steps = static_cast<int>(c.integer("oracle.horizon_steps", 1, 100000));
-  const auto ranks = c.integers("oracle.ranks");
+  const auto ranks = c.integers("oracle.ranks", 0, 1000);  // ranks only order the modes
   if (ranks.size() != 3)
     throw Error("config key 'oracle.ranks' (from " + c.origin("oracle.ranks") +
                 ") must hold 3 ranks");

@@ -11,6 +11,7 @@ namespace ogmp::tasks {
 namespace {
 
 constexpr int kChunk = 256;
+constexpr int kMaxRank = 1000;  // ranks only order modes; a bound keeps them far from int's ends
 
 }  // namespace
 
@@ -18,14 +19,15 @@ ReachAvoidSettings ReachAvoidSettings::from_config(const Config& c) {
   ReachAvoidSettings s;
   s.num_envs = static_cast<int>(c.integer("env.num_envs", 1, 1 << 20));
   s.control_dt = static_cast<float>(c.real("env.control_dt", 1e-4, 10.0));
-  const double episode_s = c.real("env.episode_length_s", s.control_dt);
+  // An hour: far above any task, far below the int step counts it becomes.
+  const double episode_s = c.real("env.episode_length_s", s.control_dt, 3600.0);
   s.max_episode_steps = static_cast<int>(std::lround(episode_s / s.control_dt));
-  s.max_accel = static_cast<float>(c.real("env.max_accel", 1e-6));
+  s.max_accel = static_cast<float>(c.real("env.max_accel", 1e-6, 1e3));
   const auto goal = c.reals("env.goal_distance");
   const auto frac = c.reals("env.obstacle_fraction");
-  if (goal.size() != 2 || !(goal[0] > 0) || goal[1] < goal[0]) {
+  if (goal.size() != 2 || !(goal[0] > 0) || goal[1] < goal[0] || goal[1] > 1e3) {
     throw Error("config key 'env.goal_distance' (from " + c.origin("env.goal_distance") +
-                ") must be [min, max] with 0 < min <= max");
+                ") must be [min, max] with 0 < min <= max <= 1000");
   }
   if (frac.size() != 2 || frac[0] < 0 || frac[1] > 1 || frac[1] < frac[0]) {
     throw Error("config key 'env.obstacle_fraction' (from " + c.origin("env.obstacle_fraction") +
@@ -35,29 +37,29 @@ ReachAvoidSettings ReachAvoidSettings::from_config(const Config& c) {
   s.goal_distance_max = static_cast<float>(goal[1]);
   s.obstacle_fraction_min = static_cast<float>(frac[0]);
   s.obstacle_fraction_max = static_cast<float>(frac[1]);
-  s.obstacle_lateral_std = static_cast<float>(c.real("env.obstacle_lateral_std", 0.0));
-  s.start_position_std = static_cast<float>(c.real("env.start_position_std", 0.0));
-  s.collision_radius = static_cast<float>(c.real("env.collision_radius", 0.0));
-  s.goal_radius = static_cast<float>(c.real("env.goal_radius", 1e-6));
+  s.obstacle_lateral_std = static_cast<float>(c.real("env.obstacle_lateral_std", 0.0, 1e3));
+  s.start_position_std = static_cast<float>(c.real("env.start_position_std", 0.0, 1e3));
+  s.collision_radius = static_cast<float>(c.real("env.collision_radius", 0.0, 1e3));
+  s.goal_radius = static_cast<float>(c.real("env.goal_radius", 1e-6, 1e3));
   s.random_initial_episode_length = c.boolean("env.random_initial_episode_length");
 
-  s.oracle.speed = static_cast<float>(c.real("oracle.speed", 1e-6));
-  s.oracle.avoid_distance = static_cast<float>(c.real("oracle.avoid_distance", 0.0));
-  s.oracle.goal_slow_radius = static_cast<float>(c.real("oracle.goal_slow_radius", 1e-6));
-  s.oracle.avoid_outward = static_cast<float>(c.real("oracle.avoid_outward", 0.0));
-  s.oracle.horizon_s = static_cast<float>(c.real("oracle.horizon_s", 1e-3));
+  s.oracle.speed = static_cast<float>(c.real("oracle.speed", 1e-6, 1e3));
+  s.oracle.avoid_distance = static_cast<float>(c.real("oracle.avoid_distance", 0.0, 1e3));
+  s.oracle.goal_slow_radius = static_cast<float>(c.real("oracle.goal_slow_radius", 1e-6, 1e3));
+  s.oracle.avoid_outward = static_cast<float>(c.real("oracle.avoid_outward", 0.0, 1e3));
+  s.oracle.horizon_s = static_cast<float>(c.real("oracle.horizon_s", 1e-3, 3600.0));
   s.oracle.horizon_steps = static_cast<int>(c.integer("oracle.horizon_steps", 1, 10000));
-  s.oracle.reach_rank = static_cast<int>(c.integer("oracle.reach_rank"));
-  s.oracle.avoid_rank = static_cast<int>(c.integer("oracle.avoid_rank"));
+  s.oracle.reach_rank = static_cast<int>(c.integer("oracle.reach_rank", 0, kMaxRank));
+  s.oracle.avoid_rank = static_cast<int>(c.integer("oracle.avoid_rank", 0, kMaxRank));
 
   s.weights = read_weights(c, reach_avoid::kRewardTerms);
-  s.position_scale = static_cast<float>(c.real("reward.position_scale", 0.0));
-  s.velocity_scale = static_cast<float>(c.real("reward.velocity_scale", 0.0));
+  s.position_scale = static_cast<float>(c.real("reward.position_scale", 0.0, 1e6));
+  s.velocity_scale = static_cast<float>(c.real("reward.velocity_scale", 0.0, 1e6));
 
   const auto rho = c.reals("termination.rho");
-  if (rho.size() != 2 || !(rho[0] > 0) || !(rho[1] > 0)) {
+  if (rho.size() != 2 || !(rho[0] > 0) || !(rho[1] > 0) || rho[0] > 1e3 || rho[1] > 1e3) {
     throw Error("config key 'termination.rho' (from " + c.origin("termination.rho") +
-                ") must be two positive bounds [x, y]");
+                ") must be two positive bounds [x, y], at most 1000");
   }
   s.rho = Eigen::Vector2f(static_cast<float>(rho[0]), static_cast<float>(rho[1]));
   return s;
@@ -229,7 +231,7 @@ std::string ReachAvoidEnv::save_state() const {
   return std::move(w).str();
 }
 
-void ReachAvoidEnv::load_state(std::string_view bytes) {
+std::string ReachAvoidEnv::load_state(std::string_view bytes) {
   ByteReader r(bytes, "reach-avoid env state");
   Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
   auto& a = oracle_.automaton();
@@ -254,6 +256,7 @@ void ReachAvoidEnv::load_state(std::string_view bytes) {
   r.value(eval);
   evaluation_ = eval != 0;
   if (!r.done()) throw Error("reach-avoid env state: unexpected trailing bytes");
+  return {};
 }
 
 }  // namespace ogmp::tasks

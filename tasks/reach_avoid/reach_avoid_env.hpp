@@ -56,7 +56,7 @@ class ReachAvoidEnv final : public rl::VecEnv {
   const rl::StepBatch& batch() const override { return batch_; }
   void set_evaluation(bool on) override { evaluation_ = on; }
   std::string save_state() const override;
-  void load_state(std::string_view bytes) override;
+  std::string load_state(std::string_view bytes) override;
   rl::EnvTiming timing() const override { return driver_.timing; }
 
   // Read-only state for tests and tools (2 x N each).

@@ -5,4 +5,6 @@ ogmp_test(app_tests SOURCES
   metrics_log_test.cpp
   eval_report_test.cpp
   trainer_test.cpp
+  exact_resume_test.cpp
+  learner_settings_test.cpp
   LIBS ogmp::app)

@@ -11,6 +11,7 @@ ogmp_test(engine_tests
     pd_actuator_test.cpp
     standing_test.cpp
     world_pool_test.cpp
+    world_pool_resume_test.cpp
     inspect_command_test.cpp
   LIBS ogmp::engine nlohmann_json::nlohmann_json)
 # The inspect test runs the built `ogmp` command.

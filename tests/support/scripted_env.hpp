@@ -39,7 +39,10 @@ class ScriptedEnv : public rl::VecEnv {
   void set_evaluation(bool) override {}
   // The step count is the whole state, so a resumed run continues the script where it stopped.
   std::string save_state() const override { return std::to_string(t_); }
-  void load_state(std::string_view s) override { t_ = std::stoi(std::string(s)); }
+  std::string load_state(std::string_view s) override {
+    t_ = std::stoi(std::string(s));
+    return {};
+  }
 
  protected:
   rl::EnvSpec spec_;

@@ -343,6 +343,11 @@ TEST_CASE("non-finite, overflowing and out-of-range task values are refused with
       "reward.base_position=inf",
       "'reward.base_position' (from --set reward.base_position=inf) = inf is not a finite number");
   refused("oracle.ranks=[0, 1, 4294967298]", "'oracle.ranks'");
-  refused("oracle.ranks=[0, 1, 4294967298]",
-          "entry 3 = 4294967298: entries must be at most 2147483647");
+  refused("oracle.ranks=[0, 1, 4294967298]", "entry 3 = 4294967298: entries must be at most 1000");
+  refused("oracle.ranks=[-1, 1, 2]", "'oracle.ranks'");
+  // Values a float cannot hold became inf.
+  refused("reward.object_position=1e300", "'reward.object_position'");
+  refused("reward.object_position=1e300", "must be at most 1e+06");
+  refused("env.heading_range_deg=[0, 1e300]", "'env.heading_range_deg'");
+  refused("termination.base_rho=[0.4, 0.4, 1e300]", "'termination.base_rho'");
 }

@@ -165,3 +165,27 @@ TEST_CASE("reach-avoid: bad settings are named", "[reach_avoid][bad_input]") {
       ReachAvoidSettings::from_config(e),
       Catch::Matchers::Contains("env.num_envs") && Catch::Matchers::Contains("at least 1"));
 }
+
+TEST_CASE("reach-avoid: overflowing and out-of-range values are refused with the key",
+          "[reach_avoid][bad_input]") {
+  const auto refused = [](const std::string& assignment, const std::string& key,
+                          const std::string& what) {
+    INFO(assignment);
+    Config c = Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
+    c.set(assignment);
+    CHECK_THROWS_WITH(
+        ReachAvoidSettings::from_config(c),
+        Catch::Matchers::Contains("'" + key + "'") && Catch::Matchers::Contains(what));
+  };
+  // 1e300 s would overflow the int step count.
+  refused("env.episode_length_s=1e300", "env.episode_length_s", "must be at most 3600");
+  refused("oracle.reach_rank=4294967298", "oracle.reach_rank", "must be at most 1000");
+  refused("oracle.avoid_rank=-1", "oracle.avoid_rank", "must be at least 0");
+  // Beyond float's range these became inf.
+  refused("env.max_accel=1e300", "env.max_accel", "must be at most 1000");
+  refused("oracle.speed=1e39", "oracle.speed", "must be at most 1000");
+  refused("reward.position_scale=1e300", "reward.position_scale", "must be at most 1e+06");
+  refused("reward.preference_weight=1e300", "reward.preference_weight", "must be at most 1e+06");
+  refused("env.goal_distance=[1, 1e300]", "env.goal_distance", "<= max <= 1000");
+  refused("termination.rho=[1e300, 1]", "termination.rho", "at most 1000");
+}

@@ -1,0 +1,147 @@
+// WorldPool's exact resume: a pool loaded from another's saved state continues bit for bit as
+// the original does (through resets, which draw from the restored streams), and bad or
+// unreproducible saved states are refused with what is wrong.
+#include <tbb/global_control.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "common/error.hpp"
+#include "engine/bullet_world.hpp"
+#include "engine/world_pool.hpp"
+
+using namespace ogmp::engine;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// Default pose plus a per-env, per-step wiggle, so envs differ and contacts come and go.
+RowArrayXXf wiggle(const WorldPool& pool, int step) {
+  RowArrayXXf t(pool.num_envs(), pool.num_joints());
+  for (int i = 0; i < pool.num_envs(); ++i) {
+    for (int j = 0; j < pool.num_joints(); ++j) {
+      t(i, j) =
+          float(pool.robot().default_joint_pos(j) + 0.4 * std::sin(0.1 * step + 0.7 * i + 1.3 * j));
+    }
+  }
+  return t;
+}
+
+EnvMask every(int n, int stride, int first) {
+  EnvMask m = EnvMask::Zero(n);
+  for (int i = first; i < n; i += stride) m(i) = true;
+  return m;
+}
+
+template <typename A>
+bool same_bits(const A& a, const A& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(*a.data()) * a.size()) == 0;
+}
+
+bool same_state(const PoolState& a, const PoolState& b) {
+  return same_bits(a.base_pos, b.base_pos) && same_bits(a.base_quat, b.base_quat) &&
+         same_bits(a.base_lin_vel, b.base_lin_vel) && same_bits(a.base_ang_vel, b.base_ang_vel) &&
+         same_bits(a.joint_pos, b.joint_pos) && same_bits(a.joint_vel, b.joint_vel) &&
+         same_bits(a.joint_torque, b.joint_torque) && same_bits(a.object_pos, b.object_pos) &&
+         same_bits(a.object_quat, b.object_quat) && same_bits(a.object_lin_vel, b.object_lin_vel) &&
+         same_bits(a.object_ang_vel, b.object_ang_vel) && same_bits(a.foot_contact, b.foot_contact) &&
+         same_bits(a.object_contact, b.object_contact) &&
+         same_bits(a.contact_onsets, b.contact_onsets) && same_bits(a.engine_reset, b.engine_reset);
+}
+
+// Steps k = first..last-1 with the wiggle, resetting a third of the envs at `reset_at`.
+void drive(WorldPool& pool, int first, int last, int reset_at, int reset_first) {
+  for (int k = first; k < last; ++k) {
+    pool.step(wiggle(pool, k));
+    if (k == reset_at) pool.reset(every(pool.num_envs(), 3, reset_first));
+  }
+}
+
+SceneSpec scene_with(const char* object) {
+  SceneSpec scene = make_scene("berkeley_humanoid", object);
+  scene.joint_offset_range = 0.1;
+  return scene;
+}
+
+}  // namespace
+
+TEST_CASE("a pool loaded from a saved state continues bit for bit", "[pool][resume]") {
+  for (const char* object : {"soccer_ball", "box_0p5m"}) {
+    INFO(object);
+    const int n = 6;
+    WorldPool straight(scene_with(object), n, 7);
+    straight.record_history();
+    // Long enough for the robots to fall and touch the object, with resets before the save.
+    drive(straight, 0, 60, 20, 0);
+    drive(straight, 60, 90, 75, 1);
+    const std::string saved = straight.save_state();
+    drive(straight, 90, 130, 110, 2);  // a reset after the save draws from the saved streams
+
+    // Another seed and another history: everything that matters comes from the saved state.
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    WorldPool resumed(scene_with(object), n, 99);
+    resumed.record_history();
+    drive(resumed, 0, 15, 5, 0);
+    resumed.load_state(saved);
+    drive(resumed, 90, 130, 110, 2);
+    CHECK(same_state(straight.state(), resumed.state()));
+    CHECK(straight.counters().resets == resumed.counters().resets);
+    CHECK(straight.counters().steps == resumed.counters().steps);
+    CHECK(straight.save_state() == resumed.save_state());
+  }
+}
+
+TEST_CASE("a teleported world keeps Bullet's pairs, and a fresh world given them continues alike",
+          "[pool][resume]") {
+  // Why the stretch records the pairs: a world that has stepped keeps its overlapping pairs
+  // through a teleport (in the order they first overlapped), a fresh world has none.
+  const SceneSpec scene = scene_with("soccer_ball");
+  WorldPool used(scene, 1, 3);
+  for (int k = 0; k < 40; ++k) used.step(wiggle(used, k));
+  used.reset(EnvMask::Ones(1));
+  std::vector<int32_t> kept;
+  used.env_world(0).overlapping_pairs(kept);
+  CHECK_FALSE(kept.empty());
+  WorldPool fresh(scene, 1, 3);
+  std::vector<int32_t> none;
+  fresh.env_world(0).overlapping_pairs(none);
+  CHECK(none.empty());
+}
+
+TEST_CASE("saved pool states that do not fit or do not replay are refused", "[pool][resume]") {
+  const SceneSpec scene = scene_with("soccer_ball");
+  WorldPool pool(scene, 3, 5);
+  CHECK_THROWS_WITH(pool.save_state(), Contains("does not record its history"));
+  pool.record_history();
+  drive(pool, 0, 30, 10, 0);
+  const std::string saved = pool.save_state();
+
+  SECTION("recording starts before the first step") {
+    WorldPool stepped(scene, 3, 5);
+    stepped.step(wiggle(stepped, 0));
+    CHECK_THROWS_WITH(stepped.record_history(), Contains("before the first step"));
+  }
+  SECTION("another env count") {
+    WorldPool other(scene, 4, 5);
+    CHECK_THROWS_WITH(other.load_state(saved), Contains("saved for 3 envs") && Contains("has 4"));
+  }
+  SECTION("truncated") {
+    WorldPool other(scene, 3, 5);
+    CHECK_THROWS_WITH(other.load_state(saved.substr(0, saved.size() - 5)),
+                      Contains("world pool state"));
+  }
+  SECTION("not a pool") {
+    WorldPool other(scene, 3, 5);
+    CHECK_THROWS_WITH(other.load_state(std::string(64, 'x')), Contains("not a saved world pool"));
+  }
+  SECTION("a replay that lands elsewhere (another build's arithmetic) is named") {
+    // The last joint target of the last env, one bit off: the replay cannot reach the saved state.
+    std::string tampered = saved;
+    tampered[tampered.size() - 2] ^= 0x01;
+    WorldPool other(scene, 3, 5);
+    CHECK_THROWS_WITH(other.load_state(tampered),
+                      Contains("does not reproduce the saved") && Contains("of env 2"));
+  }
+}
