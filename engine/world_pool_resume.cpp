@@ -117,7 +117,8 @@ void WorldPool::load_state(std::string_view bytes) {
   PoolState saved = state_;  // the right shapes
   for_each_array([&](const char*, auto& a) { r.array(a); }, saved);
   stretches_.resize(size_t(num_envs_));
-  const int max_pairs = 2 * worlds_[0]->num_collision_objects() * worlds_[0]->num_collision_objects();
+  const int max_pairs =
+      2 * worlds_[0]->num_collision_objects() * worlds_[0]->num_collision_objects();
   for (Stretch& s : stretches_) {
     r.value(s.placement.position.x())
         .value(s.placement.position.y())
@@ -136,15 +137,16 @@ void WorldPool::load_state(std::string_view bytes) {
 
   // Replays run env by env in parallel: each touches only its own world and rows.
   std::vector<std::string> failures(static_cast<size_t>(num_envs_));
-  tbb::parallel_for(tbb::blocked_range<int>(0, num_envs_, 1), [&](const tbb::blocked_range<int>& b) {
-    for (int i = b.begin(); i != b.end(); ++i) {
-      try {
-        replay_stretch(i);
-      } catch (const Error& e) {
-        failures[size_t(i)] = e.what();
-      }
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<int>(0, num_envs_, 1),
+                    [&](const tbb::blocked_range<int>& b) {
+                      for (int i = b.begin(); i != b.end(); ++i) {
+                        try {
+                          replay_stretch(i);
+                        } catch (const Error& e) {
+                          failures[size_t(i)] = e.what();
+                        }
+                      }
+                    });
   for (int i = 0; i < num_envs_; ++i) {
     if (!failures[size_t(i)].empty())
       throw Error("world pool state: env " + std::to_string(i) + ": " + failures[size_t(i)]);
@@ -160,8 +162,10 @@ void WorldPool::load_state(std::string_view bytes) {
       },
       state_, saved);
   if (!differs.empty()) {
-    throw Error("world pool state: replaying the saved joint targets does not reproduce the "
-                "saved " + differs + " (a build with other floating-point arithmetic wrote it)");
+    throw Error(
+        "world pool state: replaying the saved joint targets does not reproduce the "
+        "saved " +
+        differs + " (a build with other floating-point arithmetic wrote it)");
   }
 }
 

@@ -101,7 +101,8 @@ TEST_CASE("a stopped and resumed Bullet run equals the uninterrupted one",
 
     // The whole checkpoint: networks, optimiser, normaliser, random streams, memory, episode
     // sums and the env's state (tasks, worlds) — all but the config's iteration count.
-    const rl::Checkpoint ca = rl::Checkpoint::read(dir / "straight" / "checkpoints" / "latest.ckpt");
+    const rl::Checkpoint ca =
+        rl::Checkpoint::read(dir / "straight" / "checkpoints" / "latest.ckpt");
     const rl::Checkpoint cb = rl::Checkpoint::read(dir / "resumed" / "checkpoints" / "latest.ckpt");
     for (const char* section :
          {"policy.spec", "policy.params", "normalizer.mean", "normalizer.var", "normalizer.count",
@@ -134,9 +135,9 @@ TEST_CASE("a Bullet checkpoint without world state resumes with new episodes and
   resume.resume = first.out;
   resume.iterations = std::string("3");
   app::Trainer trainer(app::plan_run(resume));
-  CHECK_THAT(trainer.resume_warning(),
-             Contains("no Bullet world state") && Contains("older build") &&
-                 Contains("start new episodes"));
+  CHECK_THAT(trainer.resume_warning(), Contains("no Bullet world state") &&
+                                           Contains("older build") &&
+                                           Contains("start new episodes"));
   trainer.open_run_directory();
   CHECK(trainer.train({}).iterations_trained == 1);
 }

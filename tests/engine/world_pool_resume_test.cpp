@@ -46,7 +46,8 @@ bool same_state(const PoolState& a, const PoolState& b) {
          same_bits(a.joint_pos, b.joint_pos) && same_bits(a.joint_vel, b.joint_vel) &&
          same_bits(a.joint_torque, b.joint_torque) && same_bits(a.object_pos, b.object_pos) &&
          same_bits(a.object_quat, b.object_quat) && same_bits(a.object_lin_vel, b.object_lin_vel) &&
-         same_bits(a.object_ang_vel, b.object_ang_vel) && same_bits(a.foot_contact, b.foot_contact) &&
+         same_bits(a.object_ang_vel, b.object_ang_vel) &&
+         same_bits(a.foot_contact, b.foot_contact) &&
          same_bits(a.object_contact, b.object_contact) &&
          same_bits(a.contact_onsets, b.contact_onsets) && same_bits(a.engine_reset, b.engine_reset);
 }
@@ -108,6 +109,26 @@ TEST_CASE("a teleported world keeps Bullet's pairs, and a fresh world given them
   std::vector<int32_t> none;
   fresh.env_world(0).overlapping_pairs(none);
   CHECK(none.empty());
+}
+
+TEST_CASE("a replay carries the object's inertia of before its reset", "[pool][resume]") {
+  // Bullet updates a body's world inertia only when it integrates, so the first step after a
+  // teleport uses the inertia of the orientation before it: a box spun before its reset must be
+  // replayed with that inertia, not a fresh world's.
+  const SceneSpec scene = scene_with("box_0p5m");
+  WorldPool straight(scene, 2, 11);
+  straight.record_history();
+  straight.env_world(1).object()->setAngularVelocity(btVector3(3, -2, 5));
+  drive(straight, 0, 20, -1, 0);
+  straight.reset(EnvMask::Ones(2));
+  drive(straight, 20, 40, -1, 0);
+  const std::string saved = straight.save_state();
+  drive(straight, 40, 60, -1, 0);
+
+  WorldPool resumed(scene, 2, 11);
+  resumed.load_state(saved);
+  drive(resumed, 40, 60, -1, 0);
+  CHECK(same_state(straight.state(), resumed.state()));
 }
 
 TEST_CASE("saved pool states that do not fit or do not replay are refused", "[pool][resume]") {
