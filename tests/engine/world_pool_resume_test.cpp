@@ -118,10 +118,11 @@ TEST_CASE("a replay carries the object's inertia of before its reset", "[pool][r
   const SceneSpec scene = scene_with("box_0p5m");
   WorldPool straight(scene, 2, 11);
   straight.record_history();
-  straight.env_world(1).object()->setAngularVelocity(btVector3(3, -2, 5));
-  drive(straight, 0, 20, -1, 0);
+  // Tumbling, so that it is tilted when the reset comes.
+  straight.env_world(1).object()->setAngularVelocity(btVector3(20, -10, 5));
+  drive(straight, 0, 3, -1, 0);
   straight.reset(EnvMask::Ones(2));
-  drive(straight, 20, 40, -1, 0);
+  drive(straight, 3, 40, -1, 0);
   const std::string saved = straight.save_state();
   drive(straight, 40, 60, -1, 0);
 
