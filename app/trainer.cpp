@@ -97,11 +97,11 @@ Trainer::Trainer(RunSetup setup, Communicator* comm)
     }
     comm_->broadcast(ckpt);
     restarted_ = ckpt.empty();
-    if (!restarted_) runner_->load(ckpt);
+    if (!restarted_) resume_warning_ = runner_->load(ckpt);
   } else if (setup_.start == RunStart::kInitFrom) {
     if (writes()) ckpt = rl::latest_checkpoint(setup_.source).string();
     comm_->broadcast(ckpt);
-    runner_->load(ckpt);
+    resume_warning_ = runner_->load(ckpt);
     if (runner_->iteration() >= settings_.iterations) {
       throw Error("--init-from " + setup_.source.string() + ": that run is at iteration " +
                   std::to_string(runner_->iteration()) + " already; pass --iterations above it");

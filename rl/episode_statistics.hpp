@@ -48,6 +48,8 @@ class EpisodeStatistics {
   void load_window(const Checkpoint& ck);
   Eigen::VectorXd& running_return() { return running_return_; }
   Eigen::VectorXi& running_length() { return running_length_; }
+  // The envs started new episodes outside record() (a resume without their state).
+  void forget_running_episodes();
 
  private:
   // Files the episodes noted since the last call (of every rank) into the window, in order.

@@ -379,7 +379,7 @@ void Runner::save(const std::filesystem::path& file, const std::string& config_t
   ck.write(file);
 }
 
-void Runner::load(const std::filesystem::path& file) {
+std::string Runner::load(const std::filesystem::path& file) {
   // Rank 0 reads (and checks) the file; every rank parses the same bytes.
   Checkpoint ck;
   if (comm_.size() == 1) {
@@ -429,8 +429,15 @@ void Runner::load(const std::filesystem::path& file) {
     actor_state_ = a.middleCols(first, n);
     critic_state_ = c.middleCols(first, n);
   }
-  env_.load_state(env_.slice_state(ck.get("env_state"), static_cast<int>(total),
-                                   static_cast<int>(first), static_cast<int>(n)));
+  const std::string not_restored = env_.load_state(env_.slice_state(
+      ck.get("env_state"), static_cast<int>(total), static_cast<int>(first), static_cast<int>(n)));
+  if (!not_restored.empty()) {
+    // The episodes in progress are gone: what the learner carried of them goes too.
+    actor_state_.setZero();
+    critic_state_.setZero();
+    episodes_.forget_running_episodes();
+  }
+  return not_restored;
 }
 
 }  // namespace ogmp::rl

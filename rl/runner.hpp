@@ -78,7 +78,10 @@ class Runner {
   // data-parallel run: rank 0 gathers the whole run's state and writes the file; on load, rank 0
   // reads it and every rank takes its envs' share.
   void save(const std::filesystem::path& file, const std::string& config_toml);
-  void load(const std::filesystem::path& file);
+  // Returns "" when the run continues exactly as if it had not stopped; else the env could not
+  // restore its episodes (VecEnv::load_state) and the text says why, for a warning: the envs
+  // then start new episodes, with zero memory and empty running returns.
+  std::string load(const std::filesystem::path& file);
 
  private:
   void collect();

@@ -42,6 +42,8 @@ void train(app::RunSetup plan, const TrainFlags& f, Communicator& comm) {
     std::printf("Starting from %s at iteration %d (%lld env steps)\n", run.source.string().c_str(),
                 trainer.iteration(), trainer.env_steps());
   }
+  if (!trainer.resume_warning().empty())
+    std::fprintf(stderr, "warning: %s\n", trainer.resume_warning().c_str());
   const int dropped = trainer.open_run_directory();
   if (dropped > 0) {
     std::printf(

@@ -1,6 +1,7 @@
 #include "tasks/loco_manipulation/loco_manipulation_env.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 #include "common/bytes.hpp"
 #include "common/error.hpp"
@@ -94,6 +95,7 @@ void LocoManipulationEnv::build_pool() {
                              : randomised_start ? s_.single_mode_joint_offset
                                                 : s_.train_joint_offset;
   pool_ = std::make_unique<engine::WorldPool>(std::move(scene), s_.num_envs, seed_, s_.first_env);
+  pool_->record_history();  // for exact resume (save_state)
 }
 
 oracle::RmdFeedback LocoManipulationEnv::feedback() const {
@@ -281,21 +283,169 @@ void LocoManipulationEnv::write_observations() {
   });
 }
 
+// The task's own per-env state, then the world pool's (which replays each world on load).
+// Checkpoints of builds before exact resume hold only the first three values (kLegacyBytes).
+namespace {
+constexpr uint64_t kStateMagic = 0x32564E454D4C504FULL;  // "OPLMENV2", little-endian
+constexpr size_t kLegacyBytes = 2 * sizeof(uint64_t) + 1;
+constexpr uint64_t kRankStatesMagic = 0x31534B4E524D4C50ULL;  // "PLMRNKS1": ranks' shares
+}  // namespace
+
+template <typename Io, typename Env>
+void LocoManipulationEnv::serialise(Io& io, Env& env) {
+  auto& a = env.oracle_.automaton();
+  io.array(env.target_)
+      .array(env.heading_)
+      .array(env.robot_yaw_)
+      .array(env.targets_)
+      .array(env.torque_prev_)
+      .array(env.contacts_in_manipulate_)
+      .array(env.rho_violated_)
+      .array(env.fell_)
+      .array(env.handed_over_)
+      .array(env.driver_.episode_step)
+      .array(env.driver_.done)
+      .array(env.driver_.preference);
+  if constexpr (std::is_const_v<Env>) {
+    io.array(a.mode()).array(a.phase()).array(a.max_rank()).array(env.oracle_.window().data());
+  } else {
+    io.array(a.mutable_mode())
+        .array(a.mutable_phase())
+        .array(a.mutable_max_rank())
+        .array(env.oracle_.mutable_window().data());
+  }
+  auto& b = env.batch_;
+  io.array(b.obs)
+      .array(b.reward)
+      .array(b.reward_terms)
+      .array(b.terminated)
+      .array(b.truncated)
+      .array(b.mode_from)
+      .array(b.mode_to)
+      .array(b.mode)
+      .array(b.episode_metrics)
+      .array(b.trace);
+}
+
 std::string LocoManipulationEnv::save_state() const {
   ByteWriter w;
-  w.value(seed_).value(steps_).value(static_cast<uint8_t>(evaluation_));
+  w.value(kStateMagic).value(seed_).value(steps_).value(static_cast<uint8_t>(evaluation_));
+  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
+  Eigen::MatrixXf placements(4, s_.num_envs);
+  for (size_t e = 0; e < rng_.size(); ++e) {
+    rng[static_cast<Eigen::Index>(2 * e)] = rng_[e].state();
+    rng[static_cast<Eigen::Index>(2 * e + 1)] = rng_[e].increment();
+    placements.col(static_cast<Eigen::Index>(e)) << placements_[e].position, placements_[e].yaw;
+  }
+  w.array(rng).array(placements);
+  serialise(w, *this);
+  w.bytes(pool_->save_state());
   return std::move(w).str();
 }
 
-void LocoManipulationEnv::load_state(std::string_view bytes) {
-  ByteReader r(bytes, s_.task + " env state");
-  uint64_t seed = 0, steps = 0;
+std::string LocoManipulationEnv::load_state(std::string_view bytes) {
+  const std::string what = s_.task + " env state";
+  if (bytes.size() == kLegacyBytes) {
+    ByteReader r(bytes, what);
+    uint64_t seed = 0, steps = 0;
+    uint8_t eval = 0;
+    r.value(seed).value(steps).value(eval);
+    restart_episodes(seed, steps, eval != 0);
+    return "the checkpoint holds no Bullet world state of these envs (an older build wrote it, "
+           "or another number of ranks): the " +
+           std::to_string(s_.num_envs) +
+           " envs start new episodes, so this run no longer follows the uninterrupted one "
+           "exactly";
+  }
+  ByteReader r(bytes, what);
+  uint64_t magic = 0, seed = 0, steps = 0;
   uint8_t eval = 0;
+  r.value(magic);
+  if (magic != kStateMagic) throw Error(what + ": not a saved " + s_.task + " env");
   r.value(seed).value(steps).value(eval);
-  evaluation_ = eval != 0;
-  // Fresh episodes from a seed derived from the saved one and the steps taken, so a resumed run
-  // does not replay the episodes it already saw. (Steps, not resets: every rank of a
-  // data-parallel run counts the same steps, and the state stays that of the whole run.)
+  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
+  Eigen::MatrixXf placements(4, s_.num_envs);
+  r.array(rng).array(placements);
+  serialise(r, *this);
+  std::string_view pool_bytes;
+  r.bytes(pool_bytes);
+  if (!r.done()) throw Error(what + ": unexpected trailing bytes");
+  for (size_t e = 0; e < rng_.size(); ++e) {
+    rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)],
+                    rng[static_cast<Eigen::Index>(2 * e + 1)]);
+    const auto col = placements.col(static_cast<Eigen::Index>(e));
+    placements_[e].position = col.head<3>();
+    placements_[e].yaw = col[3];
+  }
+  steps_ = steps;
+  if (!pool_ || seed != seed_ || (eval != 0) != evaluation_) {
+    seed_ = seed;
+    evaluation_ = eval != 0;
+    build_pool();
+  }
+  try {
+    pool_->load_state(pool_bytes);
+  } catch (const Error& e) {
+    restart_episodes(seed, steps, eval != 0);
+    return std::string(e.what()) + ": the " + std::to_string(s_.num_envs) +
+           " envs start new episodes, so this run no longer follows the uninterrupted one exactly";
+  }
+  return {};
+}
+
+// Data-parallel runs: the whole run's state holds each rank's share as it saved it (the worlds
+// cannot be cut apart without replaying them). Sliced for the same shares it gives each rank
+// its own part back, so a resume on the same number of ranks is exact; for other shares it
+// gives the header alone, the legacy form, so the envs start new episodes with the warning.
+std::string LocoManipulationEnv::merge_states(const std::vector<std::string>& parts,
+                                              const std::vector<int>& envs) const {
+  if (parts.size() == 1) return parts.front();
+  ByteWriter w;
+  w.value(kRankStatesMagic).value(static_cast<uint64_t>(parts.size()));
+  for (size_t k = 0; k < parts.size(); ++k) w.value(static_cast<uint64_t>(envs[k])).bytes(parts[k]);
+  return std::move(w).str();
+}
+
+std::string LocoManipulationEnv::slice_state(std::string_view whole, int total, int first,
+                                             int count) const {
+  const std::string what = s_.task + " env state";
+  if (whole.size() == kLegacyBytes) return std::string(whole);
+  ByteReader r(whole, what);
+  uint64_t magic = 0;
+  r.value(magic);
+  std::string_view header_of = whole;  // a state whose header (seed, steps, evaluation) counts
+  if (magic == kRankStatesMagic) {
+    uint64_t parts = 0;
+    r.value(parts);
+    uint64_t offset = 0;
+    for (uint64_t k = 0; k < parts; ++k) {
+      uint64_t envs = 0;
+      std::string_view part;
+      r.value(envs).bytes(part);
+      if (k == 0) header_of = part;
+      if (offset == static_cast<uint64_t>(first) && envs == static_cast<uint64_t>(count))
+        return std::string(part);
+      offset += envs;
+    }
+  } else if (first == 0 && count == total) {
+    return std::string(whole);
+  }
+  ByteReader h(header_of, what);
+  uint64_t inner = 0, seed = 0, steps = 0;
+  uint8_t eval = 0;
+  h.value(inner);
+  if (inner != kStateMagic) throw Error(what + ": not a saved " + s_.task + " env");
+  h.value(seed).value(steps).value(eval);
+  ByteWriter w;
+  w.value(seed).value(steps).value(eval);
+  return std::move(w).str();
+}
+
+// Fresh episodes from a seed derived from the saved one and the steps taken, so a resumed run
+// does not replay the episodes it already saw. (Steps, not resets: every rank of a
+// data-parallel run counts the same steps.)
+void LocoManipulationEnv::restart_episodes(uint64_t seed, uint64_t steps, bool evaluation) {
+  evaluation_ = evaluation;
   reset(splitmix64(seed ^ (steps * 0x9e3779b97f4a7c15ULL)));
   steps_ = steps;
 }

@@ -57,7 +57,7 @@ class ReachAvoidEnv final : public rl::VecEnv {
   const rl::StepBatch& batch() const override { return batch_; }
   void set_evaluation(bool on) override { evaluation_ = on; }
   std::string save_state() const override;
-  void load_state(std::string_view bytes) override;
+  std::string load_state(std::string_view bytes) override;
   std::string merge_states(const std::vector<std::string>& parts,
                            const std::vector<int>& envs) const override;
   std::string slice_state(std::string_view whole, int total, int first, int count) const override;

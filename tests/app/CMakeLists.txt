@@ -6,4 +6,6 @@ ogmp_test(app_tests SOURCES
   eval_report_test.cpp
   trainer_test.cpp
   play_episode_test.cpp
+  exact_resume_test.cpp
+  learner_settings_test.cpp
   LIBS ogmp::app)

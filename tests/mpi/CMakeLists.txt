@@ -7,7 +7,8 @@ set(ogmp_mpirun "${MPIEXEC_EXECUTABLE}")
 if(NOT ogmp_mpirun)
   set(ogmp_mpirun mpirun)
 endif()
-foreach(case reach_avoid_bitwise soccer_kick_bitwise rank0_writes resume_in_one_rank rank_killed
+foreach(case reach_avoid_bitwise soccer_kick_bitwise soccer_kick_resume_two_ranks rank0_writes
+        resume_in_one_rank rank_killed
         rank_hangs)
   add_test(NAME "mpi: ${case}"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_training_test.sh ${case} ${CMAKE_BINARY_DIR}/bin

@@ -3,6 +3,11 @@
 #   reach_avoid_bitwise | soccer_kick_bitwise  2 ranks x N envs against 1 rank x 2N envs: the same
 #       metrics.csv (timing columns aside) and byte-identical checkpoints, iteration by iteration
 #       (the normaliser, the advantages, every gradient and the adaptive learning rate included)
+#       (soccer-kick: metrics only, since a loco checkpoint keeps each rank's share of the
+#       Bullet worlds as that rank saved it)
+#   soccer_kick_resume_two_ranks  2 ranks stopped at iteration 2 and resumed on 2 ranks: the
+#       same metrics and byte-identical checkpoints as the uninterrupted 2-rank run (each
+#       rank's worlds replayed exactly)
 #   rank0_writes        only rank 0 writes: the other rank leaves no file behind and prints nothing
 #   resume_in_one_rank  a 2-rank run's checkpoint resumed by 1 rank continues as the 2-rank run does
 #   rank_killed         a rank killed mid-run ends the job naming it; the last checkpoint resumes
@@ -34,9 +39,13 @@ for r in rows:
 PY
 }
 
-same_run() {  # $1 $2: run directories that must hold the same training
+same_run() {  # $1 $2: run directories that must hold the same training; $3=metrics: only those
   diff <(untimed "$1/metrics.csv") <(untimed "$2/metrics.csv") >/dev/null ||
     { diff <(untimed "$1/metrics.csv") <(untimed "$2/metrics.csv") | head -20 >&2; fail "metrics differ: $1 $2"; }
+  if [[ "${3:-}" == metrics ]]; then
+    echo "same metrics: $1 $2"
+    return
+  fi
   local n=0
   for c in "$1"/checkpoints/iter_*.ckpt; do
     cmp "$c" "$2/checkpoints/$(basename "$c")" || fail "checkpoint $(basename "$c") differs"
@@ -59,7 +68,16 @@ case "$case_name" in
   soccer_kick_bitwise)
     "$bin" train "${soccer[@]}" --envs 512 --iterations 2 --out "$work/one" >/dev/null
     mpi 2 "$bin" train "${soccer[@]}" --envs 512 --iterations 2 --out "$work/two" >/dev/null
-    same_run "$work/one" "$work/two"
+    same_run "$work/one" "$work/two" metrics
+    ;;
+  soccer_kick_resume_two_ranks)
+    mpi 2 "$bin" train "${soccer[@]}" --envs 512 --iterations 4 --out "$work/two" >/dev/null
+    mpi 2 "$bin" train "${soccer[@]}" --envs 512 --iterations 2 --out "$work/mixed" >/dev/null
+    mpi 2 "$bin" train --resume "$work/mixed" --iterations 4 --no-eval >"$work/log" 2>&1 ||
+      { cat "$work/log"; fail "the 2-rank resume failed"; }
+    ! grep -q "start new episodes" "$work/log" || { cat "$work/log"; fail "the resume was not exact"; }
+    rm "$work/mixed"/checkpoints/iter_00000[12].ckpt
+    same_run "$work/mixed" "$work/two"
     ;;
   rank0_writes)
     # Rank 1 runs in its own empty directory with a relative --out: had it written, the files
