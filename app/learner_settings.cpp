@@ -32,6 +32,12 @@ rl::PpoConfig ppo_config_from(const Config& c) {
   p.learning_rate = static_cast<float>(c.real("ppo.learning_rate", 1e-8, 1.0));
   p.adaptive_lr = c.choice("ppo.schedule", {"adaptive", "fixed"}) == "adaptive";
   p.desired_kl = static_cast<float>(c.real("ppo.desired_kl", 1e-8, 10.0));
+  p.min_lr = static_cast<float>(c.real("ppo.min_learning_rate", 1e-12, 1.0));
+  p.max_lr = static_cast<float>(c.real("ppo.max_learning_rate", 1e-12, 1.0));
+  if (p.max_lr < p.min_lr) {
+    throw Error("ppo.max_learning_rate (" + c.origin("ppo.max_learning_rate") +
+                ") must be at least ppo.min_learning_rate");
+  }
   p.clip_param = static_cast<float>(c.real("ppo.clip_param", 1e-6, 1.0));
   p.gamma = static_cast<float>(c.real("ppo.gamma", 0.0, 1.0));
   p.lam = static_cast<float>(c.real("ppo.lam", 0.0, 1.0));

@@ -92,6 +92,14 @@ std::vector<std::string> MpiCommunicator::exchange(std::vector<Send> sends,
       std::string missing;
       for (size_t k = 0; k < sources.size(); ++k)
         if (!have[k]) missing += (missing.empty() ? "" : ", ") + std::to_string(sources[k]);
+      // All received: a large send waits for its receiver to take it; name those receivers.
+      if (missing.empty()) {
+        for (size_t k = 0; k < requests.size(); ++k) {
+          int done = 0;
+          MPI_Test(&requests[k], &done, MPI_STATUS_IGNORE);
+          if (!done) missing += (missing.empty() ? "" : ", ") + std::to_string(sends[k].peer);
+        }
+      }
       char seconds[32];
       std::snprintf(seconds, sizeof(seconds), "%g", timeout_.count());
       abort(std::string(what) + ": no answer within " + seconds +

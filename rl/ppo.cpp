@@ -23,6 +23,8 @@ Ppo::Ppo(ActorCritic& model, const PpoConfig& cfg, uint64_t seed, const EnvBlock
       comm_(comm) {
   // PpoConfig carries no defaults: a config left unset is refused here, not trained on.
   if (!(cfg.learning_rate > 0.0f)) throw Error("ppo.learning_rate must be positive");
+  if (cfg.adaptive_lr && !(cfg.min_lr > 0.0f && cfg.max_lr >= cfg.min_lr))
+    throw Error("ppo.min_learning_rate must be positive and at most ppo.max_learning_rate");
   if (cfg.num_learning_epochs < 1) throw Error("ppo.num_learning_epochs must be >= 1");
   if (cfg.num_mini_batches < 1) throw Error("ppo.num_mini_batches must be >= 1");
   if (cfg.chunk_size < 1) throw Error("ppo.chunk_size must be >= 1");

@@ -46,8 +46,8 @@ struct PpoConfig {
   float learning_rate = 0.0f;
   bool adaptive_lr = false;  // rsl_rl schedule "adaptive"
   float desired_kl = 0.0f;
-  float min_lr = 1e-5f;
-  float max_lr = 1e-2f;
+  float min_lr = 0.0f;  // the adaptive schedule's floor and cap
+  float max_lr = 0.0f;
   float max_grad_norm = 0.0f;
   bool use_clipped_value_loss = false;
   int num_learning_epochs = 0;

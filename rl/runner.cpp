@@ -36,6 +36,8 @@ std::vector<T> from_bytes(const std::string& s) {
 // rank but the last holds whole blocks, so that the blocks are the same as in one process.
 EnvBlocks rank_blocks(Communicator& comm, int local_envs, int block_envs,
                       std::vector<int>& rank_envs) {
+  // Checked here, before anything divides by it (the constructor checks the rest).
+  if (block_envs < 1) throw Error("train.inference_chunk must be >= 1");
   rank_envs.clear();
   for (const std::string& s : comm.all_gather(to_bytes(&local_envs, 1)))
     rank_envs.push_back(from_bytes<int>(s).at(0));

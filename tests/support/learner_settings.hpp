@@ -19,6 +19,8 @@ inline rl::PpoConfig test_ppo_config() {
   p.learning_rate = 1e-3f;
   p.adaptive_lr = true;
   p.desired_kl = 0.01f;
+  p.min_lr = 1e-5f;
+  p.max_lr = 1e-2f;
   p.max_grad_norm = 1.0f;
   p.use_clipped_value_loss = true;
   p.num_learning_epochs = 5;

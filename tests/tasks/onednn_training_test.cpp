@@ -23,7 +23,7 @@ struct Setup {
   tasks::ReachAvoidSettings env;
   rl::ActorCriticSpec model;
   rl::PpoConfig ppo = test::test_ppo_config();
-  rl::RunnerConfig runner;
+  rl::RunnerConfig runner = test::test_runner_config();
 };
 
 Setup onednn_setup(rl::Precision precision, rl::MemoryKind memory) {
