@@ -288,6 +288,19 @@ void LocoManipulationEnv::write_observations() {
 namespace {
 constexpr uint64_t kStateMagic = 0x32564E454D4C504FULL;  // "OPLMENV2", little-endian
 constexpr size_t kLegacyBytes = 2 * sizeof(uint64_t) + 1;
+
+// What every saved form starts with (after the magic in the current one): the episode seed, the
+// steps taken and whether the envs were evaluating.
+struct StateHeader {
+  uint64_t seed = 0, steps = 0;
+  uint8_t evaluation = 0;
+};
+
+StateHeader read_header(ByteReader& r) {
+  StateHeader h;
+  r.value(h.seed).value(h.steps).value(h.evaluation);
+  return h;
+}
 constexpr uint64_t kRankStatesMagic = 0x31534B4E524D4C50ULL;  // "PLMRNKS1": ranks' shares
 }  // namespace
 
@@ -347,10 +360,8 @@ std::string LocoManipulationEnv::load_state(std::string_view bytes) {
   const std::string what = s_.task + " env state";
   if (bytes.size() == kLegacyBytes) {
     ByteReader r(bytes, what);
-    uint64_t seed = 0, steps = 0;
-    uint8_t eval = 0;
-    r.value(seed).value(steps).value(eval);
-    restart_episodes(seed, steps, eval != 0);
+    const StateHeader h = read_header(r);
+    restart_episodes(h.seed, h.steps, h.evaluation != 0);
     return "the checkpoint holds no Bullet world state of these envs (an older build wrote it, "
            "or another number of ranks): the " +
            std::to_string(s_.num_envs) +
@@ -358,11 +369,12 @@ std::string LocoManipulationEnv::load_state(std::string_view bytes) {
            "exactly";
   }
   ByteReader r(bytes, what);
-  uint64_t magic = 0, seed = 0, steps = 0;
-  uint8_t eval = 0;
+  uint64_t magic = 0;
   r.value(magic);
   if (magic != kStateMagic) throw Error(what + ": not a saved " + s_.task + " env");
-  r.value(seed).value(steps).value(eval);
+  const StateHeader h = read_header(r);
+  const uint64_t seed = h.seed, steps = h.steps;
+  const uint8_t eval = h.evaluation;
   Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
   Eigen::MatrixXf placements(4, s_.num_envs);
   r.array(rng).array(placements);
@@ -431,13 +443,12 @@ std::string LocoManipulationEnv::slice_state(std::string_view whole, int total, 
     return std::string(whole);
   }
   ByteReader h(header_of, what);
-  uint64_t inner = 0, seed = 0, steps = 0;
-  uint8_t eval = 0;
+  uint64_t inner = 0;
   h.value(inner);
   if (inner != kStateMagic) throw Error(what + ": not a saved " + s_.task + " env");
-  h.value(seed).value(steps).value(eval);
+  const StateHeader header = read_header(h);
   ByteWriter w;
-  w.value(seed).value(steps).value(eval);
+  w.value(header.seed).value(header.steps).value(header.evaluation);
   return std::move(w).str();
 }
 
