@@ -342,9 +342,12 @@ nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
     j["peer_update_ratio"] = samples / t_learn / peer.at("update_samples_per_s").get<double>();
     j["peer_inference_ratio"] =
         samples / t_infer / peer.at("inference_samples_per_s").get<double>();
+    // A variant against the peer: the first variant's ratio times the variant's per-round
+    // speed-up over it, so that the peer figures agree with the speed-ups taken under the same
+    // load (the peer runs after our rounds, in its own process).
     for (auto& v : j["variants"]) {
-      v["peer_update_ratio"] = samples / v.at("update_seconds_median").get<double>() /
-                               peer.at("update_samples_per_s").get<double>();
+      v["peer_update_ratio"] =
+          j["peer_update_ratio"].get<double>() * v.at("update_speedup").get<double>();
     }
   }
   return j;
@@ -387,11 +390,14 @@ void print_ppo_bench(const nlohmann::json& j) {
     table.line(
         cat("products in the same rounds (x: over ", j.at("products").get<std::string>(), ")"));
     for (const auto& v : j["variants"]) {
+      std::string rounds;
+      for (const auto& t : v.at("update_seconds_all"))
+        rounds += (rounds.empty() ? "" : ", ") + fixed(t, 2);
       table.row(cat("  ", v.at("name").get<std::string>()),
                 fixed(v.at("update_seconds_median"), 3) + " s update",
                 cat(fixed(v.at("inference_seconds_median"), 3), " s inference, update ",
                     fixed(v.at("update_speedup"), 2), "x, inference ",
-                    fixed(v.at("inference_speedup"), 2), "x"));
+                    fixed(v.at("inference_speedup"), 2), "x (update rounds: ", rounds, " s)"));
     }
   }
   if (j.contains("peer")) {
@@ -407,8 +413,11 @@ void print_ppo_bench(const nlohmann::json& j) {
         .row("ours / peer: update", fixed(j["peer_update_ratio"], 2) + "x", "target >= 2")
         .row("ours / peer: inference", fixed(j["peer_inference_ratio"], 2) + "x");
     for (const auto& v : j["variants"]) {
-      table.row(cat("ours / peer: update, ", v.at("name").get<std::string>()),
-                fixed(v.at("peer_update_ratio"), 2) + "x");
+      const std::string name = v.at("name").get<std::string>();
+      table.row(cat("ours / peer: update, ", name), fixed(v.at("peer_update_ratio"), 2) + "x",
+                name == "onednn-bf16"   ? "target >= 5 (bf16-capable CPU)"
+                : name == "onednn-fp32" ? "target >= 2.5"
+                                        : "");
     }
   }
   table.print();
