@@ -65,6 +65,10 @@ add_subdirectory(rl)
 if(OGMP_WITH_ENGINE AND EXISTS ${CMAKE_SOURCE_DIR}/engine/CMakeLists.txt)
   add_subdirectory(engine)
 endif()
+# MuJoCo behind the engine's pool interface, for sim-to-sim evaluation (optional: libmujoco-dev).
+if(TARGET ogmp_engine AND EXISTS ${CMAKE_SOURCE_DIR}/engine_mujoco/CMakeLists.txt)
+  add_subdirectory(engine_mujoco)
+endif()
 add_subdirectory(tasks)
 # The replay viewer draws engine scenes, so it exists where the engine does (and zlib, for its
 # PNG writer); without it ogmp has no `view` verb and no --html/--png/--video on `play`.

@@ -13,11 +13,18 @@ add_library(ogmp_app STATIC
   eval_report.cpp
   eval_plots.cpp
   mode_policies.cpp
+  physics_choice.cpp
 )
 add_library(ogmp::app ALIAS ogmp_app)
 target_include_directories(ogmp_app PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(ogmp_app PUBLIC ogmp::tasks ogmp::rl ogmp::oracle ogmp::report ogmp::common
   nlohmann_json::nlohmann_json TBB::tbb)
+# `ogmp eval --physics mujoco`, where MuJoCo physics is built (libmujoco-dev).
+# (One file knows it: the definition stays off the other targets' command lines.)
+if(TARGET ogmp_engine_mujoco)
+  target_link_libraries(ogmp_app PRIVATE ogmp::engine_mujoco)
+  set_source_files_properties(physics_choice.cpp PROPERTIES COMPILE_DEFINITIONS OGMP_HAVE_MUJOCO_PHYSICS=1)
+endif()
 # A played episode records the 3-D scene where the replay viewer is built (zlib).
 if(TARGET ogmp_viewer)
   target_link_libraries(ogmp_app PUBLIC ogmp::viewer)

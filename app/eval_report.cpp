@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/eval_plots.hpp"
+#include "app/physics_choice.hpp"
 #include "tasks/task_factory.hpp"
 
 namespace ogmp::app {
@@ -16,8 +17,10 @@ bool is_count(const rl::EvalResult& r, size_t k) {
 }  // namespace
 
 EvalRequest eval_request_from(const Config& config) {
-  return {static_cast<int>(config.integer("eval.episodes", 1, 1 << 20)),
-          static_cast<uint64_t>(config.integer("eval.seed", 0))};
+  EvalRequest r;
+  r.episodes = static_cast<int>(config.integer("eval.episodes", 1, 1 << 20));
+  r.seed = static_cast<uint64_t>(config.integer("eval.seed", 0));
+  return r;
 }
 
 rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy,
@@ -28,7 +31,7 @@ rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy,
 
 rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy,
                               const EvalRequest& request, const std::filesystem::path& plots_dir) {
-  auto env = tasks::make_env(config, request.episodes);
+  auto env = make_env_on(config, request.physics, request.episodes);
   EvalTraces traces;
   const rl::EvalResult r = rl::evaluate(*env, policy, request.seed,
                                         [&](const rl::StepBatch& b, const rl::Mask& counted) {

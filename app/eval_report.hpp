@@ -12,6 +12,7 @@ namespace ogmp::app {
 struct EvalRequest {
   int episodes = 0;
   uint64_t seed = 0;
+  std::string physics = "bullet";  // what steps the worlds (app/physics_choice.hpp)
 };
 // The run's [eval] section: eval.episodes and eval.seed.
 EvalRequest eval_request_from(const Config& config);

@@ -37,10 +37,10 @@ PlayedEpisode play_episode(const Config& config, rl::InferencePolicy& policy, lo
   if (loco) {
     replay["format"] = viewer::kReplayFormat;
     replay["format_version"] = viewer::kReplayFormatVersion;
-    replay["geometry"] = viewer::scene_json(loco->pool());
+    replay["geometry"] = viewer::scene_json(loco->bullet_pool());
     replay["target"] =
         viewer::target_json(loco->target().col(0), loco->settings().success.detach_threshold);
-    nlohmann::json initial = viewer::frame_poses(loco->pool(), 0);
+    nlohmann::json initial = viewer::frame_poses(loco->bullet_pool(), 0);
     initial["t"] = 0.0;
     initial["mode"] = env->batch().mode_to[0];
     replay["initial"] = initial;
@@ -73,7 +73,7 @@ PlayedEpisode play_episode(const Config& config, rl::InferencePolicy& policy, lo
 #ifdef OGMP_HAVE_VIEWER
     // A finished env has already begun its next episode (same-step reset): its poses are no
     // longer this episode's, so the last frame carries the trace only.
-    if (loco && !done) frames.back().update(viewer::frame_poses(loco->pool(), 0));
+    if (loco && !done) frames.back().update(viewer::frame_poses(loco->bullet_pool(), 0));
 #endif
     if (done) break;
   }

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "common/rng.hpp"
+#include "engine/physics_pool.hpp"
 #include "engine/pool_state.hpp"
 #include "engine/scene.hpp"
 
@@ -28,37 +29,13 @@ namespace ogmp::engine {
 class EnvWorld;
 class SceneShapes;
 
-using EnvMask = Eigen::Array<bool, Eigen::Dynamic, 1>;  // (N)
-
-// Where reset puts an env's object: position of its link origin in the env's world frame and a
-// yaw about z. The robot always starts at the origin, facing +x, at its default pose
-// (as the reference implementation: docs/reference-settings.md).
-struct ObjectPlacement {
-  Eigen::Vector3f position = Eigen::Vector3f::Zero();
-  float yaw = 0;
-
-  // `distance` from the env origin along `heading` (rad from +x), its link origin `height`
-  // above the ground (a ball's radius, a box's half size), yawed to face along the heading.
-  static ObjectPlacement along(double distance, double heading, double height) {
-    return {Eigen::Vector3f(float(distance * std::cos(heading)),
-                            float(distance * std::sin(heading)), float(height)),
-            float(heading)};
-  }
-};
-
-// A frame in an env's world frame: position and quaternion (w, x, y, z), as PoolState stores them.
-struct FramePose {
-  Eigen::Vector3f position = Eigen::Vector3f::Zero();
-  Eigen::Vector4f quat = Eigen::Vector4f(1, 0, 0, 0);
-};
-
-class WorldPool {
+class WorldPool final : public PhysicsPool {
  public:
   // Builds num_envs worlds (in parallel) and resets them all. Env i draws its reset
   // randomisation from Rng::stream(seed, StreamFamily::kEngine, first_env + i) (first_env: the
   // global index of env 0 where ranks share a run).
   WorldPool(SceneSpec scene, int num_envs, uint64_t seed, int first_env = 0);
-  ~WorldPool();
+  ~WorldPool() override;
   WorldPool(const WorldPool&) = delete;
   WorldPool& operator=(const WorldPool&) = delete;
 
@@ -71,21 +48,22 @@ class WorldPool {
   // turns non-finite or leaves SceneSpec's bounds is reset to its last placement, flagged in
   // state().engine_reset and counted in counters().unstable_resets; the others are unaffected.
   void step(const RowArrayXXf& joint_targets);
-  void step(const float* joint_targets);
+  void step(const float* joint_targets) override;
 
   // Resets the envs where mask is true: base at (0, 0, spawn_height) facing +x, joints at the
   // default pose plus U(-r, r) (r = SceneSpec::joint_offset_range, clamped to the limits), all
   // velocities zero, the object at its placement (default: ObjectSpec::default_position, yaw
   // 0). placements has N entries; those of unmasked envs are ignored.
   void reset(const EnvMask& mask);
-  void reset(const EnvMask& mask, std::span<const ObjectPlacement> placements);
+  void reset(const EnvMask& mask, std::span<const ObjectPlacement> placements) override;
   void reset_all();
 
-  const PoolState& state() const { return state_; }
-  const PoolCounters& counters() const { return counters_; }
-  const SceneSpec& scene() const { return scene_; }
+  const PoolState& state() const override { return state_; }
+  const PoolCounters& counters() const override { return counters_; }
+  const SceneSpec& scene() const override { return scene_; }
   const RobotModel& robot() const { return *scene_.robot; }
-  int num_envs() const { return num_envs_; }
+  int num_envs() const override { return num_envs_; }
+  std::string_view physics_name() const override { return "bullet"; }
   // The world pose of every robot body of env i (UrdfModel::bodies order, each body's top-link
   // frame) as the last step or reset left it; `out` is resized to the body count. Read-only:
   // for recordings and replays, off the hot path.
@@ -108,14 +86,14 @@ class WorldPool {
   // resets, so after the longest stretch a recording pool allocates nothing more. Recording is off
   // until record_history() turns it on, before the first step (a benchmark that never resets would
   // grow its logs without bound).
-  void record_history();
+  void record_history() override;
   bool recording_history() const { return recording_; }
   // Throws ogmp::Error unless recording.
-  std::string save_state() const;
+  std::string save_state() const override;
   // Throws ogmp::Error naming what differs when the bytes are not a pool of this scene's shape
   // or when a replay does not reproduce the saved state (another build's arithmetic); the
   // pool's state is then unspecified (reset it). Turns recording on.
-  void load_state(std::string_view bytes);
+  void load_state(std::string_view bytes) override;
 
   // The Bullet world of env i, for benchmarks (a bare stepping loop) and tests (fault
   // injection). Tasks should not need it.

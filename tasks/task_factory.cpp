@@ -50,4 +50,22 @@ std::unique_ptr<rl::VecEnv> make_env(const Config& config, int num_envs, int fir
   throw Error("task '" + task + "' has no environment builder");
 }
 
+#ifdef OGMP_HAVE_ENGINE
+std::unique_ptr<rl::VecEnv> make_env(const Config& config,
+                                     const engine::PhysicsPoolFactory& physics, int num_envs,
+                                     int first_env) {
+  if (!physics) return make_env(config, num_envs, first_env);
+  const std::string task = config.string("task");
+  (void)task_defaults_path(task);
+  if (!is_loco_manipulation_task(task))
+    throw Error("task '" + task +
+                "' steps no physics engine: another engine's physics applies "
+                "to the loco-manipulation tasks only");
+  LocoManipulationSettings s = LocoManipulationSettings::from_config(config);
+  if (num_envs > 0) s.num_envs = num_envs;
+  s.first_env = first_env;
+  return std::make_unique<LocoManipulationEnv>(s, physics);
+}
+#endif
+
 }  // namespace ogmp::tasks

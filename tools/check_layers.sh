@@ -10,6 +10,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 declare -A allowed=(
   [common]="common"
   [engine]="common engine"
+  [engine_mujoco]="common engine engine_mujoco"
   [oracle]="common oracle"
   [rl]="common rl"
   [report]="common report"
@@ -17,7 +18,7 @@ declare -A allowed=(
   [viewer]="common engine viewer"
   [tasks]="common engine oracle rl tasks"
 )
-layers="common engine oracle rl report interop viewer tasks app bench tools"
+layers="common engine engine_mujoco oracle rl report interop viewer tasks app bench tools"
 
 status=0
 for dir in "${!allowed[@]}"; do

@@ -10,6 +10,7 @@
 
 #include "app/eval_report.hpp"
 #include "app/mode_policies.hpp"
+#include "app/physics_choice.hpp"
 #include "app/run_config.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -31,6 +32,7 @@ struct EvalFlags {
   // An external policy instead of a run: an ONNX file, evaluated on --task/--robot.
   std::string policy, task, robot, joint_order = "ours";
   std::vector<std::string> sets;
+  std::string physics = app::kDefaultPhysics;
 };
 
 app::EvalRequest eval_request(const EvalFlags& f, const Config& config) {
@@ -39,7 +41,19 @@ app::EvalRequest eval_request(const EvalFlags& f, const Config& config) {
       f.episodes > 0 ? f.episodes : static_cast<int>(config.integer("eval.episodes", 1, 1 << 20));
   req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed)
                          : static_cast<uint64_t>(config.integer("eval.seed", 0));
+  req.physics = f.physics;
   return req;
+}
+
+// Another engine than Bullet: said above the table and kept in the JSON (a Bullet evaluation's
+// output is what it was before --physics existed).
+void announce_physics(const app::EvalRequest& req) {
+  if (req.physics != app::kDefaultPhysics)
+    std::printf("Physics: %s\n", app::physics_description(req.physics).c_str());
+}
+
+void note_physics(nlohmann::json& j, const app::EvalRequest& req) {
+  if (req.physics != app::kDefaultPhysics) j["physics"] = app::physics_description(req.physics);
 }
 
 // The multi-policy baseline: one run per oracle mode, switched by the oracle.
@@ -55,6 +69,7 @@ void eval_mode_policies(const EvalFlags& f) {
                                 : static_cast<int>(mp.config.integer("eval.episodes", 1, 1 << 20));
   req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed)
                          : static_cast<uint64_t>(mp.config.integer("eval.seed", 0));
+  req.physics = f.physics;
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<size_t>(threads));
@@ -64,10 +79,12 @@ void eval_mode_policies(const EvalFlags& f) {
   for (size_t k = 0; k < mp.modes.size(); ++k)
     std::printf(" %s=%s", mp.modes[k].c_str(), mp.runs[k].string().c_str());
   std::printf("\n");
+  announce_physics(req);
   const rl::EvalResult r = app::run_evaluation(mp.config, *controller, req, f.plots);
   app::print_eval_table(r, task, req.seed);
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, task, req.seed);
+    note_physics(j, req);
     nlohmann::json runs = nlohmann::json::object();
     for (size_t k = 0; k < mp.modes.size(); ++k) runs[mp.modes[k]] = mp.runs[k].string();
     j["mode_policies"] = runs;
@@ -95,10 +112,12 @@ void eval_onnx(const EvalFlags& f) {
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<size_t>(threads));
   const auto policy = interop::load_external_policy(f.policy, config, f.joint_order);
+  announce_physics(req);
   const rl::EvalResult r = app::run_evaluation(config, *policy, req, f.plots);
   app::print_eval_table(r, f.task, req.seed);
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, f.task, req.seed);
+    note_physics(j, req);
     j["policy"] = f.policy;
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("\nWrote %s\n", f.json.c_str());
@@ -109,6 +128,7 @@ void eval_onnx(const EvalFlags& f) {
 
 void eval(const EvalFlags& f) {
   if (f.episodes < 0) throw Error("--episodes must be positive, got " + std::to_string(f.episodes));
+  app::check_physics(f.physics);
   if (!f.policy.empty()) return eval_onnx(f);
   if (!f.task.empty() || !f.robot.empty() || !f.sets.empty())
     throw Error("--task, --robot and --set go with --policy; a run keeps its own");
@@ -129,10 +149,12 @@ void eval(const EvalFlags& f) {
       f.checkpoint.empty() ? rl::latest_checkpoint(f.run) : std::filesystem::path(f.checkpoint);
   rl::Policy policy(ckpt);
   const std::string task = config.string("task");
+  announce_physics(req);
   const rl::EvalResult r = app::run_evaluation(config, policy, req, f.plots);
   app::print_eval_table(r, task, req.seed);
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, task, req.seed);
+    note_physics(j, req);
     j["checkpoint"] = ckpt.string();
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("\nWrote %s\n", f.json.c_str());
@@ -165,6 +187,10 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--robot", flags->robot, "With --policy: the robot (loco-manipulation tasks)");
   cmd->add_option("--joint-order", flags->joint_order,
                   "With --policy: the policy's joint order, ours or isaac_lab (breadth-first)")
+      ->capture_default_str();
+  cmd->add_option("--physics", flags->physics,
+                  "What steps the worlds: bullet (training's engine) or mujoco (sim-to-sim, "
+                  "loco-manipulation tasks, where built with libmujoco-dev)")
       ->capture_default_str();
   cmd->add_option(
       "--set", flags->sets,

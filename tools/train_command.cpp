@@ -4,10 +4,12 @@
 #include <memory>
 
 #include "app/eval_report.hpp"
+#include "app/physics_choice.hpp"
 #include "app/run_directory.hpp"
 #include "app/trainer.hpp"
 #include "app/training_progress.hpp"
 #include "common/communicator.hpp"
+#include "common/error.hpp"
 #include "common/files.hpp"
 #include "report/learning_curves.hpp"
 #include "rl/policy.hpp"
@@ -21,7 +23,21 @@ namespace {
 struct TrainFlags {
   app::RunRequest request;
   bool no_eval = false;
+  std::string physics = app::kDefaultPhysics;
 };
+
+// Training steps Bullet worlds only: its checkpoints hold them (exact resume), which no other
+// engine's pool can (engine_mujoco/mujoco_pool.hpp). Another engine evaluates a trained run.
+void check_train_physics(const std::string& physics) {
+  if (physics == app::kDefaultPhysics) return;
+  if (physics == "mujoco") {
+    throw Error(
+        "--physics mujoco is for evaluation only: training checkpoints its Bullet worlds for "
+        "exact resume, which the MuJoCo pool cannot; train on bullet, then run `ogmp eval --run "
+        "DIR --physics mujoco`");
+  }
+  app::check_physics(physics);  // names the known engines
+}
 
 void train(app::RunSetup plan, const TrainFlags& f, Communicator& comm) {
   app::Trainer trainer(std::move(plan), &comm);
@@ -118,7 +134,11 @@ void add_train_command(CLI::App& app) {
                   "Start a new run (--out) from this run's latest checkpoint, with its config and "
                   "your --set changes");
   cmd->add_flag("--no-eval", flags->no_eval, "Skip the evaluation after training");
+  cmd->add_option("--physics", flags->physics,
+                  "What steps the worlds: bullet only (mujoco is for `ogmp eval`)")
+      ->capture_default_str();
   cmd->callback([flags, task] {
+    check_train_physics(flags->physics);
     flags->request.task_given = task->count() > 0;
     // The ranks of `mpirun -np R ogmp train` (one process otherwise); MPI starts here, with the
     // run's timeout for silent ranks.

@@ -25,9 +25,11 @@ Eigen::Map<const Eigen::MatrixXf> cols(const RowArr& a) {
 
 }  // namespace
 
-LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s)
+LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s,
+                                         engine::PhysicsPoolFactory physics)
     : s_(s),
       robot_(engine::load_robot(s.robot, s.actuators)),
+      physics_(std::move(physics)),
       oracle_(s.oracle, s.num_envs),
       driver_(s.task, s.num_envs, robot_->num_joints(), s.max_episode_steps, kChunk) {
   const int n = s.num_envs;
@@ -79,6 +81,13 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s)
 
 LocoManipulationEnv::~LocoManipulationEnv() = default;
 
+const engine::WorldPool& LocoManipulationEnv::bullet_pool() const {
+  if (const auto* bullet = dynamic_cast<const engine::WorldPool*>(pool_.get())) return *bullet;
+  throw Error(std::string("this env's worlds are stepped by ") +
+              std::string(pool_ ? pool_->physics_name() : "no pool yet") +
+              ", not Bullet: replays and recordings need the Bullet pool");
+}
+
 void LocoManipulationEnv::set_evaluation(bool on) {
   if (on != evaluation_) pool_.reset();  // the joint randomisation differs: rebuild on reset
   evaluation_ = on;
@@ -94,7 +103,9 @@ void LocoManipulationEnv::build_pool() {
   scene.joint_offset_range = evaluation_        ? s_.eval_joint_offset
                              : randomised_start ? s_.single_mode_joint_offset
                                                 : s_.train_joint_offset;
-  pool_ = std::make_unique<engine::WorldPool>(std::move(scene), s_.num_envs, seed_, s_.first_env);
+  pool_ = physics_ ? physics_(std::move(scene), s_.num_envs, seed_, s_.first_env)
+                   : std::make_unique<engine::WorldPool>(std::move(scene), s_.num_envs, seed_,
+                                                         s_.first_env);
   pool_->record_history();  // for exact resume (save_state)
 }
 

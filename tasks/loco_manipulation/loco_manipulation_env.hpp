@@ -30,7 +30,10 @@ namespace ogmp::tasks {
 
 class LocoManipulationEnv final : public rl::VecEnv {
  public:
-  explicit LocoManipulationEnv(const LocoManipulationSettings& s);
+  // `physics` builds the pool that steps the worlds; empty: Bullet (engine::WorldPool), the only
+  // one that checkpoints (save_state). Another (engine_mujoco/) is for evaluation.
+  explicit LocoManipulationEnv(const LocoManipulationSettings& s,
+                               engine::PhysicsPoolFactory physics = {});
   ~LocoManipulationEnv() override;
 
   const rl::EnvSpec& spec() const override { return spec_; }
@@ -51,7 +54,10 @@ class LocoManipulationEnv final : public rl::VecEnv {
 
   rl::EnvTiming timing() const override { return driver_.timing; }
 
-  const engine::WorldPool& pool() const { return *pool_; }
+  const engine::PhysicsPool& pool() const { return *pool_; }
+  // The Bullet pool, for what reads Bullet's worlds (replays of their shapes and body poses);
+  // throws ogmp::Error when another engine steps them.
+  const engine::WorldPool& bullet_pool() const;
   const oracle::ReachManipulateDetachOracle& oracle() const { return oracle_; }
   const Eigen::MatrixXf& target() const { return target_; }
   const LocoManipulationSettings& settings() const { return s_; }
@@ -85,7 +91,8 @@ class LocoManipulationEnv final : public rl::VecEnv {
   rl::EnvSpec spec_;
   rl::StepBatch batch_;
   std::shared_ptr<const engine::RobotModel> robot_;
-  std::unique_ptr<engine::WorldPool> pool_;
+  engine::PhysicsPoolFactory physics_;
+  std::unique_ptr<engine::PhysicsPool> pool_;
   oracle::ReachManipulateDetachOracle oracle_;
   StepDriver driver_;
   bool evaluation_ = false;

@@ -42,7 +42,7 @@ TEST_CASE("recorded link poses are the engine's, step by step", "[viewer][record
   tasks::LocoManipulationEnv env(settings("soccer-kick", "berkeley_humanoid"));
   env.set_evaluation(true);
   env.reset(11);
-  const engine::WorldPool& pool = env.pool();
+  const engine::WorldPool& pool = env.bullet_pool();
   const engine::UrdfModel& urdf = pool.robot().urdf;
   Eigen::MatrixXf actions = Eigen::MatrixXf::Zero(env.spec().action_dim, 2);
   std::vector<engine::FramePose> engine_poses;
@@ -84,7 +84,7 @@ TEST_CASE("the scene geometry draws every body, the ball and the flat ground",
           "[viewer][recording]") {
   tasks::LocoManipulationEnv env(settings("soccer-kick", "berkeley_humanoid"));
   env.reset(1);
-  const json scene = viewer::scene_json(env.pool());
+  const json scene = viewer::scene_json(env.bullet_pool());
   const auto& bodies = scene["robot"]["bodies"];
   REQUIRE(bodies.size() == env.pool().robot().urdf.bodies.size());
   for (const auto& b : bodies)
@@ -103,7 +103,7 @@ TEST_CASE("a move-box-slope recording includes the slope", "[viewer][recording]"
   tasks::LocoManipulationSettings s = settings("move-box-slope", "berkeley_humanoid");
   tasks::LocoManipulationEnv env(s);
   env.reset(1);
-  const json terrain = viewer::scene_json(env.pool())["terrain"];
+  const json terrain = viewer::scene_json(env.bullet_pool())["terrain"];
   CHECK(terrain["type"] == "slope");
   CHECK(terrain["slope"]["angle"].get<double>() == Approx(10.0 * M_PI / 180.0));
   // The ground plane, the ramp (4 m along the incline, 6 m wide, tilted 10 degrees about y)
@@ -119,7 +119,7 @@ TEST_CASE("a move-box-slope recording includes the slope", "[viewer][recording]"
   CHECK(plateau["size"][0].get<double>() == Approx(4.0).margin(0.01));
   CHECK(plateau["size"][2].get<double>() ==
         Approx(4.0 * std::sin(10.0 * M_PI / 180.0)).margin(0.01));
-  CHECK(viewer::scene_json(env.pool())["object"]["shapes"][0]["type"] == "box");
+  CHECK(viewer::scene_json(env.bullet_pool())["object"]["shapes"][0]["type"] == "box");
 }
 
 TEST_CASE("a mesh is drawn as its convex hull, triangulated", "[viewer][recording]") {
