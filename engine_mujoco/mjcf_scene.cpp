@@ -121,10 +121,11 @@ std::string mjcf_scene(const std::filesystem::path& robot_mjcf, const engine::Sc
   option->SetAttribute("timestep", num(scene.physics_dt));
   option->SetAttribute("gravity", vec(scene.gravity));
   while (TiXmlElement* size = root->FirstChildElement("size")) root->RemoveChild(size);
-  // Room for every contact within the reporting margin (two soles on the ground alone make 8).
+  // Room for every contact within the reporting margin (two soles on the ground alone make 8,
+  // 4 constraint rows each) and the joint limits; mjData holds njmax^2 doubles, so no more.
   TiXmlElement* size = add(root, "size");
-  size->SetAttribute("nconmax", "200");
-  size->SetAttribute("njmax", "1000");
+  size->SetAttribute("nconmax", "100");
+  size->SetAttribute("njmax", "300");
   while (TiXmlElement* c = root->FirstChildElement("contact")) root->RemoveChild(c);
 
   TiXmlElement* world = root->FirstChildElement("worldbody");

@@ -20,8 +20,10 @@ namespace {
 
 constexpr int kGrain = 4;
 constexpr int8_t kRobot = 0, kObject = 1, kGround = 2;
-// MuJoCo resets an mjData by itself when its state goes bad; these count it.
-constexpr int kBadStateWarnings[] = {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC};
+// MuJoCo resets an mjData by itself when its state goes bad, and drops contacts or constraints
+// beyond the model's room: either makes the world an unstable one (an engine reset).
+constexpr int kBadStateWarnings[] = {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC,
+                                     mjWARN_CONTACTFULL, mjWARN_CNSTRFULL};
 
 // MuJoCo prints warnings and appends them to MUJOCO_LOG.TXT in the working directory; the pool
 // reads them from mjData::warning instead (an automatic reset becomes an engine reset).
