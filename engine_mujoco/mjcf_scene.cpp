@@ -47,7 +47,8 @@ void collect_robot_geoms(TiXmlElement* body, std::vector<std::string>& names) {
   for (TiXmlElement* c = body->FirstChildElement(); c; c = c->NextSiblingElement()) {
     const std::string tag = c->ValueStr();
     if (tag == "geom") {
-      if (!c->Attribute("name")) c->SetAttribute("name", "ogmp_robot_" + std::to_string(names.size()));
+      if (!c->Attribute("name"))
+        c->SetAttribute("name", "ogmp_robot_" + std::to_string(names.size()));
       c->SetAttribute("contype", "0");
       c->SetAttribute("conaffinity", "0");
       names.emplace_back(c->Attribute("name"));
@@ -143,8 +144,7 @@ std::string mjcf_scene(const std::filesystem::path& robot_mjcf, const engine::Sc
     }
     c = next;
   }
-  if (!robot_body)
-    throw Error(where + ": no body holds the robot's joint '" + first_joint + "'");
+  if (!robot_body) throw Error(where + ": no body holds the robot's joint '" + first_joint + "'");
   std::vector<std::string> robot_geoms;
   collect_robot_geoms(robot_body, robot_geoms);
 

@@ -63,17 +63,17 @@ class MujocoPool final : public engine::PhysicsPool {
   int num_envs_ = 0;
   int num_joints_ = 0;
   std::string mjcf_;
-  std::unique_ptr<Handles> h_;                // mjModel and one mjData per env
-  std::vector<int> qpos_adr_, dof_adr_;       // per RobotModel joint
+  std::unique_ptr<Handles> h_;           // mjModel and one mjData per env
+  std::vector<int> qpos_adr_, dof_adr_;  // per RobotModel joint
   int object_body_ = -1, object_qpos_ = -1, object_dof_ = -1;
   Eigen::Vector3d object_com_ = Eigen::Vector3d::Zero();  // COM in the object's link frame
-  std::vector<int8_t> geom_kind_;             // per geom: 0 robot, 1 object, 2 ground
-  std::vector<int8_t> geom_foot_;             // per geom: foot index, -1 if not a foot
+  std::vector<int8_t> geom_kind_;                         // per geom: 0 robot, 1 object, 2 ground
+  std::vector<int8_t> geom_foot_;                         // per geom: foot index, -1 if not a foot
   std::vector<Rng> rngs_;
   std::vector<engine::ObjectPlacement> placements_;
-  std::vector<int> bad_warnings_;             // per env: MuJoCo's automatic resets seen
+  std::vector<int> bad_warnings_;  // per env: MuJoCo's automatic resets seen
   engine::PoolState state_;
-  engine::RowArrayXXf clamped_targets_;       // (N x J)
+  engine::RowArrayXXf clamped_targets_;  // (N x J)
   Eigen::Array<uint64_t, Eigen::Dynamic, 1> unstable_count_;
   engine::PoolCounters counters_;
 };

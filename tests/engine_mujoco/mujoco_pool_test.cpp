@@ -184,8 +184,7 @@ TEST_CASE("MuJoCo physics refuses what it does not model, by name", "[mujoco][ba
   MujocoPool pool(scene, 1, 1);
   RowArrayXXf t = default_targets(pool);
   t(0, 3) = std::nanf("");
-  CHECK_THROWS_WITH(pool.step(t.data()), Contains("non-finite joint target") &&
-                                             Contains("env 0") &&
+  CHECK_THROWS_WITH(pool.step(t.data()), Contains("non-finite joint target") && Contains("env 0") &&
                                              Contains(scene.robot->joint_names[3]));
   CHECK_THROWS_WITH(pool.save_state(), Contains("evaluation only"));
 }
@@ -203,13 +202,13 @@ TEST_CASE("a soccer-kick env runs on MuJoCo physics and refuses to checkpoint it
   CHECK(env->batch().obs.allFinite());
   CHECK_THROWS_WITH(env->save_state(), Contains("evaluation only"));
   // Reach-avoid has no worlds to step.
-  CHECK_THROWS_WITH(
-      tasks::make_env(tasks::load_task_config("reach-avoid"), engine_mujoco::mujoco_pool_factory(),
-                      2),
-      Contains("reach-avoid") && Contains("loco-manipulation tasks only"));
+  CHECK_THROWS_WITH(tasks::make_env(tasks::load_task_config("reach-avoid"),
+                                    engine_mujoco::mujoco_pool_factory(), 2),
+                    Contains("reach-avoid") && Contains("loco-manipulation tasks only"));
 }
 
-TEST_CASE("a ball at rest stays at rest in MuJoCo, and a dropped one bounces", "[mujoco][physics]") {
+TEST_CASE("a ball at rest stays at rest in MuJoCo, and a dropped one bounces",
+          "[mujoco][physics]") {
   engine::SceneSpec scene = engine::make_scene("berkeley_humanoid", "soccer_ball");
   scene.decimation = 1;
   std::vector<ObjectPlacement> at(2);

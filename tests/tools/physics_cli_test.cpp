@@ -19,14 +19,15 @@ const std::string kBhKick =
 
 }  // namespace
 
-TEST_CASE("--physics names the engines it knows, and training takes Bullet only",
+TEST_CASE("eval and train name the engines that --physics knows, and training takes Bullet only",
           "[cli][bad_input]") {
   check_fails_with("eval --run " + kBhKick + " --episodes 1 --physics foo",
                    {"--physics: unknown engine 'foo'", "known: bullet"});
   const ogmp::test::TempDir tmp("physics_cli");
-  check_fails_with("train --task soccer-kick --physics mujoco --iterations 1 --no-eval --out " +
-                       (tmp / "run").string(),
-                   {"--physics mujoco is for evaluation only", "ogmp eval --run DIR --physics mujoco"});
+  check_fails_with(
+      "train --task soccer-kick --physics mujoco --iterations 1 --no-eval --out " +
+          (tmp / "run").string(),
+      {"--physics mujoco is for evaluation only", "ogmp eval --run DIR --physics mujoco"});
   CHECK_FALSE(fs::exists(tmp / "run"));
   check_fails_with("train --task reach-avoid --physics foo --out " + (tmp / "run2").string(),
                    {"unknown engine 'foo'"});
@@ -53,7 +54,7 @@ TEST_CASE("a committed run evaluates with MuJoCo stepping its worlds", "[cli][in
                    {"reach-avoid", "loco-manipulation tasks only"});
 }
 #else
-TEST_CASE("--physics mujoco says what this build lacks", "[cli][bad_input]") {
+TEST_CASE("eval with --physics mujoco says what this build lacks", "[cli][bad_input]") {
   check_fails_with("eval --run " + kBhKick + " --episodes 1 --physics mujoco",
                    {"built without MuJoCo", "libmujoco-dev"});
 }
