@@ -12,7 +12,7 @@ ogmp_packages=(
   libbullet-dev liburdfdom-dev libtinyxml-dev libassimp-dev valgrind
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libdnnl-dev    # oneDNN: learner.gemm = "onednn" and bf16 (optional: ogmp builds without it)
-  libmujoco-dev  # the MuJoCo peer of `ogmp bench mujoco` (optional: ogmp builds without it)
+  libmujoco-dev  # `ogmp bench mujoco` and `ogmp eval --physics mujoco` (optional: ogmp builds without it)
   zlib1g-dev     # the replay viewer's PNG writer
   ffmpeg         # `--video` (optional: only videos need it) and its test (ctest -L viewer)
   chromium       # headless, for keyframe pictures and the replay page's tests (ctest -L viewer)

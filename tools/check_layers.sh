@@ -3,7 +3,8 @@
 # direction is common <- {engine, oracle} ; common <- rl ; {engine, oracle, rl} <- tasks ;
 # everything below <- app, bench, tools. interop/ reads and writes policy files (rl only) and,
 # in run_deployment, joins them to a task and robot (so it may use engine and tasks, as app
-# does). A folder not listed here may include anything.
+# does). engine_mujoco/ implements the engine's pool interface on MuJoCo (common and engine
+# only; the engine knows nothing of it). A folder not listed here may include anything.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
