@@ -19,13 +19,13 @@ using namespace ogmp;
 namespace {
 
 struct Tally {
-  double steps[3] = {0, 0, 0};             // reach-mode steps with 0, 1, 2 feet down
-  double stance_sum = 0, stance_n = 0;     // completed stance phases (steps), reach mode
-  double swing_sum = 0, swing_n = 0;       // completed swing phases (steps), reach mode
+  double steps[3] = {0, 0, 0};              // reach-mode steps with 0, 1, 2 feet down
+  double stance_sum = 0, stance_n = 0;      // completed stance phases (steps), reach mode
+  double swing_sum = 0, swing_n = 0;        // completed swing phases (steps), reach mode
   double touch_speed_sum = 0, touch_n = 0;  // ball speed 5 steps after a touch began (m/s)
-  double kick_speed_sum = 0, kick_n = 0;   // ball speed 5 steps after entering detach
+  double kick_speed_sum = 0, kick_n = 0;    // ball speed 5 steps after entering detach
   int falls = 0, falls_by_mode[3] = {0, 0, 0};
-  double fall_since_touch_sum = 0;         // steps from the last touch to the fall
+  double fall_since_touch_sum = 0;  // steps from the last touch to the fall
 };
 
 Tally measure(const std::string& physics, int episodes, uint64_t seed) {
@@ -37,13 +37,19 @@ Tally measure(const std::string& physics, int episodes, uint64_t seed) {
                  : tasks::make_env(config, episodes);
   const auto& loco = dynamic_cast<const tasks::LocoManipulationEnv&>(*env);
   rl::Policy policy(rl::latest_checkpoint(run));
-  const int n = episodes, feet = loco.pool().num_feet();
+  const int n = episodes;
+  int feet = 0;  // the pool exists once evaluate has reset the env
   Tally t;
-  std::vector<int> stance(size_t(n * feet), 0), swing(size_t(n * feet), 0);
+  std::vector<int> stance, swing;
   std::vector<int> since_touch(size_t(n), 1000), touch_timer(size_t(n), -1),
       kick_timer(size_t(n), -1);
   rl::evaluate(*env, policy, seed, [&](const rl::StepBatch& b, const rl::Mask& counted) {
     const engine::PoolState& s = loco.pool().state();
+    if (feet == 0) {
+      feet = loco.pool().num_feet();
+      stance.assign(size_t(n * feet), 0);
+      swing.assign(size_t(n * feet), 0);
+    }
     for (int e = 0; e < n; ++e) {
       if (!counted[e]) continue;
       const bool done = b.terminated[e] || b.truncated[e];
@@ -109,7 +115,7 @@ void print(const char* name, const Tally& t) {
 }  // namespace
 
 TEST_CASE("the BH soccer-kick policy's contacts in Bullet and MuJoCo", "[.sim2sim]") {
-  const int episodes = 1000;
+  const int episodes = 300;  // env i starts as env i of the 1 000-episode evaluations (seed 7)
   const uint64_t seed = 7;
   print("bullet", measure("bullet", episodes, seed));
   print("mujoco", measure("mujoco", episodes, seed));
