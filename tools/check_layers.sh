@@ -3,13 +3,15 @@
 # direction is common <- {engine, oracle} ; common <- rl ; {engine, oracle, rl} <- tasks ;
 # everything below <- app, bench, tools. interop/ reads and writes policy files (rl only) and,
 # in run_deployment, joins them to a task and robot (so it may use engine and tasks, as app
-# does). A folder not listed here may include anything.
+# does). engine_mujoco/ implements the engine's pool interface on MuJoCo (common and engine
+# only; the engine knows nothing of it). A folder not listed here may include anything.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 declare -A allowed=(
   [common]="common"
   [engine]="common engine"
+  [engine_mujoco]="common engine engine_mujoco"
   [oracle]="common oracle"
   [rl]="common rl"
   [report]="common report"
@@ -17,7 +19,7 @@ declare -A allowed=(
   [viewer]="common engine viewer"
   [tasks]="common engine oracle rl tasks"
 )
-layers="common engine oracle rl report interop viewer tasks app bench tools"
+layers="common engine engine_mujoco oracle rl report interop viewer tasks app bench tools"
 
 status=0
 for dir in "${!allowed[@]}"; do
