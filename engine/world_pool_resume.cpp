@@ -8,6 +8,7 @@
 
 #include "common/bytes.hpp"
 #include "common/error.hpp"
+#include "common/rng_states.hpp"
 #include "engine/bullet_world.hpp"
 #include "engine/world_pool.hpp"
 
@@ -73,12 +74,7 @@ std::string WorldPool::save_state() const {
   if (!recording_) throw Error("WorldPool::save_state: the pool does not record its history");
   ByteWriter w;
   w.value(kMagic).value(int32_t(num_envs_)).value(int32_t(num_joints_));
-  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * num_envs_);
-  for (int i = 0; i < num_envs_; ++i) {
-    rng[2 * i] = rngs_[size_t(i)].state();
-    rng[2 * i + 1] = rngs_[size_t(i)].increment();
-  }
-  w.array(rng).array(unstable_count_);
+  w.array(pack_rngs(rngs_)).array(unstable_count_);
   w.value(counters_.steps)
       .value(counters_.env_steps)
       .value(counters_.substeps)
@@ -107,7 +103,7 @@ void WorldPool::load_state(std::string_view bytes) {
                 std::to_string(joints) + " joints, this pool has " + std::to_string(num_envs_) +
                 " x " + std::to_string(num_joints_));
   }
-  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * num_envs_);
+  RngStates rng(2 * num_envs_);
   r.array(rng).array(unstable_count_);
   r.value(counters_.steps)
       .value(counters_.env_steps)
@@ -132,7 +128,7 @@ void WorldPool::load_state(std::string_view bytes) {
     }
   }
   if (!r.done()) throw Error("world pool state: unexpected trailing bytes");
-  for (int i = 0; i < num_envs_; ++i) rngs_[size_t(i)].restore(rng[2 * i], rng[2 * i + 1]);
+  unpack_rngs(rng, rngs_);
   recording_ = true;
 
   // Replays run env by env in parallel: each touches only its own world and rows.

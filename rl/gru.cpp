@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "common/error.hpp"
-#include "rl/onednn_gemm.hpp"
 #include "rl/sequence_state.hpp"
 
 namespace ogmp::rl {
@@ -42,22 +41,14 @@ const Eigen::MatrixXf& Gru::forward(const float* params, const MatRef& x, int ba
   ws.gh.resize(3 * h, batch);
   // The input projection of every step at once: one GEMM over all T*B columns.
   ws.gates.colwise() = b_ih;  // the GEMM accumulates onto the bias: no zero-fill pass
-  const bool onednn = products_.onednn();
-  const Precision precision = products_.precision;
-  if (onednn)
-    onednn_gemm(precision, gemm_operand(w_ih), gemm_operand(ws.x), ws.gates, true);
-  else
-    ws.gates.noalias() += w_ih * ws.x;
+  add_product(products_, w_ih, ws.x, ws.gates);
 
   for (int t = 0; t < ws.steps; ++t) {
     const Eigen::Index col = static_cast<Eigen::Index>(t) * batch;
     const Eigen::Index last = t > 0 ? col - batch : 0;  // step t - 1 (not read at t = 0)
     auto hp = ws.h_prev.middleCols(col, batch);
     detail::enter_step(hp, t, state, ws.out.middleCols(last, batch), r);
-    if (onednn)
-      onednn_gemm(precision, gemm_operand(w_hh), gemm_operand(hp), ws.gh, false);
-    else
-      ws.gh.noalias() = w_hh * hp;
+    set_product(products_, w_hh, hp, ws.gh);
     ws.gh.colwise() += b_hh;
     auto g = ws.gates.middleCols(col, batch);
     g.topRows(2 * h) = (g.topRows(2 * h) + ws.gh.topRows(2 * h)).array().logistic();  // r, z
@@ -85,8 +76,6 @@ void Gru::backward(const float* params, Workspace& ws, const MatRef& dout, float
   ws.dgx.resize(3 * h, tb);
   ws.dgh.resize(3 * h, tb);
   ws.dh.setZero(h, batch);  // gradient arriving at h_t from step t + 1
-  const bool onednn = products_.onednn();
-  const Precision precision = products_.precision;
   for (int t = ws.steps - 1; t >= 0; --t) {
     const Eigen::Index col = static_cast<Eigen::Index>(t) * batch;
     const auto g = ws.gates.middleCols(col, batch).array();
@@ -103,34 +92,22 @@ void Gru::backward(const float* params, Workspace& ws, const MatRef& dout, float
     dh_t.topRows(2 * h) = dx_t.topRows(2 * h);
     dh_t.bottomRows(h) = dx_t.bottomRows(h) * r;
     ws.carry = ws.dh.array() * z;
-    if (onednn)
-      onednn_gemm(precision, gemm_operand(w_hh, true), gemm_operand(ws.dgh.middleCols(col, batch)),
-                  ws.dh, false);
-    else
-      ws.dh.noalias() = w_hh.transpose() * ws.dgh.middleCols(col, batch);
+    set_product_atb(products_, w_hh, ws.dgh.middleCols(col, batch), ws.dh);
     ws.dh += ws.carry;
     detail::cut_at_resets(ws.dh, t, rs);  // a reset replaced h_{t-1} with zero
   }
   if (dstate != nullptr) *dstate = ws.dh;
   auto gw_ih = weights_.w_ih(grad);
   auto gw_hh = weights_.w_hh(grad);
-  if (onednn) {
-    onednn_gemm(precision, gemm_operand(ws.dgx), gemm_operand(ws.x, true), gw_ih, true);
-    onednn_gemm(precision, gemm_operand(ws.dgh), gemm_operand(ws.h_prev, true), gw_hh, true);
-  } else {
-    gw_ih.noalias() += ws.dgx * ws.x.transpose();
-    gw_hh.noalias() += ws.dgh * ws.h_prev.transpose();
-  }
+  add_product_abt(products_, ws.dgx, ws.x, gw_ih);
+  add_product_abt(products_, ws.dgh, ws.h_prev, gw_hh);
   ws.db = ws.dgx.rowwise().sum();
   weights_.b_ih(grad) += ws.db;
   ws.db = ws.dgh.rowwise().sum();
   weights_.b_hh(grad) += ws.db;
   if (dx != nullptr) {
     dx->resize(in_, tb);
-    if (onednn)
-      onednn_gemm(precision, gemm_operand(w_ih, true), gemm_operand(ws.dgx), *dx, false);
-    else
-      dx->noalias() = w_ih.transpose() * ws.dgx;
+    set_product_atb(products_, w_ih, ws.dgx, *dx);
   }
 }
 

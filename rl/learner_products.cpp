@@ -28,6 +28,13 @@ std::string precision_name(Precision p) {
   return p == Precision::kBf16 ? "bf16" : "fp32";
 }
 
+namespace detail {
+void onednn_product(Precision precision, const GemmOperand& a, const GemmOperand& b, float* c,
+                    Eigen::Index ldc, bool accumulate) {
+  onednn_gemm(precision, a, b, c, ldc, accumulate);
+}
+}  // namespace detail
+
 LearnerProducts resolve_learner_products(const LearnerProducts& requested) {
   if (requested.onednn() && !onednn_built()) {
     throw Error(

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "rl/gemm_blocking.hpp"
-#include "rl/onednn_gemm.hpp"
 
 namespace ogmp::rl {
 
@@ -28,10 +27,7 @@ void Linear::forward(const float* params, const MatRef& x, Eigen::MatrixXf& y) c
   const ConstMap w(params + w_, out_, in_);
   const Eigen::Map<const Eigen::VectorXf> b(params + b_, out_);
   y.resize(out_, x.cols());
-  if (products_.onednn())
-    onednn_gemm(products_.precision, gemm_operand(w), gemm_operand(x), y, false);
-  else
-    y.noalias() = w * x;
+  set_product(products_, w, x, y);
   y.colwise() += b;
 }
 
@@ -39,18 +35,12 @@ void Linear::backward(const float* params, const MatRef& x, const MatRef& dy, fl
                       Eigen::MatrixXf* dx) const {
   Map gw(grad + w_, out_, in_);
   Eigen::Map<Eigen::VectorXf> gb(grad + b_, out_);
-  if (products_.onednn())
-    onednn_gemm(products_.precision, gemm_operand(dy), gemm_operand(x, true), gw, true);
-  else
-    gw.noalias() += dy * x.transpose();
+  add_product_abt(products_, dy, x, gw);
   gb += dy.rowwise().sum();
   if (dx != nullptr) {
     const ConstMap w(params + w_, out_, in_);
     dx->resize(in_, dy.cols());
-    if (products_.onednn())
-      onednn_gemm(products_.precision, gemm_operand(w, true), gemm_operand(dy), *dx, false);
-    else
-      dx->noalias() = w.transpose() * dy;
+    set_product_atb(products_, w, dy, *dx);
   }
 }
 

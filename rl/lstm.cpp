@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "common/error.hpp"
-#include "rl/onednn_gemm.hpp"
 #include "rl/sequence_state.hpp"
 
 namespace ogmp::rl {
@@ -43,14 +42,9 @@ const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int b
   // The input projection of every step at once: one GEMM over all T*B columns.
   ws.x = x;
   ws.gates.colwise() = (b_ih + b_hh);  // the GEMM accumulates onto the bias: no zero-fill pass
-  const bool onednn = products_.onednn();
-  const Precision precision = products_.precision;
-  if (onednn)
-    onednn_gemm(precision, gemm_operand(w_ih), gemm_operand(ws.x), ws.gates, true);
-  else
-    ws.gates.noalias() += w_ih * ws.x;
+  add_product(products_, w_ih, ws.x, ws.gates);
 
-  if (!onednn) ws.w_hh.pack(w_hh, false, batch);
+  ws.w_hh.prepare(products_, w_hh, false, batch);
   const bool given = state.cols() != 0;
   const MatRef h0 = state.topRows(given ? h : 0);
   const MatRef c0 = state.bottomRows(given ? h : 0);
@@ -62,10 +56,7 @@ const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int b
     detail::enter_step(hp, t, h0, ws.out.middleCols(last, batch), r);
     detail::enter_step(cp, t, c0, ws.cell.middleCols(last, batch), r);
     auto g = ws.gates.middleCols(col, batch);
-    if (onednn)
-      onednn_gemm(precision, gemm_operand(w_hh), gemm_operand(hp), g, true);
-    else
-      ws.w_hh.add_product(hp, g);
+    ws.w_hh.add(hp, g);
     g.topRows(2 * h) = g.topRows(2 * h).array().logistic();  // i, f
     g.middleRows(2 * h, h) = g.middleRows(2 * h, h).array().tanh();
     g.bottomRows(h) = g.bottomRows(h).array().logistic();  // o
@@ -96,9 +87,7 @@ void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, floa
   ws.dgates.resize(4 * h, tb);
   ws.dh.setZero(h, batch);  // gradient arriving at h_t from step t + 1
   ws.dc.setZero(h, batch);  // ... and at c_t
-  const bool onednn = products_.onednn();
-  const Precision precision = products_.precision;
-  if (!onednn) ws.w_hh_t.pack(w_hh, true, batch);
+  ws.w_hh_t.prepare(products_, w_hh, true, batch);
   for (int t = ws.steps - 1; t >= 0; --t) {
     const Eigen::Index col = static_cast<Eigen::Index>(t) * batch;
     const auto g = ws.gates.middleCols(col, batch).array();
@@ -116,11 +105,7 @@ void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, floa
     dg.bottomRows(h) = ws.dh.array() * tc * o * (1.0f - o);              // through sigmoid(o)
     // To the state entering step t; a reset there cut it off.
     ws.dc.array() *= f;
-    if (onednn)
-      onednn_gemm(precision, gemm_operand(w_hh, true),
-                  gemm_operand(ws.dgates.middleCols(col, batch)), ws.dh, false);
-    else
-      ws.w_hh_t.set_product(ws.dgates.middleCols(col, batch), ws.dh);
+    ws.w_hh_t.set(ws.dgates.middleCols(col, batch), ws.dh);
     detail::cut_at_resets(ws.dh, t, r);
     detail::cut_at_resets(ws.dc, t, r);
   }
@@ -132,22 +117,14 @@ void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, floa
   // Parameter gradients of all steps: three GEMMs over T*B columns.
   auto gw_ih = weights_.w_ih(grad);
   auto gw_hh = weights_.w_hh(grad);
-  if (onednn) {
-    onednn_gemm(precision, gemm_operand(ws.dgates), gemm_operand(ws.x, true), gw_ih, true);
-    onednn_gemm(precision, gemm_operand(ws.dgates), gemm_operand(ws.h_prev, true), gw_hh, true);
-  } else {
-    gw_ih.noalias() += ws.dgates * ws.x.transpose();
-    gw_hh.noalias() += ws.dgates * ws.h_prev.transpose();
-  }
+  add_product_abt(products_, ws.dgates, ws.x, gw_ih);
+  add_product_abt(products_, ws.dgates, ws.h_prev, gw_hh);
   ws.db = ws.dgates.rowwise().sum();
   weights_.b_ih(grad) += ws.db;
   weights_.b_hh(grad) += ws.db;
   if (dx != nullptr) {
     dx->resize(in_, tb);
-    if (onednn)
-      onednn_gemm(precision, gemm_operand(w_ih, true), gemm_operand(ws.dgates), *dx, false);
-    else
-      dx->noalias() = w_ih.transpose() * ws.dgates;
+    set_product_atb(products_, w_ih, ws.dgates, *dx);
   }
 }
 

@@ -6,7 +6,7 @@
 //
 // Batches are sequences: x is (in x T*B), step t of sequence b in column t*B + b. The input
 // projection of all T*B columns is one GEMM; the recurrent step is one GEMM per step over B,
-// with W_hh packed for it once per call (rl/prepacked_gemm.hpp).
+// with W_hh packed for it once per call (StepProduct, rl/learner_products.hpp).
 // The state is stacked as one (2H x B) matrix [h; c]. reset[t*B + b] != 0 zeroes sequence b's
 // state before step t (an episode ended there), so gradients do not cross a reset either.
 // Padded tails need nothing special: a step never influences earlier ones, and the loss gives
@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "rl/linear.hpp"
-#include "rl/prepacked_gemm.hpp"
 #include "rl/recurrent_weights.hpp"
 
 namespace ogmp::rl {
@@ -35,7 +34,7 @@ class Lstm {
     Eigen::MatrixXf dgates;      // d loss / d gate pre-activations (4H x TB)
     Eigen::MatrixXf dh, dc;      // running gradient w.r.t. h_t and c_t (H x B)
     Eigen::VectorXf db;          // bias gradient (4H)
-    PrepackedGemm w_hh, w_hh_t;  // W_hh and its transpose, packed once per sequence
+    StepProduct w_hh, w_hh_t;    // W_hh and its transpose, prepared once per sequence
   };
 
   Lstm() = default;

@@ -15,25 +15,9 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "rl/learner_products.hpp"
+#include "rl/learner_products.hpp"  // Precision, GemmOperand
 
 namespace ogmp::rl {
-
-// A stored column-major matrix (rows x cols, columns `stride` floats apart); op(M) = M^T when
-// `transposed`.
-struct GemmOperand {
-  const float* data = nullptr;
-  Eigen::Index rows = 0, cols = 0, stride = 0;
-  bool transposed = false;
-  Eigen::Index op_rows() const { return transposed ? cols : rows; }
-  Eigen::Index op_cols() const { return transposed ? rows : cols; }
-};
-
-template <typename M>
-GemmOperand gemm_operand(const M& m, bool transposed = false) {
-  static_assert(M::InnerStrideAtCompileTime == 1, "products need unit inner stride");
-  return {m.data(), m.rows(), m.cols(), m.outerStride(), transposed};
-}
 
 bool onednn_built();
 

@@ -8,6 +8,7 @@
 #include "common/bytes.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "common/rng_states.hpp"
 #include "rl/checkpoint.hpp"
 #include "rl/gae.hpp"
 #include "rl/gaussian.hpp"
@@ -336,18 +337,15 @@ void Runner::save(const std::filesystem::path& file, const std::string& config_t
   // episodes, memory states, the env's own state.
   const Eigen::Index s_actor = actor_state_.rows(), s_critic = critic_state_.rows();
   ByteWriter w;
-  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * action_rng_.size());
-  for (size_t e = 0; e < action_rng_.size(); ++e) {
-    rng[static_cast<Eigen::Index>(2 * e)] = action_rng_[e].state();
-    rng[static_cast<Eigen::Index>(2 * e + 1)] = action_rng_[e].increment();
-  }
-  w.array(rng).array(episodes_.running_return()).array(episodes_.running_length());
+  w.array(pack_rngs(action_rng_))
+      .array(episodes_.running_return())
+      .array(episodes_.running_length());
   if (model_.recurrent()) w.array(actor_state_).array(critic_state_);
   const std::vector<std::string> parts = comm_.gather(std::move(w).str());
   const std::vector<std::string> env_parts = comm_.gather(env_.save_state());
   if (!comm_.is_root()) return;
   const Eigen::Index total = blocks_.total_envs;
-  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> all_rng(2 * total);
+  RngStates all_rng(2 * total);
   Eigen::VectorXd all_return(total);
   Eigen::VectorXi all_length(total);
   Eigen::MatrixXf all_actor(s_actor, total), all_critic(s_critic, total);
@@ -355,7 +353,7 @@ void Runner::save(const std::filesystem::path& file, const std::string& config_t
   for (size_t r = 0; r < parts.size(); ++r) {
     const Eigen::Index n = rank_envs_[r];
     ByteReader in(parts[r], "rank " + std::to_string(r) + "'s state");
-    Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> part_rng(2 * n);
+    RngStates part_rng(2 * n);
     Eigen::VectorXd part_return(n);
     Eigen::VectorXi part_length(n);
     in.array(part_rng).array(part_return).array(part_length);
@@ -413,11 +411,9 @@ std::string Runner::load(const std::filesystem::path& file) {
 
   // The whole run's per-env state; this rank takes its envs' share.
   const Eigen::Index total = blocks_.total_envs, first = blocks_.first_env, n = blocks_.local_envs;
-  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * total);
+  RngStates rng(2 * total);
   ck.get_array("action_rng", rng);
-  for (Eigen::Index e = 0; e < n; ++e) {
-    action_rng_[static_cast<size_t>(e)].restore(rng[2 * (first + e)], rng[2 * (first + e) + 1]);
-  }
+  unpack_rngs(rng.segment(2 * first, 2 * n), action_rng_);
   Eigen::VectorXd running_return(total);
   Eigen::VectorXi running_length(total);
   ck.get_array("running_return", running_return);

@@ -5,6 +5,7 @@
 
 #include "common/bytes.hpp"
 #include "common/error.hpp"
+#include "common/rng_states.hpp"
 #include "engine/scene.hpp"
 #include "oracle/rho_bound.hpp"
 #include "tasks/episode_start.hpp"
@@ -343,14 +344,11 @@ void LocoManipulationEnv::serialise(Io& io, Env& env) {
 std::string LocoManipulationEnv::save_state() const {
   ByteWriter w;
   w.value(kStateMagic).value(seed_).value(steps_).value(static_cast<uint8_t>(evaluation_));
-  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
   Eigen::MatrixXf placements(4, s_.num_envs);
   for (size_t e = 0; e < rng_.size(); ++e) {
-    rng[static_cast<Eigen::Index>(2 * e)] = rng_[e].state();
-    rng[static_cast<Eigen::Index>(2 * e + 1)] = rng_[e].increment();
     placements.col(static_cast<Eigen::Index>(e)) << placements_[e].position, placements_[e].yaw;
   }
-  w.array(rng).array(placements);
+  w.array(pack_rngs(rng_)).array(placements);
   serialise(w, *this);
   w.bytes(pool_->save_state());
   return std::move(w).str();
@@ -375,16 +373,15 @@ std::string LocoManipulationEnv::load_state(std::string_view bytes) {
   const StateHeader h = read_header(r);
   const uint64_t seed = h.seed, steps = h.steps;
   const uint8_t eval = h.evaluation;
-  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
+  RngStates rng(2 * static_cast<Eigen::Index>(rng_.size()));
   Eigen::MatrixXf placements(4, s_.num_envs);
   r.array(rng).array(placements);
   serialise(r, *this);
   std::string_view pool_bytes;
   r.bytes(pool_bytes);
   if (!r.done()) throw Error(what + ": unexpected trailing bytes");
+  unpack_rngs(rng, rng_);
   for (size_t e = 0; e < rng_.size(); ++e) {
-    rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)],
-                    rng[static_cast<Eigen::Index>(2 * e + 1)]);
     const auto col = placements.col(static_cast<Eigen::Index>(e));
     placements_[e].position = col.head<3>();
     placements_[e].yaw = col[3];

@@ -4,6 +4,7 @@
 
 #include "common/bytes.hpp"
 #include "common/error.hpp"
+#include "common/rng_states.hpp"
 #include "oracle/rho_bound.hpp"
 #include "tasks/env_state_columns.hpp"
 #include "tasks/episode_start.hpp"
@@ -226,13 +227,8 @@ std::string ReachAvoidEnv::slice_state(std::string_view whole, int total, int fi
 
 std::string ReachAvoidEnv::save_state() const {
   ByteWriter w;
-  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
-  for (size_t e = 0; e < rng_.size(); ++e) {
-    rng[static_cast<Eigen::Index>(2 * e)] = rng_[e].state();
-    rng[static_cast<Eigen::Index>(2 * e + 1)] = rng_[e].increment();
-  }
   const auto& a = oracle_.automaton();
-  w.array(rng)
+  w.array(pack_rngs(rng_))
       .array(pos_)
       .array(vel_)
       .array(obstacle_)
@@ -248,7 +244,7 @@ std::string ReachAvoidEnv::save_state() const {
 
 std::string ReachAvoidEnv::load_state(std::string_view bytes) {
   ByteReader r(bytes, "reach-avoid env state");
-  Eigen::Matrix<uint64_t, Eigen::Dynamic, 1> rng(2 * rng_.size());
+  RngStates rng(2 * static_cast<Eigen::Index>(rng_.size()));
   auto& a = oracle_.automaton();
   r.array(rng)
       .array(pos_)
@@ -258,9 +254,7 @@ std::string ReachAvoidEnv::load_state(std::string_view bytes) {
       .array(driver_.episode_step)
       .array(reached_goal_);
   r.array(a.mutable_mode()).array(a.mutable_phase()).array(a.mutable_max_rank()).array(batch_.obs);
-  for (size_t e = 0; e < rng_.size(); ++e)
-    rng_[e].restore(rng[static_cast<Eigen::Index>(2 * e)],
-                    rng[static_cast<Eigen::Index>(2 * e + 1)]);
+  unpack_rngs(rng, rng_);
   const int samples = oracle_.window().samples();
   for (int e = 0; e < spec_.num_envs; ++e) {
     Eigen::MatrixXf win(oracle::ReachAvoidOracle::kRefDim, samples);
