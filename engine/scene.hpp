@@ -42,8 +42,11 @@ struct SceneSpec {
   std::shared_ptr<const RobotModel> robot;
   std::shared_ptr<const ObjectSpec> object;  // null: no object
   TerrainSpec terrain;
-  double physics_dt = 1.0 / 120.0;  // 120 Hz physics, as the reference
-  int decimation = 4;               // substeps per env step: 30 Hz control
+  // The physics clock has no default here: the tasks set it from their TOML ([env] physics_dt
+  // and decimation, assets/tasks/loco_manipulation.toml), pools outside a task from the same
+  // file (tasks::at_physics_clock; tests/support/scenes.hpp). WorldPool refuses it unset.
+  double physics_dt = 0;  // s per substep
+  int decimation = 0;     // substeps per env step
   int solver_iterations = 10;
   // Bullet drops a manifold point from the solver when it is farther apart than this (m); its
   // default keeps every point up to the contact-breaking distance. Unset: Bullet's default.

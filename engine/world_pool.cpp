@@ -65,7 +65,10 @@ WorldPool::WorldPool(SceneSpec scene, int num_envs, uint64_t seed, int first_env
   if (num_envs < 1)
     throw Error("WorldPool: num_envs must be at least 1, got " + std::to_string(num_envs));
   if (!(scene_.physics_dt > 0) || scene_.decimation < 1) {
-    throw Error("WorldPool: physics_dt must be positive and decimation at least 1");
+    throw Error("WorldPool: the scene's physics clock is unset or invalid (physics_dt = " +
+                std::to_string(scene_.physics_dt) +
+                " s, decimation = " + std::to_string(scene_.decimation) +
+                "): set both, as a task's [env] physics_dt and decimation do");
   }
   if (scene_.robot->foot_bodies.size() > 32) throw Error("WorldPool: at most 32 feet");
   if (scene_.solver_iterations < 1)

@@ -4,7 +4,9 @@
 // env i only touches its own world, its own RNG stream and row i of every state array, so the
 // result is the same bit for bit whatever the thread count.
 //
-//   WorldPool pool(make_scene("unitree_h1", "soccer_ball"), 4096, /*seed=*/42);
+//   SceneSpec scene = make_scene("unitree_h1", "soccer_ball");
+//   scene.physics_dt = 1.0 / 120.0, scene.decimation = 4;  // a task's [env] clock
+//   WorldPool pool(scene, 4096, /*seed=*/42);
 //   pool.step(targets);                        // (N x J) absolute joint targets
 //   const PoolState& s = pool.state();         // SoA views, see pool_state.hpp
 //   pool.reset(done, placements);              // masked reset with object placement

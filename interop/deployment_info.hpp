@@ -17,11 +17,11 @@ struct DeploymentInfo {
   // order.
   std::vector<std::string> joint_names;
   std::vector<double> default_joint_pos, action_offset;
-  double action_scale = 1.0;
+  double action_scale = 0;  // set by run_deployment from the run's config (no default here)
   double target_clamp = 0;  // |q*| limit the simulator applies (rad), 0 = none
   std::vector<double> kp, kd, effort_limit;
   double control_dt = 0, physics_dt = 0;
-  int decimation = 1;
+  int decimation = 0;
 };
 
 nlohmann::json deployment_json(const DeploymentInfo& info);

@@ -26,10 +26,12 @@ DeploymentInfo run_deployment_info(const Config& config, const rl::ActorCriticSp
   }
   d.obs_names = spec.obs_names;
   d.control_dt = spec.control_dt;
+  // A task without physics substeps or action scaling (reach-avoid) steps once per action and
+  // takes the action as it is.
   d.physics_dt = config.has("env.physics_dt") ? config.real("env.physics_dt") : spec.control_dt;
   d.decimation =
       config.has("env.decimation") ? static_cast<int>(config.integer("env.decimation")) : 1;
-  if (config.has("env.action_scale")) d.action_scale = config.real("env.action_scale");
+  d.action_scale = config.has("env.action_scale") ? config.real("env.action_scale") : 1.0;
   if (!config.has("robot")) return d;
   d.robot = config.string("robot");
 #ifdef OGMP_HAVE_ENGINE

@@ -51,14 +51,16 @@ void add_bench_ppo_command(CLI::App& bench_app) {
   cmd->add_option("--actions", flags->options.actions, "Action size")->capture_default_str();
   cmd->add_option("--threads", flags->options.threads, "Worker threads, 0 = all cores")
       ->capture_default_str();
-  cmd->add_option("--memory", flags->options.memory, "Recurrent layer: lstm or gru")
-      ->capture_default_str();
-  cmd->add_option("--hidden", flags->options.hidden, "Recurrent units")->capture_default_str();
-  cmd->add_option("--epochs", flags->options.epochs, "PPO epochs per update")
-      ->capture_default_str();
-  cmd->add_option("--minibatches", flags->options.minibatches,
-                  "Minibatches per epoch (whole envs each)")
-      ->capture_default_str();
+  // Unset: the loco-manipulation tasks' values (assets/tasks/loco_manipulation.toml).
+  cmd->add_option("--memory", flags->options.memory,
+                  "Recurrent layer: lstm or gru (default: the task's policy.memory)");
+  cmd->add_option("--hidden", flags->options.hidden,
+                  "Recurrent units (default: the task's policy.memory_hidden)");
+  cmd->add_option("--epochs", flags->options.epochs,
+                  "PPO epochs per update (default: the task's ppo.num_learning_epochs)");
+  cmd->add_option(
+      "--minibatches", flags->options.minibatches,
+      "Minibatches per epoch, whole envs each (default: the task's ppo.num_mini_batches)");
   cmd->add_option("--chunk-envs", flags->options.chunk_envs, "Envs per thread task in the update")
       ->capture_default_str();
   cmd->add_option("--episode-steps", flags->options.episode_steps,

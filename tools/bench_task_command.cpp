@@ -32,7 +32,7 @@ void add_bench_task_command(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand(
       "task", "Oracle + observation + reward cost against the physics, in one run");
   cmd->add_option("--task", flags->options.task, "Loco-manipulation task")->capture_default_str();
-  cmd->add_option("--robot", flags->options.robot, "Robot")->capture_default_str();
+  cmd->add_option("--robot", flags->options.robot, "Robot (default: the task's, from its TOML)");
   cmd->add_option("--envs", flags->options.envs, "Environments")->capture_default_str();
   cmd->add_option("--steps", flags->options.steps, "Measured env steps")->capture_default_str();
   cmd->add_option("--threads", flags->options.threads, "Threads, 0 = all cores");

@@ -7,9 +7,7 @@
 #
 #   bench/mpi/compare_ranks.sh [BUILD_DIR]     (TASK, ROBOT, ENVS, ITERATIONS, ROUNDS to change)
 set -euo pipefail
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-BUILD="${1:-$ROOT/build}"
-OGMP="$BUILD/bin/ogmp"
+source "$(dirname "${BASH_SOURCE[0]}")/../bench_script.sh" compare_ranks.sh "${1:-}"
 TASK="${TASK:-soccer-kick}"
 ROBOT="${ROBOT:-berkeley_humanoid}"
 ENVS="${ENVS:-512}"
@@ -17,8 +15,6 @@ ITERATIONS="${ITERATIONS:-4}"
 ROUNDS="${ROUNDS:-2}"
 command -v mpirun >/dev/null || { echo "compare_ranks.sh: mpirun not found (apt-get install openmpi-bin)" >&2; exit 1; }
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_mpi_yield_when_idle=1
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
 args=(train --task "$TASK" --envs "$ENVS" --iterations "$ITERATIONS" --no-eval --seed 1)
 [[ $TASK == reach-avoid ]] || args+=(--robot "$ROBOT")
 
@@ -30,7 +26,7 @@ print(sum(float(r["steps_per_s"]) for r in rows) / len(rows))
 PY
 }
 [[ $TASK == reach-avoid ]] && ROBOT=""
-echo "task $TASK${ROBOT:+ ($ROBOT)}, $ENVS envs, $ITERATIONS iterations, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "task $TASK${ROBOT:+ ($ROBOT)}, $ENVS envs, $ITERATIONS iterations, load average $(load_average 1-3)"
 for round in $(seq "$ROUNDS"); do
   "$OGMP" "${args[@]}" --threads 2 --out "$tmp/one-$round" > "$tmp/one.log"
   mpirun --oversubscribe -np 2 "$OGMP" "${args[@]}" --threads 1 --out "$tmp/two-$round" > "$tmp/two.log"

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "app/learner_settings.hpp"
+#include "bench/runs/bench_scene.hpp"
 #include "common/rng.hpp"
 #include "engine/scene.hpp"
 #include "engine/world_pool.hpp"
@@ -42,7 +43,7 @@ const Config& soccer_kick_config() {
 
 // 32 envs x 40 control steps (160 substeps each) at the default pose with a fixed wobble.
 void engine_workload(const std::string& robot) {
-  engine::WorldPool pool(engine::make_scene(robot, "soccer_ball"), 32, 1);
+  engine::WorldPool pool(bench::bench_scene(robot, "soccer_ball"), 32, 1);
   const int j = pool.num_joints();
   const Eigen::VectorXf q0 = pool.robot().default_joint_pos.cast<float>();
   Rng rng(3, 3);

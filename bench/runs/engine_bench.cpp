@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "bench/runs/bench_scene.hpp"
 #include "bench/runs/bench_table.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -72,7 +73,7 @@ nlohmann::json run_engine_bench(const EngineBenchOptions& f) {
   std::fprintf(stderr, "bench engine: building %d worlds of %s + %s ...\n", f.envs, f.robot.c_str(),
                f.object.c_str());
   const size_t rss_before = resident_bytes();
-  WorldPool pool(engine::make_scene(f.robot, f.object), f.envs, /*seed=*/1);
+  WorldPool pool(bench_scene(f.robot, f.object), f.envs, /*seed=*/1);
   const engine::RobotModel& robot = pool.robot();
   // The robots stand at their default pose: steady foot contacts, as in training's early phase.
   RowArrayXXf targets(f.envs, robot.num_joints());

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/runs/bench_scene.hpp"
 #include "bench/runs/bench_table.hpp"
 #include "bench/runs/load_average.hpp"
 #include "common/error.hpp"
@@ -98,7 +99,7 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
       "build; install it (tools/bootstrap.sh installs it) and reconfigure";
   return j;
 #else
-  engine::SceneSpec scene = engine::make_scene(o.robot, "soccer_ball");
+  engine::SceneSpec scene = bench_scene(o.robot, "soccer_ball");
   if (o.solver_iterations > 0) scene.solver_iterations = o.solver_iterations;
   scene.contact_processing_threshold = o.contact_threshold;
   const std::filesystem::path mjcf = mujoco_model_path(o.robot);

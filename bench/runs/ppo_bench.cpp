@@ -204,9 +204,22 @@ std::vector<Variant> variants_from(const std::string& list) {
   return out;
 }
 
+// The options with every unset network and PPO size taken from the task's TOML.
+PpoBenchOptions with_task_values(PpoBenchOptions f, const Config& task) {
+  if (f.memory.empty()) f.memory = task.string("policy.memory");
+  if (f.hidden == 0) f.hidden = static_cast<int>(task.integer("policy.memory_hidden"));
+  if (f.epochs == 0) f.epochs = static_cast<int>(task.integer("ppo.num_learning_epochs"));
+  if (f.minibatches == 0) f.minibatches = static_cast<int>(task.integer("ppo.num_mini_batches"));
+  return f;
+}
+
 }  // namespace
 
-nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
+nlohmann::json run_ppo_bench(const PpoBenchOptions& options) {
+  // The loco-manipulation tasks' learner settings, as `ogmp train` reads them
+  // (assets/tasks/loco_manipulation.toml), at this benchmark's sizes.
+  const Config task = tasks::load_task_config("soccer-kick");
+  const PpoBenchOptions f = with_task_values(options, task);
   if (f.envs < 1 || f.steps < 1 || f.obs < 1 || f.actions < 1 || f.rounds < 1 || f.epochs < 1 ||
       f.minibatches < 1 || f.chunk_envs < 1 || f.episode_steps < 1 || f.hidden < 1) {
     throw Error(
@@ -222,9 +235,6 @@ nlohmann::json run_ppo_bench(const PpoBenchOptions& f) {
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<size_t>(threads));
 
-  // The loco-manipulation tasks' learner settings, as `ogmp train` reads them
-  // (assets/tasks/loco_manipulation.toml), at this benchmark's sizes.
-  const Config task = tasks::load_task_config("soccer-kick");
   rl::ActorCriticSpec spec = app::policy_spec_from(task, f.obs, f.actions);
   spec.memory = rl::memory_kind_from_name(f.memory);
   if (spec.memory == rl::MemoryKind::kNone) throw Error("bench ppo: --memory must be lstm or gru");

@@ -22,9 +22,12 @@ namespace ogmp::bench {
 // Eigen sgemm peak measured in the same run; with `peer`, the PyTorch peer on the same sizes.
 struct PpoBenchOptions {
   int envs = 4096, steps = 32, obs = 41, actions = 12, threads = 0;  // threads 0 = all cores
-  std::string memory = "lstm";
-  int hidden = 128;
-  int epochs = 5, minibatches = 4, chunk_envs = 64, rounds = 3;
+  // "" / 0: the loco-manipulation tasks' value ([policy] memory, memory_hidden, [ppo]
+  // num_learning_epochs, num_mini_batches in assets/tasks/loco_manipulation.toml).
+  std::string memory;
+  int hidden = 0;
+  int epochs = 0, minibatches = 0;
+  int chunk_envs = 64, rounds = 3;
   int episode_steps = 450;  // BH soccer: 15 s at 30 Hz
   // The learner's products to time, interleaved round by round: "eigen", "onednn-fp32",
   // "onednn-bf16" (comma-separated); "" = every one this build and CPU can run. The first is

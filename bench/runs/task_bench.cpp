@@ -22,7 +22,7 @@ nlohmann::json run_task_bench(const TaskBenchOptions& f) {
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<size_t>(threads));
   Config config = tasks::load_task_config(f.task);
-  config.set("robot=" + f.robot, "--robot " + f.robot);
+  if (!f.robot.empty()) config.set("robot=" + f.robot, "--robot " + f.robot);
   tasks::LocoManipulationSettings s = tasks::LocoManipulationSettings::from_config(config);
   s.num_envs = f.envs;
   tasks::LocoManipulationEnv env(s);
@@ -46,7 +46,7 @@ nlohmann::json run_task_bench(const TaskBenchOptions& f) {
   const double ratio = task / physics;
   nlohmann::json j;
   j["task"] = f.task;
-  j["robot"] = f.robot;
+  j["robot"] = s.robot;
   j["envs"] = f.envs;
   j["steps"] = f.steps;
   j["threads"] = threads;

@@ -8,7 +8,8 @@ namespace ogmp::bench {
 
 // `ogmp bench task`: oracle + observation + reward time against the physics time.
 struct TaskBenchOptions {
-  std::string task = "soccer-kick", robot = "berkeley_humanoid";
+  std::string task = "soccer-kick";
+  std::string robot;  // "": the task's default robot (its TOML's `robot`)
   int envs = 256, steps = 200, threads = 0;
 };
 nlohmann::json run_task_bench(const TaskBenchOptions& o);

@@ -9,9 +9,7 @@
 #
 #   bench/scaling/run_scaling.sh [BUILD_DIR]      (default: build)
 set -euo pipefail
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-BUILD="${1:-$ROOT/build}"
-OGMP="$BUILD/bin/ogmp"
+source "$(dirname "${BASH_SOURCE[0]}")/../bench_script.sh" run_scaling.sh "${1:-}" ogmp_plot_scaling
 PLOT="$BUILD/bin/ogmp_plot_scaling"
 ROBOTS="${ROBOTS:-hector_v1 berkeley_humanoid unitree_g1 unitree_h1}"
 ENVS="${ENVS:-64 256 1024 4096}"
@@ -20,16 +18,11 @@ MIN_STEPS="${MIN_STEPS:-6}"
 ROUNDS="${ROUNDS:-2}"
 CSV="${CSV:-$ROOT/docs/scaling.csv}"
 SVG="${SVG:-${CSV%.csv}.svg}"
-for tool in "$OGMP" "$PLOT"; do
-  [[ -x "$tool" ]] || { echo "run_scaling.sh: '$tool' not built (cmake --build $BUILD --target ogmp ogmp_plot_scaling)" >&2; exit 1; }
-done
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
 echo "robot,envs,steps,threads,env_steps_per_s,us_per_substep_per_env,thread_scaling,load_average_1min" > "$tmp/sweep.csv"
 for robot in $ROBOTS; do
   for n in $ENVS; do
     steps=$(( ENV_STEPS / n )); (( steps < MIN_STEPS )) && steps=$MIN_STEPS
-    load="$(cut -d' ' -f1 /proc/loadavg)"
+    load="$(load_average)"
     "$OGMP" bench engine --robot "$robot" --envs "$n" --steps "$steps" --rounds "$ROUNDS" --threads 2 \
       --json "$tmp/run.json" > /dev/null 2> "$tmp/log" || { cat "$tmp/log" >&2; exit 1; }
     python3 - "$tmp/run.json" "$load" >> "$tmp/sweep.csv" <<'PY'

@@ -30,7 +30,24 @@ Eigen::Matrix<float, N, 1> bounds(const Config& c, const std::string& key) {
   return out;
 }
 
+struct PhysicsClock {
+  double physics_dt;
+  int decimation;
+};
+
+PhysicsClock physics_clock(const Config& c) {
+  return {c.real("env.physics_dt", 1e-5, 0.1),
+          static_cast<int>(c.integer("env.decimation", 1, 1000))};
+}
+
 }  // namespace
+
+engine::SceneSpec at_physics_clock(engine::SceneSpec scene, const Config& config) {
+  const PhysicsClock clock = physics_clock(config);
+  scene.physics_dt = clock.physics_dt;
+  scene.decimation = clock.decimation;
+  return scene;
+}
 
 bool is_loco_manipulation_task(const std::string& task) {
   return task == "soccer-kick" || task == "soccer-stop" || task == "move-box" ||
@@ -51,8 +68,9 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   const std::string r = "robots." + s.robot + ".";
 
   s.num_envs = static_cast<int>(c.integer("env.num_envs", 1, 1 << 20));
-  s.physics_dt = c.real("env.physics_dt", 1e-5, 0.1);
-  s.decimation = static_cast<int>(c.integer("env.decimation", 1, 1000));
+  const PhysicsClock clock = physics_clock(c);
+  s.physics_dt = clock.physics_dt;
+  s.decimation = clock.decimation;
   s.terrain = c.string("env.terrain");
   s.actuators = c.string("env.actuators");
   const auto heading = c.reals("env.heading_range_deg");

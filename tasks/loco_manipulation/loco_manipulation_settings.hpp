@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/config.hpp"
+#include "engine/scene.hpp"
 #include "oracle/reach_manipulate_detach.hpp"
 #include "tasks/loco_manipulation/episode_success.hpp"
 #include "tasks/loco_manipulation/loco_manipulation_terms.hpp"
@@ -56,6 +57,11 @@ struct LocoManipulationSettings {
   // Reads and checks the config; `robot` must have a [robots.<robot>] section.
   static LocoManipulationSettings from_config(const Config& c);
 };
+
+// A task config's physics clock ([env] physics_dt and decimation, checked as from_config checks
+// them) on `scene`: how a pool built outside a task (a benchmark) runs at the clock training runs
+// at. `config` is e.g. load_task_config("soccer-kick").
+engine::SceneSpec at_physics_clock(engine::SceneSpec scene, const Config& config);
 
 // The tasks built on the loco-manipulation oracle.
 bool is_loco_manipulation_task(const std::string& task);

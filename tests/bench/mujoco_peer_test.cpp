@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/runs/bench_scene.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "engine/scene.hpp"
@@ -50,7 +51,7 @@ std::vector<float> default_targets(const ogmp::engine::SceneSpec& scene, int env
 TEST_CASE("the shipped MJCFs are the engine's robots and stand like them", "[bench][mujoco]") {
   for (const std::string robot : {"berkeley_humanoid", "hector_v1", "unitree_h1", "unitree_g1"}) {
     INFO(robot);
-    const ogmp::engine::SceneSpec scene = ogmp::engine::make_scene(robot, "soccer_ball");
+    const ogmp::engine::SceneSpec scene = ogmp::bench::bench_scene(robot, "soccer_ball");
     MujocoPool mujoco(ogmp::bench::mujoco_model_path(robot), scene, 2);
     double urdf_mass = 0;
     for (const auto& b : scene.robot->urdf.bodies) urdf_mass += b.mass;
@@ -81,7 +82,7 @@ TEST_CASE("the shipped MJCFs are the engine's robots and stand like them", "[ben
 TEST_CASE("an MJCF that is not the robot is refused, naming the file and the fact",
           "[bench][mujoco][bad_input]") {
   const std::string robot = "berkeley_humanoid";
-  const ogmp::engine::SceneSpec scene = ogmp::engine::make_scene(robot, "soccer_ball");
+  const ogmp::engine::SceneSpec scene = ogmp::bench::bench_scene(robot, "soccer_ball");
   struct Case {
     std::string name, from, to, message;
   };

@@ -7,8 +7,10 @@
 #include "common/rng.hpp"
 #include "engine/bullet_world.hpp"
 #include "engine/world_pool.hpp"
+#include "tests/support/task_scene.hpp"
 
 using namespace ogmp::engine;
+using ogmp::test::task_scene;
 
 namespace {
 
@@ -34,7 +36,7 @@ std::map<std::string, Eigen::Isometry3d> urdf_fk(const UrdfModel& m, const Eigen
 }
 
 void check_robot(const std::string& name) {
-  SceneSpec scene = make_scene(name);
+  SceneSpec scene = task_scene(name);
   scene.fixed_base = true;
   WorldPool pool(scene, 1, 7);
   const RobotModel& robot = pool.robot();
@@ -74,7 +76,7 @@ TEST_CASE("Bullet link COMs match URDF forward kinematics", "[kinematics]") {
 }
 
 TEST_CASE("the reported base pose is the URDF base link, not its COM", "[kinematics]") {
-  SceneSpec scene = make_scene("unitree_h1");  // pelvis COM is 2 cm below its link origin
+  SceneSpec scene = task_scene("unitree_h1");  // pelvis COM is 2 cm below its link origin
   WorldPool pool(scene, 1, 7);
   CHECK(pool.state().base_pos(0, 2) == Approx(pool.robot().spawn_height).margin(1e-6));
   CHECK(pool.state().base_quat(0, 0) == Approx(1.0).margin(1e-6));

@@ -7,6 +7,7 @@
 
 #include "engine/world_pool.hpp"
 #include "test_paths.hpp"
+#include "tests/support/task_scene.hpp"
 
 using namespace ogmp::engine;
 
@@ -46,7 +47,7 @@ TEST_CASE("motor friction and passive damping oppose the motion", "[pd]") {
 }
 
 TEST_CASE("a PD step response settles on the target", "[pd]") {
-  SceneSpec scene;
+  SceneSpec scene = ogmp::test::at_task_clock({});
   scene.robot = load_robot(test::data("pendulum.toml"));
   scene.fixed_base = true;
   auto robot = std::make_shared<RobotModel>(*scene.robot);

@@ -7,6 +7,7 @@
 #include "engine/bullet_world.hpp"
 #include "engine/world_pool.hpp"
 #include "test_paths.hpp"
+#include "tests/support/task_scene.hpp"
 
 using namespace ogmp::engine;
 
@@ -15,7 +16,7 @@ namespace {
 constexpr double kG = 9.81;
 
 SceneSpec pendulum_scene() {
-  SceneSpec scene;
+  SceneSpec scene = ogmp::test::at_task_clock({});
   scene.robot = load_robot(test::data("pendulum.toml"));
   scene.fixed_base = true;
   return scene;

@@ -3,13 +3,15 @@
 #include <catch2/catch.hpp>
 
 #include "engine/world_pool.hpp"
+#include "tests/support/task_scene.hpp"
 
 using namespace ogmp::engine;
+using ogmp::test::task_scene;
 
 namespace {
 
 void check_stands(const std::string& name) {
-  WorldPool pool(make_scene(name), 1, 11);
+  WorldPool pool(task_scene(name), 1, 11);
   const RobotModel& robot = pool.robot();
   RowArrayXXf targets(1, robot.num_joints());
   for (int j = 0; j < robot.num_joints(); ++j) targets(0, j) = float(robot.default_joint_pos(j));

@@ -11,59 +11,22 @@
 #include "common/error.hpp"
 #include "engine/bullet_world.hpp"
 #include "engine/world_pool.hpp"
+#include "pool_fixture.hpp"
 
 using namespace ogmp::engine;
+using namespace ogmp::engine::test;
 using Catch::Matchers::Contains;
 
 namespace {
 
-// Default pose plus a per-env, per-step wiggle, so envs differ and contacts come and go.
-RowArrayXXf wiggle(const WorldPool& pool, int step) {
-  RowArrayXXf t(pool.num_envs(), pool.num_joints());
-  for (int i = 0; i < pool.num_envs(); ++i) {
-    for (int j = 0; j < pool.num_joints(); ++j) {
-      t(i, j) =
-          float(pool.robot().default_joint_pos(j) + 0.4 * std::sin(0.1 * step + 0.7 * i + 1.3 * j));
-    }
-  }
-  return t;
-}
-
-EnvMask every(int n, int stride, int first) {
-  EnvMask m = EnvMask::Zero(n);
-  for (int i = first; i < n; i += stride) m(i) = true;
-  return m;
-}
-
-template <typename A>
-bool same_bits(const A& a, const A& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(*a.data()) * a.size()) == 0;
-}
-
-bool same_state(const PoolState& a, const PoolState& b) {
-  return same_bits(a.base_pos, b.base_pos) && same_bits(a.base_quat, b.base_quat) &&
-         same_bits(a.base_lin_vel, b.base_lin_vel) && same_bits(a.base_ang_vel, b.base_ang_vel) &&
-         same_bits(a.joint_pos, b.joint_pos) && same_bits(a.joint_vel, b.joint_vel) &&
-         same_bits(a.joint_torque, b.joint_torque) && same_bits(a.object_pos, b.object_pos) &&
-         same_bits(a.object_quat, b.object_quat) && same_bits(a.object_lin_vel, b.object_lin_vel) &&
-         same_bits(a.object_ang_vel, b.object_ang_vel) &&
-         same_bits(a.foot_contact, b.foot_contact) &&
-         same_bits(a.object_contact, b.object_contact) &&
-         same_bits(a.contact_onsets, b.contact_onsets) && same_bits(a.engine_reset, b.engine_reset);
-}
+constexpr double kWiggle = 0.4;  // rad
 
 // Steps k = first..last-1 with the wiggle, resetting a third of the envs at `reset_at`.
 void drive(WorldPool& pool, int first, int last, int reset_at, int reset_first) {
   for (int k = first; k < last; ++k) {
-    pool.step(wiggle(pool, k));
+    pool.step(wiggle(pool, k, kWiggle));
     if (k == reset_at) pool.reset(every(pool.num_envs(), 3, reset_first));
   }
-}
-
-SceneSpec scene_with(const char* object) {
-  SceneSpec scene = make_scene("berkeley_humanoid", object);
-  scene.joint_offset_range = 0.1;
-  return scene;
 }
 
 }  // namespace
@@ -72,7 +35,7 @@ TEST_CASE("a pool loaded from a saved state continues bit for bit", "[pool][resu
   for (const char* object : {"soccer_ball", "box_0p5m"}) {
     INFO(object);
     const int n = 6;
-    WorldPool straight(scene_with(object), n, 7);
+    WorldPool straight(randomised_scene("berkeley_humanoid", object), n, 7);
     straight.record_history();
     // Long enough for the robots to fall and touch the object, with resets before the save.
     drive(straight, 0, 60, 20, 0);
@@ -82,7 +45,7 @@ TEST_CASE("a pool loaded from a saved state continues bit for bit", "[pool][resu
 
     // Another seed and another history: everything that matters comes from the saved state.
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-    WorldPool resumed(scene_with(object), n, 99);
+    WorldPool resumed(randomised_scene("berkeley_humanoid", object), n, 99);
     resumed.record_history();
     drive(resumed, 0, 15, 5, 0);
     resumed.load_state(saved);
@@ -98,9 +61,9 @@ TEST_CASE("a teleported world keeps Bullet's pairs, and a fresh world given them
           "[pool][resume]") {
   // Why the stretch records the pairs: a world that has stepped keeps its overlapping pairs
   // through a teleport (in the order they first overlapped), a fresh world has none.
-  const SceneSpec scene = scene_with("soccer_ball");
+  const SceneSpec scene = randomised_scene("berkeley_humanoid", "soccer_ball");
   WorldPool used(scene, 1, 3);
-  for (int k = 0; k < 40; ++k) used.step(wiggle(used, k));
+  for (int k = 0; k < 40; ++k) used.step(wiggle(used, k, kWiggle));
   used.reset(EnvMask::Ones(1));
   std::vector<int32_t> kept;
   used.env_world(0).overlapping_pairs(kept);
@@ -115,7 +78,7 @@ TEST_CASE("a replay carries the object's inertia of before its reset", "[pool][r
   // Bullet updates a body's world inertia only when it integrates, so the first step after a
   // teleport uses the inertia of the orientation before it: a box spun before its reset must be
   // replayed with that inertia, not a fresh world's.
-  const SceneSpec scene = scene_with("box_0p5m");
+  const SceneSpec scene = randomised_scene("berkeley_humanoid", "box_0p5m");
   WorldPool straight(scene, 2, 11);
   straight.record_history();
   // Tumbling, so that it is tilted when the reset comes.
@@ -133,7 +96,7 @@ TEST_CASE("a replay carries the object's inertia of before its reset", "[pool][r
 }
 
 TEST_CASE("saved pool states that do not fit or do not replay are refused", "[pool][resume]") {
-  const SceneSpec scene = scene_with("soccer_ball");
+  const SceneSpec scene = randomised_scene("berkeley_humanoid", "soccer_ball");
   WorldPool pool(scene, 3, 5);
   CHECK_THROWS_WITH(pool.save_state(), Contains("does not record its history"));
   pool.record_history();
@@ -142,7 +105,7 @@ TEST_CASE("saved pool states that do not fit or do not replay are refused", "[po
 
   SECTION("recording starts before the first step") {
     WorldPool stepped(scene, 3, 5);
-    stepped.step(wiggle(stepped, 0));
+    stepped.step(wiggle(stepped, 0, kWiggle));
     CHECK_THROWS_WITH(stepped.record_history(), Contains("before the first step"));
   }
   SECTION("another env count") {

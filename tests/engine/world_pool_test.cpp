@@ -13,37 +13,22 @@
 
 #include "common/error.hpp"
 #include "engine/bullet_world.hpp"
+#include "pool_fixture.hpp"
 
 using namespace ogmp::engine;
+using namespace ogmp::engine::test;
+using ogmp::test::task_scene;
 
 namespace {
 
-// Default pose plus a per-env, per-step wiggle, so envs differ and contacts change.
-RowArrayXXf wiggle(const WorldPool& pool, int step) {
-  RowArrayXXf t(pool.num_envs(), pool.num_joints());
-  for (int i = 0; i < pool.num_envs(); ++i) {
-    for (int j = 0; j < pool.num_joints(); ++j) {
-      t(i, j) =
-          float(pool.robot().default_joint_pos(j) + 0.3 * std::sin(0.1 * step + 0.7 * i + 1.3 * j));
-    }
-  }
-  return t;
-}
-
-template <typename A>
-bool same_bits(const A& a, const A& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(*a.data()) * a.size()) == 0;
-}
+constexpr double kWiggle = 0.3;  // rad
 
 PoolState run(int threads, int envs, int steps) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-  SceneSpec scene = make_scene("unitree_g1", "soccer_ball");
-  scene.joint_offset_range = 0.1;
-  WorldPool pool(scene, envs, 1234);
-  EnvMask every_third = EnvMask::Zero(envs);
-  for (int i = 0; i < envs; i += 3) every_third(i) = true;
+  WorldPool pool(randomised_scene("unitree_g1", "soccer_ball"), envs, 1234);
+  const EnvMask every_third = every(envs, 3, 0);
   for (int k = 0; k < steps; ++k) {
-    pool.step(wiggle(pool, k));
+    pool.step(wiggle(pool, k, kWiggle));
     if (k == steps / 2) pool.reset(every_third);  // resets draw from the per-env streams
   }
   return pool.state();
@@ -67,11 +52,11 @@ TEST_CASE("the same seed gives bitwise-identical states on 1 and 2 threads", "[p
 }
 
 TEST_CASE("reset restores the masked envs only, with their placements", "[pool]") {
-  SceneSpec scene = make_scene("berkeley_humanoid", "soccer_ball");
+  SceneSpec scene = task_scene("berkeley_humanoid", "soccer_ball");
   scene.joint_offset_range = 0.05;
   WorldPool pool(scene, 4, 5);
   const RobotModel& robot = pool.robot();
-  for (int k = 0; k < 10; ++k) pool.step(wiggle(pool, k));
+  for (int k = 0; k < 10; ++k) pool.step(wiggle(pool, k, kWiggle));
   const PoolState before = pool.state();
 
   EnvMask mask = EnvMask::Zero(4);
@@ -116,8 +101,8 @@ TEST_CASE("ObjectPlacement::along puts the object at a distance and heading", "[
 }
 
 TEST_CASE("a non-finite joint target is refused with the env and joint named", "[pool]") {
-  WorldPool pool(make_scene("hector_v1"), 3, 1);
-  RowArrayXXf t = wiggle(pool, 0);
+  WorldPool pool(task_scene("hector_v1"), 3, 1);
+  RowArrayXXf t = wiggle(pool, 0, kWiggle);
   t(2, 4) = std::numeric_limits<float>::quiet_NaN();
   const PoolState before = pool.state();
   REQUIRE_THROWS_WITH(pool.step(t), Catch::Contains("env 2") && Catch::Contains("'L_toe_joint'"));
@@ -127,8 +112,8 @@ TEST_CASE("a non-finite joint target is refused with the env and joint named", "
 }
 
 TEST_CASE("an unstable world is reset and counted without poisoning the others", "[pool]") {
-  WorldPool pool(make_scene("hector_v1"), 3, 1);
-  const RowArrayXXf t = wiggle(pool, 0);
+  WorldPool pool(task_scene("hector_v1"), 3, 1);
+  const RowArrayXXf t = wiggle(pool, 0, kWiggle);
   pool.step(t);
   // Inject a fault into env 1's Bullet state.
   pool.env_world(1).robot().setBaseVel(btVector3(std::numeric_limits<btScalar>::quiet_NaN(), 0, 0));
@@ -147,7 +132,7 @@ TEST_CASE("an unstable world is reset and counted without poisoning the others",
 }
 
 TEST_CASE("touching the ball counts one contact onset, and feet report ground contact", "[pool]") {
-  SceneSpec scene = make_scene("unitree_h1", "soccer_ball");
+  SceneSpec scene = task_scene("unitree_h1", "soccer_ball");
   WorldPool pool(scene, 2, 1);
   // Env 0: the ball drops onto the left foot's toe; env 1: the ball lies 2 m away.
   std::vector<ObjectPlacement> at(2);
@@ -171,7 +156,7 @@ TEST_CASE("touching the ball counts one contact onset, and feet report ground co
 }
 
 TEST_CASE("state arrays are (N x k), one row per env", "[pool]") {
-  WorldPool pool(make_scene("unitree_g1", "box_1m"), 5, 1);
+  WorldPool pool(task_scene("unitree_g1", "box_1m"), 5, 1);
   const PoolState& s = pool.state();
   CHECK(s.base_pos.rows() == 5);
   CHECK(s.base_quat.cols() == 4);
@@ -196,7 +181,7 @@ TEST_CASE("the benchmark physics levers reach Bullet, and bad values are refused
     for (int k = 0; k < 30; ++k) pool.step(hold);
     return pool.state();
   };
-  const SceneSpec base = make_scene("berkeley_humanoid", "soccer_ball");
+  const SceneSpec base = task_scene("berkeley_humanoid", "soccer_ball");
   const PoolState reference = final_state(base);
   SceneSpec fewer = base;
   fewer.solver_iterations = 3;
@@ -217,11 +202,31 @@ TEST_CASE("the benchmark physics levers reach Bullet, and bad values are refused
                       Catch::Contains("contact_processing_threshold must be >= 0"));
 }
 
+TEST_CASE("a scene without a physics clock is refused: SceneSpec has no default of its own",
+          "[pool]") {
+  // The clock is the tasks' ([env] physics_dt, decimation); a pool built without it must not
+  // run at some engine default.
+  const SceneSpec unset = make_scene("hector_v1");
+  CHECK(unset.physics_dt == 0);
+  CHECK(unset.decimation == 0);
+  CHECK_THROWS_WITH(WorldPool(unset, 1, 1),
+                    "WorldPool: the scene's physics clock is unset or invalid (physics_dt = "
+                    "0.000000 s, decimation = 0): set both, as a task's [env] physics_dt and "
+                    "decimation do");
+  SceneSpec no_substeps = task_scene("hector_v1");
+  no_substeps.decimation = 0;
+  CHECK_THROWS_WITH(WorldPool(no_substeps, 1, 1), Catch::Contains("decimation = 0"));
+  // The tests' clock is the TOML's: 120 Hz physics, 4 substeps per control step.
+  const SceneSpec clocked = task_scene("hector_v1");
+  CHECK(clocked.physics_dt == 1.0 / 120.0);
+  CHECK(clocked.decimation == 4);
+}
+
 TEST_CASE("a pool too large for memory is refused with its estimate before any world is built",
           "[pool]") {
   // 2^30 envs used to end in "unexpected error: std::bad_alloc" (or the OOM killer).
   CHECK_THROWS_WITH(
-      WorldPool(make_scene("hector_v1"), 1 << 30, 1),
+      WorldPool(task_scene("hector_v1"), 1 << 30, 1),
       Catch::Matchers::Contains("the world pool (env.num_envs) needs about") &&
           Catch::Matchers::Contains("1073741824 envs x at least 100 kB per Bullet world"));
 }

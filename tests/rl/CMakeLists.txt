@@ -2,6 +2,7 @@ ogmp_test(rl_tests SOURCES
   gradient_check.hpp
   mlp_test.cpp
   recurrent_check.hpp
+  mlp_check.hpp
   lstm_test.cpp
   gru_test.cpp
   trajectories_test.cpp

@@ -5,7 +5,15 @@
 #include <catch2/catch.hpp>
 #include <functional>
 
+#include "common/rng.hpp"
+
 namespace ogmp::test {
+
+inline Eigen::MatrixXf random_matrix(int rows, int cols, Rng& rng, float scale = 1.0f) {
+  Eigen::MatrixXf m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = scale * rng.normal();
+  return m;
+}
 
 inline void check_gradient(Eigen::VectorXf& params, const std::function<double()>& loss,
                            const Eigen::VectorXf& analytic, double step = 1e-2,

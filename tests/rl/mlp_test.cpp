@@ -4,19 +4,12 @@
 
 #include "rl/gemm_blocking.hpp"
 #include "tests/rl/gradient_check.hpp"
+#include "tests/rl/mlp_check.hpp"
 
 using namespace ogmp;
 using namespace ogmp::rl;
 
-namespace {
-
-Eigen::MatrixXf random_matrix(int rows, int cols, Rng& rng) {
-  Eigen::MatrixXf m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = rng.normal();
-  return m;
-}
-
-}  // namespace
+using test::random_matrix;
 
 TEST_CASE("linear layer computes Wx + b and its gradients", "[rl][linear]") {
   ParameterSet params;
@@ -55,33 +48,7 @@ TEST_CASE("ELU and its derivative", "[rl][elu]") {
 }
 
 TEST_CASE("MLP gradients match finite differences (parameters and inputs)", "[rl][mlp]") {
-  ParameterSet params;
-  Mlp mlp(params, 4, {8, 6}, 3);
-  Rng rng(2, 3);
-  mlp.init(params.data(), rng);
-  Eigen::MatrixXf x = random_matrix(4, 7, rng);
-  const Eigen::MatrixXf c = random_matrix(3, 7, rng);
-  Mlp::Workspace ws;
-  auto loss = [&] {
-    Mlp::Workspace w;
-    const Eigen::MatrixXf& out = mlp.forward(params.data(), x, w);
-    return static_cast<double>((out.array() * c.array()).sum() + 0.5 * out.array().square().sum());
-  };
-  const Eigen::MatrixXf out = mlp.forward(params.data(), x, ws);
-  const Eigen::MatrixXf dout = c + out;
-  Eigen::VectorXf grad = Eigen::VectorXf::Zero(params.size());
-  Eigen::MatrixXf dx;
-  mlp.backward(params.data(), ws, dout, grad.data(), &dx);
-  test::check_gradient(params.values(), loss, grad);
-
-  // Input gradient: treat x as the parameter vector.
-  Eigen::VectorXf xv = Eigen::Map<Eigen::VectorXf>(x.data(), x.size());
-  auto loss_x = [&] {
-    x = Eigen::Map<Eigen::MatrixXf>(xv.data(), 4, 7);
-    return loss();
-  };
-  const Eigen::VectorXf dxv = Eigen::Map<Eigen::VectorXf>(dx.data(), dx.size());
-  test::check_gradient(xv, loss_x, dxv);
+  test::check_mlp_gradients();
 }
 
 TEST_CASE("the vectorised ELU agrees with the scalar one", "[rl][mlp][elu]") {

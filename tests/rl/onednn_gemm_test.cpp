@@ -14,6 +14,7 @@
 #include "rl/lstm.hpp"
 #include "rl/mlp.hpp"
 #include "tests/rl/gradient_check.hpp"
+#include "tests/rl/mlp_check.hpp"
 #include "tests/rl/recurrent_check.hpp"
 
 using namespace ogmp;
@@ -177,31 +178,7 @@ TEST_CASE("learner products: names, and what a build or CPU cannot run is refuse
 
 TEST_CASE("MLP gradients on the oneDNN f32 path match finite differences", "[rl][onednn][mlp]") {
   if (!have_onednn()) return;
-  ParameterSet params;
-  Mlp mlp(params, 4, {8, 6}, 3);
-  mlp.set_products({GemmBackend::kOnednn, Precision::kFp32});
-  Rng rng(2, 3);
-  mlp.init(params.data(), rng);
-  Eigen::MatrixXf x = test::random_matrix(4, 7, rng);
-  const Eigen::MatrixXf c = test::random_matrix(3, 7, rng);
-  auto loss = [&] {
-    Mlp::Workspace w;
-    const Eigen::MatrixXf& out = mlp.forward(params.data(), x, w);
-    return static_cast<double>((out.array() * c.array()).sum() + 0.5 * out.array().square().sum());
-  };
-  Mlp::Workspace ws;
-  const Eigen::MatrixXf out = mlp.forward(params.data(), x, ws);
-  const Eigen::MatrixXf dout = c + out;
-  Eigen::VectorXf grad = Eigen::VectorXf::Zero(params.size());
-  Eigen::MatrixXf dx;
-  mlp.backward(params.data(), ws, dout, grad.data(), &dx);
-  test::check_gradient(params.values(), loss, grad);
-  Eigen::VectorXf xv = Eigen::Map<Eigen::VectorXf>(x.data(), x.size());
-  auto loss_x = [&] {
-    x = Eigen::Map<Eigen::MatrixXf>(xv.data(), 4, 7);
-    return loss();
-  };
-  test::check_gradient(xv, loss_x, Eigen::Map<const Eigen::VectorXf>(dx.data(), dx.size()));
+  test::check_mlp_gradients({GemmBackend::kOnednn, Precision::kFp32});
 }
 
 TEST_CASE("LSTM gradients on the oneDNN f32 path match finite differences", "[rl][onednn][lstm]") {

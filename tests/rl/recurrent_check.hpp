@@ -11,12 +11,6 @@
 
 namespace ogmp::test {
 
-inline Eigen::MatrixXf random_matrix(int rows, int cols, Rng& rng, float scale = 1.0f) {
-  Eigen::MatrixXf m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = scale * rng.normal();
-  return m;
-}
-
 // Layer is Lstm or Gru. T = 5 steps, B = 3 sequences; sequence 0 is reset before step 2,
 // sequence 2 before steps 1 and 4; sequence 1 runs through. `products`: Eigen or oneDNN.
 template <typename Layer>

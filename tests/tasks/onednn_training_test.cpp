@@ -2,78 +2,27 @@
 // bitwise the same on 1 and 2 threads, an exact resume, and the update's first forward pass
 // reproducing the rollout's action means and values bit for bit (so the first minibatch starts
 // from the policy that acted). Skipped in a build without oneDNN.
-#include <tbb/global_control.h>
-
 #include <catch2/catch.hpp>
 #include <cstring>
 #include <filesystem>
 
-#include "common/config.hpp"
 #include "rl/onednn_gemm.hpp"
-#include "rl/runner.hpp"
-#include "tasks/reach_avoid/reach_avoid_env.hpp"
-#include "tests/support/learner_settings.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/tasks/reach_avoid_training.hpp"
 
 using namespace ogmp;
+using test::check_resumed_continues;
+using test::check_same_run;
+using test::train;
 
 namespace {
 
-struct Setup {
-  tasks::ReachAvoidSettings env;
-  rl::ActorCriticSpec model;
-  rl::PpoConfig ppo = test::test_ppo_config();
-  rl::RunnerConfig runner = test::test_runner_config();
-};
-
-Setup onednn_setup(rl::Precision precision, rl::MemoryKind memory) {
-  const Config c =
-      Config::from_file(std::string(OGMP_SOURCE_DIR) + "/assets/tasks/reach-avoid.toml");
-  Setup s;
-  s.env = tasks::ReachAvoidSettings::from_config(c);
-  s.env.num_envs = 300;  // not a multiple of the chunk sizes
-  s.model.obs_dim = tasks::ReachAvoidEnv::kObsDim;
-  s.model.action_dim = tasks::ReachAvoidEnv::kActionDim;
-  s.model.actor_hidden = {32, 32};
-  s.model.critic_hidden = {32, 32};
-  s.model.init_noise_std = 1.0f;
-  s.model.memory = memory;
-  s.model.memory_hidden = 16;
+// training_test.cpp's setups on oneDNN's products.
+test::TrainingSetup onednn_setup(rl::Precision precision, rl::MemoryKind memory) {
+  test::TrainingSetup s = test::small_reach_avoid_setup();
+  if (memory != rl::MemoryKind::kNone) s = test::with_memory(s, memory);
   s.model.products = {rl::GemmBackend::kOnednn, precision};
-  s.ppo.chunk_size = memory == rl::MemoryKind::kNone ? 256 : 8 * 24;
-  s.runner.steps_per_env = 8;
-  s.runner.seed = 9;
   return s;
-}
-
-bool same_bits(const Eigen::VectorXf& a, const Eigen::VectorXf& b) {
-  return a.size() == b.size() &&
-         std::memcmp(a.data(), b.data(), sizeof(float) * static_cast<size_t>(a.size())) == 0;
-}
-
-struct Trace {
-  std::vector<double> numbers;
-  Eigen::VectorXf params;
-};
-
-Trace train(const Setup& s, int iterations, int threads,
-            const std::filesystem::path* save_at_half = nullptr,
-            const std::filesystem::path* resume_from = nullptr) {
-  tbb::global_control gc(tbb::global_control::max_allowed_parallelism,
-                         static_cast<size_t>(threads));
-  tasks::ReachAvoidEnv env(s.env);
-  rl::Runner runner(env, s.model, s.ppo, s.runner);
-  if (resume_from != nullptr) runner.load(*resume_from);
-  Trace t;
-  while (runner.iteration() < iterations) {
-    const rl::IterationLog log = runner.iterate();
-    t.numbers.insert(t.numbers.end(), {log.mean_return, log.update.mean.total, log.update.mean.kl,
-                                       static_cast<double>(log.update.learning_rate)});
-    if (save_at_half != nullptr && runner.iteration() == iterations / 2)
-      runner.save(*save_at_half, "");
-  }
-  t.params = runner.model().params().values();
-  return t;
 }
 
 const rl::Precision kPrecisions[] = {rl::Precision::kFp32, rl::Precision::kBf16};
@@ -86,11 +35,8 @@ TEST_CASE("oneDNN training is bitwise identical on 1 and 2 threads",
   for (rl::Precision p : kPrecisions) {
     for (rl::MemoryKind memory : {rl::MemoryKind::kNone, rl::MemoryKind::kLstm}) {
       INFO(rl::precision_name(p) << ", memory " << rl::memory_kind_name(memory));
-      const Setup s = onednn_setup(p, memory);
-      const Trace one = train(s, 3, 1);
-      const Trace two = train(s, 3, 2);
-      CHECK(one.numbers == two.numbers);
-      CHECK(same_bits(one.params, two.params));
+      const test::TrainingSetup s = onednn_setup(p, memory);
+      check_same_run(train(s, 3, 1), train(s, 3, 2));
     }
   }
 }
@@ -101,16 +47,10 @@ TEST_CASE("a oneDNN run stopped and resumed continues bit-exactly",
   const test::TempDir dir("onednn_resume");
   for (rl::Precision p : kPrecisions) {
     INFO(rl::precision_name(p));
-    const Setup s = onednn_setup(p, rl::MemoryKind::kNone);
+    const test::TrainingSetup s = onednn_setup(p, rl::MemoryKind::kNone);
     const auto file = dir.path() / ("resume_" + rl::precision_name(p) + ".ckpt");
-    const Trace straight = train(s, 4, 2, &file);
-    const Trace resumed = train(s, 4, 1, nullptr, &file);
-    REQUIRE(resumed.numbers.size() * 2 == straight.numbers.size());
-    const std::vector<double> second_half(
-        straight.numbers.begin() + static_cast<std::ptrdiff_t>(resumed.numbers.size()),
-        straight.numbers.end());
-    CHECK(resumed.numbers == second_half);
-    CHECK(same_bits(straight.params, resumed.params));
+    const test::TrainingTrace straight = train(s, 4, 2, &file);
+    check_resumed_continues(straight, train(s, 4, 1, nullptr, &file));
   }
 }
 
@@ -124,7 +64,7 @@ TEST_CASE("the update's first forward pass reproduces the rollout's policy bit f
   for (rl::Precision p : kPrecisions) {
     for (rl::MemoryKind memory : {rl::MemoryKind::kNone, rl::MemoryKind::kLstm}) {
       INFO(rl::precision_name(p) << ", memory " << rl::memory_kind_name(memory));
-      const Setup s = onednn_setup(p, memory);
+      const test::TrainingSetup s = onednn_setup(p, memory);
       tasks::ReachAvoidEnv env(s.env);
       rl::Runner runner(env, s.model, s.ppo, s.runner);
       const Eigen::VectorXf acted = runner.model().params().values();
