@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "common/error.hpp"
 #include "rl/gru.hpp"
@@ -213,5 +214,78 @@ TEST_CASE("layers on the oneDNN path agree with Eigen (f32 closely, bf16 within 
     // Where bf16 runs, it rounds: the products are not f32 ones.
     if (p == Precision::kBf16 && onednn_native_bf16())
       CHECK((onednn - eigen).cwiseAbs().maxCoeff() > 1e-4f);
+  }
+}
+
+TEST_CASE("each learner product is the plain Eigen expression on Eigen, oneDNN's product on oneDNN",
+          "[rl][onednn][products]") {
+  // The layers name each product once (rl/learner_products.hpp); the dispatch must not change
+  // the arithmetic of either backend.
+  Rng rng(4, 9);
+  const Eigen::MatrixXf a = test::random_matrix(37, 23, rng), b = test::random_matrix(23, 29, rng);
+  const Eigen::MatrixXf bt = test::random_matrix(29, 23, rng),
+                        at = test::random_matrix(23, 37, rng);
+  const Eigen::MatrixXf c0 = test::random_matrix(37, 29, rng);
+  auto same = [](const Eigen::MatrixXf& x, const Eigen::MatrixXf& y) {
+    return x.rows() == y.rows() && x.cols() == y.cols() &&
+           std::memcmp(x.data(), y.data(), sizeof(float) * x.size()) == 0;
+  };
+  std::vector<LearnerProducts> backends{{}};
+  if (onednn_built()) backends.push_back({GemmBackend::kOnednn, Precision::kFp32});
+  for (const LearnerProducts& p : backends) {
+    INFO(gemm_backend_name(p.backend));
+    Eigen::MatrixXf got = c0, want = c0;
+    add_product(p, a, b, got);
+    if (p.onednn())
+      onednn_gemm(p.precision, gemm_operand(a), gemm_operand(b), want, true);
+    else
+      want.noalias() += a * b;
+    CHECK(same(got, want));
+
+    got = c0, want = c0;
+    add_product_abt(p, a, bt, got);
+    if (p.onednn())
+      onednn_gemm(p.precision, gemm_operand(a), gemm_operand(bt, true), want, true);
+    else
+      want.noalias() += a * bt.transpose();
+    CHECK(same(got, want));
+
+    got.resize(37, 29);
+    want.resize(37, 29);
+    set_product(p, a, b, got);
+    if (p.onednn())
+      onednn_gemm(p.precision, gemm_operand(a), gemm_operand(b), want, false);
+    else
+      want.noalias() = a * b;
+    CHECK(same(got, want));
+
+    set_product_atb(p, at, b, got);
+    if (p.onednn())
+      onednn_gemm(p.precision, gemm_operand(at, true), gemm_operand(b), want, false);
+    else
+      want.noalias() = at.transpose() * b;
+    CHECK(same(got, want));
+
+    // The step product: W (37 x 23) prepared once, then += and = against the plain forms.
+    const Eigen::Map<const Eigen::MatrixXf> w(a.data(), 37, 23);
+    StepProduct step;
+    step.prepare(p, w, false, 29);
+    got = c0, want = c0;
+    step.add(b, got);
+    if (p.onednn())
+      onednn_gemm(p.precision, gemm_operand(w), gemm_operand(b), want, true);
+    else
+      want.noalias() += w * b;
+    CHECK(same(got, want));
+    StepProduct step_t;
+    step_t.prepare(p, w, true, 29);
+    Eigen::MatrixXf got_t(23, 29), want_t(23, 29);
+    const Eigen::MatrixXf rhs = test::random_matrix(37, 29, rng);
+    step_t.set(rhs, got_t);
+    if (p.onednn())
+      onednn_gemm(p.precision, gemm_operand(w, true), gemm_operand(rhs), want_t, false);
+    else
+      want_t.noalias() = w.transpose() * rhs;
+    CHECK(same(got_t, want_t));
   }
 }
