@@ -16,6 +16,7 @@
 #include "engine_mujoco/mjcf_scene.hpp"
 #include "tasks/loco_manipulation/loco_manipulation_env.hpp"
 #include "tasks/task_factory.hpp"
+#include "tests/support/task_scene.hpp"
 
 using namespace ogmp;
 using Catch::Matchers::Contains;
@@ -38,7 +39,7 @@ RowArrayXXf default_targets(const engine::PhysicsPool& pool) {
 }  // namespace
 
 TEST_CASE("after a reset the MuJoCo pool's state is the Bullet pool's", "[mujoco]") {
-  engine::SceneSpec scene = engine::make_scene("berkeley_humanoid", "soccer_ball");
+  engine::SceneSpec scene = test::task_scene("berkeley_humanoid", "soccer_ball");
   scene.joint_offset_range = 0.1;  // the same draws from the same engine streams
   const int n = 3;
   engine::WorldPool bullet(scene, n, 7, 5);
@@ -63,7 +64,7 @@ TEST_CASE("after a reset the MuJoCo pool's state is the Bullet pool's", "[mujoco
 }
 
 TEST_CASE("the robot stands at its default pose under PD for 2 s in MuJoCo", "[mujoco]") {
-  const engine::SceneSpec scene = engine::make_scene("berkeley_humanoid", "soccer_ball");
+  const engine::SceneSpec scene = test::task_scene("berkeley_humanoid", "soccer_ball");
   MujocoPool mujoco(scene, 2, 1);
   engine::WorldPool bullet(scene, 2, 1);
   const RowArrayXXf targets = default_targets(mujoco);
@@ -96,7 +97,7 @@ TEST_CASE("the robot stands at its default pose under PD for 2 s in MuJoCo", "[m
 }
 
 TEST_CASE("a ball in free fall in MuJoCo follows z = z0 - g t^2 / 2", "[mujoco][physics]") {
-  engine::SceneSpec scene = engine::make_scene("berkeley_humanoid", "soccer_ball");
+  engine::SceneSpec scene = test::task_scene("berkeley_humanoid", "soccer_ball");
   scene.decimation = 1;
   MujocoPool mujoco(scene, 1, 1);
   std::vector<ObjectPlacement> at(1);
@@ -117,7 +118,7 @@ TEST_CASE("a ball in free fall in MuJoCo follows z = z0 - g t^2 / 2", "[mujoco][
 }
 
 TEST_CASE("touching the ball counts contact onsets in MuJoCo as in Bullet", "[mujoco]") {
-  const engine::SceneSpec scene = engine::make_scene("berkeley_humanoid", "soccer_ball");
+  const engine::SceneSpec scene = test::task_scene("berkeley_humanoid", "soccer_ball");
   // Env 0: the ball drops onto the left leg; env 1: the ball lies 2 m away.
   std::vector<ObjectPlacement> at(2);
   at[0].position = Eigen::Vector3f(0.05f, 0.16f, 0.45f);
@@ -147,7 +148,7 @@ TEST_CASE("touching the ball counts contact onsets in MuJoCo as in Bullet", "[mu
 }
 
 TEST_CASE("the MuJoCo pool gives bitwise the same states on 1 and 2 threads", "[mujoco]") {
-  engine::SceneSpec scene = engine::make_scene("berkeley_humanoid", "soccer_ball");
+  engine::SceneSpec scene = test::task_scene("berkeley_humanoid", "soccer_ball");
   scene.joint_offset_range = 0.1;
   auto run = [&](int threads) {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, size_t(threads));
@@ -163,7 +164,7 @@ TEST_CASE("the MuJoCo pool gives bitwise the same states on 1 and 2 threads", "[
 }
 
 TEST_CASE("MuJoCo physics refuses what it does not model, by name", "[mujoco][bad_input]") {
-  const engine::SceneSpec scene = engine::make_scene("berkeley_humanoid", "soccer_ball");
+  const engine::SceneSpec scene = test::task_scene("berkeley_humanoid", "soccer_ball");
   // A robot with no MJCF of its own (the bench holds one per shipped robot).
   engine::SceneSpec renamed = scene;
   auto robot = std::make_shared<engine::RobotModel>(*scene.robot);
@@ -178,7 +179,7 @@ TEST_CASE("MuJoCo physics refuses what it does not model, by name", "[mujoco][ba
   CHECK_THROWS_WITH(
       MujocoPool(scene, 1, 1, 0, engine_mujoco::robot_mjcf_path("unitree_h1")),
       Contains("unitree_h1.xml") && Contains("no body holds the robot's joint 'LL_HR'"));
-  CHECK_THROWS_WITH(MujocoPool(engine::make_scene("berkeley_humanoid", "box_0p5m", "slope"), 1, 1),
+  CHECK_THROWS_WITH(MujocoPool(test::task_scene("berkeley_humanoid", "box_0p5m", "slope"), 1, 1),
                     Contains("terrain 'slope' is not modelled in MuJoCo"));
   CHECK_THROWS_WITH(MujocoPool(scene, 0, 1), Contains("num_envs must be at least 1"));
   MujocoPool pool(scene, 1, 1);
@@ -209,7 +210,7 @@ TEST_CASE("a soccer-kick env runs on MuJoCo physics and refuses to checkpoint it
 
 TEST_CASE("a ball at rest stays at rest in MuJoCo, and a dropped one bounces",
           "[mujoco][physics]") {
-  engine::SceneSpec scene = engine::make_scene("berkeley_humanoid", "soccer_ball");
+  engine::SceneSpec scene = test::task_scene("berkeley_humanoid", "soccer_ball");
   scene.decimation = 1;
   std::vector<ObjectPlacement> at(2);
   at[0].position = Eigen::Vector3f(2.0f, 0.0f, 0.07f);  // resting on the ground
