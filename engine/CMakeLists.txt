@@ -25,11 +25,16 @@ add_library(ogmp_engine
   scene.cpp
   bullet_globals.cpp
   collision_shapes.cpp
+  articulated_response.cpp
+  contact_solver.cpp
   bullet_world.cpp
   world_pool.cpp
   world_pool_resume.cpp
 )
 add_library(ogmp::engine ALIAS ogmp_engine)
+# The contact rows restate Bullet's float expressions; Debian's Bullet is built for baseline
+# x86-64 (no FMA), so contracting them here would make the per-row mode differ from Bullet.
+set_source_files_properties(contact_solver.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(ogmp_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(ogmp_engine SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ogmp_engine

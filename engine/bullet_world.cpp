@@ -4,6 +4,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "engine/contact_solver.hpp"
 #include "engine/pd_actuator.hpp"
 
 namespace ogmp::engine {
@@ -47,7 +48,7 @@ EnvWorld::EnvWorld(const SceneSpec& scene, const SceneShapes& shapes)
   collision_config_ = std::make_unique<btDefaultCollisionConfiguration>(info);
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
   broadphase_ = std::make_unique<btSimpleBroadphase>(64);  // a few dozen proxies at most
-  solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+  solver_ = make_contact_solver(scene.contact_solver);
   world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
                                                       solver_.get(), collision_config_.get());
   world_->setGravity(to_bt(scene.gravity));

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/contact_solver_kind.hpp"
 #include "engine/robot_model.hpp"
 #include "engine/urdf_model.hpp"
 
@@ -49,6 +50,8 @@ struct SceneSpec {
   // default keeps every point up to the contact-breaking distance. Unset: Bullet's default.
   // Only benchmarks change it (`ogmp bench mujoco --contact-threshold`): it changes the physics.
   std::optional<double> contact_processing_threshold;
+  // How contact rows get their Jacobian and response (engine/contact_solver.hpp).
+  ContactSolverKind contact_solver = ContactSolverKind::kBullet;
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
   bool fixed_base = false;        // pin the robot's base (test rigs, pendulums)
   double joint_offset_range = 0;  // reset: q0 = default + U(-r, r) per joint (rad)

@@ -66,6 +66,11 @@ void add_bench_mujoco_command(CLI::App& bench_app) {
          "Bullet contact processing threshold of the robot's colliders, m (default: "
          "Bullet's, every manifold point solved); changes the physics")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--contact-solver", flags->options.contact_solver,
+                  "Bullet's contact rows: bullet (Bullet's per-row passes) or ogmp (one "
+                  "factorised inertia per substep, engine/contact_solver.hpp)")
+      ->check(CLI::IsMember({"bullet", "ogmp"}))
+      ->capture_default_str();
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->callback([flags] { bench_mujoco(*flags); });
 }

@@ -31,6 +31,8 @@ struct EvalFlags {
   // An external policy instead of a run: an ONNX file, evaluated on --task/--robot.
   std::string policy, task, robot, joint_order = "ours";
   std::vector<std::string> sets;
+  // Re-evaluates a run under another contact solver (env.contact_solver); empty: the run's.
+  std::string contact_solver;
 };
 
 app::EvalRequest eval_request(const EvalFlags& f, const Config& config) {
@@ -120,7 +122,13 @@ void eval(const EvalFlags& f) {
         "FILE.onnx --task T)");
   }
   if (!f.mode_policies.empty() || app::is_mode_policies_dir(f.run)) return eval_mode_policies(f);
-  const Config config = app::load_run_config(f.run);
+  Config config = app::load_run_config(f.run);
+  if (!f.contact_solver.empty()) {
+    if (!config.has("env.contact_solver"))
+      throw Error("--contact-solver: run " + f.run + " (task " + config.string("task") +
+                  ") has no Bullet contacts to solve (no env.contact_solver key)");
+    config.set("env.contact_solver=" + f.contact_solver, "--contact-solver " + f.contact_solver);
+  }
   const app::EvalRequest req = eval_request(f, config);
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
@@ -159,6 +167,10 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->add_option("--plots", flags->plots,
                   "Write SVG plots (transition heatmap, trajectories) into this directory");
+  cmd->add_option("--contact-solver", flags->contact_solver,
+                  "Evaluate the run under this contact solver (bullet or ogmp) instead of its "
+                  "env.contact_solver: the same policy on the other solver's physics")
+      ->check(CLI::IsMember({"bullet", "ogmp"}));
   cmd->add_option("--policy", flags->policy,
                   "Evaluate an ONNX policy (Isaac Lab's export convention) instead of a run");
   cmd->add_option("--task", flags->task, "With --policy: the task to evaluate it on");

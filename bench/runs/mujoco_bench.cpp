@@ -101,6 +101,8 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
   engine::SceneSpec scene = engine::make_scene(o.robot, "soccer_ball");
   if (o.solver_iterations > 0) scene.solver_iterations = o.solver_iterations;
   scene.contact_processing_threshold = o.contact_threshold;
+  scene.contact_solver =
+      engine::parse_contact_solver(o.contact_solver, "bench mujoco: --contact-solver");
   const std::filesystem::path mjcf = mujoco_model_path(o.robot);
   if (!std::filesystem::exists(mjcf)) {
     j["skipped"] =
@@ -159,6 +161,7 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
   j["bullet_solver_iterations"] = scene.solver_iterations;
   j["bullet_contact_threshold"] =
       o.contact_threshold ? nlohmann::json(*o.contact_threshold) : nlohmann::json("default");
+  j["bullet_contact_solver"] = engine::contact_solver_name(scene.contact_solver);
   j["mujoco_version"] = peer.facts().version;
   j["mjcf"] = mjcf.string();
   j["mjcf_robot_mass"] = peer.facts().robot_mass;
@@ -211,7 +214,8 @@ void print_mujoco_bench(const nlohmann::json& j) {
     std::snprintf(threshold_m, sizeof threshold_m, "%g m", threshold.get<double>());
   const std::string levers =
       cat("Bullet: ", std::to_string(j["bullet_solver_iterations"].get<int>()),
-          " solver iterations, contact processing threshold ", std::string(threshold_m));
+          " solver iterations, contact processing threshold ", std::string(threshold_m),
+          ", contact solver ", j.value("bullet_contact_solver", std::string("bullet")));
   BenchTable(title)
       .line(cat("MuJoCo ", j["mujoco_version"].get<std::string>(), ", ",
                 j["mjcf"].get<std::string>()))

@@ -33,6 +33,7 @@ struct MujocoBenchOptions {
   // colliders (m; unset: Bullet's default, every manifold point is solved).
   int solver_iterations = 0;  // 0: the scene's (SceneSpec, 10)
   std::optional<double> contact_threshold;
+  std::string contact_solver = "bullet";  // env.contact_solver: "bullet" | "ogmp"
 };
 nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o);
 void print_mujoco_bench(const nlohmann::json& j);

@@ -89,6 +89,7 @@ void LocoManipulationEnv::build_pool() {
   scene.robot = robot_;  // with the configured actuator profile
   scene.physics_dt = s_.physics_dt;
   scene.decimation = s_.decimation;
+  scene.contact_solver = s_.contact_solver;
   const bool randomised_start =
       s_.single_mode == Rmd::kManipulate || s_.single_mode == Rmd::kDetach;
   scene.joint_offset_range = evaluation_        ? s_.eval_joint_offset

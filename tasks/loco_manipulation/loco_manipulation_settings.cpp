@@ -53,6 +53,8 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   s.num_envs = static_cast<int>(c.integer("env.num_envs", 1, 1 << 20));
   s.physics_dt = c.real("env.physics_dt", 1e-5, 0.1);
   s.decimation = static_cast<int>(c.integer("env.decimation", 1, 1000));
+  s.contact_solver = engine::parse_contact_solver(
+      c.choice("env.contact_solver", {"bullet", "ogmp"}), "config key 'env.contact_solver'");
   s.terrain = c.string("env.terrain");
   s.actuators = c.string("env.actuators");
   const auto heading = c.reals("env.heading_range_deg");

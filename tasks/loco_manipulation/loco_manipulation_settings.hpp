@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/config.hpp"
+#include "engine/contact_solver_kind.hpp"
 #include "oracle/reach_manipulate_detach.hpp"
 #include "tasks/loco_manipulation/episode_success.hpp"
 #include "tasks/loco_manipulation/loco_manipulation_terms.hpp"
@@ -23,6 +24,7 @@ struct LocoManipulationSettings {
   int first_env = 0;  // global index of env 0 (data-parallel ranks), not a config key
   double physics_dt{};
   int decimation{};
+  engine::ContactSolverKind contact_solver = engine::ContactSolverKind::kBullet;
   int max_episode_steps{};
   float heading_min{}, heading_max{};  // rad, drawn per episode
   float object_start{};                // object distance along the heading (m)

@@ -1,5 +1,5 @@
 // Every robot stands at its default pose under its own PD gains (robot TOML) for 5 s: the base
-// height stays within 5% of nominal and the base stays upright.
+// height stays within 5% of nominal and the base stays upright, with either contact solver.
 #include <catch2/catch.hpp>
 
 #include "engine/world_pool.hpp"
@@ -8,8 +8,10 @@ using namespace ogmp::engine;
 
 namespace {
 
-void check_stands(const std::string& name) {
-  WorldPool pool(make_scene(name), 1, 11);
+void check_stands(const std::string& name, ContactSolverKind solver) {
+  SceneSpec scene = make_scene(name);
+  scene.contact_solver = solver;
+  WorldPool pool(scene, 1, 11);
   const RobotModel& robot = pool.robot();
   RowArrayXXf targets(1, robot.num_joints());
   for (int j = 0; j < robot.num_joints(); ++j) targets(0, j) = float(robot.default_joint_pos(j));
@@ -22,7 +24,8 @@ void check_stands(const std::string& name) {
     z_max = std::max(z_max, pool.state().base_pos(0, 2));
     upright_min = std::min(upright_min, -pool.state().projected_gravity(0, 2));
   }
-  INFO(name << ": base z " << z_min << ".." << z_max << ", nominal " << robot.nominal_height);
+  INFO(name << " (" << contact_solver_name(solver) << "): base z " << z_min << ".." << z_max
+            << ", nominal " << robot.nominal_height);
   CHECK(pool.counters().unstable_resets == 0);
   CHECK(z_min > 0.95 * robot.nominal_height);
   CHECK(z_max < 1.05 * robot.nominal_height);
@@ -34,14 +37,18 @@ void check_stands(const std::string& name) {
 }  // namespace
 
 TEST_CASE("HECTOR v1 stands for 5 s", "[standing]") {
-  check_stands("hector_v1");
+  check_stands("hector_v1", ContactSolverKind::kBullet);
+  check_stands("hector_v1", ContactSolverKind::kShared);
 }
 TEST_CASE("Berkeley Humanoid stands for 5 s", "[standing]") {
-  check_stands("berkeley_humanoid");
+  check_stands("berkeley_humanoid", ContactSolverKind::kBullet);
+  check_stands("berkeley_humanoid", ContactSolverKind::kShared);
 }
 TEST_CASE("Unitree G1 stands for 5 s", "[standing]") {
-  check_stands("unitree_g1");
+  check_stands("unitree_g1", ContactSolverKind::kBullet);
+  check_stands("unitree_g1", ContactSolverKind::kShared);
 }
 TEST_CASE("Unitree H1 stands for 5 s", "[standing]") {
-  check_stands("unitree_h1");
+  check_stands("unitree_h1", ContactSolverKind::kBullet);
+  check_stands("unitree_h1", ContactSolverKind::kShared);
 }

@@ -35,9 +35,11 @@ bool same_bits(const A& a, const A& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(*a.data()) * a.size()) == 0;
 }
 
-PoolState run(int threads, int envs, int steps) {
+PoolState run(int threads, int envs, int steps,
+              ContactSolverKind solver = ContactSolverKind::kBullet) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   SceneSpec scene = make_scene("unitree_g1", "soccer_ball");
+  scene.contact_solver = solver;
   scene.joint_offset_range = 0.1;
   WorldPool pool(scene, envs, 1234);
   EnvMask every_third = EnvMask::Zero(envs);
@@ -52,7 +54,9 @@ PoolState run(int threads, int envs, int steps) {
 }  // namespace
 
 TEST_CASE("the same seed gives bitwise-identical states on 1 and 2 threads", "[pool]") {
-  const PoolState one = run(1, 24, 20), two = run(2, 24, 20);
+  const ContactSolverKind solver = GENERATE(ContactSolverKind::kBullet, ContactSolverKind::kShared);
+  INFO("contact solver " << contact_solver_name(solver));
+  const PoolState one = run(1, 24, 20, solver), two = run(2, 24, 20, solver);
   CHECK(same_bits(one.base_pos, two.base_pos));
   CHECK(same_bits(one.base_quat, two.base_quat));
   CHECK(same_bits(one.base_lin_vel, two.base_lin_vel));

@@ -1,0 +1,66 @@
+#pragma once
+// Which constraint solver a world's contacts go through (`env.contact_solver`), and ours.
+//
+// "bullet": Bullet's btMultiBodyConstraintSolver as it is: every contact row (a normal and two
+// friction directions per manifold point) walks the chain for its Jacobian and runs one
+// articulated-body pass for its response, which is most of a standing humanoid's substep
+// (docs/performance.md).
+//
+// "ogmp": SharedResponseSolver, a subclass that builds the same rows (same order, same limits,
+// same right-hand sides, same PGS iterations after) but takes each row's Jacobian and response
+// from ArticulatedResponse: one factorised joint-space inertia per multibody and solver call,
+// six solves per link in contact, a few dozen multiply-adds per row. Mathematically the same
+// rows; numerically they differ from Bullet's in the last float bits, so trajectories differ
+// and a run keeps the solver it trained with.
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/articulated_response.hpp"
+#include "engine/contact_solver_kind.hpp"
+
+namespace ogmp::engine {
+
+std::unique_ptr<btMultiBodyConstraintSolver> make_contact_solver(ContactSolverKind kind);
+
+class SharedResponseSolver : public btMultiBodyConstraintSolver {
+ public:
+  // per_row = true takes every row from Bullet's own per-row passes instead, i.e. does exactly
+  // what btMultiBodyConstraintSolver does through this class's code: the tests use it to check
+  // that the rows are built as Bullet builds them.
+  explicit SharedResponseSolver(bool per_row = false) : per_row_(per_row) {}
+
+  // Rows whose Jacobian and response came from a shared factorisation, since construction.
+  long long shared_rows() const { return shared_rows_; }
+  // Manifolds handed to Bullet's own conversion (features this class does not model).
+  long long bullet_manifolds() const { return bullet_manifolds_; }
+
+ protected:
+  void convertContacts(btPersistentManifold** manifolds, int num_manifolds,
+                       const btContactSolverInfo& info) override;
+
+ private:
+  struct Response {
+    const btMultiBody* body = nullptr;
+    bool fresh = false;  // updated in the current convertContacts call
+    ArticulatedResponse response;
+  };
+
+  void convert_manifold(btPersistentManifold* manifold, const btContactSolverInfo& info);
+  void setup_row(btMultiBodySolverConstraint& row, const btVector3& normal, btManifoldPoint& cp,
+                 const btContactSolverInfo& info, btScalar& relaxation, bool friction);
+  // Reserves the multibody's rows in m_data and fills Jacobian and response for a unit force
+  // along `dir` at `point` on `link`.
+  void fill_multibody(btMultiBody* mb, int link, const btVector3& point, const btVector3& dir,
+                      int& velocity_index, int& jacobian_index);
+  ArticulatedResponse* response_for(const btMultiBody* mb);
+
+  bool per_row_;
+  std::vector<std::unique_ptr<Response>> responses_;
+  long long shared_rows_ = 0;
+  long long bullet_manifolds_ = 0;
+};
+
+}  // namespace ogmp::engine

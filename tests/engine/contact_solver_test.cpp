@@ -1,0 +1,251 @@
+// The shared-response contact solver (engine/contact_solver.hpp): rows from one factorised
+// joint-space inertia equal Bullet's per-row Jacobian and articulated-body response on a
+// hand-built tree (revolute, prismatic and fixed joints, floating and fixed base); the same
+// class fed Bullet's per-row rows reproduces btMultiBodyConstraintSolver bit for bit on a
+// contact scene (so the rows are set up as Bullet sets them up); with shared rows the scene
+// settles where Bullet's does; and the configuration key is checked.
+#include "engine/contact_solver.hpp"
+
+#include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "common/error.hpp"
+
+using namespace ogmp::engine;
+
+namespace {
+
+// A floating (or pinned) base with two legs: hip (revolute, y) -> knee (revolute about a
+// skewed axis, rotated frame) -> foot (prismatic, z); hip (revolute, x) -> foot (fixed).
+std::unique_ptr<btMultiBody> make_tree(bool fixed_base) {
+  auto mb = std::make_unique<btMultiBody>(5, btScalar(4.0), btVector3(0.10f, 0.12f, 0.08f),
+                                          fixed_base, /*canSleep=*/false);
+  const btQuaternion none(0, 0, 0, 1);
+  mb->setupRevolute(0, 1.0f, btVector3(0.010f, 0.012f, 0.008f), -1, none, btVector3(0, 1, 0),
+                    btVector3(0, 0.1f, -0.1f), btVector3(0, 0, -0.15f), true);
+  mb->setupRevolute(1, 0.8f, btVector3(0.009f, 0.007f, 0.004f), 0,
+                    btQuaternion(btVector3(1, 0, 0), 0.2f), btVector3(0.3f, 1, 0.1f).normalized(),
+                    btVector3(0, 0, -0.15f), btVector3(0.01f, 0, -0.15f), true);
+  mb->setupPrismatic(2, 0.5f, btVector3(0.002f, 0.003f, 0.002f), 1, none, btVector3(0, 0, 1),
+                     btVector3(0, 0, -0.15f), btVector3(0.02f, 0, -0.05f), true);
+  mb->setupRevolute(3, 1.0f, btVector3(0.010f, 0.011f, 0.009f), -1,
+                    btQuaternion(btVector3(0, 0, 1), -0.3f), btVector3(1, 0, 0),
+                    btVector3(0, -0.1f, -0.1f), btVector3(0, 0, -0.25f), true);
+  mb->setupFixed(4, 0.6f, btVector3(0.002f, 0.004f, 0.003f), 3,
+                 btQuaternion(btVector3(0, 1, 0), 0.1f), btVector3(0, 0, -0.25f),
+                 btVector3(0.03f, 0, -0.06f), true);
+  mb->finalizeMultiDof();
+  mb->setLinearDamping(0);
+  mb->setAngularDamping(0);
+  return mb;
+}
+
+// Unequal joint positions and velocities, a tilted base.
+void pose(btMultiBody& mb) {
+  mb.setBasePos(btVector3(0.3f, -0.2f, 0.62f));
+  mb.setWorldToBaseRot(btQuaternion(btVector3(0.2f, 1, 0.4f).normalized(), 0.35f));
+  mb.setBaseVel(btVector3(0.1f, 0.0f, -0.2f));
+  mb.setBaseOmega(btVector3(0.05f, -0.1f, 0.02f));
+  const float q[4] = {0.4f, -0.7f, 0.03f, 0.25f};
+  const int links[4] = {0, 1, 2, 3};
+  for (int k = 0; k < 4; ++k) {
+    mb.setJointPos(links[k], q[k]);
+    mb.setJointVel(links[k], 0.1f * float(k + 1));
+  }
+}
+
+double max_abs(const std::vector<btScalar>& v) {
+  double m = 0;
+  for (btScalar x : v) m = std::max(m, double(std::fabs(x)));
+  return m;
+}
+
+void check_rows_match(bool fixed_base) {
+  auto mb = make_tree(fixed_base);
+  pose(*mb);
+  btAlignedObjectArray<btScalar> r;
+  btAlignedObjectArray<btVector3> v;
+  btAlignedObjectArray<btMatrix3x3> m;
+  // Bullet's response uses the articulated inertias of this pass, as in a step.
+  mb->computeAccelerationsArticulatedBodyAlgorithmMultiDof(btScalar(1.0 / 120), r, v, m, false,
+                                                           false, false);
+  ArticulatedResponse shared;
+  REQUIRE(ArticulatedResponse::supports(*mb));
+  shared.update(*mb);
+  const int n = mb->getNumDofs() + 6;
+  REQUIRE(n == 10);
+  const auto size = static_cast<size_t>(n);
+  std::vector<btScalar> jac_b(size), delta_b(size), jac_s(size), delta_s(size);
+  const btVector3 points[3] = {btVector3(0.31f, -0.12f, 0.05f), btVector3(0.4f, -0.3f, 0.0f),
+                               btVector3(0.1f, 0.05f, 0.3f)};
+  const btVector3 dirs[3] = {btVector3(0, 0, 1), btVector3(1, 0, 0),
+                             btVector3(0.2f, -0.7f, 0.3f).normalized()};
+  int rows = 0;
+  for (int link = -1; link < mb->getNumLinks(); ++link) {
+    for (const btVector3& p : points) {
+      for (const btVector3& d : dirs) {
+        mb->fillContactJacobianMultiDof(link, p, d, jac_b.data(), r, v, m);
+        mb->calcAccelerationDeltasMultiDof(jac_b.data(), delta_b.data(), r, v);
+        shared.row(link, p, d, jac_s.data(), delta_s.data());
+        // Float rounding of two different float/double computations: 1e-5 of each vector's
+        // largest entry (Bullet's own pass is single precision throughout).
+        const double jac_tol = 1e-5 * (1 + max_abs(jac_b));
+        const double delta_tol = 1e-5 * max_abs(delta_b);
+        for (int i = 0; i < n; ++i) {
+          INFO("link " << link << " entry " << i << " fixed base " << fixed_base);
+          CHECK(std::fabs(double(jac_s[size_t(i)]) - double(jac_b[size_t(i)])) <= jac_tol);
+          CHECK(std::fabs(double(delta_s[size_t(i)]) - double(delta_b[size_t(i)])) <= delta_tol);
+        }
+        if (fixed_base)
+          for (int i = 0; i < 6; ++i) CHECK(delta_s[size_t(i)] == 0);
+        ++rows;
+      }
+    }
+  }
+  CHECK(rows == 6 * 9);
+  CHECK(shared.links_solved() == 6);  // six solves per link, shared by all its rows
+}
+
+// The tree standing on a plane under PD on its joints, a ball dropped onto one foot: contacts
+// multibody-plane, multibody-ball (both manifold orders occur) and ball-plane.
+struct Scene {
+  explicit Scene(std::unique_ptr<btMultiBodyConstraintSolver> s) : solver(std::move(s)) {
+    config = std::make_unique<btDefaultCollisionConfiguration>();
+    dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
+    broadphase = std::make_unique<btDbvtBroadphase>();
+    world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(),
+                                                       solver.get(), config.get());
+    world->setGravity(btVector3(0, 0, -9.81f));
+    world->getSolverInfo().m_splitImpulse = false;
+    mb = make_tree(false);
+    pose(*mb);
+    mb->setBasePos(btVector3(0.3f, -0.2f, 0.55f));
+    mb->setWorldToBaseRot(btQuaternion(0, 0, 0, 1));
+    mb->setHasSelfCollision(false);
+    world->addMultiBody(mb.get(), 2, 1 | 4);
+    base_box = std::make_unique<btBoxShape>(btVector3(0.1f, 0.15f, 0.05f));
+    foot_box = std::make_unique<btBoxShape>(btVector3(0.08f, 0.04f, 0.015f));
+    for (int link : {-1, 2, 4}) {
+      auto c = std::make_unique<btMultiBodyLinkCollider>(mb.get(), link);
+      c->setCollisionShape(link < 0 ? base_box.get() : foot_box.get());
+      c->setFriction(0.8f);
+      btTransform tr;
+      tr.setIdentity();
+      tr.setOrigin(link < 0 ? mb->getBasePos() : mb->localPosToWorld(link, btVector3(0, 0, 0)));
+      c->setWorldTransform(tr);
+      world->addCollisionObject(c.get(), 2, 1 | 4);
+      if (link < 0)
+        mb->setBaseCollider(c.get());
+      else
+        mb->getLink(link).m_collider = c.get();
+      colliders.push_back(std::move(c));
+    }
+    plane = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
+    ground = std::make_unique<btRigidBody>(0, nullptr, plane.get());
+    ground->setFriction(1.0f);
+    world->addRigidBody(ground.get(), 1, 2 | 4);
+    sphere = std::make_unique<btSphereShape>(0.05f);
+    btVector3 inertia;
+    sphere->calculateLocalInertia(0.4f, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(0.4f, nullptr, sphere.get(), inertia);
+    info.m_startWorldTransform.setIdentity();
+    info.m_startWorldTransform.setOrigin(btVector3(0.45f, -0.45f, 0.5f));
+    ball = std::make_unique<btRigidBody>(info);
+    ball->setFriction(0.5f);
+    world->addRigidBody(ball.get(), 4, 1 | 2);
+    for (int link = 0; link < 4; ++link) hold[link] = mb->getJointPos(link);
+  }
+  ~Scene() {
+    world->removeRigidBody(ball.get());
+    world->removeRigidBody(ground.get());
+    for (auto& c : colliders) world->removeCollisionObject(c.get());
+    world->removeMultiBody(mb.get());
+  }
+  void step() {
+    for (int link = 0; link < 4; ++link)
+      mb->addJointTorque(link, -30.0f * (mb->getJointPos(link) - hold[link]) -
+                                   1.0f * mb->getJointVel(link));
+    world->stepSimulation(btScalar(1.0 / 120), 0, btScalar(1.0 / 120));
+  }
+  std::vector<float> state() const {
+    std::vector<float> s;
+    const btVector3& p = mb->getBasePos();
+    const btQuaternion& q = mb->getWorldToBaseRot();
+    for (float x : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) s.push_back(x);
+    for (int i = 0; i < mb->getNumDofs() + 6; ++i) s.push_back(mb->getVelocityVector()[i]);
+    for (int link = 0; link < 4; ++link) s.push_back(mb->getJointPos(link));
+    const btVector3& b = ball->getWorldTransform().getOrigin();
+    for (float x : {b.x(), b.y(), b.z()}) s.push_back(x);
+    return s;
+  }
+
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<btDefaultCollisionConfiguration> config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btBroadphaseInterface> broadphase;
+  std::unique_ptr<btMultiBody> mb;
+  std::unique_ptr<btBoxShape> base_box, foot_box;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::unique_ptr<btStaticPlaneShape> plane;
+  std::unique_ptr<btRigidBody> ground;
+  std::unique_ptr<btSphereShape> sphere;
+  std::unique_ptr<btRigidBody> ball;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;  // last: destroyed first
+  float hold[4] = {};
+};
+
+}  // namespace
+
+TEST_CASE("a shared link response equals Bullet's per-row Jacobian and response", "[contact]") {
+  check_rows_match(/*fixed_base=*/false);
+  check_rows_match(/*fixed_base=*/true);
+}
+
+TEST_CASE("fed Bullet's per-row rows, the solver reproduces Bullet's bit for bit", "[contact]") {
+  Scene bullet(std::make_unique<btMultiBodyConstraintSolver>());
+  auto* ours = new SharedResponseSolver(/*per_row=*/true);
+  Scene mine{std::unique_ptr<btMultiBodyConstraintSolver>(ours)};
+  for (int k = 0; k < 240; ++k) {
+    bullet.step();
+    mine.step();
+  }
+  const std::vector<float> a = bullet.state(), b = mine.state();
+  REQUIRE(a.size() == b.size());
+  CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
+  CHECK(ours->shared_rows() == 0);
+  CHECK(ours->bullet_manifolds() == 0);
+  // It stood on its feet and the ball came down on it: rows were built.
+  CHECK(bullet.world->getDispatcher()->getNumManifolds() >= 2);
+}
+
+TEST_CASE("with shared rows the scene settles where Bullet's does", "[contact]") {
+  Scene bullet(std::make_unique<btMultiBodyConstraintSolver>());
+  auto* ours = new SharedResponseSolver();
+  Scene mine{std::unique_ptr<btMultiBodyConstraintSolver>(ours)};
+  for (int k = 0; k < 240; ++k) {
+    bullet.step();
+    mine.step();
+  }
+  const std::vector<float> a = bullet.state(), b = mine.state();
+  CHECK(ours->shared_rows() > 100);
+  CHECK(ours->bullet_manifolds() == 0);
+  // Base position after 2 s of contact, to a millimetre; joint angles to a milliradian.
+  for (int i = 0; i < 3; ++i) CHECK(std::fabs(a[size_t(i)] - b[size_t(i)]) < 1e-3f);
+  for (size_t i = a.size() - 7; i < a.size() - 3; ++i) CHECK(std::fabs(a[i] - b[i]) < 1e-3f);
+}
+
+TEST_CASE("the contact solver is named bullet or ogmp", "[contact]") {
+  CHECK(parse_contact_solver("bullet", "x") == ContactSolverKind::kBullet);
+  CHECK(parse_contact_solver("ogmp", "x") == ContactSolverKind::kShared);
+  CHECK(std::string(contact_solver_name(ContactSolverKind::kShared)) == "ogmp");
+  CHECK_THROWS_WITH(parse_contact_solver("mujoco", "config key 'env.contact_solver'"),
+                    Catch::Contains("env.contact_solver") && Catch::Contains("\"bullet\" or"));
+}
