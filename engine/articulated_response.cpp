@@ -106,8 +106,8 @@ void ArticulatedResponse::update(const btMultiBody& mb) {
   const btVector3& base = mb.getBasePos();
   com[0] = {double(base.x()), double(base.y()), double(base.z())};
   origin_ = com[0];
-  composite_[0] = spatial_inertia(double(mb.getBaseMass()), mb.getBaseInertia(), rot[0], com[0],
-                                  origin_);
+  composite_[0] =
+      spatial_inertia(double(mb.getBaseMass()), mb.getBaseInertia(), rot[0], com[0], origin_);
   for (int i = 0; i < num_links_; ++i) {
     const btMultibodyLink& link = mb.getLink(i);
     const auto b = size_t(i + 1);
@@ -118,7 +118,8 @@ void ArticulatedResponse::update(const btMultiBody& mb) {
     rot[b] = mul(to_mat3(btMatrix3x3(link.m_cachedRotParentToThis)), rot[p]);
     const Vec3 r = transpose_times(rot[b], link.m_cachedRVector);
     com[b] = {com[p][0] + r[0], com[p][1] + r[1], com[p][2] + r[2]};
-    composite_[b] = spatial_inertia(double(link.m_mass), link.m_inertiaLocal, rot[b], com[b], origin_);
+    composite_[b] =
+        spatial_inertia(double(link.m_mass), link.m_inertiaLocal, rot[b], com[b], origin_);
     // The dof's motion: angular = axis, linear at the origin = velocity of the COM (bottom)
     // plus axis x (origin - COM).
     const Vec3 to_origin = {origin_[0] - com[b][0], origin_[1] - com[b][1], origin_[2] - com[b][2]};
@@ -126,8 +127,8 @@ void ArticulatedResponse::update(const btMultiBody& mb) {
       const Vec3 top = transpose_times(rot[b], link.getAxisTop(k));
       const Vec3 bottom = transpose_times(rot[b], link.getAxisBottom(k));
       const Vec3 lever = cross(top, to_origin);
-      motion_[size_t(link.m_dofOffset + k)] = {top[0], top[1], top[2], bottom[0] + lever[0],
-                                               bottom[1] + lever[1], bottom[2] + lever[2]};
+      motion_[size_t(link.m_dofOffset + k)] = {
+          top[0], top[1], top[2], bottom[0] + lever[0], bottom[1] + lever[1], bottom[2] + lever[2]};
     }
   }
   // Composite inertias: Bullet numbers a parent before its children.
@@ -197,8 +198,7 @@ void ArticulatedResponse::solve_link(int link) {
     std::fill(rhs_.begin(), rhs_.end(), 0.0);
     if (!fixed_base_) rhs_[size_t(k)] = 1.0;
     for (int j = link; j >= 0; j = parent_[size_t(j)])
-      for (int e = dof_offset_[size_t(j)]; e < dof_offset_[size_t(j)] + dof_count_[size_t(j)];
-           ++e)
+      for (int e = dof_offset_[size_t(j)]; e < dof_offset_[size_t(j)] + dof_count_[size_t(j)]; ++e)
         rhs_[size_t(6 + e)] = motion_[size_t(e)][size_t(k)];
     for (int i = 0; i < n; ++i) {  // L y = b
       double s = rhs_[size_t(i)];
@@ -218,8 +218,8 @@ void ArticulatedResponse::solve_link(int link) {
   ++links_solved_;
 }
 
-void ArticulatedResponse::row(int link, const btVector3& point, const btVector3& dir,
-                              btScalar* jac, btScalar* delta) {
+void ArticulatedResponse::row(int link, const btVector3& point, const btVector3& dir, btScalar* jac,
+                              btScalar* delta) {
   if (!solved_[size_t(link + 1)]) solve_link(link);
   const int n = 6 + ndof_;
   const Vec3 lever = {double(point.x()) - origin_[0], double(point.y()) - origin_[1],

@@ -48,13 +48,13 @@ class ArticulatedResponse {
 
   const btMultiBody* body_ = nullptr;
   int num_links_ = 0;
-  int ndof_ = 0;           // joint dofs
+  int ndof_ = 0;  // joint dofs
   bool fixed_base_ = false;
-  Vec3 origin_{};          // base COM, world: the reference point of every motion and force
-  std::vector<int> parent_;       // per link
-  std::vector<int> dof_offset_;   // per link
-  std::vector<int> dof_count_;    // per link
-  std::vector<Motion> motion_;    // per joint dof: its motion subspace, world
+  Vec3 origin_{};                // base COM, world: the reference point of every motion and force
+  std::vector<int> parent_;      // per link
+  std::vector<int> dof_offset_;  // per link
+  std::vector<int> dof_count_;   // per link
+  std::vector<Motion> motion_;   // per joint dof: its motion subspace, world
   std::vector<std::array<double, 36>> composite_;  // per body (0: base), 6x6 row-major
   std::vector<double> mass_matrix_;  // (6 + ndof)^2, row-major; lower triangle factored
   std::vector<double> response_;     // per link + base: (6 + ndof) x 6 row-major, Y = M^-1 S^T

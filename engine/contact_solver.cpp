@@ -52,11 +52,10 @@ void SharedResponseSolver::convertContacts(btPersistentManifold** manifolds, int
   for (auto& r : responses_) r->fresh = false;  // positions changed since the last call
   // Bullet features this class does not restate: friction-direction caching and articulated
   // warm starting (solver modes the engine does not set), rolling and spinning friction.
-  const bool modes_ok =
-      (info.m_solverMode & (SOLVER_ENABLE_FRICTION_DIRECTION_CACHING |
-                            SOLVER_USE_ARTICULATED_WARMSTARTING)) == 0 &&
-      (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) != 0 &&
-      (info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION) == 0;
+  const bool modes_ok = (info.m_solverMode & (SOLVER_ENABLE_FRICTION_DIRECTION_CACHING |
+                                              SOLVER_USE_ARTICULATED_WARMSTARTING)) == 0 &&
+                        (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) != 0 &&
+                        (info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION) == 0;
   for (int i = 0; i < num_manifolds; ++i) {
     btPersistentManifold* manifold = manifolds[i];
     const bool multibody = btMultiBodyLinkCollider::upcast(manifold->getBody0()) != nullptr ||
@@ -113,7 +112,8 @@ void SharedResponseSolver::convert_manifold(btPersistentManifold* manifold,
     }
     btScalar relaxation;
     const int normal_index = m_multiBodyNormalContactConstraints.size();
-    btMultiBodySolverConstraint& normal = m_multiBodyNormalContactConstraints.expandNonInitializing();
+    btMultiBodySolverConstraint& normal =
+        m_multiBodyNormalContactConstraints.expandNonInitializing();
     init(normal, cp);
     setup_row(normal, cp.m_normalWorldOnB, cp, info, relaxation, /*friction=*/false);
 
@@ -124,7 +124,8 @@ void SharedResponseSolver::convert_manifold(btPersistentManifold* manifold,
     for (btVector3* dir : {&cp.m_lateralFrictionDir1, &cp.m_lateralFrictionDir2}) {
       applyAnisotropicFriction(colObj0, *dir, btCollisionObject::CF_ANISOTROPIC_FRICTION);
       applyAnisotropicFriction(colObj1, *dir, btCollisionObject::CF_ANISOTROPIC_FRICTION);
-      btMultiBodySolverConstraint& row = m_multiBodyFrictionContactConstraints.expandNonInitializing();
+      btMultiBodySolverConstraint& row =
+          m_multiBodyFrictionContactConstraints.expandNonInitializing();
       init(row, cp);
       row.m_frictionIndex = normal_index;
       setup_row(row, *dir, cp, info, relaxation, /*friction=*/true);
@@ -210,8 +211,9 @@ void SharedResponseSolver::setup_row(btMultiBodySolverConstraint& c, const btVec
     const btVector3 torqueAxis0 = rel_pos1.cross(normal);
     c.m_relpos1CrossNormal = torqueAxis0;
     c.m_contactNormal1 = normal;
-    c.m_angularComponentA = rb0 ? rb0->getInvInertiaTensorWorld() * torqueAxis0 * rb0->getAngularFactor()
-                                : btVector3(0, 0, 0);
+    c.m_angularComponentA =
+        rb0 ? rb0->getInvInertiaTensorWorld() * torqueAxis0 * rb0->getAngularFactor()
+            : btVector3(0, 0, 0);
   }
   if (mbB) {
     rel_pos2 = pos2 - (c.m_linkB < 0 ? mbB->getBasePos()
@@ -224,8 +226,9 @@ void SharedResponseSolver::setup_row(btMultiBodySolverConstraint& c, const btVec
     const btVector3 torqueAxis1 = rel_pos2.cross(normal);
     c.m_relpos2CrossNormal = -torqueAxis1;
     c.m_contactNormal2 = -normal;
-    c.m_angularComponentB = rb1 ? rb1->getInvInertiaTensorWorld() * -torqueAxis1 * rb1->getAngularFactor()
-                                : btVector3(0, 0, 0);
+    c.m_angularComponentB =
+        rb1 ? rb1->getInvInertiaTensorWorld() * -torqueAxis1 * rb1->getAngularFactor()
+            : btVector3(0, 0, 0);
   }
 
   const int ndofA = mbA ? mbA->getNumDofs() + 6 : 0;
@@ -285,8 +288,8 @@ void SharedResponseSolver::setup_row(btMultiBodySolverConstraint& c, const btVec
   }
   c.m_friction = cp.m_combinedFriction;
   if (!friction) {
-    restitution = restitutionCurve(rel_vel, cp.m_combinedRestitution,
-                                   info.m_restitutionVelocityThreshold);
+    restitution =
+        restitutionCurve(rel_vel, cp.m_combinedRestitution, info.m_restitutionVelocityThreshold);
     if (restitution <= btScalar(0.)) restitution = 0.f;
   }
 

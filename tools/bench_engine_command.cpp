@@ -49,6 +49,11 @@ void add_bench_engine_command(CLI::App& bench_app) {
   cmd->add_option("--steps", flags->options.steps, "Env steps per timed phase (default 20)");
   cmd->add_option("--rounds", flags->options.rounds,
                   "Timed rounds; the fastest counts (default 5)");
+  cmd->add_option(
+         "--contact-solver", flags->options.contact_solver,
+         "Contact rows: bullet (Bullet's per-row passes) or ogmp (engine/contact_solver.hpp)")
+      ->check(CLI::IsMember({"bullet", "ogmp"}))
+      ->capture_default_str();
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->callback([flags] { bench_engine(*flags); });
 }

@@ -72,7 +72,10 @@ nlohmann::json run_engine_bench(const EngineBenchOptions& f) {
   std::fprintf(stderr, "bench engine: building %d worlds of %s + %s ...\n", f.envs, f.robot.c_str(),
                f.object.c_str());
   const size_t rss_before = resident_bytes();
-  WorldPool pool(engine::make_scene(f.robot, f.object), f.envs, /*seed=*/1);
+  engine::SceneSpec scene = engine::make_scene(f.robot, f.object);
+  scene.contact_solver =
+      engine::parse_contact_solver(f.contact_solver, "bench engine: --contact-solver");
+  WorldPool pool(scene, f.envs, /*seed=*/1);
   const engine::RobotModel& robot = pool.robot();
   // The robots stand at their default pose: steady foot contacts, as in training's early phase.
   RowArrayXXf targets(f.envs, robot.num_joints());
@@ -97,6 +100,7 @@ nlohmann::json run_engine_bench(const EngineBenchOptions& f) {
   nlohmann::json j;
   j["robot"] = f.robot;
   j["object"] = f.object;
+  j["contact_solver"] = f.contact_solver;
   j["envs"] = f.envs;
   j["threads"] = threads;
   j["steps"] = f.steps;

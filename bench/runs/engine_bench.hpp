@@ -19,6 +19,7 @@ struct EngineBenchOptions {
   int threads = 0;  // K; 0 = all cores
   int steps = 20;
   int rounds = 5;
+  std::string contact_solver = "bullet";  // env.contact_solver: "bullet" | "ogmp"
 };
 nlohmann::json run_engine_bench(const EngineBenchOptions& o);
 void print_engine_bench(const nlohmann::json& j);

@@ -6,9 +6,9 @@
 // settles where Bullet's does; and the configuration key is checked.
 #include "engine/contact_solver.hpp"
 
-#include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -171,8 +171,8 @@ struct Scene {
   }
   void step() {
     for (int link = 0; link < 4; ++link)
-      mb->addJointTorque(link, -30.0f * (mb->getJointPos(link) - hold[link]) -
-                                   1.0f * mb->getJointVel(link));
+      mb->addJointTorque(
+          link, -30.0f * (mb->getJointPos(link) - hold[link]) - 1.0f * mb->getJointVel(link));
     world->stepSimulation(btScalar(1.0 / 120), 0, btScalar(1.0 / 120));
   }
   std::vector<float> state() const {
