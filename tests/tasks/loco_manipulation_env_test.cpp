@@ -168,6 +168,23 @@ TEST_CASE("bad task configs are named", "[loco][bad_input]") {
   Config f = tasks::load_task_config("move-box");
   f.set("termination.base_rho=[0.4, 0.4]");
   CHECK_THROWS_WITH(LocoManipulationSettings::from_config(f), Contains("termination.base_rho"));
+  Config g = tasks::load_task_config("soccer-kick");
+  g.set("env.contact_solver=mujoco");
+  CHECK_THROWS_WITH(LocoManipulationSettings::from_config(g),
+                    Contains("env.contact_solver") && Contains("ogmp"));
+}
+
+TEST_CASE("env.contact_solver reaches the pool's scene; Bullet's is the default", "[loco]") {
+  Config c = tasks::load_task_config("soccer-kick");
+  CHECK(LocoManipulationSettings::from_config(c).contact_solver ==
+        engine::ContactSolverKind::kBullet);
+  c.set("env.contact_solver=ogmp");
+  LocoManipulationSettings s = LocoManipulationSettings::from_config(c);
+  REQUIRE(s.contact_solver == engine::ContactSolverKind::kShared);
+  s.num_envs = 2;
+  LocoManipulationEnv env(s);
+  env.reset(1);
+  CHECK(env.pool().scene().contact_solver == engine::ContactSolverKind::kShared);
 }
 
 TEST_CASE("every task and robot pair builds and steps", "[loco][integration]") {
