@@ -174,7 +174,7 @@ TEST_CASE("bad task configs are named", "[loco][bad_input]") {
                     Contains("env.contact_solver") && Contains("ogmp"));
 }
 
-TEST_CASE("env.contact_solver reaches the pool's scene; Bullet's is the default", "[loco]") {
+TEST_CASE("env.contact_solver reaches the pool's scene, and Bullet's is the default", "[loco]") {
   Config c = tasks::load_task_config("soccer-kick");
   CHECK(LocoManipulationSettings::from_config(c).contact_solver ==
         engine::ContactSolverKind::kBullet);
