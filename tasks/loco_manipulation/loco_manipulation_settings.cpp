@@ -71,6 +71,8 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   const PhysicsClock clock = physics_clock(c);
   s.physics_dt = clock.physics_dt;
   s.decimation = clock.decimation;
+  s.contact_solver = engine::parse_contact_solver(
+      c.choice("env.contact_solver", {"bullet", "ogmp"}), "config key 'env.contact_solver'");
   s.terrain = c.string("env.terrain");
   s.actuators = c.string("env.actuators");
   const auto heading = c.reals("env.heading_range_deg");

@@ -23,9 +23,12 @@ namespace {
 
 constexpr double kWiggle = 0.3;  // rad
 
-PoolState run(int threads, int envs, int steps) {
+PoolState run(int threads, int envs, int steps,
+              ContactSolverKind solver = ContactSolverKind::kBullet) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-  WorldPool pool(randomised_scene("unitree_g1", "soccer_ball"), envs, 1234);
+  SceneSpec scene = randomised_scene("unitree_g1", "soccer_ball");
+  scene.contact_solver = solver;
+  WorldPool pool(scene, envs, 1234);
   const EnvMask every_third = every(envs, 3, 0);
   for (int k = 0; k < steps; ++k) {
     pool.step(wiggle(pool, k, kWiggle));
@@ -37,7 +40,9 @@ PoolState run(int threads, int envs, int steps) {
 }  // namespace
 
 TEST_CASE("the same seed gives bitwise-identical states on 1 and 2 threads", "[pool]") {
-  const PoolState one = run(1, 24, 20), two = run(2, 24, 20);
+  const ContactSolverKind solver = GENERATE(ContactSolverKind::kBullet, ContactSolverKind::kShared);
+  INFO("contact solver " << contact_solver_name(solver));
+  const PoolState one = run(1, 24, 20, solver), two = run(2, 24, 20, solver);
   CHECK(same_bits(one.base_pos, two.base_pos));
   CHECK(same_bits(one.base_quat, two.base_quat));
   CHECK(same_bits(one.base_lin_vel, two.base_lin_vel));
