@@ -11,3 +11,6 @@ ogmp_test(interop_tests SOURCES
   joint_order_test.cpp
   LIBS ogmp::interop ogmp::tasks onnx_proto protobuf::libprotobuf nlohmann_json::nlohmann_json)
 add_dependencies(interop_tests ogmp)
+if(TARGET ogmp_engine_mujoco)
+  target_compile_definitions(interop_tests PRIVATE OGMP_HAVE_MUJOCO_PHYSICS=1)
+endif()

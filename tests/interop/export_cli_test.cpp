@@ -16,9 +16,10 @@ std::string results(const std::string& run) {
   return (std::filesystem::path(OGMP_SOURCE_DIR) / "results" / run).string();
 }
 
-// Exports `run`, then evaluates the run and the export with the same episodes and seed.
-void check_same_table(const std::string& run, const std::string& task_flags, int episodes,
-                      int seed) {
+// Exports `run`, then evaluates the run and the export with the same episodes, seed and
+// `extra` flags (e.g. --physics).
+void check_same_table(const std::string& run, const std::string& task_flags, int episodes, int seed,
+                      const std::string& extra = "") {
   const auto dir = ogmp::test::unique_temp_dir("cli");
   const std::string onnx = (dir / "policy.onnx").string();
   ogmp::test::Result r = run_ogmp("export --run " + results(run) + " --out " + onnx);
@@ -26,7 +27,7 @@ void check_same_table(const std::string& run, const std::string& task_flags, int
   REQUIRE(r.status == 0);
   CHECK(std::filesystem::exists(dir / "policy.json"));
   const std::string common =
-      " --episodes " + std::to_string(episodes) + " --seed " + std::to_string(seed);
+      " --episodes " + std::to_string(episodes) + " --seed " + std::to_string(seed) + extra;
   const ogmp::test::Result from_run = run_ogmp("eval --run " + results(run) + common);
   const ogmp::test::Result from_onnx =
       run_ogmp("eval --policy " + onnx + " " + task_flags + common);
@@ -101,3 +102,12 @@ TEST_CASE(
   CHECK(j["control"]["decimation"] == 4);
   std::filesystem::remove_all(dir);
 }
+
+#ifdef OGMP_HAVE_MUJOCO_PHYSICS
+TEST_CASE("an exported loco-manipulation policy evaluates with MuJoCo as its run does",
+          "[interop][integration]") {
+  check_same_table("soccer-kick-berkeley_humanoid-offset-free-ball",
+                   "--task soccer-kick --robot berkeley_humanoid", 2, 5,
+                   " --threads 1 --physics mujoco");
+}
+#endif
