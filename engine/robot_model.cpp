@@ -13,6 +13,11 @@
 namespace ogmp::engine {
 namespace {
 
+// Bounds of the robot file's numbers, far beyond any real robot's and below float's range
+// (the world pool keeps gains, limits and targets as floats): a value past them is a typo.
+constexpr double kMaxActuatorValue = 1e6;  // kp, kd, effort, saturation, frictions (SI units)
+constexpr double kMaxArmature = 100.0;     // kg m^2 (the shipped robots: 0.01)
+
 std::vector<std::string> string_list(const Config& config, const std::string& key,
                                      const std::string& file) {
   std::vector<std::string> out;
@@ -63,8 +68,8 @@ void read_actuators(const Config& config, const std::string& file, const std::st
     auto gain = [&](const char* name) {
       const std::string k = override_key + "." + name;
       return (profile.empty() || profile == "default" || !config.has(k))
-                 ? config.real(key + "." + name, 0)
-                 : config.real(k, 0);
+                 ? config.real(key + "." + name, 0, kMaxActuatorValue)
+                 : config.real(k, 0, kMaxActuatorValue);
     };
     std::regex pattern;
     try {
@@ -72,17 +77,20 @@ void read_actuators(const Config& config, const std::string& file, const std::st
     } catch (const std::regex_error& e) {
       throw Error(file + ": '" + key + ".joints' is not a valid regular expression: " + e.what());
     }
+    config.require_known_keys(key, {"joints", "kp", "kd", "effort", "saturation", "static_friction",
+                                    "dynamic_friction", "armature"});
     JointActuator a;
     a.kp = gain("kp");
     a.kd = gain("kd");
     const bool has_effort = config.has(key + ".effort");
-    if (has_effort) a.effort = config.real(key + ".effort", 0);
-    if (config.has(key + ".saturation")) a.saturation = config.real(key + ".saturation", 0);
+    if (has_effort) a.effort = config.real(key + ".effort", 0, kMaxActuatorValue);
+    if (config.has(key + ".saturation"))
+      a.saturation = config.real(key + ".saturation", 0, kMaxActuatorValue);
     if (config.has(key + ".static_friction"))
-      a.static_friction = config.real(key + ".static_friction", 0);
+      a.static_friction = config.real(key + ".static_friction", 0, kMaxActuatorValue);
     if (config.has(key + ".dynamic_friction"))
-      a.dynamic_friction = config.real(key + ".dynamic_friction", 0);
-    if (config.has(key + ".armature")) a.armature = config.real(key + ".armature", 0);
+      a.dynamic_friction = config.real(key + ".dynamic_friction", 0, kMaxActuatorValue);
+    if (config.has(key + ".armature")) a.armature = config.real(key + ".armature", 0, kMaxArmature);
     int matched = 0;
     for (int j = 0; j < J; ++j) {
       if (!std::regex_match(robot.joint_names[j], pattern)) continue;
@@ -144,9 +152,17 @@ std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml,
   if (!std::filesystem::is_regular_file(toml_path)) {
     throw Error("robot '" + name_or_toml + "': no robot file '" + toml_path.string() + "'");
   }
-  const std::string file = toml_path.string();
-  const Config config = Config::from_file(toml_path);
+  return robot_from_config(Config::from_file(toml_path), toml_path, actuator_profile);
+}
 
+std::shared_ptr<const RobotModel> robot_from_config(const Config& config,
+                                                    const std::filesystem::path& toml_path,
+                                                    const std::string& actuator_profile) {
+  const std::string file = toml_path.string();
+
+  config.require_known_keys(
+      "", {"urdf", "nominal_height", "spawn_height", "action_clamp", "tau_max", "qdot_max",
+           "friction", "feet", "hands", "default_joint_pos", "actuators", "actuator_profiles"});
   auto robot = std::make_shared<RobotModel>();
   robot->name = toml_path.stem().string();
   robot->toml_file = file;
@@ -156,10 +172,10 @@ std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml,
 
   robot->nominal_height = config.real("nominal_height", 0.05, 5.0);
   robot->spawn_height = config.real("spawn_height", 0.05, 5.0);
-  robot->action_clamp = config.real("action_clamp", 0.0);
-  robot->tau_max = config.real("tau_max", 1e-9);
-  robot->qdot_max = config.real("qdot_max", 1e-9);
-  robot->friction = config.real("friction", 0.0);
+  robot->action_clamp = config.real("action_clamp", 1e-3, 100.0);  // rad (or m) of target
+  robot->tau_max = config.real("tau_max", 1e-9, kMaxActuatorValue);
+  robot->qdot_max = config.real("qdot_max", 1e-9, kMaxActuatorValue);
+  robot->friction = config.real("friction", 0.0, 100.0);
 
   robot->default_joint_pos = Eigen::VectorXd::Zero(J);
   if (config.has("default_joint_pos")) {
@@ -169,7 +185,14 @@ std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml,
         throw Error(file + ": 'default_joint_pos." + joint + "' names no actuated joint of " +
                     robot->urdf.file);
       }
-      robot->default_joint_pos(j) = config.real("default_joint_pos." + joint);
+      const UrdfJoint& limits = robot->urdf.actuated(j);
+      const double q0 = config.real("default_joint_pos." + joint, -100.0, 100.0);
+      if (limits.has_limits && (q0 < limits.lower || q0 > limits.upper)) {
+        throw Error(file + ": 'default_joint_pos." + joint + "' = " + std::to_string(q0) +
+                    " is outside the joint's limits [" + std::to_string(limits.lower) + ", " +
+                    std::to_string(limits.upper) + "] in " + robot->urdf.file);
+      }
+      robot->default_joint_pos(j) = q0;
     }
   }
   robot->joint_lower.resize(J);

@@ -2,10 +2,12 @@
 
 #include <onnx/onnx_pb.h>
 
+#include <limits>
 #include <set>
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/file_checks.hpp"
 #include "common/files.hpp"
 #include "interop/onnx_node.hpp"
 
@@ -63,6 +65,9 @@ OnnxGraph::~OnnxGraph() = default;
 OnnxGraph OnnxGraph::load(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file))
     throw Error("ONNX model '" + file.string() + "' does not exist");
+  // A directory or FIFO says what it is; a file beyond protobuf's 2 GiB is refused from its
+  // size, before it is read.
+  require_regular_file(file, "ONNX model", static_cast<uint64_t>(std::numeric_limits<int>::max()));
   return parse(read_file(file), file.string());
 }
 

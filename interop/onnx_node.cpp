@@ -42,6 +42,9 @@ class Attributes {
   }
   float real(const std::string& n, float fallback) const {
     const auto* a = find(n, onnx::AttributeProto::FLOAT);
+    if (a != nullptr && !std::isfinite(a->f()))
+      throw Error(where_ + ": attribute '" + n + "' = " + std::to_string(a->f()) +
+                  " is not finite");
     return a != nullptr ? a->f() : fallback;
   }
   std::string string(const std::string& n, const std::string& fallback) const {
@@ -598,11 +601,18 @@ Tensor read_float_tensor(const onnx::TensorProto& t, const std::string& origin) 
     throw Error(where + " keeps its data in an external file, which is not supported");
   Tensor out;
   out.shape.assign(t.dims().begin(), t.dims().end());
+  // A few bytes of header can declare any shape: the element count is bounded before it is
+  // multiplied out (no int64 overflow) and matched with the data present before anything is
+  // allocated.
+  int64_t n = 1;
   for (int64_t d : out.shape) {
     if (d < 0) throw Error(where + " has a negative dimension in " + shape_string(out.shape));
+    if (d > 0 && n > kMaxTensorElements / d) {
+      throw Error(where + " has shape " + shape_string(out.shape) + ", more than " +
+                  std::to_string(kMaxTensorElements) + " elements");
+    }
+    n *= d;
   }
-  const int64_t n = out.size();
-  out.values.resize(static_cast<Eigen::Index>(n));
   if (t.data_type() == onnx::TensorProto::FLOAT) {
     if (!t.raw_data().empty()) {
       if (t.raw_data().size() != static_cast<size_t>(n) * sizeof(float)) {
@@ -610,6 +620,7 @@ Tensor read_float_tensor(const onnx::TensorProto& t, const std::string& origin) 
                     " bytes of data for shape " + shape_string(out.shape) + " (" +
                     std::to_string(n * 4) + " expected; truncated?)");
       }
+      out.values.resize(static_cast<Eigen::Index>(n));
       std::memcpy(out.values.data(), t.raw_data().data(),
                   t.raw_data().size());  // little-endian, as ONNX stores it
     } else {
@@ -617,20 +628,30 @@ Tensor read_float_tensor(const onnx::TensorProto& t, const std::string& origin) 
         throw Error(where + " has " + std::to_string(t.float_data_size()) + " values for shape " +
                     shape_string(out.shape));
       }
+      out.values.resize(static_cast<Eigen::Index>(n));
       for (int64_t i = 0; i < n; ++i)
         out.values[static_cast<Eigen::Index>(i)] = t.float_data(static_cast<int>(i));
     }
+    // A NaN or inf weight would turn every action into NaN, far from the file.
+    for (Eigen::Index i = 0; i < out.values.size(); ++i) {
+      if (!std::isfinite(out.values[i])) {
+        throw Error(where + " holds a non-finite value (" + std::to_string(out.values[i]) +
+                    ") at element " + std::to_string(i));
+      }
+    }
   } else if (t.data_type() ==
              onnx::TensorProto::INT64) {  // axes (opset 13); small integers, exact in float
-    std::vector<int64_t> v(static_cast<size_t>(n));
+    std::vector<int64_t> v;
     if (!t.raw_data().empty()) {
       if (t.raw_data().size() != static_cast<size_t>(n) * sizeof(int64_t))
         throw Error(where + " has a wrong number of data bytes");
+      v.resize(static_cast<size_t>(n));
       std::memcpy(v.data(), t.raw_data().data(), t.raw_data().size());
     } else {
       if (t.int64_data_size() != n) throw Error(where + " has a wrong number of values");
-      for (int64_t i = 0; i < n; ++i) v[static_cast<size_t>(i)] = t.int64_data(static_cast<int>(i));
+      v.assign(t.int64_data().begin(), t.int64_data().end());
     }
+    out.values.resize(static_cast<Eigen::Index>(n));
     for (int64_t i = 0; i < n; ++i)
       out.values[static_cast<Eigen::Index>(i)] = static_cast<float>(v[static_cast<size_t>(i)]);
   } else {

@@ -47,7 +47,12 @@ const std::vector<std::string>& supported_ops();
 std::unique_ptr<OnnxGraph::Node> make_node(const onnx::NodeProto& proto, int index,
                                            const NodeContext& ctx);
 
-// Reads a float initializer (or an int64 one as floats is refused); throws naming the tensor.
+// The most elements one initializer may declare (2^28 floats, 1 GiB; a policy's largest
+// weight matrix holds about 10^5). Shapes are checked against it before any allocation.
+constexpr int64_t kMaxTensorElements = int64_t{1} << 28;
+
+// Reads a float initializer (an int64 one, e.g. axes, as floats); throws naming the tensor for
+// a shape too large or not matching its data, or a non-finite weight.
 Tensor read_float_tensor(const onnx::TensorProto& t, const std::string& origin);
 
 }  // namespace ogmp::interop

@@ -26,10 +26,14 @@ DeploymentInfo run_deployment_info(const Config& config, const rl::ActorCriticSp
   }
   d.obs_names = spec.obs_names;
   d.control_dt = spec.control_dt;
-  d.physics_dt = config.has("env.physics_dt") ? config.real("env.physics_dt") : spec.control_dt;
-  d.decimation =
-      config.has("env.decimation") ? static_cast<int>(config.integer("env.decimation")) : 1;
-  if (config.has("env.action_scale")) d.action_scale = config.real("env.action_scale");
+  // The loco-manipulation task's bounds (tasks/loco_manipulation/loco_manipulation_settings.cpp):
+  // nothing is narrowed or truncated on its way into the sidecar.
+  d.physics_dt =
+      config.has("env.physics_dt") ? config.real("env.physics_dt", 1e-5, 0.1) : spec.control_dt;
+  d.decimation = config.has("env.decimation")
+                     ? static_cast<int>(config.integer("env.decimation", 1, 1000))
+                     : 1;
+  if (config.has("env.action_scale")) d.action_scale = config.real("env.action_scale", 1e-6, 1e30);
   if (!config.has("robot")) return d;
   d.robot = config.string("robot");
 #ifdef OGMP_HAVE_ENGINE

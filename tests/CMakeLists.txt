@@ -3,10 +3,23 @@
 # integration, anything else -> unit.
 add_library(ogmp_test_main STATIC test_main.cpp)
 target_link_libraries(ogmp_test_main PUBLIC Catch2::Catch2)
+# `ogmp_tests` builds every test executable and what they run, and nothing else (no benchmark
+# programs): tools/sanitize.sh asan builds it.
+add_custom_target(ogmp_tests)
+
+# A test executable that runs the built `ogmp` command depends on it. OGMP_TEST_CLI=OFF leaves
+# the command out (tools/sanitize.sh tsan: only in-process threading tests run there).
+option(OGMP_TEST_CLI "Test executables that run the built ogmp command depend on it" ON)
+function(ogmp_test_runs_cli target)
+  if(OGMP_TEST_CLI)
+    add_dependencies(${target} ogmp)
+  endif()
+endfunction()
 
 function(ogmp_test target)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${target} ${T_SOURCES})
+  add_dependencies(ogmp_tests ${target})
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_link_libraries(${target} PRIVATE ogmp_test_main ${T_LIBS})
   target_compile_definitions(${target} PRIVATE

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages ogmp builds with (when missing) and builds Release into build/.
 # Sourced by tools/ogmp and tools/test; safe to run again: it only does what is missing.
+# OGMP_BOOTSTRAP_ONLY=packages: the packages (and three.js) only, no build (.ci/run times the
+# two apart).
 set -euo pipefail
 
 OGMP_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -67,4 +69,4 @@ ogmp_install_three() {
 
 ogmp_install_packages
 ogmp_install_three
-ogmp_build
+[[ "${OGMP_BOOTSTRAP_ONLY:-}" == packages ]] || ogmp_build

@@ -5,6 +5,7 @@ ogmp_test(engine_tests
     urdf_import_test.cpp
     urdf_errors_test.cpp
     urdf_strict_test.cpp
+    asset_files_strict_test.cpp
     robot_assets_test.cpp
     actuator_profile_test.cpp
     kinematics_test.cpp
@@ -16,4 +17,4 @@ ogmp_test(engine_tests
     inspect_command_test.cpp
   LIBS ogmp::engine nlohmann_json::nlohmann_json)
 # The inspect test runs the built `ogmp` command.
-add_dependencies(engine_tests ogmp)
+ogmp_test_runs_cli(engine_tests)

@@ -10,4 +10,4 @@ ogmp_test(interop_tests SOURCES
   export_cli_test.cpp
   joint_order_test.cpp
   LIBS ogmp::interop ogmp::tasks onnx_proto protobuf::libprotobuf nlohmann_json::nlohmann_json)
-add_dependencies(interop_tests ogmp)
+ogmp_test_runs_cli(interop_tests)

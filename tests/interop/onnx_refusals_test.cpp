@@ -1,7 +1,9 @@
 // What the reader refuses, each with a message naming the file and the node or tensor: an
 // unknown operator, an unsupported attribute, wrong input shapes, a model whose observation
-// size does not fit the task and robot, a truncated or corrupt file.
+// size does not fit the task and robot, a truncated or corrupt file, a tensor shape too large
+// to allocate, a non-finite weight or attribute.
 #include <catch2/catch.hpp>
+#include <limits>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -153,5 +155,54 @@ TEST_CASE("a model whose actions do not have the declared size is refused naming
   Eigen::MatrixXf actions;
   CHECK_THROWS_WITH(policy.act(Eigen::MatrixXf::Ones(2, 4), actions),
                     Contains("lie.onnx") && Contains("'actions'"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a tensor declaring a huge shape is refused before anything is allocated",
+          "[interop][onnx][bad_input]") {
+  // 2^40 x 2^40 elements overflow int64; 2^30 do not, but would take 4 GiB: both are refused
+  // from the shape, whatever data follows.
+  for (const std::vector<int64_t>& shape :
+       {std::vector<int64_t>{int64_t{1} << 40, int64_t{1} << 40}, std::vector<int64_t>{1 << 30}}) {
+    OnnxBuilder b;
+    b.input("x", {1, 2}).output("y", {1, 2});
+    b.init("B", shape, {1, 2});
+    b.node("Sub", {"x", "B"}, {"y"}, "sub");
+    CHECK_THAT(load_error(b.bytes(), "huge.onnx"),
+               Contains("huge.onnx") && Contains("tensor 'B'") && Contains("more than 268435456"));
+  }
+}
+
+TEST_CASE("a non-finite weight or attribute is refused naming the tensor or node",
+          "[interop][onnx][bad_input]") {
+  {
+    OnnxBuilder b;
+    b.input("x", {1, 2}).output("y", {1, 2});
+    b.init("B", {2}, {1.0f, std::numeric_limits<float>::quiet_NaN()});
+    b.node("Sub", {"x", "B"}, {"y"}, "sub");
+    CHECK_THAT(load_error(b.bytes(), "nan.onnx"), Contains("nan.onnx") && Contains("tensor 'B'") &&
+                                                      Contains("non-finite") &&
+                                                      Contains("element 1"));
+  }
+  {
+    OnnxBuilder b;
+    b.input("x", {1, 2}).output("y", {1, 2});
+    OnnxBuilder::attr(b.node("Elu", {"x"}, {"y"}, "act"), "alpha",
+                      std::numeric_limits<float>::infinity());
+    CHECK_THAT(load_error(b.bytes(), "inf.onnx"), Contains("inf.onnx") && Contains("'act'") &&
+                                                      Contains("attribute 'alpha'") &&
+                                                      Contains("not finite"));
+  }
+}
+
+TEST_CASE("a directory or a file beyond 2 GiB given as a model is refused before reading",
+          "[interop][onnx][bad_input]") {
+  const auto dir = ogmp::test::unique_temp_dir("notfile");
+  CHECK_THROWS_WITH(OnnxGraph::load(dir), Contains("ONNX model") && Contains("is a directory"));
+  // A sparse file: 3 GiB of size, no blocks on disk; refused from its size, not read.
+  const auto huge = dir / "huge.onnx";
+  ogmp::test::write_bytes(huge, "x");
+  std::filesystem::resize_file(huge, uint64_t{3} << 30);
+  CHECK_THROWS_WITH(OnnxGraph::load(huge), Contains("huge.onnx") && Contains("3221225472 bytes"));
   std::filesystem::remove_all(dir);
 }

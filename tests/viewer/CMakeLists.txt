@@ -2,10 +2,11 @@
 # reading recordings back (bad input), the PNG codec, and the replay page in headless Chromium.
 # The browser tests ([browser]) carry the ctest label `viewer`: `ctest -L viewer`.
 add_executable(viewer_tests recording_test.cpp replay_file_test.cpp png_image_test.cpp browser_test.cpp)
+add_dependencies(ogmp_tests viewer_tests)
 set_target_properties(viewer_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 target_link_libraries(viewer_tests PRIVATE ogmp_test_main ogmp::viewer ogmp::tasks nlohmann_json::nlohmann_json)
 target_compile_definitions(viewer_tests PRIVATE OGMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OGMP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-add_dependencies(viewer_tests ogmp)
+ogmp_test_runs_cli(viewer_tests)
 catch_discover_tests(viewer_tests TEST_SPEC "~[browser]~[slow]" EXTRA_ARGS --warn NoTests PROPERTIES LABELS unit)
 catch_discover_tests(viewer_tests TEST_SPEC "[browser]~[slow]" TEST_PREFIX "viewer: " EXTRA_ARGS --warn NoTests
   PROPERTIES LABELS viewer)
