@@ -1,6 +1,7 @@
 # Shared utilities every library may use: errors, per-stream RNG, TOML configs, files.
 add_library(ogmp_common
   config.cpp
+  config_keys.cpp
   files.cpp
   stop_request.cpp
   dir_lock.cpp

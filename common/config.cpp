@@ -75,7 +75,6 @@ Config Config::from_file_with_bases(const std::filesystem::path& file,
   chain.pop_back();
   own.table_.erase("base");
   c.overlay_table(own.table_, c.table_, "", file.string(), true);
-  c.source_ = file.string();
   return c;
 }
 
@@ -87,7 +86,6 @@ Config Config::from_string(std::string_view text, const std::string& origin) {
     throw Error(parse_error_text(e, origin));
   }
   c.record_origins(c.table_, "", origin);
-  c.source_ = origin;
   return c;
 }
 
@@ -213,28 +211,8 @@ bool Config::has(std::string_view key) const {
 
 const toml::node& Config::node(std::string_view key) const {
   const toml::node* n = table_.at_path(key).node();
-  if (n == nullptr) {
-    throw Error("missing config key '" + std::string(key) + "'" +
-                (source_.empty() ? "" : " in " + source_));
-  }
+  if (n == nullptr) throw Error("missing config key '" + std::string(key) + "'");
   return *n;
-}
-
-void Config::require_known_keys(std::string_view table,
-                                const std::vector<std::string>& allowed) const {
-  const toml::table* t = table.empty() ? &table_ : table_.at_path(table).as_table();
-  if (t == nullptr) return;
-  for (auto&& [k, v] : *t) {
-    if (std::find(allowed.begin(), allowed.end(), k.str()) != allowed.end()) continue;
-    const std::string key = join(std::string(table), k.str());
-    std::string list;
-    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    // A table's origin is that of its first value; the file is what the message needs.
-    std::string where = origin(key);
-    if (where == "<defaults>" && !source_.empty()) where = source_;
-    throw Error(where + ": unknown key '" + key + "' (allowed" +
-                (table.empty() ? "" : " in [" + std::string(table) + "]") + ": " + list + ")");
-  }
 }
 
 std::string Config::origin(std::string_view key) const {

@@ -56,10 +56,6 @@ class Config {
                                 int64_t max = std::numeric_limits<int32_t>::max()) const;
   // Names of the sub-tables of a table (e.g. the robots a task defines).
   std::vector<std::string> table_keys(std::string_view key) const;
-  // Refuses a key of `table` ("" for the top level) that `allowed` does not list, naming the
-  // key, its file and the allowed keys. For files that are their own schema (robot, object and
-  // terrain TOMLs), where a misspelt optional key would otherwise be ignored.
-  void require_known_keys(std::string_view table, const std::vector<std::string>& allowed) const;
 
   // Where a key's value came from: a file path or "--set key=value".
   std::string origin(std::string_view key) const;
@@ -79,7 +75,6 @@ class Config {
 
   toml::table table_;
   std::map<std::string, std::string, std::less<>> origins_;
-  std::string source_;  // the file (or text) this config was read from; named for missing keys
 };
 
 }  // namespace ogmp

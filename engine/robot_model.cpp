@@ -6,8 +6,10 @@
 #include <regex>
 
 #include "common/config.hpp"
+#include "common/config_keys.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "engine/asset_files.hpp"
 #include "engine/urdf_import.hpp"
 
 namespace ogmp::engine {
@@ -77,8 +79,8 @@ void read_actuators(const Config& config, const std::string& file, const std::st
     } catch (const std::regex_error& e) {
       throw Error(file + ": '" + key + ".joints' is not a valid regular expression: " + e.what());
     }
-    config.require_known_keys(key, {"joints", "kp", "kd", "effort", "saturation", "static_friction",
-                                    "dynamic_friction", "armature"});
+    check_keys(config, file, key, {"joints", "kp", "kd"},
+               {"effort", "saturation", "static_friction", "dynamic_friction", "armature"});
     JointActuator a;
     a.kp = gain("kp");
     a.kd = gain("kd");
@@ -160,9 +162,10 @@ std::shared_ptr<const RobotModel> robot_from_config(const Config& config,
                                                     const std::string& actuator_profile) {
   const std::string file = toml_path.string();
 
-  config.require_known_keys(
-      "", {"urdf", "nominal_height", "spawn_height", "action_clamp", "tau_max", "qdot_max",
-           "friction", "feet", "hands", "default_joint_pos", "actuators", "actuator_profiles"});
+  check_keys(config, file, "",
+             {"urdf", "nominal_height", "spawn_height", "action_clamp", "tau_max", "qdot_max",
+              "friction", "actuators"},
+             {"feet", "hands", "default_joint_pos", "actuator_profiles"});
   auto robot = std::make_shared<RobotModel>();
   robot->name = toml_path.stem().string();
   robot->toml_file = file;

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "common/config.hpp"
 #include "engine/urdf_model.hpp"
 
 namespace ogmp::engine {
@@ -60,11 +59,6 @@ struct RobotModel {
 // a group (an unknown profile is an error naming the known ones).
 std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml,
                                              const std::string& actuator_profile = "default");
-// The same from a file's parsed contents: `file` is named in messages and locates the URDF
-// (fuzz/assets_fuzz.cpp feeds it text without writing files).
-std::shared_ptr<const RobotModel> robot_from_config(const Config& config,
-                                                    const std::filesystem::path& file,
-                                                    const std::string& actuator_profile);
 
 // The TOML path a robot name resolves to (a path is returned unchanged).
 std::filesystem::path robot_toml_path(const std::string& name_or_toml);

@@ -3,8 +3,10 @@
 #include <cmath>
 
 #include "common/config.hpp"
+#include "common/config_keys.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "engine/asset_files.hpp"
 #include "engine/urdf_import.hpp"
 
 namespace ogmp::engine {
@@ -37,8 +39,8 @@ std::shared_ptr<const ObjectSpec> load_object(const std::string& name_or_toml) {
 
 std::shared_ptr<const ObjectSpec> object_from_config(const Config& config,
                                                      const std::filesystem::path& path) {
-  config.require_known_keys("", {"urdf", "friction", "restitution", "rolling_friction",
-                                 "drag_coefficient", "default_position"});
+  check_keys(config, path.string(), "", {"urdf", "friction", "restitution", "default_position"},
+             {"rolling_friction", "drag_coefficient"});
   auto object = std::make_shared<ObjectSpec>();
   object->name = path.stem().string();
   object->urdf = import_urdf(path.parent_path() / config.string("urdf"));
@@ -75,14 +77,16 @@ TerrainSpec load_terrain(const std::string& name_or_toml) {
 TerrainSpec terrain_from_config(const Config& config, const std::filesystem::path& path) {
   TerrainSpec t;
   t.name = path.stem().string();
+  if (!config.has("type")) throw Error(path.string() + ": missing key 'type'");
   const std::string type = config.choice("type", {"plane", "slope"});
   t.type = type == "plane" ? TerrainType::kPlane : TerrainType::kSlope;
   // A plane has no slope keys: one given there would be ignored.
   if (t.type == TerrainType::kPlane) {
-    config.require_known_keys("", {"type", "friction", "restitution"});
+    check_keys(config, path.string(), "", {"type", "friction", "restitution"});
   } else {
-    config.require_known_keys("", {"type", "friction", "restitution", "slope_angle_deg",
-                                   "slope_start", "slope_length", "slope_width", "plateau_length"});
+    check_keys(config, path.string(), "",
+               {"type", "friction", "restitution", "slope_angle_deg", "slope_start", "slope_length",
+                "slope_width", "plateau_length"});
   }
   t.friction = config.real("friction", 0.0, kMaxFriction);
   t.restitution = config.real("restitution", 0.0, 1.0);

@@ -58,13 +58,8 @@ struct SceneSpec {
   double max_joint_speed = 1e3;   // rad/s
 };
 
-// assets/objects/<name>.toml (or a TOML path); throws ogmp::Error naming the file and key.
 std::shared_ptr<const ObjectSpec> load_object(const std::string& name_or_toml);
 TerrainSpec load_terrain(const std::string& name_or_toml);
-// The same from a file's parsed contents (`file`: named in messages, locates the URDF).
-std::shared_ptr<const ObjectSpec> object_from_config(const Config& config,
-                                                     const std::filesystem::path& file);
-TerrainSpec terrain_from_config(const Config& config, const std::filesystem::path& file);
 
 // assets/robots/<robot>.toml, assets/objects/<object>.toml ("" or "none": no object) and
 // assets/objects/<terrain>.toml.

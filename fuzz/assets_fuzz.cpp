@@ -9,16 +9,15 @@
 #include "common/config.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
-#include "engine/robot_model.hpp"
-#include "engine/scene.hpp"
+#include "engine/asset_files.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::filesystem::path robot_file = ogmp::asset_dir() / "robots" / "fuzz.toml";
   static const std::filesystem::path object_file = ogmp::asset_dir() / "objects" / "fuzz.toml";
   ogmp::Config config;
   try {
-    config = ogmp::Config::from_string(
-        std::string_view(reinterpret_cast<const char*>(data), size), robot_file.string());
+    config = ogmp::Config::from_string(std::string_view(reinterpret_cast<const char*>(data), size),
+                                       robot_file.string());
   } catch (const ogmp::Error&) {
     return 0;
   }

@@ -18,8 +18,8 @@ int main(int argc, char** argv) {
   const struct {
     const char* name;
     MemoryKind memory;
-  } kinds[] = {{"feedforward", MemoryKind::kNone}, {"lstm", MemoryKind::kLstm},
-               {"gru", MemoryKind::kGru}};
+  } kinds[] = {
+      {"feedforward", MemoryKind::kNone}, {"lstm", MemoryKind::kLstm}, {"gru", MemoryKind::kGru}};
   for (const auto& k : kinds) {
     ogmp::rl::ActorCriticSpec spec;
     spec.obs_dim = 3;

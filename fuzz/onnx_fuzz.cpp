@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       std::vector<int64_t> shape = v.shape;
       int64_t n = 1;
       for (int64_t& d : shape) {
-        if (d < 0) d = 1;  // a symbolic dimension: one
+        if (d < 0) d = 1;        // a symbolic dimension: one
         if (d > 4096) return 0;  // large inputs cost time, not coverage
         n *= d;
         if (n > 4096) return 0;

@@ -21,15 +21,28 @@ targets=()
 for h in "${harnesses[@]}"; do targets+=("${h}_fuzz"); done
 cmake --build build-asan -j "$ogmp_sanitizer_jobs" --target "${targets[@]}"
 
-status=0
 out=build-asan/fuzz
-for h in "${harnesses[@]}"; do
+# One harness per core at once (libFuzzer itself runs one thread): OGMP_JOBS harnesses side by
+# side, each for the full time.
+fuzz_one() {  # fuzz_one HARNESS: runs it; its exit status says whether it held the contract
+  local h="$1"
   mkdir -p "$out/corpus/$h" "$out/artifacts/$h"
-  echo "fuzz: $h for ${seconds}s" >&2
-  if ! UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 \
     "$out/${h}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$out/artifacts/$h/" \
-    "$out/corpus/$h" "fuzz/corpus/$h" > "$out/$h.log" 2>&1; then
+    "$out/corpus/$h" "fuzz/corpus/$h" > "$out/$h.log" 2>&1
+}
+pids=()
+for h in "${harnesses[@]}"; do
+  while (($(jobs -rp | wc -l) >= ogmp_sanitizer_jobs)); do wait -n || true; done
+  echo "fuzz: $h for ${seconds}s" >&2
+  fuzz_one "$h" &
+  pids+=($!)
+done
+status=0
+for i in "${!harnesses[@]}"; do
+  h="${harnesses[$i]}"
+  if ! wait "${pids[$i]}"; then
     echo "fuzz: $h FAILED; its log: $out/$h.log, the input: $out/artifacts/$h/" >&2
     tail -40 "$out/$h.log" >&2
     status=1

@@ -20,6 +20,9 @@ function(ogmp_test target)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${target} ${T_SOURCES})
   add_dependencies(ogmp_tests ${target})
+  # Test files share helper names in their anonymous namespaces: one file per unit even where
+  # the sanitizer builds join the libraries' sources (CMAKE_UNITY_BUILD).
+  set_target_properties(${target} PROPERTIES UNITY_BUILD OFF)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_link_libraries(${target} PRIVATE ogmp_test_main ${T_LIBS})
   target_compile_definitions(${target} PRIVATE

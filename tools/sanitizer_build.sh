@@ -48,7 +48,8 @@ ogmp_tsan_tbb() {
     -o "Dir::State::Lists=$root/apt/lists" -o APT::Sandbox::User=root)
   apt-get "${apt[@]}" update -qq
   (cd "$root" && apt-get "${apt[@]}" source -qq --download-only "onetbb=$version" &&
-    rm -rf src && dpkg-source -x onetbb_*.dsc src > /dev/null)
+    rm -rf src && dpkg-source -x onetbb_*.dsc src > /dev/null 2>&1) ||
+    { echo "sanitizers: could not fetch Debian's onetbb source (apt-get source)" >&2; return 1; }
   cmake -S "$root/src" -B "$root/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DTBB_SANITIZE=thread \

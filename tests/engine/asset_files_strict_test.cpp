@@ -33,7 +33,8 @@ std::string asset_copy(const ogmp::test::TempDir& dir, const std::string& asset,
     const size_t at = text.find("urdf = \"");
     REQUIRE(at != std::string::npos);
     const size_t end = text.find('\n', at);
-    text.replace(at, end - at, "urdf = \"" + std::string(OGMP_SOURCE_DIR) + "/assets/" + urdf + "\"");
+    text.replace(at, end - at,
+                 "urdf = \"" + std::string(OGMP_SOURCE_DIR) + "/assets/" + urdf + "\"");
   }
   if (!change_from.empty()) text = replaced(text, change_from, change_to);
   const auto path = dir / name;
@@ -65,7 +66,7 @@ TEST_CASE("a robot file with a misspelt or missing key is refused naming the fil
                     Contains("bh.toml") && Contains("unknown key 'actuators.hip.armture'") &&
                         Contains("armature"));
   CHECK_THROWS_WITH(load_robot(robot(dir, "tau_max = 100.0", "")),
-                    Contains("missing config key 'tau_max'") && Contains("bh.toml"));
+                    Contains("missing key 'tau_max'") && Contains("bh.toml"));
   CHECK_THROWS_WITH(load_robot(robot(dir, "urdf = ", "urdf_file = ")),
                     Contains("bh.toml") && Contains("unknown key 'urdf_file'"));
 }
@@ -73,9 +74,9 @@ TEST_CASE("a robot file with a misspelt or missing key is refused naming the fil
 TEST_CASE("a robot file with a non-finite or out-of-range number is refused naming the key",
           "[assets][bad_input]") {
   const ogmp::test::TempDir dir("robot_values");
-  CHECK_THROWS_WITH(load_robot(robot(dir, "friction = 1.0", "friction = nan")),
-                    Contains("'friction' (from ") && Contains("bh.toml") &&
-                        Contains("not a finite number"));
+  CHECK_THROWS_WITH(
+      load_robot(robot(dir, "friction = 1.0", "friction = nan")),
+      Contains("'friction' (from ") && Contains("bh.toml") && Contains("not a finite number"));
   CHECK_THROWS_WITH(load_robot(robot(dir, "action_clamp = 2.05", "action_clamp = 1e300")),
                     Contains("'action_clamp'") && Contains("bh.toml") && Contains("at most 100"));
   CHECK_THROWS_WITH(load_robot(robot(dir, "kp = 10.0", "kp = 1e30")),
@@ -107,19 +108,19 @@ TEST_CASE("an object file with a bad key or value is refused naming the file and
   CHECK_THROWS_WITH(load_object(ball("drag_coefficient", "drag_coeficient")),
                     Contains("ball.toml") && Contains("unknown key 'drag_coeficient'"));
   CHECK_THROWS_WITH(load_object(ball("friction = 0.5", "")),
-                    Contains("missing config key 'friction'") && Contains("ball.toml"));
-  CHECK_THROWS_WITH(load_object(ball("friction = 0.5", "friction = inf")),
-                    Contains("'friction'") && Contains("ball.toml") &&
-                        Contains("not a finite number"));
+                    Contains("missing key 'friction'") && Contains("ball.toml"));
+  CHECK_THROWS_WITH(
+      load_object(ball("friction = 0.5", "friction = inf")),
+      Contains("'friction'") && Contains("ball.toml") && Contains("not a finite number"));
   CHECK_THROWS_WITH(load_object(ball("restitution = 1.0", "restitution = 1.5")),
                     Contains("'restitution'") && Contains("at most 1"));
   CHECK_THROWS_WITH(load_object(ball("rolling_friction = 0.0", "rolling_friction = 1e40")),
                     Contains("'rolling_friction'") && Contains("at most 100"));
   CHECK_THROWS_WITH(load_object(ball("[1.0, 0.0, 0.07]", "[1.0, nan, 0.07]")),
                     Contains("'default_position'") && Contains("ball.toml"));
-  CHECK_THROWS_WITH(load_object(ball("[1.0, 0.0, 0.07]", "[1e30, 0.0, 0.07]")),
-                    Contains("ball.toml") && Contains("'default_position'") &&
-                        Contains("within 1000 m"));
+  CHECK_THROWS_WITH(
+      load_object(ball("[1.0, 0.0, 0.07]", "[1e30, 0.0, 0.07]")),
+      Contains("ball.toml") && Contains("'default_position'") && Contains("within 1000 m"));
   CHECK_THROWS_WITH(load_object(ball("[1.0, 0.0, 0.07]", "[1.0, 0.0]")),
                     Contains("ball.toml") && Contains("'default_position' must be [x, y, z]"));
 }
@@ -130,11 +131,11 @@ TEST_CASE("a terrain file with a bad key or value is refused naming the file and
   auto slope = [&](const std::string& from, const std::string& to) {
     return asset_copy(dir, "objects/slope.toml", "slope.toml", "", from, to);
   };
-  CHECK_THROWS_WITH(load_terrain(slope("slope_length = 4.0", "slope_length = 1e9")),
-                    Contains("'slope_length'") && Contains("slope.toml") &&
-                        Contains("at most 1000"));
+  CHECK_THROWS_WITH(
+      load_terrain(slope("slope_length = 4.0", "slope_length = 1e9")),
+      Contains("'slope_length'") && Contains("slope.toml") && Contains("at most 1000"));
   CHECK_THROWS_WITH(load_terrain(slope("slope_start = 2.0", "")),
-                    Contains("missing config key 'slope_start'") && Contains("slope.toml"));
+                    Contains("missing key 'slope_start'") && Contains("slope.toml"));
   CHECK_THROWS_WITH(load_terrain(slope("friction = 1.0", "friction = 1e300")),
                     Contains("'friction'") && Contains("at most 100"));
   // A plane has no slope: a slope key there would be ignored, so it is refused.

@@ -3,6 +3,7 @@
 # The browser tests ([browser]) carry the ctest label `viewer`: `ctest -L viewer`.
 add_executable(viewer_tests recording_test.cpp replay_file_test.cpp png_image_test.cpp browser_test.cpp)
 add_dependencies(ogmp_tests viewer_tests)
+set_target_properties(viewer_tests PROPERTIES UNITY_BUILD OFF)
 set_target_properties(viewer_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 target_link_libraries(viewer_tests PRIVATE ogmp_test_main ogmp::viewer ogmp::tasks nlohmann_json::nlohmann_json)
 target_compile_definitions(viewer_tests PRIVATE OGMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OGMP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
