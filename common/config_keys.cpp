@@ -21,8 +21,8 @@ void check_keys(const Config& config, const std::string& file, std::string_view 
     for (const auto* keys : {&required, &optional})
       for (const std::string& a : *keys) allowed += (allowed.empty() ? "" : ", ") + a;
     throw Error(file + ": unknown key '" + prefix + std::string(k.str()) + "'" +
-                (table.empty() ? "" : " in [" + std::string(table) + "]") + " (allowed: " +
-                allowed + ")");
+                (table.empty() ? "" : " in [" + std::string(table) + "]") +
+                " (allowed: " + allowed + ")");
   }
   for (const std::string& k : required) {
     if (!t->contains(k)) throw Error(file + ": missing key '" + prefix + k + "'");

@@ -8,7 +8,8 @@ target_link_libraries(ogmp_test_main PUBLIC Catch2::Catch2)
 add_custom_target(ogmp_tests)
 
 # A test executable that runs the built `ogmp` command depends on it. OGMP_TEST_CLI=OFF leaves
-# the command out (tools/sanitize.sh tsan: only in-process threading tests run there).
+# the command out, and tools_tests (which runs it throughout), for the sanitizer builds: only
+# in-process tests run there (the others that run the command are [integration] tests).
 option(OGMP_TEST_CLI "Test executables that run the built ogmp command depend on it" ON)
 function(ogmp_test_runs_cli target)
   if(OGMP_TEST_CLI)
@@ -44,6 +45,9 @@ foreach(dir common report oracle rl tasks engine app tools bench viewer interop 
   endif()
   if(dir STREQUAL "viewer" AND NOT TARGET ogmp_viewer)
     continue()
+  endif()
+  if(dir STREQUAL "tools" AND NOT OGMP_TEST_CLI)
+    continue()  # tests of the `ogmp` command, all of them running it
   endif()
   if(dir STREQUAL "interop" AND NOT TARGET ogmp_interop)
     continue()  # ONNX support is optional (libonnx-dev, libprotobuf-dev)

@@ -27,7 +27,7 @@ ogmp_configure_sanitizer() {  # ogmp_configure_sanitizer DIR SANITIZE_FLAGS LINK
 ogmp_configure_asan() {
   ogmp_configure_sanitizer build-asan \
     "-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined" \
-    "-fsanitize=address,undefined" -DOGMP_FUZZ=ON
+    "-fsanitize=address,undefined" -DOGMP_FUZZ=ON -DOGMP_TEST_CLI=OFF
 }
 
 # oneTBB built with TSan, into build-tsan/onetbb/ (once; about 100 CPU s). Debian's libtbb is

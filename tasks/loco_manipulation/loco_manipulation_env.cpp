@@ -15,7 +15,7 @@ namespace {
 
 using Rmd = oracle::ReachManipulateDetachOracle;
 namespace lm = loco_manipulation;
-constexpr int kChunk = 128;
+constexpr int kLocoChunk = 128;
 
 // Column view (k x N) of a row-major (N x k) pool array: the same memory, env-major.
 template <typename RowArr>
@@ -29,7 +29,7 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s)
     : s_(s),
       robot_(engine::load_robot(s.robot, s.actuators)),
       oracle_(s.oracle, s.num_envs),
-      driver_(s.task, s.num_envs, robot_->num_joints(), s.max_episode_steps, kChunk) {
+      driver_(s.task, s.num_envs, robot_->num_joints(), s.max_episode_steps, kLocoChunk) {
   const int n = s.num_envs;
   num_joints_ = robot_->num_joints();
   const int j = num_joints_;
@@ -277,7 +277,7 @@ void LocoManipulationEnv::end_episode(int e, Eigen::MatrixXf::ColXpr metrics) co
 void LocoManipulationEnv::write_observations() {
   const lm::ObservationInputs in{pool_->state(), target_, oracle_.automaton().phase(),
                                  s_.oracle.horizon_steps};
-  for_each_env(s_.num_envs, kChunk, [&](int e) {
+  for_each_env(s_.num_envs, kLocoChunk, [&](int e) {
     write_observation<lm::kObservationSegments>(in, e, spec_.observation_segments,
                                                 batch_.obs.col(e));
   });

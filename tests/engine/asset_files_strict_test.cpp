@@ -140,7 +140,8 @@ TEST_CASE("a terrain file with a bad key or value is refused naming the file and
                     Contains("'friction'") && Contains("at most 100"));
   // A plane has no slope: a slope key there would be ignored, so it is refused.
   CHECK_THROWS_WITH(load_terrain(slope("type = \"slope\"", "type = \"plane\"")),
-                    Contains("slope.toml") && Contains("unknown key 'slope_angle_deg'"));
+                    Contains("slope.toml") && Contains("unknown key 'plateau_length'") &&
+                        Contains("(allowed: type, friction, restitution)"));
   CHECK_THROWS_WITH(load_terrain(slope("type = \"slope\"", "type = \"hill\"")),
                     Contains("'type'") && Contains("slope.toml"));
 }
