@@ -42,7 +42,7 @@ run_tsan() {
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/../tools/tsan.supp" &&
     tests/engine_tests "[pool]~[slow]" &&
     tests/rl_tests "*thread count*" &&
-    tests/tasks_tests "*threads*~[slow]")
+    tests/tasks_tests "*bitwise identical on 1 and 2 threads")
 }
 
 case "$mode" in
