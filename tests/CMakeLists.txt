@@ -56,3 +56,24 @@ foreach(dir common report oracle rl tasks engine app tools bench viewer interop 
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The threading tests alone, for ThreadSanitizer (tools/sanitize.sh tsan builds only this): the
+# world pool's parallel step and its resume, PPO gradients on 1 and 2 threads (Eigen, oneDNN),
+# training on 1 and 2 threads. Six sources instead of the three executables' 38: CI's budget.
+# Not registered with ctest (the same tests run in their own executables) and not built by
+# default.
+if(TARGET ogmp_engine AND TARGET ogmp_tasks)
+  add_executable(threading_tests EXCLUDE_FROM_ALL
+    engine/world_pool_test.cpp
+    engine/world_pool_resume_test.cpp
+    rl/ppo_test.cpp
+    rl/recurrent_ppo_test.cpp
+    tasks/training_test.cpp
+    tasks/onednn_training_test.cpp)
+  set_target_properties(threading_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests
+    UNITY_BUILD OFF)
+  target_link_libraries(threading_tests PRIVATE ogmp_test_main ogmp::engine ogmp::tasks ogmp::rl
+    nlohmann_json::nlohmann_json)
+  target_compile_definitions(threading_tests PRIVATE
+    OGMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OGMP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+endif()

@@ -35,14 +35,15 @@ run_asan() {
 
 run_tsan() {
   ogmp_configure_tsan
-  cmake --build build-tsan -j "$jobs" --target engine_tests rl_tests tasks_tests
-  # oneTBB is not built with TSan: its own synchronisation is invisible to it, so the
-  # reports inside TBB's scheduler are suppressed (tools/tsan.supp); ours are not.
+  # threading_tests: the threading test sources of engine_tests, rl_tests and tasks_tests.
+  cmake --build build-tsan -j "$jobs" --target threading_tests
+  # oneTBB is built with TSan (ogmp_tsan_tbb), so its synchronisation is seen; tools/tsan.supp
+  # covers only what uninstrumented libraries do with their own memory.
   (cd build-tsan &&
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/../tools/tsan.supp" &&
-    tests/engine_tests "[pool]~[slow]" &&
-    tests/rl_tests "*thread count*" &&
-    tests/tasks_tests "*bitwise identical on 1 and 2 threads")
+    tests/threading_tests "[pool]~[slow]" &&
+    tests/threading_tests "*thread count*" &&
+    tests/threading_tests "*bitwise identical on 1 and 2 threads")
 }
 
 case "$mode" in
