@@ -126,7 +126,8 @@ void Config::overlay_table(const toml::table& user, toml::table& into, const std
     toml::node* existing = into.get(k.str());
     if (existing == nullptr) {
       if (!allow_new_keys) throw Error(origin + ": unknown config key '" + key + "'");
-      v.visit([&](auto&& node) { into.insert(k.str(), node); });
+      const std::string name(k.str());  // clang 14 cannot capture a structured binding
+      v.visit([&](auto&& node) { into.insert(name, node); });
       if (const auto* sub = v.as_table()) {
         record_origins(*sub, key, origin);
       } else {

@@ -3,10 +3,27 @@
 # integration, anything else -> unit.
 add_library(ogmp_test_main STATIC test_main.cpp)
 target_link_libraries(ogmp_test_main PUBLIC Catch2::Catch2)
+# `ogmp_tests` builds every test executable and what they run, and nothing else (no benchmark
+# programs): tools/sanitize.sh asan builds it.
+add_custom_target(ogmp_tests)
+
+# A test executable that runs the built `ogmp` command depends on it. OGMP_TEST_CLI=OFF leaves
+# the command out, and tools_tests (which runs it throughout), for the sanitizer builds: only
+# in-process tests run there (the others that run the command are [integration] tests).
+option(OGMP_TEST_CLI "Test executables that run the built ogmp command depend on it" ON)
+function(ogmp_test_runs_cli target)
+  if(OGMP_TEST_CLI)
+    add_dependencies(${target} ogmp)
+  endif()
+endfunction()
 
 function(ogmp_test target)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${target} ${T_SOURCES})
+  add_dependencies(ogmp_tests ${target})
+  # Test files share helper names in their anonymous namespaces: one file per unit even where
+  # the sanitizer builds join the libraries' sources (CMAKE_UNITY_BUILD).
+  set_target_properties(${target} PROPERTIES UNITY_BUILD OFF)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_link_libraries(${target} PRIVATE ogmp_test_main ${T_LIBS})
   target_compile_definitions(${target} PRIVATE
@@ -32,6 +49,9 @@ foreach(dir common report oracle rl tasks engine engine_mujoco app tools bench v
   if(dir STREQUAL "viewer" AND NOT TARGET ogmp_viewer)
     continue()
   endif()
+  if(dir STREQUAL "tools" AND NOT OGMP_TEST_CLI)
+    continue()  # tests of the `ogmp` command, all of them running it
+  endif()
   if(dir STREQUAL "interop" AND NOT TARGET ogmp_interop)
     continue()  # ONNX support is optional (libonnx-dev, libprotobuf-dev)
   endif()
@@ -39,3 +59,24 @@ foreach(dir common report oracle rl tasks engine engine_mujoco app tools bench v
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The threading tests alone, for ThreadSanitizer (tools/sanitize.sh tsan builds only this): the
+# world pool's parallel step and its resume, PPO gradients on 1 and 2 threads (Eigen, oneDNN),
+# training on 1 and 2 threads. Six sources instead of the three executables' 38: CI's budget.
+# Not registered with ctest (the same tests run in their own executables) and not built by
+# default.
+if(TARGET ogmp_engine AND TARGET ogmp_tasks)
+  add_executable(threading_tests EXCLUDE_FROM_ALL
+    engine/world_pool_test.cpp
+    engine/world_pool_resume_test.cpp
+    rl/ppo_test.cpp
+    rl/recurrent_ppo_test.cpp
+    tasks/training_test.cpp
+    tasks/onednn_training_test.cpp)
+  set_target_properties(threading_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests
+    UNITY_BUILD OFF)
+  target_link_libraries(threading_tests PRIVATE ogmp_test_main ogmp::engine ogmp::tasks ogmp::rl
+    nlohmann_json::nlohmann_json)
+  target_compile_definitions(threading_tests PRIVATE
+    OGMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OGMP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+endif()

@@ -10,7 +10,7 @@ ogmp_test(interop_tests SOURCES
   export_cli_test.cpp
   joint_order_test.cpp
   LIBS ogmp::interop ogmp::tasks onnx_proto protobuf::libprotobuf nlohmann_json::nlohmann_json)
-add_dependencies(interop_tests ogmp)
+ogmp_test_runs_cli(interop_tests)
 if(TARGET ogmp_engine_mujoco)
   target_compile_definitions(interop_tests PRIVATE OGMP_HAVE_MUJOCO_PHYSICS=1)
 endif()
