@@ -23,6 +23,7 @@ add_library(ogmp_engine
   mesh_hull.cpp
   robot_model.cpp
   scene.cpp
+  state_bounds.cpp
   bullet_globals.cpp
   collision_shapes.cpp
   articulated_response.cpp

@@ -12,6 +12,7 @@
 #include "engine/bullet_globals.hpp"
 #include "engine/bullet_world.hpp"
 #include "engine/collision_shapes.hpp"
+#include "engine/state_bounds.hpp"
 
 namespace ogmp::engine {
 namespace {
@@ -273,19 +274,7 @@ void WorldPool::write_state(int i) {
 }
 
 bool WorldPool::is_sane(int i) const {
-  const double max_p = scene_.max_position, max_v = scene_.max_linear_speed;
-  auto within = [](const auto& row, double bound) {
-    for (int k = 0; k < row.size(); ++k) {
-      if (!(std::fabs(row(k)) <= bound)) return false;  // also false for NaN
-    }
-    return true;
-  };
-  return within(state_.base_pos.row(i), max_p) && within(state_.base_quat.row(i), 1.01) &&
-         within(state_.base_lin_vel.row(i), max_v) && within(state_.base_ang_vel.row(i), 1e3) &&
-         within(state_.joint_pos.row(i), 1e3) &&
-         within(state_.joint_vel.row(i), scene_.max_joint_speed) &&
-         within(state_.object_pos.row(i), max_p) && within(state_.object_lin_vel.row(i), max_v) &&
-         within(state_.object_ang_vel.row(i), 1e4);
+  return within_state_bounds(state_, scene_, i);
 }
 
 }  // namespace ogmp::engine
