@@ -11,16 +11,8 @@ if(NOT TARGET ogmp_engine)
   return()
 endif()
 
-# Debian's export names /usr/include/libqhull_r/, which the package does not install (MuJoCo's
-# public headers never include qhull); CMake refuses a missing interface include directory.
-get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-set(_mujoco_existing)
-foreach(_dir IN LISTS _mujoco_includes)
-  if(EXISTS "${_dir}")
-    list(APPEND _mujoco_existing "${_dir}")
-  endif()
-endforeach()
-set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_existing}")
+include(${CMAKE_SOURCE_DIR}/cmake/mujoco_includes.cmake)
+ogmp_drop_missing_mujoco_includes()
 
 add_library(ogmp_bench_mujoco STATIC mujoco_peer.cpp)
 add_library(ogmp::bench_mujoco ALIAS ogmp_bench_mujoco)
