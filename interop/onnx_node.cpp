@@ -105,7 +105,7 @@ std::vector<int64_t> broadcast_shape(const std::vector<int64_t>& a, const std::v
       throw Error(where + ": shapes " + shape_string(a) + " and " + shape_string(b) +
                   " do not broadcast");
     }
-    out[i] = std::max(da, db);
+    out[i] = da == 1 ? db : da;  // a 1 stretches to the other; an empty axis stays empty
   }
   return out;
 }
@@ -150,6 +150,13 @@ class Binary : public OnnxGraph::Node {
   void run(TensorTable& values, const TensorTable& init) const override {
     const Tensor& a = input(0, values, init);
     const Tensor& b = reciprocal_ != nullptr ? *reciprocal_ : input(1, values, init);
+    // A tensor whose data does not fill its shape (found by fuzz/onnx_fuzz) is refused before
+    // the broadcast indexes into it.
+    for (const Tensor* t : {&a, &b}) {
+      if (static_cast<int64_t>(t->values.size()) != t->size())
+        throw Error(where() + ": an input holds " + std::to_string(t->values.size()) +
+                    " values for a shape of " + std::to_string(t->size()));
+    }
     Tensor y;
     y.shape = a.shape == b.shape ? a.shape : broadcast_shape(a.shape, b.shape, where());
     y.values.resize(static_cast<Eigen::Index>(y.size()));
