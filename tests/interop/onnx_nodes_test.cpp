@@ -85,6 +85,17 @@ TEST_CASE("Sub and Div broadcast a [1, K] constant over the rows, and Div divide
   CHECK(values(out.at("r")) == std::vector<float>{1, 2, 3, 2, 2.5f, 4});
 }
 
+TEST_CASE("an empty axis broadcast against a 1 stays empty (a case fuzz/onnx_fuzz found)",
+          "[interop][onnx]") {
+  OnnxBuilder b;
+  b.input("x", {2, 1}).output("s", {2, 0});
+  b.init("m", {1, 0}, {});
+  b.node("Sub", {"x", "m"}, {"s"});
+  const auto out = OnnxGraph::parse(b.bytes(), "empty.onnx").run({{"x", tensor({2, 1}, {1, 2})}});
+  CHECK(out.at("s").shape == std::vector<int64_t>{2, 0});
+  CHECK(out.at("s").values.size() == 0);
+}
+
 TEST_CASE("Squeeze and Unsqueeze change the shape and keep the values", "[interop][onnx]") {
   OnnxBuilder b;
   b.input("x", {3}).output("u", {1, 3, 1}).output("s", {1, 3});
