@@ -20,6 +20,7 @@ ogmp_drop_missing_mujoco_includes()
 
 add_library(ogmp_engine_mujoco STATIC
   mjcf_scene.cpp
+  mujoco_robot_check.cpp
   mujoco_pool.cpp
 )
 add_library(ogmp::engine_mujoco ALIAS ogmp_engine_mujoco)

@@ -15,6 +15,7 @@
 #include "engine/pd_actuator.hpp"
 #include "engine/state_bounds.hpp"
 #include "engine_mujoco/mjcf_scene.hpp"
+#include "engine_mujoco/mujoco_robot_check.hpp"
 
 namespace ogmp::engine_mujoco {
 namespace {
@@ -46,17 +47,7 @@ void put(Row&& row, const Eigen::Vector3d& v) {
 
 }  // namespace
 
-struct MujocoPool::Handles {
-  mjModel* model = nullptr;
-  std::vector<mjData*> data;
-  Handles() = default;
-  Handles(const Handles&) = delete;
-  Handles& operator=(const Handles&) = delete;
-  ~Handles() {
-    for (mjData* d : data) mj_deleteData(d);
-    if (model) mj_deleteModel(model);
-  }
-};
+struct MujocoPool::Handles : MujocoHandles {};
 
 std::string MujocoPool::version() {
   return mj_versionString();
@@ -91,25 +82,11 @@ MujocoPool::MujocoPool(engine::SceneSpec scene, int num_envs, uint64_t seed, int
   if (h_->model == nullptr) throw Error(where + ": " + error);
   const mjModel* m = h_->model;
 
-  // The same robot: joints and limits, mass, a free base.
+  // The same robot: joints and limits, a free base, mass.
   num_joints_ = robot.num_joints();
-  for (int j = 0; j < num_joints_; ++j) {
-    const std::string& joint = robot.joint_names[j];
-    const int id = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
-    if (id < 0)
-      throw Error(where + " has no joint '" + joint + "' (" + robot.toml_file + " actuates it)");
-    const double lo = m->jnt_range[2 * id], hi = m->jnt_range[2 * id + 1];
-    if (std::abs(lo - robot.joint_lower[j]) > 1e-6 || std::abs(hi - robot.joint_upper[j]) > 1e-6) {
-      throw Error(where + ": joint '" + joint + "' range [" + std::to_string(lo) + ", " +
-                  std::to_string(hi) + "] differs from the URDF's [" +
-                  std::to_string(robot.joint_lower[j]) + ", " +
-                  std::to_string(robot.joint_upper[j]) + "]");
-    }
-    qpos_adr_.push_back(m->jnt_qposadr[id]);
-    dof_adr_.push_back(m->jnt_dofadr[id]);
-  }
-  if (m->njnt < 1 || m->jnt_type[0] != mjJNT_FREE || m->jnt_qposadr[0] != 0)
-    throw Error(where + ": the robot's base needs a free joint first");
+  RobotJointMap joints = map_robot_joints(m, robot, where);
+  qpos_adr_ = std::move(joints.qpos_adr);
+  dof_adr_ = std::move(joints.dof_adr);
   const int base_body = m->jnt_bodyid[0];
   if (scene_.object) {
     object_body_ = mj_name2id(m, mjOBJ_BODY, kObjectBody);
@@ -117,13 +94,7 @@ MujocoPool::MujocoPool(engine::SceneSpec scene, int num_envs, uint64_t seed, int
     object_dof_ = m->jnt_dofadr[m->body_jntadr[object_body_]];
     object_com_ = scene_.object->urdf.bodies[0].inertial_frame.translation();
   }
-  double mass = 0;
-  for (int b = 1; b < m->nbody; ++b) mass += b == object_body_ ? 0.0 : m->body_mass[b];
-  const double urdf_mass = robot.urdf.total_mass();
-  if (std::abs(mass - urdf_mass) > 1e-3 * urdf_mass) {
-    throw Error(where + ": robot mass " + std::to_string(mass) + " kg, the URDF's " +
-                std::to_string(urdf_mass));
-  }
+  checked_robot_mass(m, robot, object_body_, where);
 
   // What each geom is, for the contact flags: robot (a foot's or not), object, ground.
   std::vector<int> foot_of_mj_body(size_t(m->nbody), -1);

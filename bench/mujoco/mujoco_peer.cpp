@@ -8,22 +8,11 @@
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "engine/pd_actuator.hpp"
+#include "engine_mujoco/mujoco_robot_check.hpp"
 
 namespace ogmp::bench {
 
-// Owns the model and every env's data, so that a constructor that throws part-way (a check
-// against the robot failing, mj_makeData running out of memory) frees what it made.
-struct MujocoPool::Handles {
-  mjModel* model = nullptr;
-  std::vector<mjData*> data;
-  Handles() = default;
-  Handles(const Handles&) = delete;
-  Handles& operator=(const Handles&) = delete;
-  ~Handles() {
-    for (mjData* d : data) mj_deleteData(d);
-    if (model) mj_deleteModel(model);
-  }
-};
+struct MujocoPool::Handles : engine_mujoco::MujocoHandles {};
 
 std::filesystem::path mujoco_model_path(const std::string& robot) {
   return asset_dir().parent_path() / "bench" / "mujoco" / (robot + ".xml");
@@ -42,23 +31,11 @@ MujocoPool::MujocoPool(const std::filesystem::path& mjcf, const engine::SceneSpe
   const engine::RobotModel& robot = *scene.robot;
   const std::string where = "MuJoCo peer: '" + mjcf.string() + "'";
 
-  // The same robot: joints, limits, mass, dt.
+  // The same robot: joints, limits, a free base, mass, dt.
   const int J = robot.num_joints();
-  for (int j = 0; j < J; ++j) {
-    const std::string& name = robot.joint_names[j];
-    const int id = mj_name2id(m, mjOBJ_JOINT, name.c_str());
-    if (id < 0)
-      throw Error(where + " has no joint '" + name + "' (" + robot.toml_file + " actuates it)");
-    const double lo = m->jnt_range[2 * id], hi = m->jnt_range[2 * id + 1];
-    if (std::abs(lo - robot.joint_lower[j]) > 1e-6 || std::abs(hi - robot.joint_upper[j]) > 1e-6) {
-      throw Error(where + ": joint '" + name + "' range [" + std::to_string(lo) + ", " +
-                  std::to_string(hi) + "] differs from the URDF's [" +
-                  std::to_string(robot.joint_lower[j]) + ", " +
-                  std::to_string(robot.joint_upper[j]) + "]");
-    }
-    qpos_adr_.push_back(m->jnt_qposadr[id]);
-    dof_adr_.push_back(m->jnt_dofadr[id]);
-  }
+  engine_mujoco::RobotJointMap joints = engine_mujoco::map_robot_joints(m, robot, where);
+  qpos_adr_ = std::move(joints.qpos_adr);
+  dof_adr_ = std::move(joints.dof_adr);
   int hinges = 0;
   for (int i = 0; i < m->njnt; ++i) hinges += m->jnt_type[i] != mjJNT_FREE;
   if (hinges != J)
@@ -70,20 +47,11 @@ MujocoPool::MujocoPool(const std::filesystem::path& mjcf, const engine::SceneSpe
       throw Error(where + " has no body 'ball' for the scene's object '" + scene.object->name +
                   "'");
   }
-  double mass = 0;
-  for (int b = 1; b < m->nbody; ++b) mass += b == ball_body_ ? 0.0 : m->body_mass[b];
-  double urdf_mass = 0;
-  for (const engine::Body& b : robot.urdf.bodies) urdf_mass += b.mass;
-  if (std::abs(mass - urdf_mass) > 1e-3 * urdf_mass) {
-    throw Error(where + ": robot mass " + std::to_string(mass) + " kg, the URDF's " +
-                std::to_string(urdf_mass));
-  }
+  const double mass = engine_mujoco::checked_robot_mass(m, robot, ball_body_, where);
   if (std::abs(m->opt.timestep - scene.physics_dt) > 1e-9) {
     throw Error(where + ": timestep " + std::to_string(m->opt.timestep) + " s, the engine's " +
                 std::to_string(scene.physics_dt));
   }
-  if (m->jnt_type[0] != mjJNT_FREE || m->jnt_qposadr[0] != 0)
-    throw Error(where + ": the base needs a free joint first");
   facts_ = {mass, hinges, m->ngeom, m->opt.timestep, mj_versionString()};
 
   for (int i = 0; i < num_envs; ++i) {
