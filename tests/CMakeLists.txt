@@ -17,6 +17,19 @@ function(ogmp_test_runs_cli target)
   endif()
 endfunction()
 
+# OGMP_TEST_PCH: each test executable parses Catch2, Eigen and the standard headers its files
+# share once, as a precompiled header, instead of once per file (about 5 of a test file's 7-13
+# CPU s under the sanitizers are that parsing). CI and the sanitizer builds turn it on; off by
+# default because a compiler cache does not cache a file that uses a precompiled header unless
+# told to (CCACHE_SLOPPINESS, as tools/sanitizer_build.sh sets it).
+option(OGMP_TEST_PCH "Precompile the headers the test files share (Catch2, Eigen, std)" OFF)
+function(ogmp_test_pch target)
+  if(OGMP_TEST_PCH)
+    target_precompile_headers(${target} PRIVATE <catch2/catch.hpp> <Eigen/Dense> <cmath>
+      <filesystem> <fstream> <functional> <string> <vector>)
+  endif()
+endfunction()
+
 function(ogmp_test target)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${target} ${T_SOURCES})
@@ -26,16 +39,17 @@ function(ogmp_test target)
   set_target_properties(${target} PROPERTIES UNITY_BUILD OFF)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_link_libraries(${target} PRIVATE ogmp_test_main ${T_LIBS})
+  ogmp_test_pch(${target})
   target_compile_definitions(${target} PRIVATE
     OGMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     OGMP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   # --warn NoTests: a ctest entry whose name Catch no longer matches fails instead of passing
   # with nothing run (a ';' in a TEST_CASE name, for one, splits it into a CMake list).
-  catch_discover_tests(${target} TEST_SPEC "~[slow]~[integration]" EXTRA_ARGS --warn NoTests
+  catch_discover_tests(${target} TEST_SPEC "~[slow]~[integration]~[.]" EXTRA_ARGS --warn NoTests
     PROPERTIES LABELS unit)
-  catch_discover_tests(${target} TEST_SPEC "[integration]~[slow]" TEST_PREFIX "integration: "
+  catch_discover_tests(${target} TEST_SPEC "[integration]~[slow]~[.]" TEST_PREFIX "integration: "
     EXTRA_ARGS --warn NoTests PROPERTIES LABELS integration)
-  catch_discover_tests(${target} TEST_SPEC "[slow]" TEST_PREFIX "slow: "
+  catch_discover_tests(${target} TEST_SPEC "[slow]~[.]" TEST_PREFIX "slow: "
     EXTRA_ARGS --warn NoTests PROPERTIES LABELS slow)
 endfunction()
 
@@ -77,6 +91,7 @@ if(TARGET ogmp_engine AND TARGET ogmp_tasks)
     UNITY_BUILD OFF)
   target_link_libraries(threading_tests PRIVATE ogmp_test_main ogmp::engine ogmp::tasks ogmp::rl
     nlohmann_json::nlohmann_json)
+  ogmp_test_pch(threading_tests)
   target_compile_definitions(threading_tests PRIVATE
     OGMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OGMP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 endif()

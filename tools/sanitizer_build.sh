@@ -7,8 +7,13 @@
 #                oneTBB built with TSan (ogmp_tsan_tbb).
 # Both: -O1 -g1 (sanitizers need frame pointers and line numbers, not full debug info or -O2),
 # NDEBUG as in Release (the tests assert the Release behaviour), and one unity source per target
-# (CMAKE_UNITY_BUILD) so Eigen's and Bullet's headers are parsed once per target, not per file.
+# (CMAKE_UNITY_BUILD) so Eigen's and Bullet's headers are parsed once per target, not per file;
+# the test files (not joined: they share helper names) use one precompiled header per test
+# executable for Catch2, Eigen and the standard library (OGMP_TEST_PCH).
 ogmp_sanitizer_jobs="${OGMP_JOBS:-$(nproc)}"
+# ccache caches a file compiled with a precompiled header only with these (its manual,
+# "Precompiled headers"); without a compiler cache they change nothing.
+export CCACHE_SLOPPINESS="${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}"
 
 ogmp_configure_sanitizer() {  # ogmp_configure_sanitizer DIR SANITIZE_FLAGS LINK_FLAGS CMAKE_ARGS...
   local dir="$1" flags="$2" link="$3"
@@ -18,7 +23,7 @@ ogmp_configure_sanitizer() {  # ogmp_configure_sanitizer DIR SANITIZE_FLAGS LINK
   command -v clang++ > /dev/null ||
     { echo "sanitizers: clang++ is missing (tools/bootstrap.sh installs clang)" >&2; return 1; }
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-    "${launcher[@]}" -DCMAKE_UNITY_BUILD=ON \
+    "${launcher[@]}" -DCMAKE_UNITY_BUILD=ON -DOGMP_TEST_PCH=ON \
     -DCMAKE_CXX_FLAGS="$flags -fno-omit-frame-pointer" \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_EXE_LINKER_FLAGS="$link" -DCMAKE_SHARED_LINKER_FLAGS="$link" "$@" > /dev/null

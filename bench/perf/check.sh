@@ -9,6 +9,8 @@
 #   OGMP_PERF_TOLERANCE=0.05 bench/perf/check.sh
 #   OGMP_PERF_ONLY=ppo-minibatch bench/perf/check.sh     one workload (not with --update)
 #   OGMP_PERF_BASELINE=FILE bench/perf/check.sh         another baseline file (selftest.sh)
+#   OGMP_PERF_BUILD=DIR bench/perf/check.sh   count with ogmp_perf of an existing Release build
+#                                   configured with -DOGMP_ARCH= (CI: its build/, no second build)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${OGMP_PERF_BUILD:-$root/build-perf}"
@@ -19,9 +21,21 @@ update=0
 
 command -v valgrind >/dev/null || { echo "perf check: valgrind is missing (tools/bootstrap.sh installs it)" >&2; exit 1; }
 # Portable code generation: valgrind cannot decode AVX-512, and counts must not depend on the
-# host's vector unit. Configured every time, so an existing build directory cannot keep another
-# instruction set (OGMP_ARCH defaults to native).
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DOGMP_ARCH= -DOGMP_BUILD_TESTS=OFF >/dev/null
+# host's vector unit. The own build-perf/ is configured every time, so it cannot keep another
+# instruction set (OGMP_ARCH defaults to native). A build given by OGMP_PERF_BUILD is not
+# reconfigured (that would rebuild someone's build for another instruction set): it must already
+# be a Release build with the compiler's default instruction set, as the baseline's.
+if [[ -n "${OGMP_PERF_BUILD:-}" ]]; then
+  cache="$build/CMakeCache.txt"
+  [[ -f "$cache" ]] || { echo "perf check: OGMP_PERF_BUILD=$build has no CMakeCache.txt (configure it first)" >&2; exit 1; }
+  grep -qx 'OGMP_ARCH:STRING=' "$cache" && grep -qx 'CMAKE_BUILD_TYPE:STRING=Release' "$cache" &&
+    ! grep -qx 'CMAKE_UNITY_BUILD:BOOL=ON' "$cache" || {
+    echo "perf check: OGMP_PERF_BUILD=$build must be configured with -DCMAKE_BUILD_TYPE=Release -DOGMP_ARCH= and no unity build (it has $(grep -E '^(OGMP_ARCH|CMAKE_BUILD_TYPE|CMAKE_UNITY_BUILD):' "$cache" | tr '\n' ' '))" >&2
+    exit 1
+  }
+else
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DOGMP_ARCH= -DOGMP_BUILD_TESTS=OFF >/dev/null
+fi
 cmake --build "$build" -j "$(nproc)" --target ogmp_perf >&2
 
 # The workloads run the learner on Eigen (learner.gemm's default). oneDNN, where a workload or a
@@ -38,9 +52,19 @@ if [[ -n "${OGMP_PERF_ONLY:-}" ]]; then
   grep -qx "$OGMP_PERF_ONLY" <<<"$workloads" || { echo "perf check: unknown workload '$OGMP_PERF_ONLY'" >&2; exit 2; }
   workloads="$OGMP_PERF_ONLY"
 fi
+# One workload per core at once (each runs one thread under valgrind; the counts do not depend
+# on what runs beside them).
+pids=()
 for w in $workloads; do
+  while (($(jobs -rp | wc -l) >= $(nproc))); do wait -n || true; done
   valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file="$out/$w.out" \
-    "$build/bin/ogmp_perf" "$w" > "$out/$w.log" 2>&1 || { cat "$out/$w.log" >&2; echo "perf check: workload $w failed" >&2; exit 1; }
+    "$build/bin/ogmp_perf" "$w" > "$out/$w.log" 2>&1 &
+  pids+=($!)
+done
+i=0
+for w in $workloads; do
+  wait "${pids[$i]}" || { cat "$out/$w.log" >&2; echo "perf check: workload $w failed" >&2; exit 1; }
+  i=$((i + 1))
   measured[$w]=$(awk '/^totals:/ {print $2; exit}' "$out/$w.out")
   echo "  measured $w: ${measured[$w]} instructions" >&2
 done
