@@ -108,6 +108,9 @@ class ByteReader {
 
   void raw(void* p, size_t n) {
     if (pos_ + n > bytes_.size()) throw Error(what_ + ": saved state is truncated");
+    // An empty vector's data() may be null, and memcpy from or to null is undefined even for
+    // 0 bytes (UBSan reported it on a pool state with no contacts).
+    if (n == 0) return;
     std::memcpy(p, bytes_.data() + pos_, n);
     pos_ += n;
   }

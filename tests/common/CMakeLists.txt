@@ -1,1 +1,2 @@
-ogmp_test(common_tests SOURCES config_test.cpp rng_test.cpp files_test.cpp LIBS ogmp::common)
+ogmp_test(common_tests SOURCES config_test.cpp rng_test.cpp files_test.cpp bytes_test.cpp
+  LIBS ogmp::common)
