@@ -4,6 +4,9 @@
 # benchmark builds.
 add_library(ogmp_bench STATIC bench_table.cpp ppo_bench.cpp)
 add_library(ogmp::bench ALIAS ogmp_bench)
+# One benchmark per file, each with its own helpers (seconds_since) in an anonymous namespace:
+# the sanitizer builds' CMAKE_UNITY_BUILD must not join them.
+set_target_properties(ogmp_bench PROPERTIES UNITY_BUILD OFF)
 target_include_directories(ogmp_bench PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(ogmp_bench PUBLIC ogmp::app ogmp::tasks ogmp::rl ogmp::common nlohmann_json::nlohmann_json PRIVATE TBB::tbb)
 if(TARGET ogmp_engine)
