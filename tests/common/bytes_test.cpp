@@ -50,7 +50,8 @@ TEST_CASE("bytes refuse a truncated state and an oversized run, naming the state
   const std::string bytes = std::move(w).str();
   std::vector<int> back;
   ByteReader short_reader(std::string_view(bytes).substr(0, bytes.size() - 1), "pool state");
-  CHECK_THROWS_WITH(short_reader.vector(back, 10), Contains("pool state: saved state is truncated"));
+  CHECK_THROWS_WITH(short_reader.vector(back, 10),
+                    Contains("pool state: saved state is truncated"));
   ByteReader small_limit(bytes, "pool state");
   CHECK_THROWS_WITH(small_limit.vector(back, 2),
                     Contains("pool state: saved run of 3 entries, at most 2 expected"));

@@ -84,7 +84,8 @@ TEST_CASE("the replay page runs in headless Chromium and shows the robot moving"
   CHECK(std::hypot(ra.x - rb.x, ra.y - rb.y) > 5.0);
 }
 
-TEST_CASE("play and view report bad input for the replay", "[viewer][cli][bad_input][integration]") {
+TEST_CASE("play and view report bad input for the replay",
+          "[viewer][cli][bad_input][integration]") {
   test::ScratchDir dir;
   // A missing checkpoint, before anything else.
   test::check_fails_with(
