@@ -9,6 +9,10 @@ target_link_libraries(viewer_tests PRIVATE ogmp_test_main ogmp::viewer ogmp::tas
 ogmp_test_pch(viewer_tests)
 target_compile_definitions(viewer_tests PRIVATE OGMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OGMP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 ogmp_test_runs_cli(viewer_tests)
-catch_discover_tests(viewer_tests TEST_SPEC "~[browser]~[slow]" EXTRA_ARGS --warn NoTests PROPERTIES LABELS unit)
-catch_discover_tests(viewer_tests TEST_SPEC "[browser]~[slow]" TEST_PREFIX "viewer: " EXTRA_ARGS --warn NoTests
+catch_discover_tests(viewer_tests TEST_SPEC "~[browser]~[slow]~[integration]~[.]" EXTRA_ARGS --warn NoTests
+  PROPERTIES LABELS unit)
+# [integration]: cases that run the ogmp command (the sanitizer builds do not build it).
+catch_discover_tests(viewer_tests TEST_SPEC "[integration]~[browser]~[slow]~[.]" TEST_PREFIX "integration: "
+  EXTRA_ARGS --warn NoTests PROPERTIES LABELS integration)
+catch_discover_tests(viewer_tests TEST_SPEC "[browser]~[slow]~[.]" TEST_PREFIX "viewer: " EXTRA_ARGS --warn NoTests
   PROPERTIES LABELS viewer)
