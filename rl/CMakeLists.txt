@@ -20,6 +20,7 @@ add_library(ogmp_rl
   runner.cpp
   evaluation.cpp
   learner_products.cpp
+  bf16_rounding.cpp
 )
 add_library(ogmp::rl ALIAS ogmp_rl)
 target_include_directories(ogmp_rl PUBLIC ${CMAKE_SOURCE_DIR})

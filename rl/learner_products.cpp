@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "common/error.hpp"
+#include "rl/bf16_rounding.hpp"
 #include "rl/onednn_gemm.hpp"
 
 namespace ogmp::rl {
@@ -32,6 +33,9 @@ namespace detail {
 void onednn_product(Precision precision, const GemmOperand& a, const GemmOperand& b, float* c,
                     Eigen::Index ldc, bool accumulate) {
   onednn_gemm(precision, a, b, c, ldc, accumulate);
+}
+void round_to_bf16(const GemmOperand& m, std::vector<uint16_t>& out) {
+  rl::round_to_bf16(m, out);
 }
 }  // namespace detail
 

@@ -12,7 +12,9 @@
 // below, one per kind of product, which pick the backend; each function's Eigen branch is the
 // plain Eigen expression in its comment, so Eigen's arithmetic is that expression's.
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "rl/prepacked_gemm.hpp"
 
@@ -40,11 +42,14 @@ std::string precision_name(Precision p);
 LearnerProducts resolve_learner_products(const LearnerProducts& requested);
 
 // A stored column-major matrix (rows x cols, columns `stride` floats apart); op(M) = M^T when
-// `transposed`. What oneDNN's products take (rl/onednn_gemm.hpp).
+// `transposed`. What oneDNN's products take (rl/onednn_gemm.hpp). `bf16`, where set, is the same
+// matrix already rounded to bfloat16 (rl/bf16_rounding.hpp), dense (column stride = rows): a bf16
+// product reads it instead of rounding `data` again (a weight used at every step of a sequence).
 struct GemmOperand {
   const float* data = nullptr;
   Eigen::Index rows = 0, cols = 0, stride = 0;
   bool transposed = false;
+  const uint16_t* bf16 = nullptr;
   Eigen::Index op_rows() const { return transposed ? cols : rows; }
   Eigen::Index op_cols() const { return transposed ? rows : cols; }
 };
@@ -59,6 +64,8 @@ namespace detail {
 // rl/onednn_gemm.hpp's onednn_gemm, reached from here without including the backend.
 void onednn_product(Precision precision, const GemmOperand& a, const GemmOperand& b, float* c,
                     Eigen::Index ldc, bool accumulate);
+// rl/bf16_rounding.hpp's round_to_bf16.
+void round_to_bf16(const GemmOperand& m, std::vector<uint16_t>& out);
 
 template <typename A, typename B, typename C>
 void onednn_product(Precision precision, const A& a, bool ta, const B& b, bool tb, C& c,
@@ -108,21 +115,24 @@ void set_product_atb(const LearnerProducts& p, const A& a, const B& b, C&& c) {
 // op(W) b for one W and a new right-hand side of the same width at every step of a sequence
 // (an LSTM's recurrent product): Eigen packs op(W) once per sequence (rl/prepacked_gemm.hpp,
 // bitwise `c.noalias() += op(W) * b`), oneDNN reuses its primitive. `w`'s storage must stay
-// alive and unchanged while the products run.
+// alive and unchanged while the products run. In bf16, W is rounded once per sequence, not at
+// every step (the same bits either way: rounding is deterministic).
 class StepProduct {
  public:
   void prepare(const LearnerProducts& p, const Eigen::Map<const Eigen::MatrixXf>& w,
                bool transposed, Eigen::Index cols) {
     products_ = p;
     w_ = gemm_operand(w, transposed);
+    w16_.clear();
+    if (p.onednn() && p.precision == Precision::kBf16) detail::round_to_bf16(w_, w16_);
     if (!p.onednn()) packed_.pack(w, transposed, cols);
   }
   // c += op(W) b
   template <typename B, typename C>
   void add(const B& b, C&& c) const {
     if (products_.onednn())
-      detail::onednn_product(products_.precision, w_, gemm_operand(b), c.data(), c.outerStride(),
-                             true);
+      detail::onednn_product(products_.precision, weight(), gemm_operand(b), c.data(),
+                             c.outerStride(), true);
     else
       packed_.add_product(b, c);
   }
@@ -130,15 +140,23 @@ class StepProduct {
   template <typename B, typename C>
   void set(const B& b, C&& c) const {
     if (products_.onednn())
-      detail::onednn_product(products_.precision, w_, gemm_operand(b), c.data(), c.outerStride(),
-                             false);
+      detail::onednn_product(products_.precision, weight(), gemm_operand(b), c.data(),
+                             c.outerStride(), false);
     else
       packed_.set_product(b, c);
   }
 
  private:
+  // The rounded copy is looked up at each call, so a copied StepProduct reads its own.
+  GemmOperand weight() const {
+    GemmOperand w = w_;
+    w.bf16 = w16_.empty() ? nullptr : w16_.data();
+    return w;
+  }
+
   LearnerProducts products_;
   GemmOperand w_;
+  std::vector<uint16_t> w16_;
   PrepackedGemm packed_;
 };
 

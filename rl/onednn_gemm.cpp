@@ -3,7 +3,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <oneapi/dnnl/dnnl.hpp>
 #include <string>
@@ -11,6 +10,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "rl/bf16_rounding.hpp"
 
 namespace ogmp::rl {
 namespace {
@@ -100,23 +100,6 @@ ThreadContext& context() {
   return c;
 }
 
-// Round to nearest even, as oneDNN's own f32 -> bf16 conversion; NaN stays a (quiet) NaN.
-uint16_t to_bf16(float x) {
-  const uint32_t u = std::bit_cast<uint32_t>(x);
-  if ((u & 0x7fffffffu) > 0x7f800000u) return static_cast<uint16_t>((u >> 16) | 0x40u);
-  return static_cast<uint16_t>((u + 0x7fffu + ((u >> 16) & 1u)) >> 16);
-}
-
-// The stored (rows x cols) matrix as dense bf16 (column stride = rows).
-void convert(const GemmOperand& m, std::vector<uint16_t>& out) {
-  out.resize(static_cast<size_t>(m.rows * m.cols));
-  for (Index j = 0; j < m.cols; ++j) {
-    const float* col = m.data + j * m.stride;
-    uint16_t* o = out.data() + j * m.rows;
-    for (Index i = 0; i < m.rows; ++i) o[i] = to_bf16(col[i]);
-  }
-}
-
 }  // namespace
 
 bool onednn_built() {
@@ -143,10 +126,11 @@ void onednn_gemm(Precision precision, const GemmOperand& a, const GemmOperand& b
   const void* b_data = b.data;
   Key key{m, n, k, a.stride, b.stride, ldc, a.transposed, b.transposed, accumulate, precision};
   if (bf16) {
-    convert(a, ctx.a16);
-    convert(b, ctx.b16);
-    a_data = ctx.a16.data();
-    b_data = ctx.b16.data();
+    // An operand rounded already (a step product's weight) is read as it is.
+    if (a.bf16 == nullptr) round_to_bf16(a, ctx.a16);
+    if (b.bf16 == nullptr) round_to_bf16(b, ctx.b16);
+    a_data = a.bf16 != nullptr ? a.bf16 : ctx.a16.data();
+    b_data = b.bf16 != nullptr ? b.bf16 : ctx.b16.data();
     key.lda = a.rows;
     key.ldb = b.rows;
   }

@@ -8,8 +8,9 @@
 // result depends on its shape, precision and the instruction set oneDNN picked, never on the
 // thread count.
 //
-// bf16: both operands are rounded to bfloat16 (round to nearest even) into per-thread buffers;
-// products accumulate in f32 and C stays f32.
+// bf16: both operands are rounded to bfloat16 (round to nearest even, rl/bf16_rounding.hpp) into
+// per-thread buffers, except one that carries its rounded copy (GemmOperand::bf16); products
+// accumulate in f32 and C stays f32.
 //
 // Without oneDNN in the build, onednn_built() is false and onednn_gemm throws.
 #include <Eigen/Core>

@@ -6,7 +6,8 @@
 //   ppo      `ogmp bench ppo` itself (update and rollout inference; achieved / sgemm peak)
 //   mujoco   Bullet us per substep / MuJoCo's on the same robot (skipped without MuJoCo)
 //   end_to_end  training iterations of soccer-kick with the Berkeley Humanoid: env, inference
-//            and learner shares of the iteration, env steps/s per core
+//            and learner shares of the iteration, env steps/s per core, per learner-products
+//            variant
 // The 1-minute load average is recorded with every section.
 #include <cstdio>
 #include <memory>
@@ -65,6 +66,13 @@ void add_bench_all_command(CLI::App& bench_app) {
   cmd->add_option("--e2e-iterations", flags->options.e2e_iterations,
                   "End-to-end training iterations (the last is reported)")
       ->capture_default_str();
+  cmd->add_option("--e2e-products", flags->options.e2e_products,
+                  "Learner products of the end-to-end iterations: eigen, onednn-fp32, onednn-bf16 "
+                  "(comma-separated, iterations interleaved; default every one this build and CPU "
+                  "runs)");
+  cmd->add_option("--sections", flags->options.sections,
+                  "Sections to run: engine, task, ppo, mujoco, end_to_end (default all)")
+      ->delimiter(',');
   cmd->callback([flags] {
     if (flags->options.e2e_iterations < 1)
       throw Error("bench all: --e2e-iterations must be at least 1");

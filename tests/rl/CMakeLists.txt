@@ -18,6 +18,7 @@ ogmp_test(rl_tests SOURCES
   checkpoint_files_test.cpp
   episode_statistics_test.cpp
   onednn_gemm_test.cpp
+  bf16_rounding_test.cpp
   LIBS ogmp::rl)
 # bf16 where oneDNN's instruction set has no bf16 dot products: capped to AVX-512 without them,
 # learner.precision = "bf16" must fall back to f32 (on any CPU, also one with AVX512-BF16).

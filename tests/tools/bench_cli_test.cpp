@@ -95,7 +95,44 @@ TEST_CASE("ogmp bench all writes every section, each ratio measured in the run",
             last.at("seconds_learner").get<double>() <=
         total * 1.0001);
   CHECK(positive_finite(last.at("env_steps_per_s_per_core")));
+  // One training setup per learner-products variant this build runs, Eigen first (the
+  // top-level figures are its own); each variant's iterations and learner share.
+  const json& variants = j["end_to_end"].at("variants");
+  REQUIRE(!variants.empty());
+  CHECK(variants[0].at("products") == "eigen");
+  CHECK(j["end_to_end"].at("products") == "eigen");
+  for (const json& v : variants) {
+    INFO(v.at("products"));
+    CHECK(v.at("iterations").size() == 2);
+    const double share = v.at("last").at("learner_share");
+    CHECK(share > 0.0);
+    CHECK(share < 1.0);
+  }
   std::filesystem::remove(out);
+}
+
+TEST_CASE("ogmp bench all runs only the sections asked for, and refuses an unknown one",
+          "[cli][bench][integration]") {
+  const auto out = scratch("bench_all_sections.json");
+  Result r = run_ogmp(
+      "bench all --sections end_to_end --e2e-products eigen --threads 1"
+      " --e2e-envs 8 --e2e-iterations 1 --json " +
+      out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const json j = read_json(out);
+  CHECK(!j.contains("engine"));
+  CHECK(!j.contains("ppo"));
+  REQUIRE(j.at("end_to_end").at("variants").size() == 1);
+  CHECK(j["end_to_end"]["variants"][0].at("products") == "eigen");
+  std::filesystem::remove(out);
+
+  r = run_ogmp("bench all --sections physics");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("--sections entry 'physics'"));
+  r = run_ogmp("bench all --sections end_to_end --e2e-products eigen,mkl");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("--e2e-products entry 'mkl'"));
 }
 
 TEST_CASE("ogmp bench engine and bench task write their JSON", "[cli][bench][integration]") {
