@@ -33,8 +33,7 @@ using tag = memory::format_tag;
 using dt = memory::data_type;
 
 double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 constexpr long kSteps = 32, kIn = 41, kHidden = 128;
@@ -52,9 +51,9 @@ class OnednnLstm {
  public:
   OnednnLstm(const dnnl::engine& eng, long n, dt d) : eng_(eng), s_(eng), bf16_(d == dt::bf16) {
     const memory::desc src({kSteps, n, kIn}, d, tag::tnc), iter({1, 1, n, kHidden}, d, tag::ldnc),
-        iter_c({1, 1, n, kHidden}, dt::f32, tag::ldnc),
-        wl({1, 1, kIn, 4, kHidden}, d, tag::any), wi({1, 1, kHidden, 4, kHidden}, d, tag::any),
-        bias({1, 1, 4, kHidden}, dt::f32, tag::ldgo), dst({kSteps, n, kHidden}, d, tag::tnc);
+        iter_c({1, 1, n, kHidden}, dt::f32, tag::ldnc), wl({1, 1, kIn, 4, kHidden}, d, tag::any),
+        wi({1, 1, kHidden, 4, kHidden}, d, tag::any), bias({1, 1, 4, kHidden}, dt::f32, tag::ldgo),
+        dst({kSteps, n, kHidden}, d, tag::tnc);
     const auto dir = dnnl::rnn_direction::unidirectional_left2right;
     fpd_ = dnnl::lstm_forward::primitive_desc(
         dnnl::lstm_forward::desc(dnnl::prop_kind::forward_training, dir, src, iter, iter_c, wl, wi,
@@ -64,9 +63,9 @@ class OnednnLstm {
       const memory::desc dwl({1, 1, kIn, 4, kHidden}, dt::f32, tag::any),
           dwi({1, 1, kHidden, 4, kHidden}, dt::f32, tag::any);
       bpd_ = dnnl::lstm_backward::primitive_desc(
-          dnnl::lstm_backward::desc(dnnl::prop_kind::backward, dir, src, iter, iter_c, wl, wi,
-                                    bias, dst, iter, iter_c, src, iter, iter_c, dwl, dwi, bias,
-                                    dst, iter, iter_c),
+          dnnl::lstm_backward::desc(dnnl::prop_kind::backward, dir, src, iter, iter_c, wl, wi, bias,
+                                    dst, iter, iter_c, src, iter, iter_c, dwl, dwi, bias, dst, iter,
+                                    iter_c),
           eng, fpd_);
     } catch (const dnnl::error& e) {
       backward_refused_ = e.what();
@@ -84,8 +83,8 @@ class OnednnLstm {
     fill(user_wi_, 0.08f);
     fill(user_x_, 1.0f);
     fill(user_dy_, 0.01f);
-    for (memory* m : {&wl_, &wi_}) *m = make(m == &wl_ ? fpd_.weights_layer_desc()
-                                                        : fpd_.weights_iter_desc());
+    for (memory* m : {&wl_, &wi_})
+      *m = make(m == &wl_ ? fpd_.weights_layer_desc() : fpd_.weights_iter_desc());
     x_ = make(fpd_.src_layer_desc());
     si_ = make(fpd_.src_iter_desc());
     sic_ = make(fpd_.src_iter_c_desc());
@@ -121,11 +120,16 @@ class OnednnLstm {
     dnnl::reorder(user_wl_, wl_).execute(s_, user_wl_, wl_);
     dnnl::reorder(user_wi_, wi_).execute(s_, user_wi_, wi_);
     dnnl::reorder(user_x_, x_).execute(s_, user_x_, x_);
-    dnnl::lstm_forward(fpd_).execute(
-        s_, {{DNNL_ARG_SRC_LAYER, x_}, {DNNL_ARG_SRC_ITER, si_}, {DNNL_ARG_SRC_ITER_C, sic_},
-             {DNNL_ARG_WEIGHTS_LAYER, wl_}, {DNNL_ARG_WEIGHTS_ITER, wi_}, {DNNL_ARG_BIAS, bias_},
-             {DNNL_ARG_DST_LAYER, y_}, {DNNL_ARG_DST_ITER, di_}, {DNNL_ARG_DST_ITER_C, dic_},
-             {DNNL_ARG_WORKSPACE, ws_}});
+    dnnl::lstm_forward(fpd_).execute(s_, {{DNNL_ARG_SRC_LAYER, x_},
+                                          {DNNL_ARG_SRC_ITER, si_},
+                                          {DNNL_ARG_SRC_ITER_C, sic_},
+                                          {DNNL_ARG_WEIGHTS_LAYER, wl_},
+                                          {DNNL_ARG_WEIGHTS_ITER, wi_},
+                                          {DNNL_ARG_BIAS, bias_},
+                                          {DNNL_ARG_DST_LAYER, y_},
+                                          {DNNL_ARG_DST_ITER, di_},
+                                          {DNNL_ARG_DST_ITER_C, dic_},
+                                          {DNNL_ARG_WORKSPACE, ws_}});
     s_.wait();
     const double t1 = now();
     if (bpd_) {
@@ -134,16 +138,25 @@ class OnednnLstm {
       dnnl::reorder(user_dy_, dy_).execute(s_, user_dy_, dy_);
       for (memory* m : {&dwl_, &dwi_, &db_})
         std::memset(m->get_data_handle(), 0, m->get_desc().get_size());
-      dnnl::lstm_backward(*bpd_).execute(
-          s_, {{DNNL_ARG_SRC_LAYER, x_}, {DNNL_ARG_SRC_ITER, si_}, {DNNL_ARG_SRC_ITER_C, sic_},
-               {DNNL_ARG_WEIGHTS_LAYER, bwl_}, {DNNL_ARG_WEIGHTS_ITER, bwi_},
-               {DNNL_ARG_BIAS, bias_}, {DNNL_ARG_DST_LAYER, y_}, {DNNL_ARG_DST_ITER, di_},
-               {DNNL_ARG_DST_ITER_C, dic_}, {DNNL_ARG_WORKSPACE, ws_},
-               {DNNL_ARG_DIFF_SRC_LAYER, dx_}, {DNNL_ARG_DIFF_SRC_ITER, dsi_},
-               {DNNL_ARG_DIFF_SRC_ITER_C, dsic_}, {DNNL_ARG_DIFF_WEIGHTS_LAYER, dwl_},
-               {DNNL_ARG_DIFF_WEIGHTS_ITER, dwi_}, {DNNL_ARG_DIFF_BIAS, db_},
-               {DNNL_ARG_DIFF_DST_LAYER, dy_}, {DNNL_ARG_DIFF_DST_ITER, ddi_},
-               {DNNL_ARG_DIFF_DST_ITER_C, ddic_}});
+      dnnl::lstm_backward(*bpd_).execute(s_, {{DNNL_ARG_SRC_LAYER, x_},
+                                              {DNNL_ARG_SRC_ITER, si_},
+                                              {DNNL_ARG_SRC_ITER_C, sic_},
+                                              {DNNL_ARG_WEIGHTS_LAYER, bwl_},
+                                              {DNNL_ARG_WEIGHTS_ITER, bwi_},
+                                              {DNNL_ARG_BIAS, bias_},
+                                              {DNNL_ARG_DST_LAYER, y_},
+                                              {DNNL_ARG_DST_ITER, di_},
+                                              {DNNL_ARG_DST_ITER_C, dic_},
+                                              {DNNL_ARG_WORKSPACE, ws_},
+                                              {DNNL_ARG_DIFF_SRC_LAYER, dx_},
+                                              {DNNL_ARG_DIFF_SRC_ITER, dsi_},
+                                              {DNNL_ARG_DIFF_SRC_ITER_C, dsic_},
+                                              {DNNL_ARG_DIFF_WEIGHTS_LAYER, dwl_},
+                                              {DNNL_ARG_DIFF_WEIGHTS_ITER, dwi_},
+                                              {DNNL_ARG_DIFF_BIAS, db_},
+                                              {DNNL_ARG_DIFF_DST_LAYER, dy_},
+                                              {DNNL_ARG_DIFF_DST_ITER, ddi_},
+                                              {DNNL_ARG_DIFF_DST_ITER_C, ddic_}});
       dnnl::reorder(dwl_, user_dwl_).execute(s_, dwl_, user_dwl_);
       dnnl::reorder(dwi_, user_dwi_).execute(s_, dwi_, user_dwi_);
       s_.wait();

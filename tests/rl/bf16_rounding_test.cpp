@@ -2,9 +2,9 @@
 // rounding of a stored matrix block into a reused buffer.
 #include "rl/bf16_rounding.hpp"
 
+#include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <bit>
 #include <limits>
 
 using namespace ogmp::rl;
@@ -17,8 +17,8 @@ uint16_t bits_of(uint32_t u) {
 
 TEST_CASE("bf16 rounding: nearest even, NaN stays NaN, infinities and denormals kept",
           "[rl][bf16]") {
-  CHECK(to_bf16(1.0f) == 0x3f80);    // exact
-  CHECK(to_bf16(-2.0f) == 0xc000);   // exact, sign kept
+  CHECK(to_bf16(1.0f) == 0x3f80);         // exact
+  CHECK(to_bf16(-2.0f) == 0xc000);        // exact, sign kept
   CHECK(bits_of(0x3f808000u) == 0x3f80);  // tie, even below: stays
   CHECK(bits_of(0x3f818000u) == 0x3f82);  // tie, odd below: up to even
   CHECK(bits_of(0x3f808001u) == 0x3f81);  // above the tie: up
