@@ -131,6 +131,21 @@ void ArticulatedResponse::update(const btMultiBody& mb) {
           top[0], top[1], top[2], bottom[0] + lever[0], bottom[1] + lever[1], bottom[2] + lever[2]};
     }
   }
+  // Parent of each generalised velocity in the tree: the base's six form a chain, a joint dof
+  // hangs from the previous dof of its link or the last dof of the nearest ancestor with dofs.
+  dof_parent_.resize(size_t(n));
+  for (int k = 0; k < 6; ++k) dof_parent_[size_t(k)] = k - 1;
+  for (int i = 0; i < num_links_; ++i) {
+    int above = 5;
+    for (int j = parent_[size_t(i)]; j >= 0; j = parent_[size_t(j)])
+      if (dof_count_[size_t(j)] > 0) {
+        above = 6 + dof_offset_[size_t(j)] + dof_count_[size_t(j)] - 1;
+        break;
+      }
+    for (int k = 0; k < dof_count_[size_t(i)]; ++k)
+      dof_parent_[size_t(6 + dof_offset_[size_t(i)] + k)] =
+          k == 0 ? above : 6 + dof_offset_[size_t(i)] + k - 1;
+  }
   // Composite inertias: Bullet numbers a parent before its children.
   for (int i = num_links_ - 1; i >= 0; --i) {
     auto& into = composite_[size_t(parent_[size_t(i)] + 1)];
@@ -171,48 +186,52 @@ void ArticulatedResponse::update(const btMultiBody& mb) {
 }
 
 void ArticulatedResponse::factor() {
-  // In-place Cholesky (lower triangle). M is symmetric positive definite for any body with
-  // positive masses and inertias; a non-positive pivot would mean a degenerate model, which
-  // Bullet's own pass would not handle either, so it is clamped rather than refused.
+  // M = L^T L in place (Featherstone's LTL factorisation, "Rigid Body Dynamics Algorithms"
+  // §6.5): for a tree, M(i, j) != 0 only where one dof is an ancestor of the other, and
+  // eliminating from the leaves up keeps that pattern, so no fill-in and O(n depth^2) work
+  // instead of a dense Cholesky's O(n^3). M is positive definite for positive masses and
+  // inertias; a non-positive pivot (a degenerate model, which Bullet's own pass would not
+  // handle either) is clamped rather than refused.
   const int n = 6 + ndof_;
   double* a = mass_matrix_.data();
-  for (int j = 0; j < n; ++j) {
-    double d = a[j * n + j];
-    for (int k = 0; k < j; ++k) d -= a[j * n + k] * a[j * n + k];
-    d = std::sqrt(d > 1e-300 ? d : 1e-300);
-    a[j * n + j] = d;
-    for (int i = j + 1; i < n; ++i) {
-      double s = a[i * n + j];
-      for (int k = 0; k < j; ++k) s -= a[i * n + k] * a[j * n + k];
-      a[i * n + j] = s / d;
-    }
+  const int* parent = dof_parent_.data();
+  for (int k = n - 1; k >= 0; --k) {
+    const double d = std::sqrt(a[k * n + k] > 1e-300 ? a[k * n + k] : 1e-300);
+    a[k * n + k] = d;
+    for (int i = parent[k]; i >= 0; i = parent[i]) a[k * n + i] /= d;
+    for (int i = parent[k]; i >= 0; i = parent[i])
+      for (int j = i; j >= 0; j = parent[j]) a[i * n + j] -= a[k * n + i] * a[k * n + j];
   }
 }
 
 void ArticulatedResponse::solve_link(int link) {
   const int n = 6 + ndof_;
   const double* a = mass_matrix_.data();
+  const int* parent = dof_parent_.data();
   double* Y = &response_[size_t(link + 1) * size_t(n) * 6];
+  double* x = rhs_.data();
   for (int k = 0; k < 6; ++k) {
     // S^T e_k: the generalised force of the k-th unit spatial force on the link.
     std::fill(rhs_.begin(), rhs_.end(), 0.0);
-    if (!fixed_base_) rhs_[size_t(k)] = 1.0;
+    if (!fixed_base_) x[k] = 1.0;
     for (int j = link; j >= 0; j = parent_[size_t(j)])
       for (int e = dof_offset_[size_t(j)]; e < dof_offset_[size_t(j)] + dof_count_[size_t(j)]; ++e)
-        rhs_[size_t(6 + e)] = motion_[size_t(e)][size_t(k)];
-    for (int i = 0; i < n; ++i) {  // L y = b
-      double s = rhs_[size_t(i)];
-      for (int m = 0; m < i; ++m) s -= a[i * n + m] * rhs_[size_t(m)];
-      rhs_[size_t(i)] = s / a[i * n + i];
+        x[6 + e] = motion_[size_t(e)][size_t(k)];
+    // L^T y = b from the leaves up: only the link's ancestors carry load, so zeros are skipped.
+    for (int i = n - 1; i >= 0; --i) {
+      if (x[i] == 0.0) continue;
+      x[i] /= a[i * n + i];
+      for (int j = parent[i]; j >= 0; j = parent[j]) x[j] -= a[i * n + j] * x[i];
     }
-    for (int i = n - 1; i >= 0; --i) {  // L^T x = y
-      double s = rhs_[size_t(i)];
-      for (int m = i + 1; m < n; ++m) s -= a[m * n + i] * rhs_[size_t(m)];
-      rhs_[size_t(i)] = s / a[i * n + i];
+    // L x = y from the root down.
+    for (int i = 0; i < n; ++i) {
+      double s = x[i];
+      for (int j = parent[i]; j >= 0; j = parent[j]) s -= a[i * n + j] * x[j];
+      x[i] = s / a[i * n + i];
     }
     if (fixed_base_)
-      for (int i = 0; i < 6; ++i) rhs_[size_t(i)] = 0.0;
-    for (int i = 0; i < n; ++i) Y[i * 6 + k] = rhs_[size_t(i)];
+      for (int i = 0; i < 6; ++i) x[i] = 0.0;
+    for (int i = 0; i < n; ++i) Y[i * 6 + k] = x[i];
   }
   solved_[size_t(link + 1)] = 1;
   ++links_solved_;

@@ -7,9 +7,9 @@
 // M^-1 J^T (calcAccelerationDeltasMultiDof). Both are linear in the spatial force the row
 // applies to its link, f = [(p - o) x n; n] about the base COM o. So per solver call this
 // builds the joint-space inertia M once (composite rigid bodies, in double), factors it
-// (Cholesky), and per link that carries contacts solves M Y = S^T for the link's six unit
-// spatial forces; every row on that link is then J = S^T f and M^-1 J^T = Y f, a few dozen
-// multiply-adds instead of two passes over the tree.
+// (M = L^T L along the tree, no fill-in), and per link that carries contacts solves M Y = S^T for
+// the link's six unit spatial forces; every row on that link is then J = S^T f and M^-1 J^T = Y f,
+// a few dozen multiply-adds instead of two passes over the tree.
 //
 // Same conventions as Bullet (generalised velocities [base omega, base COM velocity (world),
 // joint rates], link frames at the COM); revolute, prismatic and fixed joints. The Jacobian
@@ -56,7 +56,8 @@ class ArticulatedResponse {
   std::vector<int> dof_count_;   // per link
   std::vector<Motion> motion_;   // per joint dof: its motion subspace, world
   std::vector<std::array<double, 36>> composite_;  // per body (0: base), 6x6 row-major
-  std::vector<double> mass_matrix_;  // (6 + ndof)^2, row-major; lower triangle factored
+  std::vector<int> dof_parent_;      // per generalised velocity: its parent in the tree, or -1
+  std::vector<double> mass_matrix_;  // (6 + ndof)^2, row-major; lower triangle: L of M = L^T L
   std::vector<double> response_;     // per link + base: (6 + ndof) x 6 row-major, Y = M^-1 S^T
   std::vector<char> solved_;         // per link + base
   std::vector<double> rhs_;          // scratch (6 + ndof)
