@@ -27,6 +27,7 @@ add_library(ogmp_engine
   bullet_globals.cpp
   collision_shapes.cpp
   articulated_response.cpp
+  contact_reduction.cpp
   contact_solver.cpp
   bullet_world.cpp
   world_pool.cpp

@@ -48,7 +48,7 @@ EnvWorld::EnvWorld(const SceneSpec& scene, const SceneShapes& shapes)
   collision_config_ = std::make_unique<btDefaultCollisionConfiguration>(info);
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
   broadphase_ = std::make_unique<btSimpleBroadphase>(64);  // a few dozen proxies at most
-  solver_ = make_contact_solver(scene.contact_solver);
+  solver_ = make_contact_solver(scene.contact_solver, scene.shared_solver);
   world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
                                                       solver_.get(), collision_config_.get());
   world_->setGravity(to_bt(scene.gravity));

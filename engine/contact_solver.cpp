@@ -4,7 +4,10 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <cmath>
+
 #include "common/error.hpp"
+#include "engine/contact_reduction.hpp"
 
 // The row set-up below restates Bullet 3.24's btMultiBodyConstraintSolver::convertMultiBodyContact
 // and setupMultiBodyContactConstraint (bullet3, src/BulletDynamics/Featherstone/) for the
@@ -25,8 +28,10 @@ const char* contact_solver_name(ContactSolverKind kind) {
   return kind == ContactSolverKind::kBullet ? "bullet" : "ogmp";
 }
 
-std::unique_ptr<btMultiBodyConstraintSolver> make_contact_solver(ContactSolverKind kind) {
-  if (kind == ContactSolverKind::kShared) return std::make_unique<SharedResponseSolver>();
+std::unique_ptr<btMultiBodyConstraintSolver> make_contact_solver(
+    ContactSolverKind kind, const SharedSolverOptions& options) {
+  if (kind == ContactSolverKind::kShared)
+    return std::make_unique<SharedResponseSolver>(/*per_row=*/false, options);
   return std::make_unique<btMultiBodyConstraintSolver>();
 }
 
@@ -103,13 +108,27 @@ void SharedResponseSolver::convert_manifold(btPersistentManifold* manifold,
     row.m_originalContactPoint = &cp;
   };
 
-  for (int j = 0; j < manifold->getNumContacts(); ++j) {
+  const int num_points = manifold->getNumContacts();
+  std::uint32_t kept = ~0u;
+  if (options_.reduction && num_points > 1) {
+    btVector3 positions[MANIFOLD_CACHE_SIZE];
+    btScalar distances[MANIFOLD_CACHE_SIZE];
+    for (int j = 0; j < num_points; ++j) {
+      positions[j] = manifold->getContactPoint(j).getPositionWorldOnB();
+      distances[j] = manifold->getContactPoint(j).getDistance();
+    }
+    kept = support_points(positions, distances, num_points,
+                          manifold->getContactPoint(0).m_normalWorldOnB);
+  }
+  for (int j = 0; j < num_points; ++j) {
     btManifoldPoint& cp = manifold->getContactPoint(j);
-    if (!(cp.getDistance() <= manifold->getContactProcessingThreshold())) {
+    if (!(cp.getDistance() <= manifold->getContactProcessingThreshold()) || !(kept & (1u << j))) {
+      if (cp.getDistance() <= manifold->getContactProcessingThreshold()) ++points_reduced_;
       cp.m_appliedImpulse = 0;  // as Bullet: no warm start from a point out of reach
       cp.m_prevRHS = 0;
       continue;
     }
+    ++points_solved_;
     btScalar relaxation;
     const int normal_index = m_multiBodyNormalContactConstraints.size();
     btMultiBodySolverConstraint& normal =
@@ -318,6 +337,21 @@ void SharedResponseSolver::setup_row(btMultiBodySolverConstraint& c, const btVec
   // No articulated warm starting (convertContacts leaves that mode to Bullet).
   c.m_appliedImpulse = 0.f;
   c.m_appliedPushImpulse = 0.f;
+}
+
+btScalar SharedResponseSolver::solveGroupCacheFriendlyIterations(
+    btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds, int num_manifolds,
+    btTypedConstraint** constraints, int num_constraints, const btContactSolverInfo& info,
+    btIDebugDraw* debug) {
+  const btScalar out = btMultiBodyConstraintSolver::solveGroupCacheFriendlyIterations(
+      bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug);
+  if (m_multiBodyNormalContactConstraints.size() > 0) {
+    const double r = std::sqrt(double(m_leastSquaresResidual));
+    residual_sum_ += r;
+    residual_max_ = std::max(residual_max_, r);
+    ++solves_;
+  }
+  return out;
 }
 
 }  // namespace ogmp::engine

@@ -23,23 +23,39 @@
 
 namespace ogmp::engine {
 
-std::unique_ptr<btMultiBodyConstraintSolver> make_contact_solver(ContactSolverKind kind);
+std::unique_ptr<btMultiBodyConstraintSolver> make_contact_solver(
+    ContactSolverKind kind, const SharedSolverOptions& options = {});
 
 class SharedResponseSolver : public btMultiBodyConstraintSolver {
  public:
   // per_row = true takes every row from Bullet's own per-row passes instead, i.e. does exactly
   // what btMultiBodyConstraintSolver does through this class's code: the tests use it to check
   // that the rows are built as Bullet builds them.
-  explicit SharedResponseSolver(bool per_row = false) : per_row_(per_row) {}
+  explicit SharedResponseSolver(bool per_row = false, const SharedSolverOptions& options = {})
+      : per_row_(per_row), options_(options) {}
 
   // Rows whose Jacobian and response came from a shared factorisation, since construction.
   long long shared_rows() const { return shared_rows_; }
   // Manifolds handed to Bullet's own conversion (features this class does not model).
   long long bullet_manifolds() const { return bullet_manifolds_; }
+  // Manifold points given rows, and those left out by the reduction, since construction.
+  long long points_solved() const { return points_solved_; }
+  long long points_reduced() const { return points_reduced_; }
+  // The PGS residual: per solver call, the largest velocity correction (m/s, Bullet's
+  // least-squares residual, square-rooted) any row made in the last iteration; its sum and
+  // maximum over the calls that had rows, and their count.
+  double residual_sum() const { return residual_sum_; }
+  double residual_max() const { return residual_max_; }
+  long long solves() const { return solves_; }
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int num_manifolds,
                        const btContactSolverInfo& info) override;
+  btScalar solveGroupCacheFriendlyIterations(btCollisionObject** bodies, int num_bodies,
+                                             btPersistentManifold** manifolds, int num_manifolds,
+                                             btTypedConstraint** constraints, int num_constraints,
+                                             const btContactSolverInfo& info,
+                                             btIDebugDraw* debug) override;
 
  private:
   struct Response {
@@ -58,9 +74,15 @@ class SharedResponseSolver : public btMultiBodyConstraintSolver {
   ArticulatedResponse* response_for(const btMultiBody* mb);
 
   bool per_row_;
+  SharedSolverOptions options_;
   std::vector<std::unique_ptr<Response>> responses_;
   long long shared_rows_ = 0;
   long long bullet_manifolds_ = 0;
+  long long points_solved_ = 0;
+  long long points_reduced_ = 0;
+  double residual_sum_ = 0;
+  double residual_max_ = 0;
+  long long solves_ = 0;
 };
 
 }  // namespace ogmp::engine

@@ -8,6 +8,12 @@ namespace ogmp::engine {
 // with it). kShared: SharedResponseSolver ("ogmp").
 enum class ContactSolverKind { kBullet, kShared };
 
+// What SharedResponseSolver does beyond Bullet's rows; off by default (Bullet's rows).
+struct SharedSolverOptions {
+  // Rows only for the points that span a sole's support polygon (engine/contact_reduction.hpp).
+  bool reduction = false;
+};
+
 // "bullet" | "ogmp"; anything else throws ogmp::Error naming `where` and the choices.
 ContactSolverKind parse_contact_solver(const std::string& name, const std::string& where);
 const char* contact_solver_name(ContactSolverKind kind);

@@ -55,6 +55,9 @@ struct SceneSpec {
   std::optional<double> contact_processing_threshold;
   // How contact rows get their Jacobian and response (engine/contact_solver.hpp).
   ContactSolverKind contact_solver = ContactSolverKind::kBullet;
+  // Contact reduction: SharedResponseSolver's only (WorldPool refuses it with Bullet's solver);
+  // off by default.
+  SharedSolverOptions shared_solver;
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
   bool fixed_base = false;        // pin the robot's base (test rigs, pendulums)
   double joint_offset_range = 0;  // reset: q0 = default + U(-r, r) per joint (rad)

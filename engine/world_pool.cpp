@@ -77,6 +77,10 @@ WorldPool::WorldPool(SceneSpec scene, int num_envs, uint64_t seed, int first_env
                 std::to_string(scene_.solver_iterations));
   if (scene_.contact_processing_threshold && !(*scene_.contact_processing_threshold >= 0))
     throw Error("WorldPool: contact_processing_threshold must be >= 0 (m)");
+  if (scene_.contact_solver != ContactSolverKind::kShared && scene_.shared_solver.reduction)
+    throw Error(
+        "WorldPool: contact reduction needs the \"ogmp\" contact solver (Bullet's stays as "
+        "Bullet ships it)");
   // A Bullet world with one of the shipped robots takes 129-167 kB (docs/performance.md,
   // "Memory at 4096 envs"); 100 kB is a floor, so only a pool that surely cannot fit is refused.
   constexpr double kMinBytesPerEnv = 100e3;

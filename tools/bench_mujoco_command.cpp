@@ -71,6 +71,9 @@ void add_bench_mujoco_command(CLI::App& bench_app) {
                   "factorised inertia per substep, engine/contact_solver.hpp)")
       ->check(CLI::IsMember({"bullet", "ogmp"}))
       ->capture_default_str();
+  cmd->add_flag("--contact-reduction", flags->options.contact_reduction,
+                "ogmp solver: rows only for the points spanning each sole's support polygon "
+                "(env.contact_reduction); changes the physics");
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->callback([flags] { bench_mujoco(*flags); });
 }

@@ -35,6 +35,10 @@ struct EvalFlags {
   std::string physics = app::kDefaultPhysics;
   // Re-evaluates a run under another contact solver (env.contact_solver); empty: the run's.
   std::string contact_solver;
+  // Re-evaluates under other solver settings (env.solver_iterations, env.contact_reduction);
+  // unset: the run's.
+  int solver_iterations = 0;
+  bool contact_reduction = false;
 };
 
 app::EvalRequest eval_request(const EvalFlags& f, const Config& config) {
@@ -149,6 +153,15 @@ void eval(const EvalFlags& f) {
                   ") has no Bullet contacts to solve (no env.contact_solver key)");
     config.set("env.contact_solver=" + f.contact_solver, "--contact-solver " + f.contact_solver);
   }
+  const bool solver_settings = f.solver_iterations > 0 || f.contact_reduction;
+  if (solver_settings && !config.has("env.solver_iterations"))
+    throw Error("--solver-iterations, --contact-reduction: run " + f.run + " (task " +
+                config.string("task") + ") has no Bullet contacts to solve");
+  if (f.solver_iterations > 0) {
+    const std::string n = std::to_string(f.solver_iterations);
+    config.set("env.solver_iterations=" + n, "--solver-iterations " + n);
+  }
+  if (f.contact_reduction) config.set("env.contact_reduction=true", "--contact-reduction");
   const app::EvalRequest req = eval_request(f, config);
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
@@ -193,6 +206,12 @@ void add_eval_command(CLI::App& app) {
                   "Evaluate the run under this contact solver (bullet or ogmp) instead of its "
                   "env.contact_solver: the same policy on the other solver's physics")
       ->check(CLI::IsMember({"bullet", "ogmp"}));
+  cmd->add_option(
+         "--solver-iterations", flags->solver_iterations,
+         "Evaluate with this many PGS iterations instead of the run's env.solver_iterations")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--contact-reduction", flags->contact_reduction,
+                "Evaluate with env.contact_reduction on (needs the ogmp solver)");
   cmd->add_option("--policy", flags->policy,
                   "Evaluate an ONNX policy (Isaac Lab's export convention) instead of a run");
   cmd->add_option("--task", flags->task, "With --policy: the task to evaluate it on");

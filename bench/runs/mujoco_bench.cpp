@@ -15,6 +15,8 @@
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/rng.hpp"
+#include "engine/bullet_world.hpp"
+#include "engine/contact_solver.hpp"
 #include "engine/world_pool.hpp"
 #ifdef OGMP_HAVE_MUJOCO
 #include "bench/mujoco/mujoco_peer.hpp"
@@ -104,6 +106,7 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
   scene.contact_processing_threshold = o.contact_threshold;
   scene.contact_solver =
       engine::parse_contact_solver(o.contact_solver, "bench mujoco: --contact-solver");
+  scene.shared_solver.reduction = o.contact_reduction;
   const std::filesystem::path mjcf = mujoco_model_path(o.robot);
   if (!std::filesystem::exists(mjcf)) {
     j["skipped"] =
@@ -182,6 +185,25 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
                       {"stand_threshold", stand_floor}};
   j["both_stand"] = h.bullet_min > stand_floor && h.mujoco_min > stand_floor;
   j["unstable_resets"] = pool.counters().unstable_resets;
+  j["bullet_contact_reduction"] = o.contact_reduction;
+  // The ogmp solver's counters over every substep the timed pool ran (warm-up included).
+  double residual_sum = 0, residual_max = 0, solves = 0, solved = 0, reduced = 0;
+  for (int i = 0; i < o.envs; ++i) {
+    const auto* solver = dynamic_cast<const engine::SharedResponseSolver*>(
+        pool.env_world(i).world().getConstraintSolver());
+    if (solver == nullptr) continue;
+    residual_sum += solver->residual_sum();
+    residual_max = std::max(residual_max, solver->residual_max());
+    solves += double(solver->solves());
+    solved += double(solver->points_solved());
+    reduced += double(solver->points_reduced());
+  }
+  if (solves > 0) {
+    j["pgs_residual_mean_m_per_s"] = residual_sum / solves;
+    j["pgs_residual_max_m_per_s"] = residual_max;
+    j["contact_points_per_solve"] = solved / solves;
+    j["contact_points_reduced_per_solve"] = reduced / solves;
+  }
   return j;
 #endif
 }
@@ -217,16 +239,24 @@ void print_mujoco_bench(const nlohmann::json& j) {
       cat("Bullet: ", std::to_string(j["bullet_solver_iterations"].get<int>()),
           " solver iterations, contact processing threshold ", std::string(threshold_m),
           ", contact solver ", j.value("bullet_contact_solver", std::string("bullet")));
-  BenchTable(title)
+  BenchTable table(title);
+  table
       .line(cat("MuJoCo ", j["mujoco_version"].get<std::string>(), ", ",
                 j["mjcf"].get<std::string>()))
       .line(levers)
       .row("Bullet (WorldPool) us per substep per env",
            fixed(j["bullet_us_per_substep_per_env"], 2))
       .row("MuJoCo us per substep per env", fixed(j["mujoco_us_per_substep_per_env"], 2))
-      .row("ours / MuJoCo", fixed(j["ours_over_mujoco"], 3), "target <= 1.5")
-      .line(stand)
-      .print();
+      .row("ours / MuJoCo", fixed(j["ours_over_mujoco"], 3), "target <= 1.2 (HECTOR 1.0)");
+  if (j.contains("pgs_residual_mean_m_per_s")) {
+    table.line(cat(
+        "ogmp solver: reduction ", j["bullet_contact_reduction"].get<bool>() ? "on" : "off",
+        "; per solve ", fixed(j["contact_points_per_solve"], 2), " points (",
+        fixed(j["contact_points_reduced_per_solve"], 2),
+        " reduced), last-iteration PGS residual mean ", fixed(j["pgs_residual_mean_m_per_s"], 6),
+        " m/s, max ", fixed(j["pgs_residual_max_m_per_s"], 4)));
+  }
+  table.line(stand).print();
 }
 
 }  // namespace ogmp::bench

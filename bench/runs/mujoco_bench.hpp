@@ -34,6 +34,7 @@ struct MujocoBenchOptions {
   int solver_iterations = 0;  // 0: the scene's (SceneSpec, 10)
   std::optional<double> contact_threshold;
   std::string contact_solver = "bullet";  // env.contact_solver: "bullet" | "ogmp"
+  bool contact_reduction = false;         // env.contact_reduction (ogmp solver only)
 };
 nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o);
 void print_mujoco_bench(const nlohmann::json& j);

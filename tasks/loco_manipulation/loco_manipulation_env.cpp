@@ -100,6 +100,8 @@ void LocoManipulationEnv::build_pool() {
   scene.physics_dt = s_.physics_dt;
   scene.decimation = s_.decimation;
   scene.contact_solver = s_.contact_solver;
+  scene.solver_iterations = s_.solver_iterations;
+  scene.shared_solver = s_.shared_solver;
   const bool randomised_start =
       s_.single_mode == Rmd::kManipulate || s_.single_mode == Rmd::kDetach;
   scene.joint_offset_range = evaluation_        ? s_.eval_joint_offset

@@ -73,6 +73,13 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   s.decimation = clock.decimation;
   s.contact_solver = engine::parse_contact_solver(
       c.choice("env.contact_solver", {"bullet", "ogmp"}), "config key 'env.contact_solver'");
+  s.solver_iterations = static_cast<int>(c.integer("env.solver_iterations", 1, 1000));
+  s.shared_solver.reduction = c.boolean("env.contact_reduction");
+  if (s.contact_solver != engine::ContactSolverKind::kShared && s.shared_solver.reduction) {
+    throw Error("config key 'env.contact_reduction' (from " + c.origin("env.contact_reduction") +
+                ") needs env.contact_solver = \"ogmp\" (from " + c.origin("env.contact_solver") +
+                "): Bullet's own solver stays as Bullet ships it");
+  }
   s.terrain = c.string("env.terrain");
   s.actuators = c.string("env.actuators");
   const auto heading = c.reals("env.heading_range_deg");

@@ -26,6 +26,8 @@ struct LocoManipulationSettings {
   double physics_dt{};
   int decimation{};
   engine::ContactSolverKind contact_solver = engine::ContactSolverKind::kBullet;
+  int solver_iterations = 10;                 // env.solver_iterations: PGS iterations
+  engine::SharedSolverOptions shared_solver;  // env.contact_reduction
   int max_episode_steps{};
   float heading_min{}, heading_max{};  // rad, drawn per episode
   float object_start{};                // object distance along the heading (m)

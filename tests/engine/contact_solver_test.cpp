@@ -242,6 +242,59 @@ TEST_CASE("with shared rows the scene settles where Bullet's does", "[contact]")
   for (size_t i = a.size() - 7; i < a.size() - 3; ++i) CHECK(std::fabs(a[i] - b[i]) < 1e-3f);
 }
 
+TEST_CASE("with reduction off the options leave the shared rows as they were", "[contact]") {
+  auto* plain = new SharedResponseSolver();
+  auto* off = new SharedResponseSolver(/*per_row=*/false, SharedSolverOptions{false});
+  Scene a{std::unique_ptr<btMultiBodyConstraintSolver>(plain)};
+  Scene b{std::unique_ptr<btMultiBodyConstraintSolver>(off)};
+  for (int k = 0; k < 120; ++k) {
+    a.step();
+    b.step();
+  }
+  const std::vector<float> x = a.state(), y = b.state();
+  CHECK(std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0);
+  CHECK(off->points_reduced() == 0);
+  CHECK(off->points_solved() > 0);
+}
+
+// Mean last-iteration PGS residual (m/s) of the scene over `steps`, after `settle` steps.
+static double mean_residual(int iterations, int settle, int steps) {
+  auto* solver = new SharedResponseSolver();
+  Scene scene{std::unique_ptr<btMultiBodyConstraintSolver>(solver)};
+  scene.world->getSolverInfo().m_numIterations = iterations;
+  for (int k = 0; k < settle; ++k) scene.step();
+  const double sum0 = solver->residual_sum();
+  const long long n0 = solver->solves();
+  for (int k = 0; k < steps; ++k) scene.step();
+  REQUIRE(solver->solves() > n0);
+  return (solver->residual_sum() - sum0) / double(solver->solves() - n0);
+}
+
+TEST_CASE("the PGS residual the solver reports falls with more iterations", "[contact]") {
+  // The tree standing on its two feet (and the ball on it), after 1 s to settle.
+  const double r5 = mean_residual(5, 120, 120);
+  const double r10 = mean_residual(10, 120, 120);
+  const double r20 = mean_residual(20, 120, 120);
+  INFO("residual m/s: 5 iterations " << r5 << ", 10 " << r10 << ", 20 " << r20);
+  CHECK(r10 < r5);
+  CHECK(r20 < r10);
+  CHECK(r10 > 0);
+}
+
+TEST_CASE("with contact reduction the scene stands where Bullet's does", "[contact]") {
+  Scene bullet(std::make_unique<btMultiBodyConstraintSolver>());
+  auto* ours = new SharedResponseSolver(/*per_row=*/false, SharedSolverOptions{true});
+  Scene mine{std::unique_ptr<btMultiBodyConstraintSolver>(ours)};
+  for (int k = 0; k < 240; ++k) {
+    bullet.step();
+    mine.step();
+  }
+  const std::vector<float> a = bullet.state(), b = mine.state();
+  CHECK(ours->points_solved() > 0);
+  INFO("points solved " << ours->points_solved() << ", reduced " << ours->points_reduced());
+  for (int i = 0; i < 3; ++i) CHECK(std::fabs(a[size_t(i)] - b[size_t(i)]) < 2e-3f);
+}
+
 TEST_CASE("the contact solver is named bullet or ogmp", "[contact]") {
   CHECK(parse_contact_solver("bullet", "x") == ContactSolverKind::kBullet);
   CHECK(parse_contact_solver("ogmp", "x") == ContactSolverKind::kShared);
