@@ -7,7 +7,8 @@
 // pd_torque, written to MuJoCo's qfrc_applied), the same targets (the default pose, as
 // `ogmp bench engine`, plus W N(0, 1) per joint and step if --wobble W > 0, the wobble of
 // `ogmp bench task`), the same soccer ball. Reports each
-// engine's us per substep per env and ours / MuJoCo (target <= 1.5). The phases alternate for
+// engine's us per substep per env and ours / MuJoCo (target <= 1.2; HECTOR 1.0). The phases
+// alternate for
 // --rounds rounds; the fastest round of each counts.
 //
 // A comparison is only meaningful if both robots stand: a separate 10 s run of 8 envs under

@@ -32,7 +32,8 @@ struct Sole {
 Sole tilted_box(btScalar hx, btScalar hy, btScalar tilt, btScalar roll = 0) {
   Sole s;
   const btVector3 pivot(hx, hy, 0);
-  const btQuaternion q = btQuaternion(btVector3(1, 0, 0), roll) * btQuaternion(btVector3(0, 1, 0), tilt);
+  const btQuaternion q =
+      btQuaternion(btVector3(1, 0, 0), roll) * btQuaternion(btVector3(0, 1, 0), tilt);
   for (btScalar x : {hx, -hx})
     for (btScalar y : {-hy, hy}) {
       const btVector3 p = pivot + quatRotate(q, btVector3(x, y, 0) - pivot);
@@ -46,8 +47,8 @@ Sole tilted_box(btScalar hx, btScalar hy, btScalar tilt, btScalar roll = 0) {
 
 TEST_CASE("reduction keeps the four corners of a box flat on a plane", "[contact]") {
   // The manifold of a standing Berkeley Humanoid's sole: four corners, distances +-1e-5 m.
-  const std::vector<btVector3> p = {{0.117f, 0.083f, 0}, {-0.043f, 0.138f, 0},
-                                    {0.117f, 0.138f, 0}, {-0.043f, 0.083f, 0}};
+  const std::vector<btVector3> p = {
+      {0.117f, 0.083f, 0}, {-0.043f, 0.138f, 0}, {0.117f, 0.138f, 0}, {-0.043f, 0.083f, 0}};
   const std::vector<btScalar> d = {1e-5f, -1e-5f, -2e-5f, 0};
   CHECK(support_points(p.data(), d.data(), 4, btVector3(0, 0, 1)) == 0xFu);
 }
@@ -55,9 +56,9 @@ TEST_CASE("reduction keeps the four corners of a box flat on a plane", "[contact
 TEST_CASE("reduction drops a duplicate and a point inside the support polygon", "[contact]") {
   // Three corners of a 16 x 5.5 cm sole, a point 0.5 mm from the first, the centre (on the
   // diagonal) and a point on an edge: the three corners span the polygon.
-  const std::vector<btVector3> p = {{0.08f, 0.0275f, 0},      {0.0805f, 0.0275f, 0},
-                                    {-0.08f, 0.0275f, 0},     {0, 0, 0},
-                                    {-0.08f, -0.0275f, 0},    {-0.08f, 0, 0}};
+  const std::vector<btVector3> p = {{0.08f, 0.0275f, 0},   {0.0805f, 0.0275f, 0},
+                                    {-0.08f, 0.0275f, 0},  {0, 0, 0},
+                                    {-0.08f, -0.0275f, 0}, {-0.08f, 0, 0}};
   const std::vector<btScalar> d = {0, 0, 0, 0, 0, 0};
   const std::uint32_t keep = support_points(p.data(), d.data(), 6, btVector3(0, 0, 1));
   CHECK(keep == 0b010101u);  // points 0, 2 and 4

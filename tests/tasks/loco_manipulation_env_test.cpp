@@ -187,6 +187,27 @@ TEST_CASE("env.contact_solver reaches the pool's scene, and Bullet's is the defa
   CHECK(env.pool().scene().contact_solver == engine::ContactSolverKind::kShared);
 }
 
+TEST_CASE("env.solver_iterations and env.contact_reduction reach the scene, off by default",
+          "[loco]") {
+  Config c = tasks::load_task_config("soccer-kick");
+  LocoManipulationSettings d = LocoManipulationSettings::from_config(c);
+  CHECK(d.solver_iterations == 10);
+  CHECK_FALSE(d.shared_solver.reduction);
+  c.set("env.contact_reduction=true");
+  CHECK_THROWS_WITH(LocoManipulationSettings::from_config(c),
+                    Contains("env.contact_reduction") && Contains("ogmp"));
+  c.set("env.contact_solver=ogmp");
+  c.set("env.solver_iterations=7");
+  LocoManipulationSettings s = LocoManipulationSettings::from_config(c);
+  s.num_envs = 2;
+  LocoManipulationEnv env(s);
+  env.reset(1);
+  CHECK(env.pool().scene().solver_iterations == 7);
+  CHECK(env.pool().scene().shared_solver.reduction);
+  c.set("env.solver_iterations=0");
+  CHECK_THROWS_WITH(LocoManipulationSettings::from_config(c), Contains("env.solver_iterations"));
+}
+
 TEST_CASE("every task and robot pair builds and steps", "[loco][integration]") {
   for (const std::string task : {"soccer-kick", "soccer-stop", "move-box", "move-box-slope"}) {
     for (const std::string robot : {"hector_v1", "berkeley_humanoid", "unitree_g1", "unitree_h1"}) {
