@@ -24,7 +24,6 @@ constexpr btScalar kContactSupportTolerance = btScalar(0.001);
 
 // Bit i set: keep point i (count <= 32).
 std::uint32_t support_points(const btVector3* positions, const btScalar* distances, int count,
-                             const btVector3& normal,
-                             btScalar touch = kContactSupportTolerance);
+                             const btVector3& normal, btScalar touch = kContactSupportTolerance);
 
 }  // namespace ogmp::engine

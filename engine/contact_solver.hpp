@@ -11,7 +11,8 @@
 // from ArticulatedResponse: one factorised joint-space inertia per multibody and solver call,
 // six solves per link in contact, a few dozen multiply-adds per row. Mathematically the same
 // rows; numerically they differ from Bullet's in the last float bits, so trajectories differ
-// and a run keeps the solver it trained with.
+// and a run keeps the solver it trained with. With SharedSolverOptions::reduction it gives rows
+// only to the manifold points that span a sole's support polygon (engine/contact_reduction.hpp).
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
 #include <memory>
