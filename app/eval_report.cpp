@@ -14,6 +14,18 @@ bool is_count(const rl::EvalResult& r, size_t k) {
   return k < r.metric_kinds.size() && r.metric_kinds[k] == rl::MetricKind::kCount;
 }
 
+// The causes that ended at least one episode, with their share of the episodes.
+void print_end_causes(const rl::EvalResult& r) {
+  if (r.end_causes.empty() || r.episodes.empty()) return;
+  const std::vector<int> counts = r.end_cause_counts();
+  std::printf("\n  episodes ended by     share\n");
+  for (size_t k = 0; k < counts.size(); ++k) {
+    if (counts[k] == 0) continue;
+    std::printf("  %-20s %9.1f%%\n", r.end_causes[k].c_str(),
+                100.0 * counts[k] / static_cast<double>(r.episodes.size()));
+  }
+}
+
 }  // namespace
 
 EvalRequest eval_request_from(const Config& config) {
@@ -33,10 +45,12 @@ rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy,
                               const EvalRequest& request, const std::filesystem::path& plots_dir) {
   auto env = make_env_on(config, request.physics, request.episodes);
   EvalTraces traces;
-  const rl::EvalResult r = rl::evaluate(*env, policy, request.seed,
-                                        [&](const rl::StepBatch& b, const rl::Mask& counted) {
-                                          if (!plots_dir.empty()) traces.observe(b, counted);
-                                        });
+  rl::EvalResult r = rl::evaluate(*env, policy, request.seed,
+                                  [&](const rl::StepBatch& b, const rl::Mask& counted) {
+                                    if (!plots_dir.empty()) traces.observe(b, counted);
+                                  });
+  r.rho_terminations =
+      config.has("eval.rho_terminations") && config.boolean("eval.rho_terminations");
   if (!plots_dir.empty()) write_eval_plots(plots_dir, config, env->spec(), r, traces);
   return r;
 }
@@ -80,6 +94,14 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
     }
     j["mode_entries"] = entries;
   }
+  if (!r.end_causes.empty()) {
+    // Why the episodes ended, every cause listed (0 included), so scripts need no default.
+    nlohmann::json ended = nlohmann::json::object();
+    const std::vector<int> counts = r.end_cause_counts();
+    for (size_t k = 0; k < r.end_causes.size(); ++k) ended[r.end_causes[k]] = counts[k];
+    j["episodes_ended_by"] = ended;
+  }
+  if (r.rho_terminations) j["rho_terminations"] = true;
   nlohmann::json per_episode = nlohmann::json::array();
   for (const rl::EpisodeRecord& rec : r.episodes) {
     nlohmann::json e = {{"env", rec.env}, {"length", rec.length}, {"return", rec.ret}};
@@ -94,6 +116,8 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
       e["first_step_in_mode"] = first;
       e["final_mode"] = r.modes[static_cast<size_t>(rec.final_mode)];
     }
+    if (rec.end_cause >= 0 && static_cast<size_t>(rec.end_cause) < r.end_causes.size())
+      e["end_cause"] = r.end_causes[static_cast<size_t>(rec.end_cause)];
     per_episode.push_back(e);
   }
   j["per_episode"] = per_episode;
@@ -101,8 +125,9 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
 }
 
 void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t seed) {
-  std::printf("\nEvaluation: %s, %zu episodes, seed %llu (reference terminations off)\n",
-              task.c_str(), r.episodes.size(), static_cast<unsigned long long>(seed));
+  std::printf("\nEvaluation: %s, %zu episodes, seed %llu (reference terminations %s)\n",
+              task.c_str(), r.episodes.size(), static_cast<unsigned long long>(seed),
+              r.rho_terminations ? "on, as in training" : "off");
   std::printf("  %-20s %10s\n", "metric", "value");
   for (size_t k = 0; k < r.metric_names.size(); ++k) {
     if (is_count(r, k)) {
@@ -113,6 +138,7 @@ void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t
   }
   std::printf("  %-20s %10.2f\n", "mean return", r.mean_return);
   std::printf("  %-20s %10.1f\n", "mean length (steps)", r.mean_length);
+  print_end_causes(r);
   if (r.modes.empty()) return;
   const Eigen::MatrixXd p = r.transition_probabilities();
   std::printf("\n  mode transitions (row: from, column: to; fraction of all %.0f steps)\n  %-12s",

@@ -8,16 +8,24 @@
 
 namespace ogmp::oracle {
 
-// True when some checked axis a (rho[a] > 0) has |x[a] - x_ref[a]| > rho[a]; a deviation equal
-// to the bound is inside it. x, x_ref and rho are vectors of the same length (one per axis).
+// The first checked axis a (rho[a] > 0) with |x[a] - x_ref[a]| > rho[a], or -1 when every
+// checked axis is inside its bound; a deviation equal to the bound is inside it. x, x_ref and
+// rho are vectors of the same length (one per axis). The axis tells why an episode ended.
+template <typename X, typename Ref, typename Rho>
+int first_rho_violation(const Eigen::MatrixBase<X>& x, const Eigen::MatrixBase<Ref>& x_ref,
+                        const Eigen::MatrixBase<Rho>& rho) {
+  eigen_assert(x.size() == rho.size() && x_ref.size() == rho.size());
+  for (Eigen::Index a = 0; a < rho.size(); ++a) {
+    if (rho[a] > 0 && std::abs(x[a] - x_ref[a]) > rho[a]) return static_cast<int>(a);
+  }
+  return -1;
+}
+
+// True when some checked axis is outside its bound (first_rho_violation's axis exists).
 template <typename X, typename Ref, typename Rho>
 bool rho_violated(const Eigen::MatrixBase<X>& x, const Eigen::MatrixBase<Ref>& x_ref,
                   const Eigen::MatrixBase<Rho>& rho) {
-  eigen_assert(x.size() == rho.size() && x_ref.size() == rho.size());
-  for (Eigen::Index a = 0; a < rho.size(); ++a) {
-    if (rho[a] > 0 && std::abs(x[a] - x_ref[a]) > rho[a]) return true;
-  }
-  return false;
+  return first_rho_violation(x, x_ref, rho) >= 0;
 }
 
 }  // namespace ogmp::oracle

@@ -44,6 +44,15 @@ std::vector<EvalResult::ModeEntry> EvalResult::mode_entries() const {
   return out;
 }
 
+std::vector<int> EvalResult::end_cause_counts() const {
+  std::vector<int> out(end_causes.size(), 0);
+  for (const EpisodeRecord& rec : episodes) {
+    if (rec.end_cause >= 0 && static_cast<size_t>(rec.end_cause) < out.size())
+      out[static_cast<size_t>(rec.end_cause)] += 1;
+  }
+  return out;
+}
+
 EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserver& observer) {
   PolicyController controller(policy);
   return evaluate(env, controller, seed, observer);
@@ -59,6 +68,7 @@ EvalResult evaluate(VecEnv& env, Controller& policy, uint64_t seed, const StepOb
   r.metric_names = s.episode_metrics;
   for (size_t k = 0; k < s.episode_metrics.size(); ++k) r.metric_kinds.push_back(s.metric_kind(k));
   r.modes = s.mode_names;
+  r.end_causes = s.end_causes;
   const auto m = static_cast<Eigen::Index>(std::max<size_t>(1, s.mode_names.size()));
   r.transition_counts = Eigen::MatrixXd::Zero(m, m);
   std::vector<EpisodeRecord> records(static_cast<size_t>(n));
@@ -95,6 +105,7 @@ EvalResult evaluate(VecEnv& env, Controller& policy, uint64_t seed, const StepOb
         rec.metrics.resize(s.episode_metrics.size());
         for (size_t k = 0; k < rec.metrics.size(); ++k)
           rec.metrics[k] = b.episode_metrics(static_cast<Eigen::Index>(k), e);
+        if (!s.end_causes.empty()) rec.end_cause = b.end_cause[e];
         counted[e] = 0;
         --remaining;
       }

@@ -21,6 +21,7 @@ struct EpisodeRecord {
   // A jump during step t counts as entering at t + 1, so a mode reached on the last step shows.
   std::vector<int> first_step_in_mode;
   int final_mode = -1;  // the mode the episode ended in (-1 without modes)
+  int end_cause = -1;   // why it ended: an index into EvalResult::end_causes (-1 if not said)
 };
 
 struct EvalResult {
@@ -30,7 +31,9 @@ struct EvalResult {
   std::vector<double> metric_means;
   double mean_return = 0, mean_length = 0;
   std::vector<std::string> modes;
-  Eigen::MatrixXd transition_counts;  // M x M, row = from, col = to
+  Eigen::MatrixXd transition_counts;    // M x M, row = from, col = to
+  std::vector<std::string> end_causes;  // the env's names for why an episode ends (may be empty)
+  bool rho_terminations = false;        // the rho bounds ended episodes too (as in training)
   Eigen::MatrixXd transition_probabilities() const;
   double metric(const std::string& name) const;  // mean of a named metric; throws if unknown
   int success_metric() const;                    // index of the kSuccess metric, -1 if none
@@ -43,12 +46,15 @@ struct EvalResult {
     int ended_in = 0;  // episodes that ended in this mode
   };
   std::vector<ModeEntry> mode_entries() const;
+  // Per end_causes entry, the episodes that ended for that reason.
+  std::vector<int> end_cause_counts() const;
 };
 
 // Called after every step with the batch and which envs are still in their first episode.
 using StepObserver = std::function<void(const StepBatch&, const Mask& counted)>;
 
 // The env is reset with `seed` and switched to evaluation mode; all of its envs are evaluated.
+// Whether the rho bounds end episodes there is the env's setting (eval.rho_terminations).
 EvalResult evaluate(VecEnv& env, Controller& controller, uint64_t seed,
                     const StepObserver& observer = {});
 EvalResult evaluate(VecEnv& env, Policy& policy, uint64_t seed, const StepObserver& observer = {});

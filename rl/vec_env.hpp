@@ -45,6 +45,8 @@ struct EnvSpec {
   std::vector<std::string> mode_names;   // oracle modes (empty if none)
   std::vector<std::string> trace_names;  // rows of StepBatch::trace (for plots)
   std::vector<std::string> obs_names;  // rows of StepBatch::obs (for deployment; empty if unnamed)
+  // Why an episode can end, one name per StepBatch::end_cause value (empty: the env does not say).
+  std::vector<std::string> end_causes;
 
   // Index of the kSuccess metric, -1 if the task has none.
   int success_metric() const {
@@ -69,6 +71,8 @@ struct StepBatch {
   Eigen::ArrayXi mode_to;           // oracle mode after the step's transition (N)
   Eigen::ArrayXi mode;              // mode the next step starts in, after any reset (N)
   Eigen::MatrixXf episode_metrics;  // finished episode's metrics where done (E x N)
+  // Where done, why the episode ended: an index into spec().end_causes (N; empty if it has none).
+  Eigen::ArrayXi end_cause;
   Eigen::MatrixXf trace;  // named state for plots, before any reset (spec().trace_names x N)
 };
 

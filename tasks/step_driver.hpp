@@ -11,8 +11,8 @@
 //      the step and truncates at the time limit
 //   6. mode before the oracle's update, the update, mode after it
 //      task.end_on_transition(batch, done): episodes that end on a mode change
-//   7. finished episodes: task.end_episode(e, metrics) from their final state, then
-//      task.begin_episodes(done) (same-step auto-reset, rl/vec_env.hpp)
+//   7. finished episodes: task.end_episode(e, metrics) and task.end_cause(e, batch) from their
+//      final state, then task.begin_episodes(done) (same-step auto-reset, rl/vec_env.hpp)
 //   8. task.write_observations()
 // A task holds one StepDriver and makes the hooks above available to it (friend class StepDriver).
 #include <Eigen/Core>
@@ -88,7 +88,9 @@ class StepDriver {
 
     if (done.any()) {
       for (int e = 0; e < n; ++e) {
-        if (done[e]) task.end_episode(e, batch.episode_metrics.col(e));
+        if (!done[e]) continue;
+        task.end_episode(e, batch.episode_metrics.col(e));
+        batch.end_cause[e] = task.end_cause(e, batch);
       }
       task.begin_episodes(done);
     }

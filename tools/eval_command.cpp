@@ -39,7 +39,13 @@ struct EvalFlags {
   // unset: the run's.
   int solver_iterations = 0;
   bool contact_reduction = false;
+  // The rho bounds end episodes as in training (eval.rho_terminations): which one ends them.
+  bool rho_terminations = false;
 };
+
+void apply_rho_terminations(const EvalFlags& f, Config& config) {
+  if (f.rho_terminations) config.set("eval.rho_terminations=true", "--rho-terminations");
+}
 
 app::EvalRequest eval_request(const EvalFlags& f, const Config& config) {
   app::EvalRequest req;
@@ -70,6 +76,8 @@ void eval_mode_policies(const EvalFlags& f) {
       f.mode_policies.empty()
           ? app::read_mode_policies_dir(f.run)
           : app::resolve_mode_policies(app::parse_mode_policy_flags(f.mode_policies));
+  Config config = mp.config;
+  apply_rho_terminations(f, config);
   app::EvalRequest req;
   req.episodes = f.episodes > 0 ? f.episodes
                                 : static_cast<int>(mp.config.integer("eval.episodes", 1, 1 << 20));
@@ -86,7 +94,7 @@ void eval_mode_policies(const EvalFlags& f) {
     std::printf(" %s=%s", mp.modes[k].c_str(), mp.runs[k].string().c_str());
   std::printf("\n");
   announce_physics(req);
-  const rl::EvalResult r = app::run_evaluation(mp.config, *controller, req, f.plots);
+  const rl::EvalResult r = app::run_evaluation(config, *controller, req, f.plots);
   app::print_eval_table(r, task, req.seed);
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, task, req.seed);
@@ -112,7 +120,8 @@ void eval_onnx(const EvalFlags& f) {
 #ifndef OGMP_HAVE_ONNX
   throw Error(std::string("--policy: ") + kOnnxMissing);
 #else
-  const Config config = app::task_config(f.task, f.robot, f.sets);
+  Config config = app::task_config(f.task, f.robot, f.sets);
+  apply_rho_terminations(f, config);
   const app::EvalRequest req = eval_request(f, config);
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
@@ -162,6 +171,7 @@ void eval(const EvalFlags& f) {
     config.set("env.solver_iterations=" + n, "--solver-iterations " + n);
   }
   if (f.contact_reduction) config.set("env.contact_reduction=true", "--contact-reduction");
+  apply_rho_terminations(f, config);
   const app::EvalRequest req = eval_request(f, config);
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
@@ -212,6 +222,9 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--contact-reduction", flags->contact_reduction,
                 "Evaluate with env.contact_reduction on (needs the ogmp solver)");
+  cmd->add_flag("--rho-terminations", flags->rho_terminations,
+                "Keep training's reference (rho) terminations on and report which bound ends the "
+                "episodes (why training episodes end early)");
   cmd->add_option("--policy", flags->policy,
                   "Evaluate an ONNX policy (Isaac Lab's export convention) instead of a run");
   cmd->add_option("--task", flags->task, "With --policy: the task to evaluate it on");

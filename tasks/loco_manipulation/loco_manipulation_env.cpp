@@ -41,6 +41,7 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s,
   spec_.max_episode_steps = s.max_episode_steps;
   spec_.control_dt = static_cast<float>(s.physics_dt * s.decimation);
   describe_tables(spec_, lm::kRewardTerms, lm::kObservationSegments, lm::kEpisodeMetrics, j);
+  spec_.end_causes.assign(lm::kEndCauseNames.begin(), lm::kEndCauseNames.end());
   spec_.mode_names = oracle_.automaton().graph().names();
   // Trace: what plots and `ogmp play` recordings show (the full pose, for replay).
   spec_.trace_names = {"robot_x",  "robot_y",   "base_z",    "object_x",  "object_y", "target_x",
@@ -68,6 +69,7 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s,
   batch_.episode_metrics =
       Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.episode_metrics.size()), n);
   batch_.trace = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.trace_names.size()), n);
+  batch_.end_cause = Eigen::ArrayXi::Zero(n);
   rng_.resize(static_cast<size_t>(n));
   placements_.resize(static_cast<size_t>(n));
   targets_ = Eigen::MatrixXf::Zero(j, n);
@@ -78,6 +80,7 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s,
   default_pos_ = robot_->default_joint_pos.cast<float>().array();
   contacts_in_manipulate_ = Eigen::ArrayXi::Zero(n);
   rho_violated_ = fell_ = handed_over_ = rl::Mask::Zero(n);
+  rho_axis_ = Eigen::ArrayXi::Constant(n, -1);
 }
 
 LocoManipulationEnv::~LocoManipulationEnv() = default;
@@ -249,12 +252,19 @@ bool LocoManipulationEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int mo
   batch_.reward[e] = t.sum();
   torque_prev_.col(e) = in.torque.matrix();
 
-  // Terminations: the rho bounds (paper eq. 2) in training only, the object's in detach only.
-  const bool outside =
-      !evaluation_ &&
-      (oracle::rho_violated(p, ref.segment<3>(Rmd::kBasePos), s_.base_rho) ||
-       (detaching &&
-        oracle::rho_violated(obj.head<2>(), ref.segment<2>(Rmd::kObjectPos), s_.object_rho)));
+  // Terminations: the rho bounds (paper eq. 2) in training only (unless an evaluation keeps them,
+  // eval.rho_terminations), the object's in detach only.
+  int axis = -1;
+  if (!evaluation_ || s_.eval_rho_terminations) {
+    axis = oracle::first_rho_violation(p, ref.segment<3>(Rmd::kBasePos), s_.base_rho);
+    if (axis < 0 && detaching) {
+      const int object_axis = oracle::first_rho_violation(
+          obj.head<2>(), ref.segment<2>(Rmd::kObjectPos), s_.object_rho);
+      if (object_axis >= 0) axis = 3 + object_axis;
+    }
+  }
+  const bool outside = axis >= 0;
+  rho_axis_[e] = axis;
   const bool fell = p.z() < s_.fall_height;
   const bool unstable = st.engine_reset[e] != 0;
   if (manipulating) contacts_in_manipulate_[e] += st.contact_onsets[e];
@@ -287,6 +297,15 @@ void LocoManipulationEnv::end_episode(int e, Eigen::MatrixXf::ColXpr metrics) co
       oracle_.automaton().max_rank()[e] >= s_.oracle.ranks[Rmd::kDetach],
       contacts_in_manipulate_[e]};
   write_episode_metrics<lm::kEpisodeMetrics>(in, metrics);
+}
+
+int LocoManipulationEnv::end_cause(int e, const rl::StepBatch& batch) const {
+  if (pool_->state().engine_reset[e] != 0) return lm::kEndUnstable;
+  if (fell_[e] != 0) return lm::kEndFall;
+  if (rho_axis_[e] >= 0) return lm::kEndRhoBaseX + rho_axis_[e];
+  if (handed_over_[e] != 0) return lm::kEndHandedOver;
+  if (batch.terminated[e] != 0) return lm::kEndLeftMode;
+  return lm::kEndTimeLimit;
 }
 
 void LocoManipulationEnv::write_observations() {

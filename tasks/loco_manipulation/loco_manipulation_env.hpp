@@ -73,6 +73,7 @@ class LocoManipulationEnv final : public rl::VecEnv {
   oracle::ReachManipulateDetachOracle& oracle_for_step() { return oracle_; }
   bool kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int mode, float preference);
   void end_episode(int e, Eigen::MatrixXf::ColXpr metrics) const;
+  int end_cause(int e, const rl::StepBatch& batch) const;  // a loco_manipulation::EndCause
   void begin_episodes(const rl::Mask& envs);
   void write_observations();
   // Multi-policy baseline: where an episode of a single mode's policy starts, and how it ends.
@@ -109,6 +110,9 @@ class LocoManipulationEnv final : public rl::VecEnv {
   Eigen::ArrayXf default_pos_;   // (J)
   Eigen::ArrayXi contacts_in_manipulate_;
   rl::Mask rho_violated_, fell_, handed_over_;
+  // The rho bound's first axis outside in the last step (loco_manipulation::EndCause order from
+  // kEndRhoBaseX: 0-2 base, 3-4 object), -1 inside; read by end_cause().
+  Eigen::ArrayXi rho_axis_;
 };
 
 }  // namespace ogmp::tasks

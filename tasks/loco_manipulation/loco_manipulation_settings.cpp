@@ -93,6 +93,7 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   s.action_offset_default = c.boolean("env.action_offset_default");
   s.train_joint_offset = c.real("env.train_joint_offset", 0.0, 1.0);
   s.eval_joint_offset = c.real("env.eval_joint_offset", 0.0, 1.0);
+  s.eval_rho_terminations = c.boolean("eval.rho_terminations");
   s.random_initial_episode_length = c.boolean("env.random_initial_episode_length");
   const std::string single = c.choice("env.single_mode", {"none", "reach", "manipulate", "detach"});
   s.single_mode = single == "none" ? -1 : single == "reach" ? 0 : single == "manipulate" ? 1 : 2;

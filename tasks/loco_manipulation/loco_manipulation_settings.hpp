@@ -36,6 +36,7 @@ struct LocoManipulationSettings {
   float action_scale{};
   bool action_offset_default{};
   double train_joint_offset{}, eval_joint_offset{};
+  bool eval_rho_terminations{};  // eval.rho_terminations: the rho bounds also end evaluations
   bool random_initial_episode_length{};
   bool regularize{};
   bool free_yaw_in_detach{};  // box: the orientation reward ignores yaw in detach

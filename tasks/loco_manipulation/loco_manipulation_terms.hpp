@@ -4,6 +4,7 @@
 // (tasks/term_table.hpp). The unweighted reward functions are in reward_terms.hpp.
 #include <Eigen/Core>
 #include <array>
+#include <string_view>
 #include <utility>
 
 #include "engine/pool_state.hpp"
@@ -155,5 +156,24 @@ inline constexpr std::array<EpisodeMetric<EpisodeInputs>, 6> kEpisodeMetrics{{
     {"unstable", rl::MetricKind::kRate,
      [](const EpisodeInputs& in) { return in.unstable ? 1.0f : 0.0f; }},
 }};
+
+// Why an episode ended (rl::StepBatch::end_cause), for `ogmp eval`'s "episodes ended by" table.
+// Where several hold in one step the first in this order is named; the rho bounds name their
+// axis (the base's x, y, z, then the object's x, y in detach), the first axis outside.
+enum EndCause : int {
+  kEndTimeLimit,
+  kEndUnstable,  // the physics engine reset a world that blew up
+  kEndFall,
+  kEndRhoBaseX,
+  kEndRhoBaseY,
+  kEndRhoBaseZ,
+  kEndRhoObjectX,
+  kEndRhoObjectY,
+  kEndLeftMode,    // a single mode's episode that dropped to a lower rank (multi-policy baseline)
+  kEndHandedOver,  // a single mode's episode handed over to a higher rank (its success)
+};
+inline constexpr std::array<std::string_view, 10> kEndCauseNames{
+    "time limit", "unstable physics", "fall",         "rho base x",    "rho base y",
+    "rho base z", "rho object x",     "rho object y", "left its mode", "handed over"};
 
 }  // namespace ogmp::tasks::loco_manipulation

@@ -64,6 +64,7 @@ ReachAvoidSettings ReachAvoidSettings::from_config(const Config& c) {
                 ") must be two positive bounds [x, y], at most 1000");
   }
   s.rho = Eigen::Vector2f(static_cast<float>(rho[0]), static_cast<float>(rho[1]));
+  s.eval_rho_terminations = c.boolean("eval.rho_terminations");
   return s;
 }
 
@@ -91,6 +92,8 @@ ReachAvoidEnv::ReachAvoidEnv(const ReachAvoidSettings& s)
                      "phase_sin",
                      "phase_cos"};
   batch_.trace = Eigen::MatrixXf::Zero(6, n);
+  batch_.end_cause = Eigen::ArrayXi::Zero(n);
+  spec_.end_causes.assign(reach_avoid::kEndCauseNames.begin(), reach_avoid::kEndCauseNames.end());
 
   batch_.obs = Eigen::MatrixXf::Zero(spec_.obs_dim, n);
   batch_.reward = Eigen::VectorXf::Zero(n);
@@ -104,6 +107,7 @@ ReachAvoidEnv::ReachAvoidEnv(const ReachAvoidSettings& s)
       Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(spec_.episode_metrics.size()), n);
   pos_ = vel_ = obstacle_ = goal_ = Eigen::MatrixXf::Zero(2, n);
   reached_goal_ = collided_ = rho_violated_ = rl::Mask::Zero(n);
+  rho_axis_ = Eigen::ArrayXi::Constant(n, -1);
   rng_.resize(static_cast<size_t>(n));
 }
 
@@ -173,7 +177,10 @@ void ReachAvoidEnv::simulate(const Eigen::MatrixXf& actions) {
 bool ReachAvoidEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int /*mode*/,
                            float preference) {
   const bool collided = (pos_.col(e) - obstacle_.col(e)).norm() < s_.collision_radius;
-  const bool outside = !evaluation_ && oracle::rho_violated(pos_.col(e), ref.head<2>(), s_.rho);
+  rho_axis_[e] = !evaluation_ || s_.eval_rho_terminations
+                     ? oracle::first_rho_violation(pos_.col(e), ref.head<2>(), s_.rho)
+                     : -1;
+  const bool outside = rho_axis_[e] >= 0;
   if ((pos_.col(e) - goal_.col(e)).norm() < s_.goal_radius) reached_goal_[e] = 1;
   const bool terminated = collided || outside;
   collided_[e] = collided ? 1 : 0;
@@ -200,6 +207,12 @@ void ReachAvoidEnv::end_episode(int e, Eigen::MatrixXf::ColXpr metrics) const {
   write_episode_metrics<reach_avoid::kEpisodeMetrics>(
       reach_avoid::EpisodeInputs{reached_goal_[e] != 0, collided_[e] != 0, rho_violated_[e] != 0},
       metrics);
+}
+
+int ReachAvoidEnv::end_cause(int e, const rl::StepBatch& /*batch*/) const {
+  if (collided_[e] != 0) return reach_avoid::kEndCollision;
+  if (rho_axis_[e] >= 0) return reach_avoid::kEndRhoX + rho_axis_[e];
+  return reach_avoid::kEndTimeLimit;  // nothing else ends a reach-avoid episode
 }
 
 void ReachAvoidEnv::write_observations() {

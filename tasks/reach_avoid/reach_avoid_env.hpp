@@ -39,6 +39,7 @@ struct ReachAvoidSettings {
       weights{};                                  // [reward], reach_avoid::kRewardTerms order
   float position_scale{}, velocity_scale{};       // the tracking kernels' exp scales
   Eigen::Vector2f rho = Eigen::Vector2f::Zero();  // [termination] rho, x and y (m)
+  bool eval_rho_terminations = false;  // eval.rho_terminations: the rho bound also ends evaluations
 
   // Reads [env], [oracle], [reward] and [termination] with range checks.
   static ReachAvoidSettings from_config(const Config& c);
@@ -82,6 +83,7 @@ class ReachAvoidEnv final : public rl::VecEnv {
   oracle::ReachAvoidFeedback feedback() const { return {pos_, obstacle_, goal_}; }
   bool kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int mode, float preference);
   void end_episode(int e, Eigen::MatrixXf::ColXpr metrics) const;
+  int end_cause(int e, const rl::StepBatch& batch) const;  // a reach_avoid::EndCause
   void begin_episodes(const rl::Mask& envs);
   void write_observations();
   void end_on_transition(rl::StepBatch&, rl::Mask&) {}  // a mode change never ends an episode here
@@ -97,6 +99,7 @@ class ReachAvoidEnv final : public rl::VecEnv {
   bool evaluation_ = false;
   Eigen::MatrixXf pos_, vel_, obstacle_, goal_;  // 2 x N
   rl::Mask reached_goal_, collided_, rho_violated_;
+  Eigen::ArrayXi rho_axis_;  // the rho bound's first axis outside in the last step (x 0, y 1), -1
 };
 
 }  // namespace ogmp::tasks

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <string_view>
 
 #include "tasks/phase_clock.hpp"
 #include "tasks/term_table.hpp"
@@ -74,5 +75,10 @@ inline constexpr std::array<EpisodeMetric<EpisodeInputs>, 4> kEpisodeMetrics{{
     {"rho_terminated", rl::MetricKind::kRate,
      [](const EpisodeInputs& in) { return in.rho_violated ? 1.0f : 0.0f; }},
 }};
+
+// Why an episode ended (rl::StepBatch::end_cause); a collision is named before the rho bound.
+enum EndCause : int { kEndTimeLimit, kEndCollision, kEndRhoX, kEndRhoY };
+inline constexpr std::array<std::string_view, 4> kEndCauseNames{"time limit", "collision", "rho x",
+                                                                "rho y"};
 
 }  // namespace ogmp::tasks::reach_avoid

@@ -94,6 +94,25 @@ TEST_CASE("a task without modes has no mode entries and empty matrices", "[app][
   CHECK_FALSE(j["per_episode"][0].contains("final_mode"));
 }
 
+TEST_CASE("the evaluation JSON says why each episode ended, every cause counted",
+          "[app][eval_report]") {
+  rl::EvalResult r = two_episodes();
+  CHECK_FALSE(app::eval_json(r, "soccer-kick", 42).contains("episodes_ended_by"));  // not said
+  r.end_causes = {"time limit", "fall", "rho base z"};
+  r.episodes[0].end_cause = 0;
+  r.episodes[1].end_cause = 2;
+  const std::vector<int> counts = r.end_cause_counts();
+  CHECK(counts == std::vector<int>{1, 0, 1});
+  const nlohmann::json j = app::eval_json(r, "soccer-kick", 42);
+  CHECK(j["episodes_ended_by"] ==
+        nlohmann::json({{"time limit", 1}, {"fall", 0}, {"rho base z", 1}}));
+  CHECK(j["per_episode"][0]["end_cause"] == "time limit");
+  CHECK(j["per_episode"][1]["end_cause"] == "rho base z");
+  CHECK_FALSE(j.contains("rho_terminations"));  // the default: evaluated without the bounds
+  r.rho_terminations = true;
+  CHECK(app::eval_json(r, "soccer-kick", 42)["rho_terminations"] == true);
+}
+
 TEST_CASE("the evaluation request comes from [eval]", "[app][eval_report]") {
   Config c = Config::from_string("[eval]\nepisodes = 12\nseed = 3\n", "test");
   const app::EvalRequest req = app::eval_request_from(c);

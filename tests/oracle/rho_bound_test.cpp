@@ -44,3 +44,18 @@ TEST_CASE("rho bound: works on column slices of batch arrays", "[oracle][rho]") 
   CHECK(rho_violated(state.col(1), ref.col(1).head<2>(), rho));
   CHECK(rho_violated(state.col(2), ref.col(2).head<2>(), rho));
 }
+
+TEST_CASE("rho bound: the first violated axis names why an episode ended", "[oracle][rho]") {
+  using ogmp::oracle::first_rho_violation;
+  const Eigen::Vector3f ref(1.0f, 2.0f, 0.5f);
+  const Eigen::Vector3f rho(0.4f, 0.4f, 0.2f);
+  CHECK(first_rho_violation(Eigen::Vector3f(1.0f, 2.0f, 0.5f), ref, rho) == -1);
+  CHECK(first_rho_violation(Eigen::Vector3f(1.5f, 2.0f, 0.5f), ref, rho) == 0);   // x by 0.5
+  CHECK(first_rho_violation(Eigen::Vector3f(1.0f, 1.5f, 0.5f), ref, rho) == 1);   // y by -0.5
+  CHECK(first_rho_violation(Eigen::Vector3f(1.0f, 2.0f, 0.25f), ref, rho) == 2);  // z by -0.25
+  // Several axes outside: the lowest one is named.
+  CHECK(first_rho_violation(Eigen::Vector3f(1.0f, 1.5f, 0.0f), ref, rho) == 1);
+  // An unchecked axis is never named, however far off.
+  CHECK(first_rho_violation(Eigen::Vector3f(9.0f, 2.0f, 0.0f), ref,
+                            Eigen::Vector3f(0.0f, 0.4f, 0.2f)) == 2);
+}

@@ -274,6 +274,59 @@ TEST_CASE("multi-policy baseline: each mode's training starts its episodes in th
   }
 }
 
+TEST_CASE("each ended episode names its cause, and eval.rho_terminations keeps the bounds on",
+          "[loco][terminations]") {
+  namespace lm = tasks::loco_manipulation;
+  const auto cause = [](const LocoManipulationEnv& env, int e) {
+    return env.spec().end_causes.at(static_cast<size_t>(env.batch().end_cause[e]));
+  };
+  LocoManipulationSettings s = settings("soccer-kick", "berkeley_humanoid", 3);
+  REQUIRE(s.eval_rho_terminations == false);  // the task default: evaluations run without them
+  // Only one axis checked at a time, each far tighter than one step's drift: the name says which.
+  for (const auto& [rho, expected] :
+       {std::pair{Eigen::Vector3f(1e-5f, 0.0f, 0.0f), "rho base x"},
+        std::pair{Eigen::Vector3f(0.0f, 0.0f, 1e-5f), "rho base z"}}) {
+    s.base_rho = rho;
+    s.eval_rho_terminations = true;
+    LocoManipulationEnv env(s);
+    REQUIRE(env.spec().end_causes.size() == lm::kEndCauseNames.size());
+    env.set_evaluation(true);  // evaluation mode, yet the bounds stay on
+    env.reset(2);
+    env.step(default_pose(env));
+    for (int e = 0; e < 3; ++e) {
+      REQUIRE(env.batch().terminated[e] == 1);
+      CHECK(cause(env, e) == expected);
+      CHECK(env.batch().episode_metrics(metric("rho_terminated"), e) == 1.0f);
+    }
+  }
+  // Without eval.rho_terminations the same bound leaves evaluations alone; limp joints end
+  // every episode as a fall, and the time limit ends the ones that stand.
+  s.base_rho = Eigen::Vector3f(1e-5f, 1e-5f, 1e-5f);
+  s.eval_rho_terminations = false;
+  s.max_episode_steps = 5;
+  LocoManipulationEnv env(s);
+  env.set_evaluation(true);
+  env.reset(2);
+  for (int k = 0; k < 4; ++k) {
+    env.step(default_pose(env));
+    REQUIRE_FALSE(env.batch().terminated.any());
+  }
+  env.step(default_pose(env));
+  for (int e = 0; e < 3; ++e) {
+    REQUIRE(env.batch().truncated[e] == 1);
+    CHECK(cause(env, e) == "time limit");
+  }
+  s.max_episode_steps = 1000;
+  LocoManipulationEnv limp(s);
+  limp.set_evaluation(true);
+  limp.reset(2);
+  const Eigen::MatrixXf zero = Eigen::MatrixXf::Zero(12, 3);
+  int steps = 0;
+  while (!limp.batch().terminated[0] && steps++ < 300) limp.step(zero);
+  REQUIRE(limp.batch().terminated[0] == 1);
+  CHECK(cause(limp, 0) == "fall");
+}
+
 TEST_CASE("multi-policy baseline: leaving the mode hands over upwards and fails downwards",
           "[loco][multi_policy]") {
   using tasks::single_mode_end;

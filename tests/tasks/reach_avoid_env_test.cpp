@@ -101,6 +101,7 @@ TEST_CASE("reach-avoid: rewards, terminations and metrics by hand", "[reach_avoi
   // env 1 is 0.2 m from the obstacle: a collision, episode over, metrics written, env reset.
   CHECK(b.terminated[1] == 1);
   CHECK(b.episode_metrics(metric("collision"), 1) == 1.0f);
+  CHECK(env.spec().end_causes.at(static_cast<size_t>(b.end_cause[1])) == "collision");
   CHECK(b.episode_metrics(metric("success"), 1) == 0.0f);
   // env 2 moved 0.015 m sideways: inside the bound, still running.
   CHECK(b.terminated[2] == 0);
@@ -119,6 +120,10 @@ TEST_CASE("reach-avoid: rewards, terminations and metrics by hand", "[reach_avoi
   }
   CHECK(env.batch().terminated[2] == 1);
   CHECK(env.batch().episode_metrics(metric("rho_terminated"), 2) == 1.0f);
+  // Env 2 ended by the bound on y (pushed along +y).
+  const auto& causes = env.spec().end_causes;
+  CHECK(causes == std::vector<std::string>{"time limit", "collision", "rho x", "rho y"});
+  CHECK(causes.at(static_cast<size_t>(env.batch().end_cause[2])) == "rho y");
 }
 
 TEST_CASE("reach-avoid: preference penalty after falling back to avoid",

@@ -50,6 +50,7 @@ class CounterTask {
     batch.terminated = batch.truncated = rl::Mask::Zero(n);
     batch.mode_from = batch.mode_to = batch.mode = Eigen::ArrayXi::Zero(n);
     batch.episode_metrics = Eigen::MatrixXf::Zero(1, n);
+    batch.end_cause = Eigen::ArrayXi::Constant(n, -1);
     seen_ref = Eigen::VectorXf::Zero(n);
   }
   void step(const Eigen::MatrixXf& a) { driver_.step(*this, a, batch); }
@@ -79,6 +80,8 @@ class CounterTask {
     return x_[e] > 10.0f;
   }
   void end_episode(int e, Eigen::MatrixXf::ColXpr metrics) const { metrics[0] = x_[e]; }
+  // 1: terminated by the counter, 0: the time limit or a mode change (as the batch says).
+  int end_cause(int e, const rl::StepBatch& b) const { return b.terminated[e] != 0 ? 1 : 0; }
   void begin_episodes(const rl::Mask& envs) {
     for (Eigen::Index e = 0; e < envs.size(); ++e) {
       if (!envs[e]) continue;
@@ -148,6 +151,8 @@ TEST_CASE("step driver: terminations, truncation and same-step reset", "[tasks][
   CHECK(task.batch.truncated[0] == 0);
   CHECK(task.batch.episode_metrics(0, 0) ==
         12.0f);                         // written from the final state, before the reset
+  CHECK(task.batch.end_cause[0] == 1);  // asked of the task for the ended env only
+  CHECK(task.batch.end_cause[1] == -1);
   CHECK(task.batch.obs(0, 0) == 0.0f);  // the new episode's first observation
   CHECK(task.driver_.episode_step[0] == 0);
   CHECK(task.log == std::vector<std::string>{"simulate", "prepare", "advance_phase", "update",
@@ -157,6 +162,7 @@ TEST_CASE("step driver: terminations, truncation and same-step reset", "[tasks][
   CHECK(task.batch.terminated[1] == 0);
   CHECK(task.batch.truncated[0] == 0);  // env 0 is one step into its second episode
   CHECK(task.batch.episode_metrics(0, 1) == 3.0f);
+  CHECK(task.batch.end_cause[1] == 0);  // the time limit
   CHECK(task.driver_.done[1] == 1);
   CHECK(task.driver_.done[0] == 0);
 }
