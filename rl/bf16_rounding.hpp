@@ -20,5 +20,7 @@ inline uint16_t to_bf16(float x) {
 // The stored (rows x cols) matrix `m` as dense bf16 (column stride = rows) into `out`, which
 // only grows: a buffer reused for operands of several sizes is never zero-filled again.
 void round_to_bf16(const GemmOperand& m, std::vector<uint16_t>& out);
+// The same into `out`, which has room for rows x cols values.
+void round_to_bf16(const GemmOperand& m, uint16_t* out);
 
 }  // namespace ogmp::rl

@@ -37,6 +37,9 @@ void onednn_product(Precision precision, const GemmOperand& a, const GemmOperand
 void round_to_bf16(const GemmOperand& m, std::vector<uint16_t>& out) {
   rl::round_to_bf16(m, out);
 }
+void round_to_bf16(const GemmOperand& m, uint16_t* out) {
+  rl::round_to_bf16(m, out);
+}
 }  // namespace detail
 
 LearnerProducts resolve_learner_products(const LearnerProducts& requested) {

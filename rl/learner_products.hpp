@@ -66,51 +66,107 @@ void onednn_product(Precision precision, const GemmOperand& a, const GemmOperand
                     Eigen::Index ldc, bool accumulate);
 // rl/bf16_rounding.hpp's round_to_bf16.
 void round_to_bf16(const GemmOperand& m, std::vector<uint16_t>& out);
+void round_to_bf16(const GemmOperand& m, uint16_t* out);
 
 template <typename A, typename B, typename C>
 void onednn_product(Precision precision, const A& a, bool ta, const B& b, bool tb, C& c,
-                    bool accumulate) {
-  onednn_product(precision, gemm_operand(a, ta), gemm_operand(b, tb), c.data(), c.outerStride(),
-                 accumulate);
+                    bool accumulate, const uint16_t* a16, const uint16_t* b16) {
+  GemmOperand oa = gemm_operand(a, ta), ob = gemm_operand(b, tb);
+  oa.bf16 = a16;
+  ob.bf16 = b16;
+  onednn_product(precision, oa, ob, c.data(), c.outerStride(), accumulate);
 }
 }  // namespace detail
+
+inline bool bf16_products(const LearnerProducts& p) {
+  return p.onednn() && p.precision == Precision::kBf16;
+}
+
+// The products below take, where the caller has one, an operand's bf16 copy (a16, b16: the
+// stored matrix rounded, dense, as Bf16Copy makes it), which a bf16 product reads instead of
+// rounding the operand again; every other path ignores them.
 
 // c += a b (c sized by the caller; also every product below): a layer's forward projection onto
 // its bias.
 template <typename A, typename B, typename C>
-void add_product(const LearnerProducts& p, const A& a, const B& b, C&& c) {
+void add_product(const LearnerProducts& p, const A& a, const B& b, C&& c,
+                 const uint16_t* a16 = nullptr, const uint16_t* b16 = nullptr) {
   if (p.onednn())
-    detail::onednn_product(p.precision, a, false, b, false, c, true);
+    detail::onednn_product(p.precision, a, false, b, false, c, true, a16, b16);
   else
     c.noalias() += a * b;
 }
 
 // c += a b^T: weight gradients (output gradients times inputs).
 template <typename A, typename B, typename C>
-void add_product_abt(const LearnerProducts& p, const A& a, const B& b, C&& c) {
+void add_product_abt(const LearnerProducts& p, const A& a, const B& b, C&& c,
+                     const uint16_t* a16 = nullptr, const uint16_t* b16 = nullptr) {
   if (p.onednn())
-    detail::onednn_product(p.precision, a, false, b, true, c, true);
+    detail::onednn_product(p.precision, a, false, b, true, c, true, a16, b16);
   else
     c.noalias() += a * b.transpose();
 }
 
 // c = a b: a forward product without a bias to accumulate onto.
 template <typename A, typename B, typename C>
-void set_product(const LearnerProducts& p, const A& a, const B& b, C&& c) {
+void set_product(const LearnerProducts& p, const A& a, const B& b, C&& c,
+                 const uint16_t* a16 = nullptr, const uint16_t* b16 = nullptr) {
   if (p.onednn())
-    detail::onednn_product(p.precision, a, false, b, false, c, false);
+    detail::onednn_product(p.precision, a, false, b, false, c, false, a16, b16);
   else
     c.noalias() = a * b;
 }
 
 // c = a^T b: input gradients (weights transposed times output gradients).
 template <typename A, typename B, typename C>
-void set_product_atb(const LearnerProducts& p, const A& a, const B& b, C&& c) {
+void set_product_atb(const LearnerProducts& p, const A& a, const B& b, C&& c,
+                     const uint16_t* a16 = nullptr, const uint16_t* b16 = nullptr) {
   if (p.onednn())
-    detail::onednn_product(p.precision, a, true, b, false, c, false);
+    detail::onednn_product(p.precision, a, true, b, false, c, false, a16, b16);
   else
     c.noalias() = a.transpose() * b;
 }
+
+// One operand's bf16 copy, rounded once where it feeds several bf16 products (a layer's input
+// read by its forward product and again by its weight gradient; an output gradient read by the
+// weight gradient and the input gradient). Rounding is deterministic, so a product that reads
+// the copy computes the bits it would compute rounding the operand itself. Outside bf16 it
+// holds nothing and data() is null. The copy is of the values at the time of round() (or of
+// what the caller wrote through columns()): it must be remade when they change.
+class Bf16Copy {
+ public:
+  // Rounds the stored matrix m (any outer stride) when p is bf16; otherwise clears the copy.
+  template <typename M>
+  const uint16_t* round(const LearnerProducts& p, const M& m) {
+    if (!bf16_products(p)) return clear();
+    detail::round_to_bf16(gemm_operand(m), buf_);
+    active_ = true;
+    return buf_.data();
+  }
+  // For a copy written in pieces (one step's columns at a time): room for rows x cols, dense.
+  uint16_t* reserve(const LearnerProducts& p, Eigen::Index rows, Eigen::Index cols) {
+    if (!bf16_products(p)) return clear();
+    const auto n = static_cast<size_t>(rows * cols);
+    if (buf_.size() < n) buf_.resize(n);
+    active_ = true;
+    return buf_.data();
+  }
+  // The copy of the matrix's columns from `col` on (rows = the stored matrix's), or null.
+  const uint16_t* data(Eigen::Index rows = 0, Eigen::Index col = 0) const {
+    return active_ ? buf_.data() + rows * col : nullptr;
+  }
+  uint16_t* data(Eigen::Index rows = 0, Eigen::Index col = 0) {
+    return active_ ? buf_.data() + rows * col : nullptr;
+  }
+
+ private:
+  uint16_t* clear() {
+    active_ = false;
+    return nullptr;
+  }
+  std::vector<uint16_t> buf_;  // only grows: never zero-filled again
+  bool active_ = false;
+};
 
 // op(W) b for one W and a new right-hand side of the same width at every step of a sequence
 // (an LSTM's recurrent product): Eigen packs op(W) once per sequence (rl/prepacked_gemm.hpp,
@@ -124,29 +180,35 @@ class StepProduct {
     products_ = p;
     w_ = gemm_operand(w, transposed);
     w16_.clear();
-    if (p.onednn() && p.precision == Precision::kBf16) detail::round_to_bf16(w_, w16_);
+    if (bf16_products(p)) detail::round_to_bf16(w_, w16_);
     if (!p.onednn()) packed_.pack(w, transposed, cols);
   }
-  // c += op(W) b
+  // c += op(W) b; b16: b's bf16 copy where the caller has one (as for the products above).
   template <typename B, typename C>
-  void add(const B& b, C&& c) const {
+  void add(const B& b, C&& c, const uint16_t* b16 = nullptr) const {
     if (products_.onednn())
-      detail::onednn_product(products_.precision, weight(), gemm_operand(b), c.data(),
-                             c.outerStride(), true);
+      detail::onednn_product(products_.precision, weight(), rhs(b, b16), c.data(), c.outerStride(),
+                             true);
     else
       packed_.add_product(b, c);
   }
   // c = op(W) b
   template <typename B, typename C>
-  void set(const B& b, C&& c) const {
+  void set(const B& b, C&& c, const uint16_t* b16 = nullptr) const {
     if (products_.onednn())
-      detail::onednn_product(products_.precision, weight(), gemm_operand(b), c.data(),
-                             c.outerStride(), false);
+      detail::onednn_product(products_.precision, weight(), rhs(b, b16), c.data(), c.outerStride(),
+                             false);
     else
       packed_.set_product(b, c);
   }
 
  private:
+  template <typename B>
+  static GemmOperand rhs(const B& b, const uint16_t* b16) {
+    GemmOperand o = gemm_operand(b);
+    o.bf16 = b16;
+    return o;
+  }
   // The rounded copy is looked up at each call, so a copied StepProduct reads its own.
   GemmOperand weight() const {
     GemmOperand w = w_;

@@ -23,24 +23,25 @@ void Linear::init(float* params, Rng& rng) const {
   for (int i = 0; i < out_; ++i) params[b_ + i] = static_cast<float>(rng.uniform(-bound, bound));
 }
 
-void Linear::forward(const float* params, const MatRef& x, Eigen::MatrixXf& y) const {
+void Linear::forward(const float* params, const MatRef& x, Eigen::MatrixXf& y,
+                     const uint16_t* x16) const {
   const ConstMap w(params + w_, out_, in_);
   const Eigen::Map<const Eigen::VectorXf> b(params + b_, out_);
   y.resize(out_, x.cols());
-  set_product(products_, w, x, y);
+  set_product(products_, w, x, y, nullptr, x16);
   y.colwise() += b;
 }
 
 void Linear::backward(const float* params, const MatRef& x, const MatRef& dy, float* grad,
-                      Eigen::MatrixXf* dx) const {
+                      Eigen::MatrixXf* dx, const uint16_t* x16, const uint16_t* dy16) const {
   Map gw(grad + w_, out_, in_);
   Eigen::Map<Eigen::VectorXf> gb(grad + b_, out_);
-  add_product_abt(products_, dy, x, gw);
+  add_product_abt(products_, dy, x, gw, dy16, x16);
   gb += dy.rowwise().sum();
   if (dx != nullptr) {
     const ConstMap w(params + w_, out_, in_);
     dx->resize(in_, dy.cols());
-    set_product_atb(products_, w, dy, *dx);
+    set_product_atb(products_, w, dy, *dx, nullptr, dy16);
   }
 }
 

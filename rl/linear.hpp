@@ -17,11 +17,15 @@ class Linear {
 
   // PyTorch's default: W, b ~ U(-1/sqrt(in), 1/sqrt(in)).
   void init(float* params, Rng& rng) const;
-  // y (out x B) = W x + b.
-  void forward(const float* params, const MatRef& x, Eigen::MatrixXf& y) const;
+  // y (out x B) = W x + b. x16: x's bf16 copy where the caller has one (Bf16Copy), which bf16
+  // products read instead of rounding x again.
+  void forward(const float* params, const MatRef& x, Eigen::MatrixXf& y,
+               const uint16_t* x16 = nullptr) const;
   // Accumulates dW += dy x^T and db += sum(dy) into grad; writes dx = W^T dy if dx != nullptr.
+  // x16, dy16: bf16 copies of x and dy, as for forward.
   void backward(const float* params, const MatRef& x, const MatRef& dy, float* grad,
-                Eigen::MatrixXf* dx) const;
+                Eigen::MatrixXf* dx, const uint16_t* x16 = nullptr,
+                const uint16_t* dy16 = nullptr) const;
 
   // Eigen (the default) or oneDNN at fp32 / bf16 (rl/learner_products.hpp).
   void set_products(const LearnerProducts& p) { products_ = p; }

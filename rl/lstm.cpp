@@ -42,7 +42,8 @@ const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int b
   // The input projection of every step at once: one GEMM over all T*B columns.
   ws.x = x;
   ws.gates.colwise() = (b_ih + b_hh);  // the GEMM accumulates onto the bias: no zero-fill pass
-  add_product(products_, w_ih, ws.x, ws.gates);
+  add_product(products_, w_ih, ws.x, ws.gates, nullptr, ws.x16.round(products_, ws.x));
+  ws.h_prev16.reserve(products_, h, tb);
 
   ws.w_hh.prepare(products_, w_hh, false, batch);
   const bool given = state.cols() != 0;
@@ -56,7 +57,9 @@ const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int b
     detail::enter_step(hp, t, h0, ws.out.middleCols(last, batch), r);
     detail::enter_step(cp, t, c0, ws.cell.middleCols(last, batch), r);
     auto g = ws.gates.middleCols(col, batch);
-    ws.w_hh.add(hp, g);
+    uint16_t* hp16 = ws.h_prev16.data(h, col);
+    if (hp16 != nullptr) detail::round_to_bf16(gemm_operand(hp), hp16);
+    ws.w_hh.add(hp, g, hp16);
     g.topRows(2 * h) = g.topRows(2 * h).array().logistic();  // i, f
     g.middleRows(2 * h, h) = g.middleRows(2 * h, h).array().tanh();
     g.bottomRows(h) = g.bottomRows(h).array().logistic();  // o
@@ -88,6 +91,7 @@ void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, floa
   ws.dh.setZero(h, batch);  // gradient arriving at h_t from step t + 1
   ws.dc.setZero(h, batch);  // ... and at c_t
   ws.w_hh_t.prepare(products_, w_hh, true, batch);
+  ws.dgates16.reserve(products_, 4 * h, tb);
   for (int t = ws.steps - 1; t >= 0; --t) {
     const Eigen::Index col = static_cast<Eigen::Index>(t) * batch;
     const auto g = ws.gates.middleCols(col, batch).array();
@@ -105,7 +109,10 @@ void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, floa
     dg.bottomRows(h) = ws.dh.array() * tc * o * (1.0f - o);              // through sigmoid(o)
     // To the state entering step t; a reset there cut it off.
     ws.dc.array() *= f;
-    ws.w_hh_t.set(ws.dgates.middleCols(col, batch), ws.dh);
+    const auto dg_t = ws.dgates.middleCols(col, batch);
+    uint16_t* dg16 = ws.dgates16.data(4 * h, col);
+    if (dg16 != nullptr) detail::round_to_bf16(gemm_operand(dg_t), dg16);
+    ws.w_hh_t.set(dg_t, ws.dh, dg16);
     detail::cut_at_resets(ws.dh, t, r);
     detail::cut_at_resets(ws.dc, t, r);
   }
@@ -117,14 +124,15 @@ void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, floa
   // Parameter gradients of all steps: three GEMMs over T*B columns.
   auto gw_ih = weights_.w_ih(grad);
   auto gw_hh = weights_.w_hh(grad);
-  add_product_abt(products_, ws.dgates, ws.x, gw_ih);
-  add_product_abt(products_, ws.dgates, ws.h_prev, gw_hh);
+  const uint16_t* dg16 = ws.dgates16.data();
+  add_product_abt(products_, ws.dgates, ws.x, gw_ih, dg16, ws.x16.data());
+  add_product_abt(products_, ws.dgates, ws.h_prev, gw_hh, dg16, ws.h_prev16.data());
   ws.db = ws.dgates.rowwise().sum();
   weights_.b_ih(grad) += ws.db;
   weights_.b_hh(grad) += ws.db;
   if (dx != nullptr) {
     dx->resize(in_, tb);
-    set_product_atb(products_, w_ih, ws.dgates, *dx);
+    set_product_atb(products_, w_ih, ws.dgates, *dx, nullptr, dg16);
   }
 }
 

@@ -35,6 +35,9 @@ class Lstm {
     Eigen::MatrixXf dh, dc;      // running gradient w.r.t. h_t and c_t (H x B)
     Eigen::VectorXf db;          // bias gradient (4H)
     StepProduct w_hh, w_hh_t;    // W_hh and its transpose, prepared once per sequence
+    // bf16 products only: copies of x, h_prev and dgates, each rounded once (step by step for
+    // h_prev and dgates) and read by the step products and the weight gradients.
+    Bf16Copy x16, h_prev16, dgates16;
   };
 
   Lstm() = default;

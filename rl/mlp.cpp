@@ -19,9 +19,11 @@ void Mlp::init(float* params, Rng& rng) const {
 const Eigen::MatrixXf& Mlp::forward(const float* params, const MatRef& x, Workspace& ws) const {
   const size_t n = layers_.size();
   ws.act.resize(n + 1);
+  ws.act16.resize(n);
   ws.act[0] = x;
   for (size_t l = 0; l < n; ++l) {
-    layers_[l].forward(params, ws.act[l], ws.act[l + 1]);
+    const uint16_t* x16 = ws.act16[l].round(products(), ws.act[l]);
+    layers_[l].forward(params, ws.act[l], ws.act[l + 1], x16);
     if (l + 1 == n) break;
     Eigen::MatrixXf& a = ws.act[l + 1];
     // ELU(x) = max(x, 0) + exp(min(x, 0)) - 1, one SIMD pass (Eigen 3.4's select is scalar).
@@ -39,7 +41,9 @@ void Mlp::backward(const float* params, Workspace& ws, const MatRef& dout, float
   ws.delta = dout;  // gradient w.r.t. the pre-activation of the current layer
   for (size_t l = n; l-- > 0;) {
     const bool need_dx = l > 0 || dx != nullptr;
-    layers_[l].backward(params, ws.act[l], ws.delta, grad, need_dx ? &ws.delta_next : nullptr);
+    const uint16_t* dy16 = ws.delta16.round(products(), ws.delta);
+    layers_[l].backward(params, ws.act[l], ws.delta, grad, need_dx ? &ws.delta_next : nullptr,
+                        ws.act16[l].data(), dy16);
     if (l == 0) break;
     // Through the ELU of layer l-1: derivative is 1 where the output > 0, else output + 1.
     if (vectorized_elu_)

@@ -17,6 +17,10 @@ class Mlp {
   struct Workspace {
     std::vector<Eigen::MatrixXf> act;  // act[0] = input, act[l+1] = layer l output
     Eigen::MatrixXf delta, delta_next;
+    // bf16 products only: each layer's input and the current gradient, rounded once for the
+    // forward product and the two backward products that read them.
+    std::vector<Bf16Copy> act16;
+    Bf16Copy delta16;
   };
 
   Mlp() = default;
@@ -35,8 +39,10 @@ class Mlp {
                 Eigen::MatrixXf* dx) const;
 
   void set_products(const LearnerProducts& p) {
+    products_ = p;
     for (auto& l : layers_) l.set_products(p);
   }
+  const LearnerProducts& products() const { return products_; }
 
   int in() const { return layers_.front().in(); }
   int out() const { return layers_.back().out(); }
@@ -45,6 +51,7 @@ class Mlp {
  private:
   std::vector<Linear> layers_;
   bool vectorized_elu_ = false;
+  LearnerProducts products_;
 };
 
 }  // namespace ogmp::rl

@@ -289,3 +289,79 @@ TEST_CASE("each learner product is the plain Eigen expression on Eigen, oneDNN's
     CHECK(same(got_t, want_t));
   }
 }
+
+TEST_CASE("a bf16 product reading an operand's Bf16Copy gives the bits of rounding it itself",
+          "[rl][onednn][bf16-copy]") {
+  if (!have_onednn()) return;
+  // The layers round an operand once and hand the copy to every product that reads it (whole,
+  // transposed, or one step's columns of it): each such product must equal the one that
+  // rounds the operand itself. Odd shapes, blocks with outer stride > rows.
+  const LearnerProducts bf16{GemmBackend::kOnednn, Precision::kBf16};
+  const auto same = [](const Eigen::MatrixXf& x, const Eigen::MatrixXf& y) {
+    return std::memcmp(x.data(), y.data(), sizeof(float) * x.size()) == 0;
+  };
+  for (const Case& c : kCases) {
+    INFO("(" << c.m << " x " << c.k << ") * (" << c.k << " x " << c.n << ")");
+    Rng rng(static_cast<uint64_t>(c.m * 7 + c.k * 3 + c.n), 11);
+    const Eigen::MatrixXf big_a = test::random_matrix(c.m + 3, c.k, rng);
+    const Eigen::MatrixXf big_b = test::random_matrix(c.k + 2, c.n, rng);
+    const Eigen::MatrixXf bt = test::random_matrix(c.n, c.k, rng);
+    const Eigen::MatrixXf c0 = test::random_matrix(c.m, c.n, rng);
+    const auto a = big_a.topRows(c.m);
+    const auto b = big_b.topRows(c.k);
+    Bf16Copy a16, b16, bt16;
+    a16.round(bf16, a);
+    b16.round(bf16, b);
+    bt16.round(bf16, bt);
+    Eigen::MatrixXf got = c0, want = c0;
+    add_product(bf16, a, b, got, a16.data(), b16.data());
+    add_product(bf16, a, b, want);
+    CHECK(same(got, want));
+    got = c0, want = c0;
+    add_product_abt(bf16, a, bt, got, a16.data(), bt16.data());
+    add_product_abt(bf16, a, bt, want);
+    CHECK(same(got, want));
+    got = c0, want = c0;
+    set_product(bf16, a, b, got, nullptr, b16.data());  // one operand's copy only
+    set_product(bf16, a, b, want);
+    CHECK(same(got, want));
+    // a^T b with a (k x m): take b's block as the transposed operand's partner.
+    const Eigen::MatrixXf at = test::random_matrix(c.k, c.m, rng);
+    Bf16Copy at16;
+    at16.round(bf16, at);
+    Eigen::MatrixXf got_t(c.m, c.n), want_t(c.m, c.n);
+    set_product_atb(bf16, at, b, got_t, at16.data(), b16.data());
+    set_product_atb(bf16, at, b, want_t);
+    CHECK(same(got_t, want_t));
+  }
+
+  // A copy written one step's columns at a time (reserve + data(rows, col)) is the whole
+  // matrix's copy, and a step product reading its columns equals one that rounds them.
+  Rng rng(12, 12);
+  const int rows = 37, batch = 5, steps = 7;
+  const Eigen::MatrixXf m = test::random_matrix(rows, batch * steps, rng);
+  Bf16Copy whole, pieces;
+  whole.round(bf16, m);
+  pieces.reserve(bf16, rows, batch * steps);
+  for (int t = 0; t < steps; ++t)
+    detail::round_to_bf16(gemm_operand(m.middleCols(t * batch, batch)),
+                          pieces.data(rows, t * batch));
+  CHECK(std::memcmp(whole.data(), pieces.data(), sizeof(uint16_t) * rows * batch * steps) == 0);
+  const Eigen::MatrixXf w = test::random_matrix(rows, 19, rng);
+  const Eigen::Map<const Eigen::MatrixXf> wmap(w.data(), rows, 19);
+  StepProduct step;
+  step.prepare(bf16, wmap, true, batch);
+  for (int t = 0; t < steps; ++t) {
+    const auto cols = m.middleCols(t * batch, batch);
+    Eigen::MatrixXf got(19, batch), want(19, batch);
+    step.set(cols, got, pieces.data(rows, t * batch));
+    step.set(cols, want);
+    CHECK(same(got, want));
+  }
+
+  // Outside bf16 a copy holds nothing, and the products ignore it.
+  Bf16Copy none;
+  CHECK(none.round(LearnerProducts{GemmBackend::kOnednn, Precision::kFp32}, m) == nullptr);
+  CHECK(none.data() == nullptr);
+  CHECK(none.reserve(LearnerProducts{}, rows, 3) == nullptr);
+}
