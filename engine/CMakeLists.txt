@@ -29,6 +29,7 @@ add_library(ogmp_engine
   articulated_response.cpp
   contact_reduction.cpp
   contact_solver.cpp
+  filtered_broadphase.cpp
   bullet_world.cpp
   world_pool.cpp
   world_pool_resume.cpp

@@ -94,7 +94,6 @@ void ArticulatedResponse::update(const btMultiBody& mb) {
   mass_matrix_.assign(size_t(n * n), 0.0);
   response_.resize(bodies * size_t(n) * 6);
   solved_.assign(bodies, 0);
-  rhs_.resize(size_t(n));
   links_solved_ = 0;
 
   // Kinematics as fillConstraintJacobianMultiDof walks it: rot maps world -> local (COM frame).
@@ -205,34 +204,50 @@ void ArticulatedResponse::factor() {
 }
 
 void ArticulatedResponse::solve_link(int link) {
+  // The six right-hand sides S^T e_k are solved together, as one (6 + ndof) x 6 block in
+  // place in Y: each pass then runs six independent multiply-adds per matrix entry, which the
+  // compiler vectorises, instead of six passes over the factor. Same operations in the same
+  // order per column as one solve at a time, so the same bits.
   const int n = 6 + ndof_;
   const double* a = mass_matrix_.data();
   const int* parent = dof_parent_.data();
   double* Y = &response_[size_t(link + 1) * size_t(n) * 6];
-  double* x = rhs_.data();
-  for (int k = 0; k < 6; ++k) {
-    // S^T e_k: the generalised force of the k-th unit spatial force on the link.
-    std::fill(rhs_.begin(), rhs_.end(), 0.0);
-    if (!fixed_base_) x[k] = 1.0;
-    for (int j = link; j >= 0; j = parent_[size_t(j)])
-      for (int e = dof_offset_[size_t(j)]; e < dof_offset_[size_t(j)] + dof_count_[size_t(j)]; ++e)
-        x[6 + e] = motion_[size_t(e)][size_t(k)];
-    // L^T y = b from the leaves up: only the link's ancestors carry load, so zeros are skipped.
-    for (int i = n - 1; i >= 0; --i) {
-      if (x[i] == 0.0) continue;
-      x[i] /= a[i * n + i];
-      for (int j = parent[i]; j >= 0; j = parent[j]) x[j] -= a[i * n + j] * x[i];
+  std::fill(Y, Y + size_t(n) * 6, 0.0);
+  // S^T: the generalised forces of the six unit spatial forces on the link, nonzero only on
+  // the base and the link's chain. `top` is the deepest of those dofs.
+  int top = 5;
+  if (!fixed_base_)
+    for (int k = 0; k < 6; ++k) Y[k * 6 + k] = 1.0;
+  for (int j = link; j >= 0; j = parent_[size_t(j)])
+    for (int e = dof_offset_[size_t(j)]; e < dof_offset_[size_t(j)] + dof_count_[size_t(j)]; ++e) {
+      top = std::max(top, 6 + e);
+      for (int k = 0; k < 6; ++k) Y[(6 + e) * 6 + k] = motion_[size_t(e)][size_t(k)];
     }
-    // L x = y from the root down.
-    for (int i = 0; i < n; ++i) {
-      double s = x[i];
-      for (int j = parent[i]; j >= 0; j = parent[j]) s -= a[i * n + j] * x[j];
-      x[i] = s / a[i * n + i];
+  // L^T y = b from the leaves up: only the chain of `top` carries load.
+  for (int i = top; i >= 0; i = parent[i]) {
+    double* yi = Y + i * 6;
+    const double d = a[i * n + i];
+    for (int k = 0; k < 6; ++k) yi[k] /= d;
+    for (int j = parent[i]; j >= 0; j = parent[j]) {
+      double* yj = Y + j * 6;
+      const double l = a[i * n + j];
+      for (int k = 0; k < 6; ++k) yj[k] -= l * yi[k];
     }
-    if (fixed_base_)
-      for (int i = 0; i < 6; ++i) x[i] = 0.0;
-    for (int i = 0; i < n; ++i) Y[i * 6 + k] = x[i];
   }
+  // L x = y from the root down.
+  for (int i = 0; i < n; ++i) {
+    double s[6];
+    double* xi = Y + i * 6;
+    for (int k = 0; k < 6; ++k) s[k] = xi[k];
+    for (int j = parent[i]; j >= 0; j = parent[j]) {
+      const double* xj = Y + j * 6;
+      const double l = a[i * n + j];
+      for (int k = 0; k < 6; ++k) s[k] -= l * xj[k];
+    }
+    const double d = a[i * n + i];
+    for (int k = 0; k < 6; ++k) xi[k] = s[k] / d;
+  }
+  if (fixed_base_) std::fill(Y, Y + 36, 0.0);
   solved_[size_t(link + 1)] = 1;
   ++links_solved_;
 }

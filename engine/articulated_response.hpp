@@ -60,7 +60,6 @@ class ArticulatedResponse {
   std::vector<double> mass_matrix_;  // (6 + ndof)^2, row-major; lower triangle: L of M = L^T L
   std::vector<double> response_;     // per link + base: (6 + ndof) x 6 row-major, Y = M^-1 S^T
   std::vector<char> solved_;         // per link + base
-  std::vector<double> rhs_;          // scratch (6 + ndof)
   std::vector<Mat3> rot_;            // scratch per body: world -> local
   std::vector<Vec3> com_;            // scratch per body: COM, world
   int links_solved_ = 0;

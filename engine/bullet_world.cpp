@@ -5,6 +5,7 @@
 
 #include "common/error.hpp"
 #include "engine/contact_solver.hpp"
+#include "engine/filtered_broadphase.hpp"
 #include "engine/pd_actuator.hpp"
 
 namespace ogmp::engine {
@@ -47,7 +48,13 @@ EnvWorld::EnvWorld(const SceneSpec& scene, const SceneShapes& shapes)
   info.m_useEpaPenetrationAlgorithm = true;  // the default; the Minkowski solver races (§4.2)
   collision_config_ = std::make_unique<btDefaultCollisionConfiguration>(info);
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
-  broadphase_ = std::make_unique<btSimpleBroadphase>(64);  // a few dozen proxies at most
+  // A few dozen proxies at most. The ogmp path skips the robot's self pairs before the pair
+  // cache (the same pairs in the same order, engine/filtered_broadphase.hpp); Bullet's path keeps
+  // Bullet's broadphase as it is.
+  if (scene.contact_solver == ContactSolverKind::kShared)
+    broadphase_ = std::make_unique<FilteredBroadphase>(64);
+  else
+    broadphase_ = std::make_unique<btSimpleBroadphase>(64);
   solver_ = make_contact_solver(scene.contact_solver, scene.shared_solver);
   world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
                                                       solver_.get(), collision_config_.get());

@@ -16,6 +16,7 @@ ogmp_test(engine_tests
     world_pool_resume_test.cpp
     contact_solver_test.cpp
     contact_reduction_test.cpp
+    filtered_broadphase_test.cpp
     inspect_command_test.cpp
   LIBS ogmp::engine nlohmann_json::nlohmann_json)
 # The inspect test runs the built `ogmp` command.

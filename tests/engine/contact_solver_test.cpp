@@ -202,6 +202,23 @@ struct Scene {
   float hold[4] = {};
 };
 
+// The scene stepped `steps` times under Bullet's solver and under `ours` (which the second scene
+// owns), side by side: both final states, and how many manifolds Bullet's world ended with.
+struct AgainstBullet {
+  std::vector<float> bullet, ours;
+  int bullet_manifolds = 0;
+};
+
+AgainstBullet run_against_bullet(SharedResponseSolver* ours, int steps) {
+  Scene bullet(std::make_unique<btMultiBodyConstraintSolver>());
+  Scene mine{std::unique_ptr<btMultiBodyConstraintSolver>(ours)};
+  for (int k = 0; k < steps; ++k) {
+    bullet.step();
+    mine.step();
+  }
+  return {bullet.state(), mine.state(), bullet.world->getDispatcher()->getNumManifolds()};
+}
+
 }  // namespace
 
 TEST_CASE("a shared link response equals Bullet's per-row Jacobian and response", "[contact]") {
@@ -210,31 +227,21 @@ TEST_CASE("a shared link response equals Bullet's per-row Jacobian and response"
 }
 
 TEST_CASE("fed Bullet's per-row rows, the solver reproduces Bullet's bit for bit", "[contact]") {
-  Scene bullet(std::make_unique<btMultiBodyConstraintSolver>());
   auto* ours = new SharedResponseSolver(/*per_row=*/true);
-  Scene mine{std::unique_ptr<btMultiBodyConstraintSolver>(ours)};
-  for (int k = 0; k < 240; ++k) {
-    bullet.step();
-    mine.step();
-  }
-  const std::vector<float> a = bullet.state(), b = mine.state();
+  const AgainstBullet run = run_against_bullet(ours, 240);
+  const std::vector<float>&a = run.bullet, &b = run.ours;
   REQUIRE(a.size() == b.size());
   CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
   CHECK(ours->shared_rows() == 0);
   CHECK(ours->bullet_manifolds() == 0);
   // It stood on its feet and the ball came down on it: rows were built.
-  CHECK(bullet.world->getDispatcher()->getNumManifolds() >= 2);
+  CHECK(run.bullet_manifolds >= 2);
 }
 
 TEST_CASE("with shared rows the scene settles where Bullet's does", "[contact]") {
-  Scene bullet(std::make_unique<btMultiBodyConstraintSolver>());
   auto* ours = new SharedResponseSolver();
-  Scene mine{std::unique_ptr<btMultiBodyConstraintSolver>(ours)};
-  for (int k = 0; k < 240; ++k) {
-    bullet.step();
-    mine.step();
-  }
-  const std::vector<float> a = bullet.state(), b = mine.state();
+  const AgainstBullet run = run_against_bullet(ours, 240);
+  const std::vector<float>&a = run.bullet, &b = run.ours;
   CHECK(ours->shared_rows() > 100);
   CHECK(ours->bullet_manifolds() == 0);
   // Base position after 2 s of contact, to a millimetre; joint angles to a milliradian.
@@ -282,14 +289,9 @@ TEST_CASE("the PGS residual the solver reports falls with more iterations", "[co
 }
 
 TEST_CASE("with contact reduction the scene stands where Bullet's does", "[contact]") {
-  Scene bullet(std::make_unique<btMultiBodyConstraintSolver>());
   auto* ours = new SharedResponseSolver(/*per_row=*/false, SharedSolverOptions{true});
-  Scene mine{std::unique_ptr<btMultiBodyConstraintSolver>(ours)};
-  for (int k = 0; k < 240; ++k) {
-    bullet.step();
-    mine.step();
-  }
-  const std::vector<float> a = bullet.state(), b = mine.state();
+  const AgainstBullet run = run_against_bullet(ours, 240);
+  const std::vector<float>&a = run.bullet, &b = run.ours;
   CHECK(ours->points_solved() > 0);
   INFO("points solved " << ours->points_solved() << ", reduced " << ours->points_reduced());
   for (int i = 0; i < 3; ++i) CHECK(std::fabs(a[size_t(i)] - b[size_t(i)]) < 2e-3f);
