@@ -4,6 +4,8 @@
 
 #include "app/eval_plots.hpp"
 #include "app/physics_choice.hpp"
+#include "engine/world_pool.hpp"
+#include "tasks/loco_manipulation/loco_manipulation_env.hpp"
 #include "tasks/task_factory.hpp"
 
 namespace ogmp::app {
@@ -23,19 +25,36 @@ EvalRequest eval_request_from(const Config& config) {
   return r;
 }
 
+namespace {
+
+// The ogmp solver's counters of the env's Bullet worlds so far. Read after every step: the env
+// drops its worlds when the evaluation ends.
+void read_counters(const rl::VecEnv& env, engine::SharedSolverCounters& out) {
+  const auto* loco = dynamic_cast<const tasks::LocoManipulationEnv*>(&env);
+  if (loco == nullptr) return;
+  if (const auto* bullet = dynamic_cast<const engine::WorldPool*>(&loco->pool()))
+    out = engine::shared_solver_counters(*bullet);
+}
+
+}  // namespace
+
 rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy,
-                              const EvalRequest& request, const std::filesystem::path& plots_dir) {
+                              const EvalRequest& request, const std::filesystem::path& plots_dir,
+                              engine::SharedSolverCounters* contacts) {
   rl::PolicyController controller(policy);
-  return run_evaluation(config, controller, request, plots_dir);
+  return run_evaluation(config, controller, request, plots_dir, contacts);
 }
 
 rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy,
-                              const EvalRequest& request, const std::filesystem::path& plots_dir) {
+                              const EvalRequest& request, const std::filesystem::path& plots_dir,
+                              engine::SharedSolverCounters* contacts) {
   auto env = make_env_on(config, request.physics, request.episodes);
+  if (contacts != nullptr) *contacts = {};
   EvalTraces traces;
   const rl::EvalResult r = rl::evaluate(*env, policy, request.seed,
                                         [&](const rl::StepBatch& b, const rl::Mask& counted) {
                                           if (!plots_dir.empty()) traces.observe(b, counted);
+                                          if (contacts != nullptr) read_counters(*env, *contacts);
                                         });
   if (!plots_dir.empty()) write_eval_plots(plots_dir, config, env->spec(), r, traces);
   return r;

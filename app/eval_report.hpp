@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/config.hpp"
+#include "engine/contact_solver.hpp"
 #include "rl/evaluation.hpp"
 
 namespace ogmp::app {
@@ -18,13 +19,17 @@ struct EvalRequest {
 EvalRequest eval_request_from(const Config& config);
 
 // Runs the evaluation (envs = episodes, reference terminations off).
-// `plots_dir` non-empty: also writes the evaluation's plots there.
+// `plots_dir` non-empty: also writes the evaluation's plots there. `contacts` non-null: set to
+// the ogmp contact solver's counters over the whole evaluation (zero under Bullet's solver or
+// another engine), e.g. how many manifold points the contact reduction left out.
 rl::EvalResult run_evaluation(const Config& config, rl::Controller& controller,
                               const EvalRequest& request,
-                              const std::filesystem::path& plots_dir = {});
+                              const std::filesystem::path& plots_dir = {},
+                              engine::SharedSolverCounters* contacts = nullptr);
 rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy,
                               const EvalRequest& request,
-                              const std::filesystem::path& plots_dir = {});
+                              const std::filesystem::path& plots_dir = {},
+                              engine::SharedSolverCounters* contacts = nullptr);
 // JSON keys: episodes, success_rate (and <metric>_rate for every 0/1 metric), mean_return,
 // mean_length, metrics, modes, transition_matrix (probabilities), transition_counts,
 // mode_entries (per mode: episodes that entered it, mean first step, mean steps after, episodes

@@ -79,6 +79,7 @@ class EnvWorld {
   btRigidBody* object() { return object_.get(); }
   const btRigidBody* object() const { return object_.get(); }
   btMultiBodyDynamicsWorld& world() { return *world_; }
+  const btMultiBodyConstraintSolver& contact_solver() const { return *solver_; }
 
  private:
   void build_robot(const SceneShapes& shapes);

@@ -4,10 +4,13 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.hpp"
+#include "engine/bullet_world.hpp"
 #include "engine/contact_reduction.hpp"
+#include "engine/world_pool.hpp"
 
 // The row set-up below restates Bullet 3.24's btMultiBodyConstraintSolver::convertMultiBodyContact
 // and setupMultiBodyContactConstraint (bullet3, src/BulletDynamics/Featherstone/) for the
@@ -352,6 +355,21 @@ btScalar SharedResponseSolver::solveGroupCacheFriendlyIterations(
     ++solves_;
   }
   return out;
+}
+
+SharedSolverCounters shared_solver_counters(const WorldPool& pool) {
+  SharedSolverCounters c;
+  for (int i = 0; i < pool.num_envs(); ++i) {
+    const auto* solver =
+        dynamic_cast<const SharedResponseSolver*>(&pool.env_world(i).contact_solver());
+    if (solver == nullptr) continue;
+    c.solves += solver->solves();
+    c.points_solved += solver->points_solved();
+    c.points_reduced += solver->points_reduced();
+    c.residual_sum += solver->residual_sum();
+    c.residual_max = std::max(c.residual_max, solver->residual_max());
+  }
+  return c;
 }
 
 }  // namespace ogmp::engine

@@ -24,6 +24,8 @@
 
 namespace ogmp::engine {
 
+class WorldPool;
+
 std::unique_ptr<btMultiBodyConstraintSolver> make_contact_solver(
     ContactSolverKind kind, const SharedSolverOptions& options = {});
 
@@ -85,5 +87,16 @@ class SharedResponseSolver : public btMultiBodyConstraintSolver {
   double residual_max_ = 0;
   long long solves_ = 0;
 };
+
+// SharedResponseSolver's counters summed over a pool's worlds since they were built; all zero
+// when its worlds run Bullet's solver.
+struct SharedSolverCounters {
+  long long solves = 0;          // solver calls that had contact rows
+  long long points_solved = 0;   // manifold points given rows
+  long long points_reduced = 0;  // manifold points the reduction left out
+  double residual_sum = 0;       // last-iteration PGS residual (m/s), summed over the solves
+  double residual_max = 0;
+};
+SharedSolverCounters shared_solver_counters(const WorldPool& pool);
 
 }  // namespace ogmp::engine

@@ -100,6 +100,7 @@ class WorldPool final : public PhysicsPool {
   // The Bullet world of env i, for benchmarks (a bare stepping loop) and tests (fault
   // injection). Tasks should not need it.
   EnvWorld& env_world(int i) { return *worlds_[i]; }
+  const EnvWorld& env_world(int i) const { return *worlds_[i]; }
 
  private:
   void step_env(int i, const float* targets);

@@ -2,6 +2,7 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -171,11 +172,32 @@ void eval(const EvalFlags& f) {
   rl::Policy policy(ckpt);
   const std::string task = config.string("task");
   announce_physics(req);
-  const rl::EvalResult r = app::run_evaluation(config, policy, req, f.plots);
+  engine::SharedSolverCounters contacts;
+  const rl::EvalResult r = app::run_evaluation(config, policy, req, f.plots, &contacts);
   app::print_eval_table(r, task, req.seed);
+  if (contacts.solves > 0) {
+    const double per = 1.0 / double(contacts.solves);
+    std::printf(
+        "  ogmp contact solver: %lld solves, %.3f manifold points solved and %.3f left out by "
+        "the contact reduction per solve (%.2f %% of the points within reach), last-iteration PGS "
+        "residual mean %.6f m/s, max %.4f\n",
+        contacts.solves, double(contacts.points_solved) * per,
+        double(contacts.points_reduced) * per,
+        100.0 * double(contacts.points_reduced) /
+            double(std::max(1LL, contacts.points_solved + contacts.points_reduced)),
+        contacts.residual_sum * per, contacts.residual_max);
+  }
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, task, req.seed);
     note_physics(j, req);
+    if (contacts.solves > 0) {
+      j["ogmp_contact_solver"] = {
+          {"solves", contacts.solves},
+          {"points_solved", contacts.points_solved},
+          {"points_reduced", contacts.points_reduced},
+          {"pgs_residual_mean_m_per_s", contacts.residual_sum / double(contacts.solves)},
+          {"pgs_residual_max_m_per_s", contacts.residual_max}};
+    }
     j["checkpoint"] = ckpt.string();
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("\nWrote %s\n", f.json.c_str());

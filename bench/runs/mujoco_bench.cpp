@@ -187,22 +187,13 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
   j["unstable_resets"] = pool.counters().unstable_resets;
   j["bullet_contact_reduction"] = o.contact_reduction;
   // The ogmp solver's counters over every substep the timed pool ran (warm-up included).
-  double residual_sum = 0, residual_max = 0, solves = 0, solved = 0, reduced = 0;
-  for (int i = 0; i < o.envs; ++i) {
-    const auto* solver = dynamic_cast<const engine::SharedResponseSolver*>(
-        pool.env_world(i).world().getConstraintSolver());
-    if (solver == nullptr) continue;
-    residual_sum += solver->residual_sum();
-    residual_max = std::max(residual_max, solver->residual_max());
-    solves += double(solver->solves());
-    solved += double(solver->points_solved());
-    reduced += double(solver->points_reduced());
-  }
-  if (solves > 0) {
-    j["pgs_residual_mean_m_per_s"] = residual_sum / solves;
-    j["pgs_residual_max_m_per_s"] = residual_max;
-    j["contact_points_per_solve"] = solved / solves;
-    j["contact_points_reduced_per_solve"] = reduced / solves;
+  const engine::SharedSolverCounters c = engine::shared_solver_counters(pool);
+  if (c.solves > 0) {
+    const double solves = double(c.solves);
+    j["pgs_residual_mean_m_per_s"] = c.residual_sum / solves;
+    j["pgs_residual_max_m_per_s"] = c.residual_max;
+    j["contact_points_per_solve"] = double(c.points_solved) / solves;
+    j["contact_points_reduced_per_solve"] = double(c.points_reduced) / solves;
   }
   return j;
 #endif

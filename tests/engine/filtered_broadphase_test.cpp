@@ -23,8 +23,10 @@ constexpr int kRobot = 1 << 6, kObject = 1 << 7, kTerrain = 1 << 8;
 struct Filter {
   int group, mask;
 };
-constexpr Filter kFilters[] = {{kRobot, kObject | kTerrain}, {0, 0},
-                               {kObject, kRobot | kTerrain}, {kTerrain, kRobot | kObject}};
+constexpr Filter kFilters[] = {{kRobot, kObject | kTerrain},
+                               {0, 0},
+                               {kObject, kRobot | kTerrain},
+                               {kTerrain, kRobot | kObject}};
 
 struct World {
   explicit World(std::unique_ptr<btBroadphaseInterface> b) : broadphase(std::move(b)) {
@@ -38,10 +40,12 @@ struct World {
   std::vector<std::pair<int, int>> pairs() {
     world->performDiscreteCollisionDetection();
     std::vector<std::pair<int, int>> out;
-    const btBroadphasePairArray& a = broadphase->getOverlappingPairCache()->getOverlappingPairArray();
+    const btBroadphasePairArray& a =
+        broadphase->getOverlappingPairCache()->getOverlappingPairArray();
     for (int i = 0; i < a.size(); ++i)
-      out.emplace_back(static_cast<btCollisionObject*>(a[i].m_pProxy0->m_clientObject)->getWorldArrayIndex(),
-                       static_cast<btCollisionObject*>(a[i].m_pProxy1->m_clientObject)->getWorldArrayIndex());
+      out.emplace_back(
+          static_cast<btCollisionObject*>(a[i].m_pProxy0->m_clientObject)->getWorldArrayIndex(),
+          static_cast<btCollisionObject*>(a[i].m_pProxy1->m_clientObject)->getWorldArrayIndex());
     return out;
   }
   btDefaultCollisionConfiguration config;
