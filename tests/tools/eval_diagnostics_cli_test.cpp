@@ -1,0 +1,82 @@
+// `ogmp eval`'s diagnostics on a committed run: what ended the episodes (always), training's rho
+// bounds kept on (--rho-terminations), and the ogmp contact solver's counters (--contact-solver
+// ogmp, with and without the contact reduction).
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/tools/run_ogmp.hpp"
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using ogmp::test::run_ogmp;
+
+namespace {
+
+const std::string kBhKick =
+    std::string(OGMP_SOURCE_DIR) + "/results/soccer-kick-berkeley_humanoid-offset-free-ball";
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+// The episodes_ended_by counts add up to the episodes evaluated.
+int ended_total(const nlohmann::json& j) {
+  int total = 0;
+  for (const auto& [cause, count] : j["episodes_ended_by"].items()) total += count.get<int>();
+  return total;
+}
+
+}  // namespace
+
+TEST_CASE("eval says what ended the episodes, with the rho bounds off and kept on",
+          "[cli][integration]") {
+  const ogmp::test::TempDir tmp("eval_causes");
+  const auto off = run_ogmp("eval --run " + kBhKick + " --episodes 2 --threads 1 --json " +
+                            (tmp / "off.json").string());
+  INFO(off.output);
+  REQUIRE(off.status == 0);
+  CHECK_THAT(off.output, Contains("reference terminations off"));
+  CHECK_THAT(off.output, Contains("episodes ended by"));
+  const nlohmann::json a = read_json(tmp / "off.json");
+  CHECK(ended_total(a) == 2);
+  CHECK_FALSE(a.contains("rho_terminations"));
+  // Without the bounds no episode can end on one.
+  for (const char* cause : {"rho base x", "rho base y", "rho base z"})
+    CHECK(a["episodes_ended_by"][cause] == 0);
+  CHECK(a["per_episode"][0].contains("end_cause"));
+  CHECK_FALSE(a.contains("ogmp_contact_solver"));  // Bullet's solver: no counters
+
+  const auto on =
+      run_ogmp("eval --run " + kBhKick + " --episodes 2 --threads 1 --rho-terminations --json " +
+               (tmp / "on.json").string());
+  INFO(on.output);
+  REQUIRE(on.status == 0);
+  CHECK_THAT(on.output, Contains("reference terminations on, as in training"));
+  const nlohmann::json b = read_json(tmp / "on.json");
+  CHECK(b["rho_terminations"] == true);
+  CHECK(ended_total(b) == 2);
+}
+
+TEST_CASE("eval on the ogmp contact solver reports its counters", "[cli][integration]") {
+  const ogmp::test::TempDir tmp("eval_counters");
+  for (const std::string reduction : {"", " --contact-reduction"}) {
+    const fs::path json = tmp / ("eval" + std::to_string(reduction.size()) + ".json");
+    const auto r =
+        run_ogmp("eval --run " + kBhKick + " --episodes 1 --threads 1 --contact-solver ogmp" +
+                 reduction + " --json " + json.string());
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.output, Contains("ogmp contact solver:"));
+    const nlohmann::json c = read_json(json)["ogmp_contact_solver"];
+    CHECK(c["solves"].get<long long>() > 0);
+    CHECK(c["points_solved"].get<long long>() > 0);
+    if (reduction.empty()) CHECK(c["points_reduced"] == 0);  // nothing is left out without it
+    CHECK(c["points_reduced"].get<long long>() >= 0);
+    CHECK(c["pgs_residual_mean_m_per_s"].get<double>() >= 0.0);
+    CHECK(c["pgs_residual_mean_m_per_s"].get<double>() <=
+          c["pgs_residual_max_m_per_s"].get<double>());
+  }
+}
