@@ -204,19 +204,29 @@ struct Scene {
 
 // The scene stepped `steps` times under Bullet's solver and under `ours` (which the second scene
 // owns), side by side: both final states, and how many manifolds Bullet's world ended with.
+// The scene stepped by Bullet's solver and by ours side by side; our solver's counters are read
+// before the scene that owns it goes.
 struct AgainstBullet {
   std::vector<float> bullet, ours;
-  int bullet_manifolds = 0;
+  int bullet_manifolds = 0;  // Bullet's scene's manifolds at the end
+  long long shared_rows = 0, our_bullet_manifolds = 0, points_solved = 0, points_reduced = 0;
 };
 
-AgainstBullet run_against_bullet(SharedResponseSolver* ours, int steps) {
+AgainstBullet run_against_bullet(std::unique_ptr<SharedResponseSolver> solver, int steps) {
+  SharedResponseSolver* ours = solver.get();
   Scene bullet(std::make_unique<btMultiBodyConstraintSolver>());
-  Scene mine{std::unique_ptr<btMultiBodyConstraintSolver>(ours)};
+  Scene mine{std::unique_ptr<btMultiBodyConstraintSolver>(std::move(solver))};
   for (int k = 0; k < steps; ++k) {
     bullet.step();
     mine.step();
   }
-  return {bullet.state(), mine.state(), bullet.world->getDispatcher()->getNumManifolds()};
+  return {bullet.state(),
+          mine.state(),
+          bullet.world->getDispatcher()->getNumManifolds(),
+          ours->shared_rows(),
+          ours->bullet_manifolds(),
+          ours->points_solved(),
+          ours->points_reduced()};
 }
 
 }  // namespace
@@ -227,23 +237,22 @@ TEST_CASE("a shared link response equals Bullet's per-row Jacobian and response"
 }
 
 TEST_CASE("fed Bullet's per-row rows, the solver reproduces Bullet's bit for bit", "[contact]") {
-  auto* ours = new SharedResponseSolver(/*per_row=*/true);
-  const AgainstBullet run = run_against_bullet(ours, 240);
+  const AgainstBullet run =
+      run_against_bullet(std::make_unique<SharedResponseSolver>(/*per_row=*/true), 240);
   const std::vector<float>&a = run.bullet, &b = run.ours;
   REQUIRE(a.size() == b.size());
   CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
-  CHECK(ours->shared_rows() == 0);
-  CHECK(ours->bullet_manifolds() == 0);
+  CHECK(run.shared_rows == 0);
+  CHECK(run.our_bullet_manifolds == 0);
   // It stood on its feet and the ball came down on it: rows were built.
   CHECK(run.bullet_manifolds >= 2);
 }
 
 TEST_CASE("with shared rows the scene settles where Bullet's does", "[contact]") {
-  auto* ours = new SharedResponseSolver();
-  const AgainstBullet run = run_against_bullet(ours, 240);
+  const AgainstBullet run = run_against_bullet(std::make_unique<SharedResponseSolver>(), 240);
   const std::vector<float>&a = run.bullet, &b = run.ours;
-  CHECK(ours->shared_rows() > 100);
-  CHECK(ours->bullet_manifolds() == 0);
+  CHECK(run.shared_rows > 100);
+  CHECK(run.our_bullet_manifolds == 0);
   // Base position after 2 s of contact, to a millimetre; joint angles to a milliradian.
   for (int i = 0; i < 3; ++i) CHECK(std::fabs(a[size_t(i)] - b[size_t(i)]) < 1e-3f);
   for (size_t i = a.size() - 7; i < a.size() - 3; ++i) CHECK(std::fabs(a[i] - b[i]) < 1e-3f);
@@ -289,11 +298,11 @@ TEST_CASE("the PGS residual the solver reports falls with more iterations", "[co
 }
 
 TEST_CASE("with contact reduction the scene stands where Bullet's does", "[contact]") {
-  auto* ours = new SharedResponseSolver(/*per_row=*/false, SharedSolverOptions{true});
-  const AgainstBullet run = run_against_bullet(ours, 240);
+  const AgainstBullet run = run_against_bullet(
+      std::make_unique<SharedResponseSolver>(/*per_row=*/false, SharedSolverOptions{true}), 240);
   const std::vector<float>&a = run.bullet, &b = run.ours;
-  CHECK(ours->points_solved() > 0);
-  INFO("points solved " << ours->points_solved() << ", reduced " << ours->points_reduced());
+  CHECK(run.points_solved > 0);
+  INFO("points solved " << run.points_solved << ", reduced " << run.points_reduced);
   for (int i = 0; i < 3; ++i) CHECK(std::fabs(a[size_t(i)] - b[size_t(i)]) < 2e-3f);
 }
 
