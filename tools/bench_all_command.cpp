@@ -70,6 +70,9 @@ void add_bench_all_command(CLI::App& bench_app) {
                   "Learner products of the end-to-end iterations: eigen, onednn-fp32, onednn-bf16 "
                   "(comma-separated, iterations interleaved; default every one this build and CPU "
                   "runs)");
+  cmd->add_option("--e2e-set", flags->options.e2e_set,
+                  "Override one config key of the end-to-end iterations, e.g. --e2e-set "
+                  "env.contact_solver=ogmp (repeatable)");
   cmd->add_option("--sections", flags->options.sections,
                   "Sections to run: engine, task, ppo, mujoco, end_to_end (default all)")
       ->delimiter(',');

@@ -60,7 +60,7 @@ struct EndToEndRun {
   std::unique_ptr<rl::Runner> runner;
   const tasks::LocoManipulationEnv* loco = nullptr;
   int steps_per_env = 0;
-  std::string memory;
+  std::string memory, contact_solver;
   nlohmann::json iterations = nlohmann::json::array();
 };
 
@@ -77,6 +77,7 @@ nlohmann::json run_end_to_end(const AllBenchOptions& f, int threads) {
                "bench all");
     config.set(std::string("learner.precision=") + (products == "onednn-bf16" ? "bf16" : "fp32"),
                "bench all");
+    for (const std::string& assignment : f.e2e_set) config.set(assignment, "--e2e-set");
     const rl::PpoConfig ppo = app::ppo_config_from(config);
     const rl::RunnerConfig rc = app::runner_config_from(config);
     EndToEndRun run;
@@ -88,6 +89,7 @@ nlohmann::json run_end_to_end(const AllBenchOptions& f, int threads) {
     run.loco = dynamic_cast<const tasks::LocoManipulationEnv*>(run.env.get());
     run.steps_per_env = rc.steps_per_env;
     run.memory = config.string("policy.memory");
+    run.contact_solver = config.string("env.contact_solver");
     runs.push_back(std::move(run));
   }
   const rl::EnvSpec& spec = runs.front().env->spec();
@@ -125,6 +127,8 @@ nlohmann::json run_end_to_end(const AllBenchOptions& f, int threads) {
   j["steps_per_env"] = runs.front().steps_per_env;
   j["threads"] = threads;
   j["memory"] = runs.front().memory;
+  j["contact_solver"] = runs.front().contact_solver;
+  j["overrides"] = f.e2e_set;
   nlohmann::json variants = nlohmann::json::array();
   for (const EndToEndRun& run : runs) {
     nlohmann::json v;
@@ -146,13 +150,14 @@ void print_end_to_end(const nlohmann::json& j) {
     const nlohmann::json& l = v["last"];
     const double total = l["seconds_total"].get<double>();
     char title[320];
-    std::snprintf(title, sizeof title,
-                  "bench all: end to end, %s with %s, %d envs x %d steps, %s policy, learner "
-                  "products %s, %d threads (last of %zu iterations)",
-                  j["task"].get<std::string>().c_str(), j["robot"].get<std::string>().c_str(),
-                  j["envs"].get<int>(), j["steps_per_env"].get<int>(),
-                  j["memory"].get<std::string>().c_str(), v["products"].get<std::string>().c_str(),
-                  j["threads"].get<int>(), v["iterations"].size());
+    std::snprintf(
+        title, sizeof title,
+        "bench all: end to end, %s with %s, %d envs x %d steps, %s policy, %s contact "
+        "solver, learner products %s, %d threads (last of %zu iterations)",
+        j["task"].get<std::string>().c_str(), j["robot"].get<std::string>().c_str(),
+        j["envs"].get<int>(), j["steps_per_env"].get<int>(), j["memory"].get<std::string>().c_str(),
+        j["contact_solver"].get<std::string>().c_str(), v["products"].get<std::string>().c_str(),
+        j["threads"].get<int>(), v["iterations"].size());
     const auto share = [&](const char* key) {
       return fixed(100 * l[key].get<double>() / total, 1) + " %";
     };
@@ -168,7 +173,7 @@ void print_end_to_end(const nlohmann::json& j) {
         .row("learner (PPO update)", fixed(l["seconds_learner"], 2) + " s",
              share("seconds_learner") + "   target <= 25 %")
         .row("env steps/s", fixed(l["env_steps_per_s"], 0))
-        .row("env steps/s per core", fixed(l["env_steps_per_s_per_core"], 0), "target >= 8000")
+        .row("env steps/s per core", fixed(l["env_steps_per_s_per_core"], 0), "target >= 10000")
         .print();
   }
 }

@@ -135,6 +135,26 @@ TEST_CASE("ogmp bench all runs only the sections asked for, and refuses an unkno
   CHECK_THAT(r.output, Contains("--e2e-products entry 'mkl'"));
 }
 
+TEST_CASE("ogmp bench all --e2e-set changes the end-to-end config, and refuses a bad key",
+          "[cli][bench][integration]") {
+  const auto out = scratch("bench_all_e2e_set.json");
+  Result r = run_ogmp(
+      "bench all --sections end_to_end --e2e-products eigen --threads 1 --e2e-envs 8"
+      " --e2e-iterations 1 --e2e-set env.contact_solver=ogmp --json " +
+      out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Contains("ogmp contact solver"));
+  const json j = read_json(out);
+  CHECK(j.at("end_to_end").at("contact_solver") == "ogmp");
+  CHECK(j["end_to_end"].at("overrides") == json::array({"env.contact_solver=ogmp"}));
+  std::filesystem::remove(out);
+
+  r = run_ogmp("bench all --sections end_to_end --e2e-products eigen --e2e-set env.no_such_key=1");
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Contains("env.no_such_key"));
+}
+
 TEST_CASE("ogmp bench engine and bench task write their JSON", "[cli][bench][integration]") {
   const auto engine_json = scratch("bench_engine.json");
   Result r =
