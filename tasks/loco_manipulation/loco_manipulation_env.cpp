@@ -80,7 +80,7 @@ LocoManipulationEnv::LocoManipulationEnv(const LocoManipulationSettings& s,
   default_pos_ = robot_->default_joint_pos.cast<float>().array();
   contacts_in_manipulate_ = Eigen::ArrayXi::Zero(n);
   rho_violated_ = fell_ = handed_over_ = rl::Mask::Zero(n);
-  rho_axis_ = Eigen::ArrayXi::Constant(n, -1);
+  rho_cause_ = Eigen::ArrayXi::Constant(n, -1);
 }
 
 LocoManipulationEnv::~LocoManipulationEnv() = default;
@@ -254,17 +254,22 @@ bool LocoManipulationEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int mo
 
   // Terminations: the rho bounds (paper eq. 2) in training only (unless an evaluation keeps them,
   // eval.rho_terminations), the object's in detach only.
-  int axis = -1;
+  int rho_cause = -1;
   if (!evaluation_ || s_.eval_rho_terminations) {
-    axis = oracle::first_rho_violation(p, ref.segment<3>(Rmd::kBasePos), s_.base_rho);
-    if (axis < 0 && detaching) {
+    const int axis = oracle::first_rho_violation(p, ref.segment<3>(Rmd::kBasePos), s_.base_rho);
+    if (axis >= 0) {
+      rho_cause = lm::rho_end_cause(axis, p[axis] > ref[Rmd::kBasePos + axis]);
+    } else if (detaching) {
       const int object_axis = oracle::first_rho_violation(
           obj.head<2>(), ref.segment<2>(Rmd::kObjectPos), s_.object_rho);
-      if (object_axis >= 0) axis = 3 + object_axis;
+      if (object_axis >= 0) {
+        rho_cause = lm::rho_end_cause(3 + object_axis,
+                                      obj[object_axis] > ref[Rmd::kObjectPos + object_axis]);
+      }
     }
   }
-  const bool outside = axis >= 0;
-  rho_axis_[e] = axis;
+  const bool outside = rho_cause >= 0;
+  rho_cause_[e] = rho_cause;
   const bool fell = p.z() < s_.fall_height;
   const bool unstable = st.engine_reset[e] != 0;
   if (manipulating) contacts_in_manipulate_[e] += st.contact_onsets[e];
@@ -302,7 +307,7 @@ void LocoManipulationEnv::end_episode(int e, Eigen::MatrixXf::ColXpr metrics) co
 int LocoManipulationEnv::end_cause(int e, const rl::StepBatch& batch) const {
   if (pool_->state().engine_reset[e] != 0) return lm::kEndUnstable;
   if (fell_[e] != 0) return lm::kEndFall;
-  if (rho_axis_[e] >= 0) return lm::kEndRhoBaseX + rho_axis_[e];
+  if (rho_cause_[e] >= 0) return rho_cause_[e];
   if (handed_over_[e] != 0) return lm::kEndHandedOver;
   if (batch.terminated[e] != 0) return lm::kEndLeftMode;
   return lm::kEndTimeLimit;

@@ -110,9 +110,9 @@ class LocoManipulationEnv final : public rl::VecEnv {
   Eigen::ArrayXf default_pos_;   // (J)
   Eigen::ArrayXi contacts_in_manipulate_;
   rl::Mask rho_violated_, fell_, handed_over_;
-  // The rho bound's first axis outside in the last step (loco_manipulation::EndCause order from
-  // kEndRhoBaseX: 0-2 base, 3-4 object), -1 inside; read by end_cause().
-  Eigen::ArrayXi rho_axis_;
+  // The rho bound left in the last step, as its loco_manipulation::EndCause (axis and side), -1
+  // inside every bound; read by end_cause().
+  Eigen::ArrayXi rho_cause_;
 };
 
 }  // namespace ogmp::tasks

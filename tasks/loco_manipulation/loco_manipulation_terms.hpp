@@ -164,16 +164,30 @@ enum EndCause : int {
   kEndTimeLimit,
   kEndUnstable,  // the physics engine reset a world that blew up
   kEndFall,
-  kEndRhoBaseX,
-  kEndRhoBaseY,
-  kEndRhoBaseZ,
-  kEndRhoObjectX,
-  kEndRhoObjectY,
+  // A rho bound, per axis and side: "+" the state was beyond the reference + rho on that world
+  // axis, "-" short of the reference - rho (soccer-kick runs along +x: x+ is ahead of it).
+  kEndRhoBaseXPlus,
+  kEndRhoBaseXMinus,
+  kEndRhoBaseYPlus,
+  kEndRhoBaseYMinus,
+  kEndRhoBaseZPlus,
+  kEndRhoBaseZMinus,
+  kEndRhoObjectXPlus,
+  kEndRhoObjectXMinus,
+  kEndRhoObjectYPlus,
+  kEndRhoObjectYMinus,
   kEndLeftMode,    // a single mode's episode that dropped to a lower rank (multi-policy baseline)
   kEndHandedOver,  // a single mode's episode handed over to a higher rank (its success)
 };
-inline constexpr std::array<std::string_view, 10> kEndCauseNames{
-    "time limit", "unstable physics", "fall",         "rho base x",    "rho base y",
-    "rho base z", "rho object x",     "rho object y", "left its mode", "handed over"};
+inline constexpr std::array<std::string_view, 15> kEndCauseNames{
+    "time limit",    "unstable physics", "fall",          "rho base x+",   "rho base x-",
+    "rho base y+",   "rho base y-",      "rho base z+",   "rho base z-",   "rho object x+",
+    "rho object x-", "rho object y+",    "rho object y-", "left its mode", "handed over"};
+
+// The end cause of a rho bound left on `axis` (0-2 base x/y/z, 3-4 object x/y), on the side of
+// the reference the state was on.
+inline int rho_end_cause(int axis, bool beyond_reference) {
+  return kEndRhoBaseXPlus + 2 * axis + (beyond_reference ? 0 : 1);
+}
 
 }  // namespace ogmp::tasks::loco_manipulation

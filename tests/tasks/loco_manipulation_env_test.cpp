@@ -280,12 +280,25 @@ TEST_CASE("each ended episode names its cause, and eval.rho_terminations keeps t
   const auto cause = [](const LocoManipulationEnv& env, int e) {
     return env.spec().end_causes.at(static_cast<size_t>(env.batch().end_cause[e]));
   };
+  // Each axis and side has its own name.
+  const auto name = [](int axis, bool beyond) {
+    return std::string(lm::kEndCauseNames.at(static_cast<size_t>(lm::rho_end_cause(axis, beyond))));
+  };
+  CHECK(name(0, true) == "rho base x+");
+  CHECK(name(0, false) == "rho base x-");
+  CHECK(name(2, false) == "rho base z-");
+  CHECK(name(3, true) == "rho object x+");
+  CHECK(name(4, false) == "rho object y-");
+  CHECK(lm::kEndCauseNames[lm::kEndLeftMode] == "left its mode");
   LocoManipulationSettings s = settings("soccer-kick", "berkeley_humanoid", 3);
   REQUIRE(s.eval_rho_terminations == false);  // the task default: evaluations run without them
-  // Only one axis checked at a time, each far tighter than one step's drift: the name says which.
+  // Only one axis checked at a time, each far tighter than one step's drift: the name says which
+  // axis and on which side of the reference the base was. At rest at the start the reference
+  // leads the base along +x (it runs towards the ball), and the base, spawned above its nominal
+  // height, is above the z reference.
   for (const auto& [rho, expected] :
-       {std::pair{Eigen::Vector3f(1e-5f, 0.0f, 0.0f), "rho base x"},
-        std::pair{Eigen::Vector3f(0.0f, 0.0f, 1e-5f), "rho base z"}}) {
+       {std::pair{Eigen::Vector3f(1e-5f, 0.0f, 0.0f), "rho base x-"},
+        std::pair{Eigen::Vector3f(0.0f, 0.0f, 1e-5f), "rho base z+"}}) {
     s.base_rho = rho;
     s.eval_rho_terminations = true;
     LocoManipulationEnv env(s);

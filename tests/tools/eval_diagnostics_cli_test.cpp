@@ -44,7 +44,8 @@ TEST_CASE("eval says what ended the episodes, with the rho bounds off and kept o
   CHECK(ended_total(a) == 2);
   CHECK_FALSE(a.contains("rho_terminations"));
   // Without the bounds no episode can end on one.
-  for (const char* cause : {"rho base x", "rho base y", "rho base z"})
+  for (const char* cause :
+       {"rho base x+", "rho base x-", "rho base y+", "rho base y-", "rho base z+", "rho base z-"})
     CHECK(a["episodes_ended_by"][cause] == 0);
   CHECK(a["per_episode"][0].contains("end_cause"));
   CHECK_FALSE(a.contains("ogmp_contact_solver"));  // Bullet's solver: no counters
