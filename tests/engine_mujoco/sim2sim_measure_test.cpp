@@ -13,6 +13,7 @@
 #include "rl/policy.hpp"
 #include "tasks/loco_manipulation/loco_manipulation_env.hpp"
 #include "tasks/task_factory.hpp"
+#include "tests/support/committed_runs.hpp"
 
 using namespace ogmp;
 
@@ -29,8 +30,7 @@ struct Tally {
 };
 
 Tally measure(const std::string& physics, int episodes, uint64_t seed) {
-  const std::string run =
-      std::string(OGMP_SOURCE_DIR) + "/results/soccer-kick-berkeley_humanoid-offset-free-ball";
+  const std::string run = test::bh_soccer_kick_run();
   const Config config = app::load_run_config(run);
   auto env = physics == "mujoco"
                  ? tasks::make_env(config, engine_mujoco::mujoco_pool_factory(), episodes)

@@ -7,22 +7,17 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "common/files.hpp"
 #include "run_ogmp.hpp"
 
 using Catch::Matchers::Contains;
 using nlohmann::json;
 using ogmp::test::check_fails_with;
+using ogmp::test::read_json;
 using ogmp::test::Result;
 using ogmp::test::run_ogmp;
 using ogmp::test::scratch;
 
 namespace {
-
-json read_json(const std::filesystem::path& file) {
-  REQUIRE(std::filesystem::exists(file));
-  return json::parse(ogmp::read_file(file));
-}
 
 bool positive_finite(const json& v) {
   return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() > 0;

@@ -3,24 +3,18 @@
 // ogmp, with and without the contact reduction).
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/tools/run_ogmp.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
+using ogmp::test::read_json;
 using ogmp::test::run_ogmp;
 
 namespace {
 
-const std::string kBhKick =
-    std::string(OGMP_SOURCE_DIR) + "/results/soccer-kick-berkeley_humanoid-offset-free-ball";
-
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
+const std::string kBhKick = ogmp::test::bh_soccer_kick_run();
 
 // The episodes_ended_by counts add up to the episodes evaluated.
 int ended_total(const nlohmann::json& j) {

@@ -49,8 +49,7 @@ TEST_CASE("ogmp eval --mode-policies switches three single-mode runs and refuses
   REQUIRE(ok.status == 0);
   CHECK_THAT(ok.output, Catch::Matchers::Contains("Multi-policy evaluation of soccer-kick"));
   CHECK_THAT(ok.output, Catch::Matchers::Contains("success"));
-  std::ifstream in(json);
-  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json j = ogmp::test::read_json(json);
   CHECK(j["episodes"] == 2);
   CHECK(j["mode_policies"]["manipulate"] == (dir / "manipulate").string());
 

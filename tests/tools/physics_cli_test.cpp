@@ -3,7 +3,6 @@
 // evaluates on it and prints the same table, and a task without worlds is refused.
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/tools/run_ogmp.hpp"
@@ -14,8 +13,7 @@ using ogmp::test::run_ogmp;
 
 namespace {
 
-const std::string kBhKick =
-    std::string(OGMP_SOURCE_DIR) + "/results/soccer-kick-berkeley_humanoid-offset-free-ball";
+const std::string kBhKick = ogmp::test::bh_soccer_kick_run();
 
 }  // namespace
 
@@ -44,14 +42,13 @@ TEST_CASE("a committed run evaluates with MuJoCo stepping its worlds", "[cli][in
   CHECK_THAT(r.output, Catch::Matchers::Contains("Physics: MuJoCo 2.2.2"));
   CHECK_THAT(r.output, Catch::Matchers::Contains("success"));
   CHECK_THAT(r.output, Catch::Matchers::Contains("contacts"));
-  std::ifstream in(json);
-  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json j = ogmp::test::read_json(json);
   CHECK(j["physics"] == "MuJoCo 2.2.2");
   CHECK(j["episodes"] == 2);
   CHECK(j.contains("success_rate"));
-  check_fails_with("eval --run " + std::string(OGMP_SOURCE_DIR) +
-                       "/results/reach-avoid --episodes 1 --physics mujoco",
-                   {"reach-avoid", "loco-manipulation tasks only"});
+  check_fails_with(
+      "eval --run " + ogmp::test::committed_run("reach-avoid") + " --episodes 1 --physics mujoco",
+      {"reach-avoid", "loco-manipulation tasks only"});
 }
 #else
 TEST_CASE("eval with --physics mujoco says what this build lacks", "[cli][bad_input]") {

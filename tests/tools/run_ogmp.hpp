@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "tests/support/committed_runs.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace ogmp::test {
@@ -35,14 +37,14 @@ inline Result run_shell(const std::string& command) {
 }
 
 inline Result run_ogmp(const std::string& args) {
-  const std::string cmd = std::string(OGMP_BIN_DIR) + "/ogmp " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof(buf), pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return run_shell(std::string(OGMP_BIN_DIR) + "/ogmp " + args);
+}
+
+// A JSON file a command wrote (the test fails if it is missing).
+inline nlohmann::json read_json(const std::filesystem::path& file) {
+  REQUIRE(std::filesystem::exists(file));
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
 }
 
 // Runs `ogmp ARGS`, which must fail cleanly (a non-zero exit, not a crash) with every one of

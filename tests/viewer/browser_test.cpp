@@ -20,9 +20,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-const std::string kCheckpoint =
-    std::string(OGMP_SOURCE_DIR) +
-    "/results/soccer-kick-berkeley_humanoid-offset-free-ball/checkpoints/latest.ckpt";
+const std::string kCheckpoint = test::bh_soccer_kick_run() + "/checkpoints/latest.ckpt";
 
 // The robot's link colour (viewer/page/replay.html, ROBOT), drawn unlit with flat=1.
 struct RedPixels {
