@@ -4,6 +4,7 @@
 # May use tasks, rl, engine, oracle, viewer, report and common.
 add_library(ogmp_app STATIC
   run_config.cpp
+  earlier_defaults.cpp
   run_directory.cpp
   learner_settings.cpp
   metrics_log.cpp

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "app/earlier_defaults.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "tasks/task_factory.hpp"
@@ -38,6 +39,7 @@ Config load_run_config(const std::string& run_dir) {
   const Config stored = Config::from_file(file);
   const std::string task = stored.string("task");
   Config c = tasks::load_task_config(task);
+  apply_earlier_defaults(stored, c);
   c.overlay_file(file);
   return c;
 }
@@ -45,6 +47,7 @@ Config load_run_config(const std::string& run_dir) {
 Config load_stored_config(const std::string& toml, const std::string& origin) {
   const Config stored = Config::from_string(toml, origin);
   Config c = tasks::load_task_config(stored.string("task"));
+  apply_earlier_defaults(stored, c);
   c.overlay_string(toml, origin);
   return c;
 }

@@ -72,7 +72,7 @@ void add_bench_all_command(CLI::App& bench_app) {
                   "runs)");
   cmd->add_option("--e2e-set", flags->options.e2e_set,
                   "Override one config key of the end-to-end iterations, e.g. --e2e-set "
-                  "env.contact_solver=ogmp (repeatable)");
+                  "env.contact_solver=bullet (repeatable)");
   cmd->add_option("--sections", flags->options.sections,
                   "Sections to run: engine, task, ppo, mujoco, end_to_end (default all)")
       ->delimiter(',');

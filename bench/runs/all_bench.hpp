@@ -29,7 +29,7 @@ struct AllBenchOptions {
   // interleaved: "eigen,onednn-fp32,onednn-bf16" or a part; empty = every one this build and CPU
   // runs.
   std::string e2e_products;
-  // Config overrides of the end-to-end section ("env.contact_solver=ogmp"), applied after the
+  // Config overrides of the end-to-end section ("env.contact_solver=bullet"), applied after the
   // bench's own settings, as `ogmp train --set` applies them.
   std::vector<std::string> e2e_set;
   // Sections to run (engine, task, ppo, mujoco, end_to_end); empty = all.

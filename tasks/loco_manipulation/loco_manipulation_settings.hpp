@@ -25,7 +25,8 @@ struct LocoManipulationSettings {
   int first_env = 0;  // global index of env 0 (data-parallel ranks), not a config key
   double physics_dt{};
   int decimation{};
-  engine::ContactSolverKind contact_solver = engine::ContactSolverKind::kBullet;
+  engine::ContactSolverKind contact_solver =
+      engine::ContactSolverKind::kShared;     // env.contact_solver
   int solver_iterations = 10;                 // env.solver_iterations: PGS iterations
   engine::SharedSolverOptions shared_solver;  // env.contact_reduction
   int max_episode_steps{};

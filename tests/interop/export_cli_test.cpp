@@ -86,7 +86,11 @@ TEST_CASE(
     "robot",
     "[interop][integration]") {
   const std::string run = "soccer-kick-berkeley_humanoid-offset-free-ball";
-  check_same_table(run, "--task soccer-kick --robot berkeley_humanoid", 20, 20261213);
+  // The run was trained on Bullet's contact solver (recorded before "ogmp" became the default);
+  // an external policy runs on the task's defaults unless told.
+  check_same_table(run,
+                   "--task soccer-kick --robot berkeley_humanoid --set env.contact_solver=bullet",
+                   20, 20261213);
   const auto dir = ogmp::test::unique_temp_dir("kick");
   REQUIRE(run_ogmp("export --run " + results(run) + " --out " + (dir / "p.onnx").string()).status ==
           0);

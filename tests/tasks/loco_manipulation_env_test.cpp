@@ -174,17 +174,20 @@ TEST_CASE("bad task configs are named", "[loco][bad_input]") {
                     Contains("env.contact_solver") && Contains("ogmp"));
 }
 
-TEST_CASE("env.contact_solver reaches the pool's scene, and Bullet's is the default", "[loco]") {
+TEST_CASE("env.contact_solver reaches the pool's scene, and ogmp's is the default", "[loco]") {
   Config c = tasks::load_task_config("soccer-kick");
   CHECK(LocoManipulationSettings::from_config(c).contact_solver ==
-        engine::ContactSolverKind::kBullet);
-  c.set("env.contact_solver=ogmp");
-  LocoManipulationSettings s = LocoManipulationSettings::from_config(c);
-  REQUIRE(s.contact_solver == engine::ContactSolverKind::kShared);
-  s.num_envs = 2;
-  LocoManipulationEnv env(s);
-  env.reset(1);
-  CHECK(env.pool().scene().contact_solver == engine::ContactSolverKind::kShared);
+        engine::ContactSolverKind::kShared);
+  for (const auto& [name, kind] : {std::pair{"bullet", engine::ContactSolverKind::kBullet},
+                                   std::pair{"ogmp", engine::ContactSolverKind::kShared}}) {
+    c.set(std::string("env.contact_solver=") + name);
+    LocoManipulationSettings s = LocoManipulationSettings::from_config(c);
+    REQUIRE(s.contact_solver == kind);
+    s.num_envs = 2;
+    LocoManipulationEnv env(s);
+    env.reset(1);
+    CHECK(env.pool().scene().contact_solver == kind);
+  }
 }
 
 TEST_CASE("env.solver_iterations and env.contact_reduction reach the scene, off by default",
@@ -193,6 +196,7 @@ TEST_CASE("env.solver_iterations and env.contact_reduction reach the scene, off 
   LocoManipulationSettings d = LocoManipulationSettings::from_config(c);
   CHECK(d.solver_iterations == 10);
   CHECK_FALSE(d.shared_solver.reduction);
+  c.set("env.contact_solver=bullet");
   c.set("env.contact_reduction=true");
   CHECK_THROWS_WITH(LocoManipulationSettings::from_config(c),
                     Contains("env.contact_reduction") && Contains("ogmp"));

@@ -135,14 +135,14 @@ TEST_CASE("ogmp bench all --e2e-set changes the end-to-end config, and refuses a
   const auto out = scratch("bench_all_e2e_set.json");
   Result r = run_ogmp(
       "bench all --sections end_to_end --e2e-products eigen --threads 1 --e2e-envs 8"
-      " --e2e-iterations 1 --e2e-set env.contact_solver=ogmp --json " +
+      " --e2e-iterations 1 --e2e-set env.contact_solver=bullet --json " +
       out.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
-  CHECK_THAT(r.output, Contains("ogmp contact solver"));
+  CHECK_THAT(r.output, Contains("bullet contact solver"));  // the task default is "ogmp"
   const json j = read_json(out);
-  CHECK(j.at("end_to_end").at("contact_solver") == "ogmp");
-  CHECK(j["end_to_end"].at("overrides") == json::array({"env.contact_solver=ogmp"}));
+  CHECK(j.at("end_to_end").at("contact_solver") == "bullet");
+  CHECK(j["end_to_end"].at("overrides") == json::array({"env.contact_solver=bullet"}));
   std::filesystem::remove(out);
 
   r = run_ogmp("bench all --sections end_to_end --e2e-products eigen --e2e-set env.no_such_key=1");

@@ -1,0 +1,31 @@
+#include "app/earlier_defaults.hpp"
+
+#include <array>
+#include <string>
+#include <string_view>
+
+namespace ogmp::app {
+namespace {
+
+struct EarlierDefault {
+  std::string_view key, value, why;
+};
+
+// Keys whose task default changed, with the value runs recorded before the change ran with.
+constexpr std::array<EarlierDefault, 1> kEarlierDefaults{{
+    {"env.contact_solver", "bullet",
+     "the default became \"ogmp\" after the runs trained on Bullet's solver were recorded "
+     "(docs/performance.md)"},
+}};
+
+}  // namespace
+
+void apply_earlier_defaults(const Config& stored, Config& resolved) {
+  for (const EarlierDefault& d : kEarlierDefaults) {
+    if (stored.has(d.key) || !resolved.has(d.key)) continue;
+    resolved.set(std::string(d.key) + "=\"" + std::string(d.value) + "\"",
+                 "the default before this key's change (" + std::string(d.why) + ")");
+  }
+}
+
+}  // namespace ogmp::app

@@ -1,0 +1,37 @@
+// A stored run config without a key whose default changed reads as the run ran: with the earlier
+// default. New runs get the current one, and a stored value always wins.
+#include "app/earlier_defaults.hpp"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "app/run_config.hpp"
+#include "tests/support/temp_dir.hpp"
+
+using namespace ogmp;
+
+TEST_CASE("a run config recorded before env.contact_solver's default changed keeps Bullet's",
+          "[app][config]") {
+  // What a run of the new default records, and what a run recorded before the key existed holds.
+  CHECK(app::task_config("soccer-kick", "", {}).string("env.contact_solver") == "ogmp");
+  const std::string before = "task = 'soccer-kick'\nrobot = 'unitree_g1'\n[env]\nnum_envs = 8\n";
+  const Config old_run = app::load_stored_config(before, "a checkpoint's config");
+  CHECK(old_run.string("env.contact_solver") == "bullet");
+  CHECK(old_run.integer("env.num_envs") == 8);  // the rest of the stored config still applies
+  CHECK_THAT(old_run.origin("env.contact_solver"),
+             Catch::Matchers::Contains("the default before this key's change"));
+  // A stored value wins either way.
+  for (const char* solver : {"bullet", "ogmp"}) {
+    const Config c = app::load_stored_config(
+        before + "contact_solver = '" + std::string(solver) + "'\n", "a checkpoint's config");
+    CHECK(c.string("env.contact_solver") == solver);
+  }
+  // The run directory's config.toml is read the same way.
+  const test::TempDir dir("earlier_defaults");
+  std::ofstream(dir / "config.toml") << before;
+  CHECK(app::load_run_config(dir.path().string()).string("env.contact_solver") == "bullet");
+  // A task without the key is left alone.
+  const Config reach_avoid = app::load_stored_config("task = 'reach-avoid'\n", "stored");
+  CHECK_FALSE(reach_avoid.has("env.contact_solver"));
+}
