@@ -29,6 +29,7 @@ add_library(ogmp_engine
   articulated_response.cpp
   contact_reduction.cpp
   contact_solver.cpp
+  contact_solver_sweep.cpp
   filtered_broadphase.cpp
   bullet_world.cpp
   world_pool.cpp
@@ -36,8 +37,10 @@ add_library(ogmp_engine
 )
 add_library(ogmp::engine ALIAS ogmp_engine)
 # The contact rows restate Bullet's float expressions; Debian's Bullet is built for baseline
-# x86-64 (no FMA), so contracting them here would make the per-row mode differ from Bullet.
-set_source_files_properties(contact_solver.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# x86-64 (no FMA), so contracting them here would make the per-row mode differ from Bullet;
+# the same for the PGS sweep, which restates Bullet's iteration.
+set_source_files_properties(contact_solver.cpp contact_solver_sweep.cpp PROPERTIES
+  COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(ogmp_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(ogmp_engine SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ogmp_engine

@@ -58,6 +58,10 @@ ArticulatedResponse* SharedResponseSolver::response_for(const btMultiBody* mb) {
 void SharedResponseSolver::convertContacts(btPersistentManifold** manifolds, int num_manifolds,
                                            const btContactSolverInfo& info) {
   for (auto& r : responses_) r->fresh = false;  // positions changed since the last call
+  normal_sweep_.clear();
+  friction_sweep_.clear();
+  runs_.clear();
+  last_chain_body_ = nullptr;
   // Bullet features this class does not restate: friction-direction caching and articulated
   // warm starting (solver modes the engine does not set), rolling and spinning friction.
   const bool modes_ok = (info.m_solverMode & (SOLVER_ENABLE_FRICTION_DIRECTION_CACHING |
@@ -86,6 +90,14 @@ void SharedResponseSolver::convertContacts(btPersistentManifold** manifolds, int
   }
   // Joint limits and other multibody constraints: Bullet's own code, given no manifolds.
   btMultiBodyConstraintSolver::convertContacts(manifolds, 0, info);
+  // Rows of Bullet's conversion (after the last of ours) keep Bullet's resolve.
+  normal_sweep_.resize(size_t(m_multiBodyNormalContactConstraints.size()));
+  friction_sweep_.resize(size_t(m_multiBodyFrictionContactConstraints.size()));
+  // The restated iteration has only the implicit-cone branch of Bullet's (the only mode
+  // convert_manifold builds rows for, modes_ok); without one of our rows it is Bullet's anyway.
+  sweep_ours_ = false;
+  if (modes_ok && !options_.bullet_sweep)
+    for (const SweepRow& r : normal_sweep_) sweep_ours_ = sweep_ours_ || r.ours;
 }
 
 void SharedResponseSolver::convert_manifold(btPersistentManifold* manifold,
@@ -138,6 +150,10 @@ void SharedResponseSolver::convert_manifold(btPersistentManifold* manifold,
         m_multiBodyNormalContactConstraints.expandNonInitializing();
     init(normal, cp);
     setup_row(normal, cp.m_normalWorldOnB, cp, info, relaxation, /*friction=*/false);
+    // A row's pattern depends on its bodies and links only: the point's three rows share it.
+    const SweepRow pattern = sweep_row(normal);
+    normal_sweep_.resize(size_t(normal_index), SweepRow{});  // Bullet's rows before this one
+    normal_sweep_.push_back(pattern);
 
     normal.m_frictionIndex = m_multiBodyFrictionContactConstraints.size();
     btPlaneSpace1(cp.m_normalWorldOnB, cp.m_lateralFrictionDir1, cp.m_lateralFrictionDir2);
@@ -146,6 +162,8 @@ void SharedResponseSolver::convert_manifold(btPersistentManifold* manifold,
     for (btVector3* dir : {&cp.m_lateralFrictionDir1, &cp.m_lateralFrictionDir2}) {
       applyAnisotropicFriction(colObj0, *dir, btCollisionObject::CF_ANISOTROPIC_FRICTION);
       applyAnisotropicFriction(colObj1, *dir, btCollisionObject::CF_ANISOTROPIC_FRICTION);
+      friction_sweep_.resize(size_t(m_multiBodyFrictionContactConstraints.size()), SweepRow{});
+      friction_sweep_.push_back(pattern);
       btMultiBodySolverConstraint& row =
           m_multiBodyFrictionContactConstraints.expandNonInitializing();
       init(row, cp);

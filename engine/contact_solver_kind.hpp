@@ -12,6 +12,10 @@ enum class ContactSolverKind { kBullet, kShared };
 struct SharedSolverOptions {
   // Rows only for the points that span a sole's support polygon (engine/contact_reduction.hpp).
   bool reduction = false;
+  // Bullet's own PGS sweep, every row over all 6 + DOF Jacobian entries, instead of this
+  // class's sweep over the entries that can be nonzero. The same bits either way
+  // (engine/contact_solver_sweep.cpp); the tests compare the two.
+  bool bullet_sweep = false;
 };
 
 // "bullet" | "ogmp"; anything else throws ogmp::Error naming `where` and the choices.

@@ -15,9 +15,13 @@ ogmp_test(engine_tests
     world_pool_test.cpp
     world_pool_resume_test.cpp
     contact_solver_test.cpp
+    contact_solver_sweep_test.cpp
     contact_reduction_test.cpp
     filtered_broadphase_test.cpp
     inspect_command_test.cpp
   LIBS ogmp::engine nlohmann_json::nlohmann_json)
+# The sweep test states Bullet's float sums; like the sweep itself, without FMA contraction.
+set_source_files_properties(contact_solver_sweep_test.cpp PROPERTIES COMPILE_OPTIONS
+  -ffp-contract=off)
 # The inspect test runs the built `ogmp` command.
 ogmp_test_runs_cli(engine_tests)
