@@ -199,14 +199,10 @@ void pos_not_updated(const btMultiBodySolverConstraint& c) {
 
 }  // namespace
 
-btScalar SharedResponseSolver::solveSingleIteration(int iteration, btCollisionObject** bodies,
-                                                    int num_bodies,
-                                                    btPersistentManifold** manifolds,
-                                                    int num_manifolds,
-                                                    btTypedConstraint** constraints,
-                                                    int num_constraints,
-                                                    const btContactSolverInfo& info,
-                                                    btIDebugDraw* debug) {
+btScalar SharedResponseSolver::solveSingleIteration(
+    int iteration, btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
+    int num_manifolds, btTypedConstraint** constraints, int num_constraints,
+    const btContactSolverInfo& info, btIDebugDraw* debug) {
   const bool implicit_cone = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) != 0 &&
                              (info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION) == 0;
   if (!sweep_ours_ || !implicit_cone ||
@@ -296,7 +292,8 @@ btScalar SharedResponseSolver::solveSingleIteration(int iteration, btCollisionOb
   for (int j1 = 0; j1 < m_multiBodyFrictionContactConstraints.size(); j1++) {
     if (iteration < info.m_numIterations) {
       const int index = j1;
-      btMultiBodySolverConstraint& frictionConstraint = m_multiBodyFrictionContactConstraints[index];
+      btMultiBodySolverConstraint& frictionConstraint =
+          m_multiBodyFrictionContactConstraints[index];
       const btScalar totalImpulse =
           m_multiBodyNormalContactConstraints[frictionConstraint.m_frictionIndex].m_appliedImpulse;
       j1++;

@@ -39,7 +39,9 @@ float masked_sum(const std::vector<float>& jac, const std::vector<float>& dv,
     if (nonzero[i]) s += jac[i] * dv[i];
   return s;
 }
-bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0; }
+bool same_bits(float a, float b) {
+  return std::memcmp(&a, &b, sizeof(float)) == 0;
+}
 
 std::vector<char> in_runs(const std::vector<DofRun>& runs, int n) {
   std::vector<char> in(size_t(n), 0);
@@ -103,10 +105,10 @@ TEST_CASE("a row's sweep pattern is where Bullet's dense Jacobian is nonzero", "
   auto mb = make_tree(false);
   pose(*mb);
   const std::vector<std::vector<DofRun>> expected = {
-      {{0, 6}},   // base
-      {{0, 7}},   // link 0
-      {{0, 8}},   // link 1
-      {{0, 9}},   // link 2
+      {{0, 6}},           // base
+      {{0, 7}},           // link 0
+      {{0, 8}},           // link 1
+      {{0, 9}},           // link 2
       {{0, 6}, {9, 10}},  // link 3
       {{0, 6}, {9, 10}},  // link 4 (fixed joint: its parent's chain)
   };

@@ -132,8 +132,8 @@ struct Scene {
       const btPersistentManifold* manifold = d->getManifoldByIndexInternal(m);
       for (int j = 0; j < manifold->getNumContacts(); ++j) {
         const btManifoldPoint& cp = manifold->getContactPoint(j);
-        for (float x : {cp.m_appliedImpulse, cp.m_appliedImpulseLateral1,
-                        cp.m_appliedImpulseLateral2})
+        for (float x :
+             {cp.m_appliedImpulse, cp.m_appliedImpulseLateral1, cp.m_appliedImpulseLateral2})
           s.push_back(x);
       }
     }
