@@ -5,6 +5,7 @@ add_library(ogmp_rl
   linear.cpp
   mlp.cpp
   lstm.cpp
+  lstm_cell.cpp
   prepacked_gemm.cpp
   gru.cpp
   memory.cpp

@@ -25,11 +25,15 @@ void Linear::init(float* params, Rng& rng) const {
 
 void Linear::forward(const float* params, const MatRef& x, Eigen::MatrixXf& y,
                      const uint16_t* x16) const {
+  product(params, x, y, x16);
+  y.colwise() += bias(params);
+}
+
+void Linear::product(const float* params, const MatRef& x, Eigen::MatrixXf& y,
+                     const uint16_t* x16) const {
   const ConstMap w(params + w_, out_, in_);
-  const Eigen::Map<const Eigen::VectorXf> b(params + b_, out_);
   y.resize(out_, x.cols());
   set_product(products_, w, x, y, nullptr, x16);
-  y.colwise() += b;
 }
 
 void Linear::backward(const float* params, const MatRef& x, const MatRef& dy, float* grad,

@@ -21,6 +21,13 @@ class Linear {
   // products read instead of rounding x again.
   void forward(const float* params, const MatRef& x, Eigen::MatrixXf& y,
                const uint16_t* x16 = nullptr) const;
+  // y (out x B) = W x, the product alone, for a caller that adds b in its own pass (the MLP
+  // adds it in its activation's pass); forward is this, then y.colwise() += b.
+  void product(const float* params, const MatRef& x, Eigen::MatrixXf& y,
+               const uint16_t* x16 = nullptr) const;
+  Eigen::Map<const Eigen::VectorXf> bias(const float* params) const {
+    return Eigen::Map<const Eigen::VectorXf>(params + b_, out_);
+  }
   // Accumulates dW += dy x^T and db += sum(dy) into grad; writes dx = W^T dy if dx != nullptr.
   // x16, dy16: bf16 copies of x and dy, as for forward.
   void backward(const float* params, const MatRef& x, const MatRef& dy, float* grad,

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "rl/lstm_cell.hpp"
 #include "rl/sequence_state.hpp"
 
 namespace ogmp::rl {
@@ -49,17 +50,33 @@ const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int b
   const bool given = state.cols() != 0;
   const MatRef h0 = state.topRows(given ? h : 0);
   const MatRef c0 = state.bottomRows(given ? h : 0);
+  // One pass per step where Eigen's passes were all packets (rl/lstm_cell.hpp); it also writes
+  // the state entering the next step, so only step 0 copies one in.
+  const bool fused = detail::lstm_cell_fused(h, ws.gates.data(), ws.tanh_c.data());
   for (int t = 0; t < ws.steps; ++t) {
     const Eigen::Index col = static_cast<Eigen::Index>(t) * batch;
     const Eigen::Index last = t > 0 ? col - batch : 0;  // step t - 1 (not read at t = 0)
     auto hp = ws.h_prev.middleCols(col, batch);
     auto cp = ws.c_prev.middleCols(col, batch);
-    detail::enter_step(hp, t, h0, ws.out.middleCols(last, batch), r);
-    detail::enter_step(cp, t, c0, ws.cell.middleCols(last, batch), r);
-    auto g = ws.gates.middleCols(col, batch);
     uint16_t* hp16 = ws.h_prev16.data(h, col);
-    if (hp16 != nullptr) detail::round_to_bf16(gemm_operand(hp), hp16);
+    if (!fused || t == 0) {
+      detail::enter_step(hp, t, h0, ws.out.middleCols(last, batch), r);
+      detail::enter_step(cp, t, c0, ws.cell.middleCols(last, batch), r);
+      if (hp16 != nullptr) detail::round_to_bf16(gemm_operand(hp), hp16);
+    }
+    auto g = ws.gates.middleCols(col, batch);
     ws.w_hh.add(hp, g, hp16);
+    if (fused) {
+      const bool final_step = t + 1 == ws.steps;
+      const Eigen::Index next = col + batch;
+      detail::lstm_cell_forward(
+          h, batch, g.data(), cp.data(), final_step ? ws.cell.col(col).data() : nullptr,
+          ws.tanh_c.col(col).data(), ws.out.col(col).data(),
+          final_step ? nullptr : ws.h_prev.col(next).data(),
+          final_step ? nullptr : ws.c_prev.col(next).data(), r != nullptr ? r + next : nullptr,
+          final_step ? nullptr : ws.h_prev16.data(h, next));
+      continue;
+    }
     g.topRows(2 * h) = g.topRows(2 * h).array().logistic();  // i, f
     g.middleRows(2 * h, h) = g.middleRows(2 * h, h).array().tanh();
     g.bottomRows(h) = g.bottomRows(h).array().logistic();  // o
@@ -92,8 +109,20 @@ void Lstm::backward(const float* params, Workspace& ws, const MatRef& dout, floa
   ws.dc.setZero(h, batch);  // ... and at c_t
   ws.w_hh_t.prepare(products_, w_hh, true, batch);
   ws.dgates16.reserve(products_, 4 * h, tb);
+  const bool fused = detail::lstm_cell_fused(h, ws.gates.data(), ws.tanh_c.data());
   for (int t = ws.steps - 1; t >= 0; --t) {
     const Eigen::Index col = static_cast<Eigen::Index>(t) * batch;
+    if (fused) {  // one pass (rl/lstm_cell.hpp), the same arithmetic as the passes below
+      const auto dg_t = ws.dgates.middleCols(col, batch);
+      uint16_t* dg16 = ws.dgates16.data(4 * h, col);
+      detail::lstm_cell_backward(h, batch, ws.gates.col(col).data(), ws.tanh_c.col(col).data(),
+                                 ws.c_prev.col(col).data(), ws.dh.data(), dout.col(col).data(),
+                                 dout.outerStride(), ws.dc.data(), r != nullptr ? r + col : nullptr,
+                                 ws.dgates.col(col).data(), dg16);
+      ws.w_hh_t.set(dg_t, ws.dh, dg16);
+      detail::cut_at_resets(ws.dh, t, r);
+      continue;
+    }
     const auto g = ws.gates.middleCols(col, batch).array();
     const auto i = g.topRows(h), f = g.middleRows(h, h), gg = g.middleRows(2 * h, h),
                o = g.bottomRows(h);

@@ -6,7 +6,8 @@
 //
 // Batches are sequences: x is (in x T*B), step t of sequence b in column t*B + b. The input
 // projection of all T*B columns is one GEMM; the recurrent step is one GEMM per step over B,
-// with W_hh packed for it once per call (StepProduct, rl/learner_products.hpp).
+// with W_hh packed for it once per call (StepProduct, rl/learner_products.hpp). The elementwise
+// work of a step is one pass over its columns where Eigen's arithmetic allows (rl/lstm_cell.hpp).
 // The state is stacked as one (2H x B) matrix [h; c]. reset[t*B + b] != 0 zeroes sequence b's
 // state before step t (an episode ended there), so gradients do not cross a reset either.
 // Padded tails need nothing special: a step never influences earlier ones, and the loss gives
@@ -28,7 +29,8 @@ class Lstm {
     Eigen::MatrixXf gates;       // activated gates i, f, g, o (4H x TB)
     Eigen::MatrixXf h_prev;      // recurrent input of each step, after resets (H x TB)
     Eigen::MatrixXf c_prev;      // cell state entering each step, after resets (H x TB)
-    Eigen::MatrixXf cell;        // c_t (H x TB)
+    Eigen::MatrixXf cell;        // c_t (H x TB); the one-pass steps store only the last one's
+                                 // (all final_state reads), handing c_t to c_prev directly
     Eigen::MatrixXf tanh_c;      // tanh(c_t) (H x TB)
     Eigen::MatrixXf out;         // h_t (H x TB)
     Eigen::MatrixXf dgates;      // d loss / d gate pre-activations (4H x TB)

@@ -21,6 +21,7 @@ class Mlp {
     // forward product and the two backward products that read them.
     std::vector<Bf16Copy> act16;
     Bf16Copy delta16;
+    Eigen::VectorXf bias_run;  // a layer's bias repeated over whole SIMD packets (rl/mlp.cpp)
   };
 
   Mlp() = default;

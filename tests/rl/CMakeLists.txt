@@ -4,6 +4,7 @@ ogmp_test(rl_tests SOURCES
   recurrent_check.hpp
   mlp_check.hpp
   lstm_test.cpp
+  lstm_cell_test.cpp
   gru_test.cpp
   trajectories_test.cpp
   recurrent_ppo_test.cpp
