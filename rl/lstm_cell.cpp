@@ -27,8 +27,8 @@ bool lstm_cell_fused(int h, const float* gates, const float* tanh_c) {
          lanes::packet_aligned(tanh_c);
 }
 
-void lstm_cell_forward(int h, int batch, float* g, const float* cp, float* c, float* tc,
-                       float* out, float* next_h, float* next_c, const uint8_t* next_reset,
+void lstm_cell_forward(int h, int batch, float* g, const float* cp, float* c, float* tc, float* out,
+                       float* next_h, float* next_c, const uint8_t* next_reset,
                        uint16_t* next_h16) {
   const Eigen::Index hh = h;
   for (int b = 0; b < batch; ++b) {
@@ -77,10 +77,10 @@ void lstm_cell_backward(int h, int batch, const float* g, const float* tc, const
       Out dcv(dc + s + r);
       // h_t = o tanh(c_t): d/do = tanh(c_t), d/dc_t = o (1 - tanh^2).
       dcv += dhv * o * (1.0f - tcv.square());
-      Out(dgb + r) = dcv * gg * i * (1.0f - i);                 // through sigmoid(i)
-      Out(dgb + hh + r) = dcv * cpv * f * (1.0f - f);           // through sigmoid(f)
-      Out(dgb + 2 * hh + r) = dcv * i * (1.0f - gg.square());   // through tanh(g)
-      Out(dgb + 3 * hh + r) = dhv * tcv * o * (1.0f - o);       // through sigmoid(o)
+      Out(dgb + r) = dcv * gg * i * (1.0f - i);                // through sigmoid(i)
+      Out(dgb + hh + r) = dcv * cpv * f * (1.0f - f);          // through sigmoid(f)
+      Out(dgb + 2 * hh + r) = dcv * i * (1.0f - gg.square());  // through tanh(g)
+      Out(dgb + 3 * hh + r) = dhv * tcv * o * (1.0f - o);      // through sigmoid(o)
       // To the cell entering step t; a reset there cut it off.
       if (cut)
         dcv.setZero();

@@ -23,9 +23,8 @@ bool lstm_cell_fused(int h, const float* gates, const float* tanh_c);
 // (not the last step), writes the state entering step t + 1 into next_h / next_c (H x B),
 // zero in the columns where next_reset != 0, and next_h rounded to bf16 into next_h16 if set.
 // Every H x B matrix is dense (stride H).
-void lstm_cell_forward(int h, int batch, float* g, const float* cp, float* c, float* tc,
-                       float* out, float* next_h, float* next_c, const uint8_t* next_reset,
-                       uint16_t* next_h16);
+void lstm_cell_forward(int h, int batch, float* g, const float* cp, float* c, float* tc, float* out,
+                       float* next_h, float* next_c, const uint8_t* next_reset, uint16_t* next_h16);
 
 // Backward step: dh (H x B) is d loss / d h_t from step t + 1 (after its resets), dout (H x B,
 // column stride dout_stride) the loss's own; dc (H x B) is d loss / d c_t from step t + 1 and

@@ -119,8 +119,7 @@ TEST_CASE("one-pass LSTM steps give the bits of Eigen's separate passes", "[rl][
   detail::lstm_cell_forward(h, static_cast<int>(batch), gates2.col(col).data(),
                             c_in.col(col).data(), cell2.col(col).data(), tanh_c2.col(col).data(),
                             out2.col(col).data(), h_prev2.col(next).data(),
-                            c_prev2.col(next).data(), reset.data() + next,
-                            h16.data() + h * next);
+                            c_prev2.col(next).data(), reset.data() + next, h16.data() + h * next);
   CHECK(same_bits(gates, gates2));
   CHECK(same_bits(cell, cell2));
   CHECK(same_bits(tanh_c, tanh_c2));
@@ -142,20 +141,19 @@ TEST_CASE("one-pass LSTM steps give the bits of Eigen's separate passes", "[rl][
   const Mat dout = gate_inputs(h, tb, 11);
   const Mat dh0 = gate_inputs(h, batch, 12), dc0 = gate_inputs(h, batch, 13);
   Mat dh = dh0, dc = dc0, dgates = Mat::Zero(4 * h, tb);
-  reference_backward(h, col, batch, gates, tanh_c, c_in, dh, dout, dc, reset.data() + col,
-                     dgates);
+  reference_backward(h, col, batch, gates, tanh_c, c_in, dh, dout, dc, reset.data() + col, dgates);
   Mat dc2 = dc0, dgates2 = Mat::Zero(4 * h, tb);
   std::vector<uint16_t> dg16(static_cast<size_t>(4 * h * tb), 0);
-  detail::lstm_cell_backward(h, static_cast<int>(batch), gates.col(col).data(),
-                             tanh_c.col(col).data(), c_in.col(col).data(), dh0.data(),
-                             dout.col(col).data(), dout.outerStride(), dc2.data(),
-                             reset.data() + col, dgates2.col(col).data(), dg16.data() + 4 * h * col);
+  detail::lstm_cell_backward(
+      h, static_cast<int>(batch), gates.col(col).data(), tanh_c.col(col).data(),
+      c_in.col(col).data(), dh0.data(), dout.col(col).data(), dout.outerStride(), dc2.data(),
+      reset.data() + col, dgates2.col(col).data(), dg16.data() + 4 * h * col);
   CHECK(same_bits(dgates, dgates2));
   CHECK(same_bits(dc, dc2));
   const Mat dg_t = dgates.middleCols(col, batch);
-  CHECK(same_bits(rounded(dg_t.data(), dg_t.size()),
-                  std::vector<uint16_t>(dg16.begin() + 4 * h * col,
-                                        dg16.begin() + 4 * h * (col + batch))));
+  CHECK(same_bits(
+      rounded(dg_t.data(), dg_t.size()),
+      std::vector<uint16_t>(dg16.begin() + 4 * h * col, dg16.begin() + 4 * h * (col + batch))));
 }
 
 TEST_CASE("one-pass LSTM steps are not used where Eigen's passes mix packets and scalars",
