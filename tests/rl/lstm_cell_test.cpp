@@ -158,8 +158,10 @@ TEST_CASE("one-pass LSTM steps give the bits of Eigen's separate passes", "[rl][
 
 TEST_CASE("one-pass LSTM steps are not used where Eigen's passes mix packets and scalars",
           "[rl][lstm]") {
-  Mat gates(4 * 20, 8), tanh_c(20, 8);
-  CHECK_FALSE(detail::lstm_cell_fused(20, gates.data(), tanh_c.data()));  // H = 20
+  // H = 18 and 3 are no multiple of any packet width (4, 8 or 16 floats: the build's instruction
+  // set decides; H = 20 is whole SSE packets, so it is fused in a build for the baseline ISA).
+  Mat gates(4 * 18, 8), tanh_c(18, 8);
+  CHECK_FALSE(detail::lstm_cell_fused(18, gates.data(), tanh_c.data()));
   CHECK_FALSE(detail::lstm_cell_fused(3, gates.data(), tanh_c.data()));
   Mat big(4 * 32, 9), tc(32, 9);
   CHECK(detail::lstm_cell_fused(32, big.data(), tc.data()));
