@@ -22,7 +22,9 @@ using namespace ogmp::engine::test;
 namespace {
 
 bool same_floats(const std::vector<float>& a, const std::vector<float>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+  // Empty vectors have no data pointer to hand memcmp (UBSan's nonnull check).
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
 }
 
 // Bullet's sum (every entry, ascending, from +0) and the sweep's (the masked entries only).
