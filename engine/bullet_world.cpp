@@ -235,13 +235,13 @@ SubstepContacts EnvWorld::contacts() const {
   return out;
 }
 
-void EnvWorld::set_state(const btTransform& base_link_pose, const double* q,
-                         const btTransform& object_pose) {
+void EnvWorld::set_state(const btTransform& base_link_pose, const btVector3& base_velocity,
+                         const double* q, const btTransform& object_pose) {
   if (object_ && stepped_since_teleport_) inertia_basis_ = object_->getWorldTransform().getBasis();
   stepped_since_teleport_ = false;
   const btTransform base_link_from_com = base_com_from_link_.inverse();
   robot_->setBaseWorldTransform(base_link_pose * base_link_from_com);
-  robot_->setBaseVel(btVector3(0, 0, 0));
+  robot_->setBaseVel(base_velocity);  // the COM's; with zero omega every point's
   robot_->setBaseOmega(btVector3(0, 0, 0));
   for (int j = 0; j < model_.num_joints(); ++j) {
     robot_->setJointPos(j, btScalar(q[j]));

@@ -22,16 +22,20 @@ namespace ogmp::engine {
 
 using EnvMask = Eigen::Array<bool, Eigen::Dynamic, 1>;  // (N)
 
-// Where reset puts an env's object: position of its link origin in the env's world frame and a
-// yaw about z. The robot always starts at the origin, facing +x, at its default pose
-// (as the reference implementation: docs/reference-settings.md).
-struct ObjectPlacement {
+// What reset sets of an env beyond the robot's pose: the object's link origin in the env's world
+// frame and its yaw about z, and the floating base's initial linear velocity (world frame; zero:
+// at rest). The robot always starts at the origin, facing +x, at its default pose (as the
+// reference implementation: docs/reference-settings.md); a moving start translates the whole
+// robot rigidly (joint velocities stay zero), as the multi-policy baseline's manipulate
+// episodes begin (docs/multi-policy.md).
+struct ResetPlacement {
   Eigen::Vector3f position = Eigen::Vector3f::Zero();
   float yaw = 0;
+  Eigen::Vector3f base_velocity = Eigen::Vector3f::Zero();
 
   // `distance` from the env origin along `heading` (rad from +x), its link origin `height`
   // above the ground (a ball's radius, a box's half size), yawed to face along the heading.
-  static ObjectPlacement along(double distance, double heading, double height) {
+  static ResetPlacement along(double distance, double heading, double height) {
     return {Eigen::Vector3f(float(distance * std::cos(heading)),
                             float(distance * std::sin(heading)), float(height)),
             float(heading)};
@@ -54,8 +58,9 @@ class PhysicsPool {
   virtual void step(const float* joint_targets) = 0;
   // Resets the envs where mask is true: base at (0, 0, spawn_height) facing +x, joints at the
   // default pose plus U(-r, r) (r = SceneSpec::joint_offset_range, clamped to the limits, drawn
-  // from env i's engine stream), all at rest, the object at its placement (N entries).
-  virtual void reset(const EnvMask& mask, std::span<const ObjectPlacement> placements) = 0;
+  // from env i's engine stream), joints at rest, the base moving at the placement's
+  // base_velocity, the object at rest at its placement (N entries).
+  virtual void reset(const EnvMask& mask, std::span<const ResetPlacement> placements) = 0;
 
   virtual const PoolState& state() const = 0;
   virtual const PoolCounters& counters() const = 0;

@@ -95,7 +95,7 @@ WorldPool::WorldPool(SceneSpec scene, int num_envs, uint64_t seed, int first_env
   rngs_.reserve(num_envs);
   for (int i = 0; i < num_envs; ++i)
     rngs_.push_back(Rng::stream(seed, StreamFamily::kEngine, uint64_t(first_env) + uint64_t(i)));
-  ObjectPlacement default_placement;
+  ResetPlacement default_placement;
   if (scene_.object) default_placement.position = scene_.object->default_position.cast<float>();
   placements_.assign(num_envs, default_placement);
   state_.resize(num_envs, num_joints_, num_feet());
@@ -188,7 +188,7 @@ void WorldPool::reset(const EnvMask& mask) {
   reset(mask, placements_);
 }
 
-void WorldPool::reset(const EnvMask& mask, std::span<const ObjectPlacement> placements) {
+void WorldPool::reset(const EnvMask& mask, std::span<const ResetPlacement> placements) {
   if (mask.size() != num_envs_ || placements.size() != size_t(num_envs_)) {
     throw Error("WorldPool::reset: mask and placements need one entry per env (" +
                 std::to_string(num_envs_) + ")");
@@ -204,7 +204,7 @@ void WorldPool::reset(const EnvMask& mask, std::span<const ObjectPlacement> plac
   counters_.resets += uint64_t(mask.count());
 }
 
-void WorldPool::reset_env(int i, const ObjectPlacement& placement) {
+void WorldPool::reset_env(int i, const ResetPlacement& placement) {
   const RobotModel& robot = *scene_.robot;
   Rng& rng = rngs_[i];
   double* q = reset_q_.row(i).data();
@@ -226,11 +226,13 @@ void WorldPool::reset_env(int i, const ObjectPlacement& placement) {
   }
 }
 
-void WorldPool::teleport(int i, const double* q, const ObjectPlacement& placement) {
+void WorldPool::teleport(int i, const double* q, const ResetPlacement& placement) {
   placements_[i] = placement;
   const btTransform base(btQuaternion::getIdentity(),
                          btVector3(0, 0, btScalar(scene_.robot->spawn_height)));
-  worlds_[i]->set_state(base, q, yaw_pose(placement.position, placement.yaw));
+  const Eigen::Vector3f& v = placement.base_velocity;
+  worlds_[i]->set_state(base, btVector3(v.x(), v.y(), v.z()), q,
+                        yaw_pose(placement.position, placement.yaw));
   write_state(i);
   state_.joint_torque.row(i).setZero();
   state_.foot_contact.row(i).setZero();

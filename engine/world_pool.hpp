@@ -57,7 +57,7 @@ class WorldPool final : public PhysicsPool {
   // velocities zero, the object at its placement (default: ObjectSpec::default_position, yaw
   // 0). placements has N entries; those of unmasked envs are ignored.
   void reset(const EnvMask& mask);
-  void reset(const EnvMask& mask, std::span<const ObjectPlacement> placements) override;
+  void reset(const EnvMask& mask, std::span<const ResetPlacement> placements) override;
   void reset_all();
 
   const PoolState& state() const override { return state_; }
@@ -105,9 +105,10 @@ class WorldPool final : public PhysicsPool {
  private:
   void step_env(int i, const float* targets);
   void advance_env(int i, const float* clamped_targets);
-  void reset_env(int i, const ObjectPlacement& placement);
-  // Joint positions q (J), zero velocities, the object at `placement`; the state rows of a reset.
-  void teleport(int i, const double* q, const ObjectPlacement& placement);
+  void reset_env(int i, const ResetPlacement& placement);
+  // Joint positions q (J) at rest, the base at the placement's velocity, the object at
+  // `placement`; the state rows of a reset.
+  void teleport(int i, const double* q, const ResetPlacement& placement);
   void replay_stretch(int i);
   void write_state(int i);
   bool is_sane(int i) const;
@@ -118,7 +119,7 @@ class WorldPool final : public PhysicsPool {
   std::unique_ptr<SceneShapes> shapes_;
   std::vector<std::unique_ptr<EnvWorld>> worlds_;
   std::vector<Rng> rngs_;                    // one reset stream per env
-  std::vector<ObjectPlacement> placements_;  // the last placement per env
+  std::vector<ResetPlacement> placements_;  // the last placement per env
   PoolState state_;
   RowArrayXXf clamped_targets_;  // (N x J), scratch for step
   Eigen::Array<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> reset_q_;  // (N x J)
@@ -127,7 +128,7 @@ class WorldPool final : public PhysicsPool {
   // Per env, while recording: the stretch since its last reset (see record_history).
   struct Stretch {
     std::vector<double> reset_q;  // joint positions set at the reset (J)
-    ObjectPlacement placement;
+    ResetPlacement placement;
     std::vector<int32_t> pairs;  // EnvWorld::overlapping_pairs right after the teleport
     double inertia_basis[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // EnvWorld::object_inertia_basis
     std::vector<float> targets;  // clamped joint targets of every step since (J per step)

@@ -15,7 +15,11 @@
 namespace ogmp::engine {
 namespace {
 
-constexpr uint64_t kMagic = 0x314C4F4F50504D47ULL;  // "GMPPOOL1", little-endian
+// "GMPPOOL2", little-endian: each stretch holds the base velocity of its reset. A pool whose
+// every stretch started at rest writes "GMPPOOL1", the format of before resets could start the
+// base moving (no velocities), so those states stay byte for byte what earlier builds wrote.
+constexpr uint64_t kMagicMoving = 0x324C4F4F50504D47ULL;
+constexpr uint64_t kMagicAtRest = 0x314C4F4F50504D47ULL;
 
 // Every state array, in one fixed order: f(name, the array of each state passed).
 template <typename F, typename... State>
@@ -72,8 +76,10 @@ void WorldPool::record_history() {
 
 std::string WorldPool::save_state() const {
   if (!recording_) throw Error("WorldPool::save_state: the pool does not record its history");
+  bool moving = false;
+  for (const Stretch& s : stretches_) moving = moving || !s.placement.base_velocity.isZero(0);
   ByteWriter w;
-  w.value(kMagic).value(int32_t(num_envs_)).value(int32_t(num_joints_));
+  w.value(moving ? kMagicMoving : kMagicAtRest).value(int32_t(num_envs_)).value(int32_t(num_joints_));
   w.array(pack_rngs(rngs_)).array(unstable_count_);
   w.value(counters_.steps)
       .value(counters_.env_steps)
@@ -86,6 +92,9 @@ std::string WorldPool::save_state() const {
         .value(s.placement.position.y())
         .value(s.placement.position.z())
         .value(s.placement.yaw);
+    if (moving) {
+      for (int k = 0; k < 3; ++k) w.value(s.placement.base_velocity[k]);
+    }
     for (double b : s.inertia_basis) w.value(b);
     w.vector(s.reset_q).vector(s.pairs).vector(s.targets);
   }
@@ -97,7 +106,8 @@ void WorldPool::load_state(std::string_view bytes) {
   uint64_t magic = 0;
   int32_t envs = 0, joints = 0;
   r.value(magic).value(envs).value(joints);
-  if (magic != kMagic) throw Error("world pool state: not a saved world pool");
+  if (magic != kMagicMoving && magic != kMagicAtRest)
+    throw Error("world pool state: not a saved world pool");
   if (envs != num_envs_ || joints != num_joints_) {
     throw Error("world pool state: saved for " + std::to_string(envs) + " envs x " +
                 std::to_string(joints) + " joints, this pool has " + std::to_string(num_envs_) +
@@ -120,6 +130,10 @@ void WorldPool::load_state(std::string_view bytes) {
         .value(s.placement.position.y())
         .value(s.placement.position.z())
         .value(s.placement.yaw);
+    s.placement.base_velocity.setZero();
+    if (magic == kMagicMoving) {
+      for (int k = 0; k < 3; ++k) r.value(s.placement.base_velocity[k]);
+    }
     for (double& b : s.inertia_basis) r.value(b);
     r.vector(s.reset_q, uint64_t(num_joints_)).vector(s.pairs, uint64_t(max_pairs));
     r.vector(s.targets, bytes.size());

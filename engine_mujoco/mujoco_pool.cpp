@@ -129,7 +129,7 @@ MujocoPool::MujocoPool(engine::SceneSpec scene, int num_envs, uint64_t seed, int
   rngs_.reserve(size_t(num_envs));
   for (int i = 0; i < num_envs; ++i)
     rngs_.push_back(Rng::stream(seed, StreamFamily::kEngine, uint64_t(first_env) + uint64_t(i)));
-  engine::ObjectPlacement default_placement;
+  engine::ResetPlacement default_placement;
   if (scene_.object) default_placement.position = scene_.object->default_position.cast<float>();
   placements_.assign(size_t(num_envs), default_placement);
   bad_warnings_.assign(size_t(num_envs), 0);
@@ -147,7 +147,7 @@ void MujocoPool::reset_all() {
 }
 
 void MujocoPool::reset(const engine::EnvMask& mask,
-                       std::span<const engine::ObjectPlacement> placements) {
+                       std::span<const engine::ResetPlacement> placements) {
   if (mask.size() != num_envs_ || placements.size() != size_t(num_envs_)) {
     throw Error("MujocoPool::reset: mask and placements need one entry per env (" +
                 std::to_string(num_envs_) + ")");
@@ -163,7 +163,7 @@ void MujocoPool::reset(const engine::EnvMask& mask,
 }
 
 // WorldPool::reset_env's draws and clamps, then a fresh mjData at that state.
-void MujocoPool::reset_env(int i, engine::ObjectPlacement placement) {
+void MujocoPool::reset_env(int i, engine::ResetPlacement placement) {
   const engine::RobotModel& robot = *scene_.robot;
   const mjModel* m = h_->model;
   mjData* d = h_->data[size_t(i)];
@@ -178,6 +178,8 @@ void MujocoPool::reset_env(int i, engine::ObjectPlacement placement) {
   }
   const double base[7] = {0, 0, robot.spawn_height, 1, 0, 0, 0};
   std::copy(base, base + 7, d->qpos);
+  // A free joint's first three velocities are the linear velocity in the world frame.
+  for (int k = 0; k < 3; ++k) d->qvel[k] = double(placement.base_velocity[k]);
   if (object_body_ >= 0) {
     const Eigen::Vector3f& p = placement.position;
     const double half = 0.5 * double(placement.yaw);

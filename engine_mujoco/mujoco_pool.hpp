@@ -35,7 +35,7 @@ class MujocoPool final : public engine::PhysicsPool {
 
   void step(const float* joint_targets) override;
   void reset(const engine::EnvMask& mask,
-             std::span<const engine::ObjectPlacement> placements) override;
+             std::span<const engine::ResetPlacement> placements) override;
   void reset_all();
 
   const engine::PoolState& state() const override { return state_; }
@@ -55,7 +55,7 @@ class MujocoPool final : public engine::PhysicsPool {
  private:
   struct Handles;
   void step_env(int i, const float* targets);
-  void reset_env(int i, engine::ObjectPlacement placement);  // by value: may alias placements_
+  void reset_env(int i, engine::ResetPlacement placement);  // by value: may alias placements_
   void write_state(int i);
   bool is_sane(int i) const;
 
@@ -70,7 +70,7 @@ class MujocoPool final : public engine::PhysicsPool {
   std::vector<int8_t> geom_kind_;                         // per geom: 0 robot, 1 object, 2 ground
   std::vector<int8_t> geom_foot_;                         // per geom: foot index, -1 if not a foot
   std::vector<Rng> rngs_;
-  std::vector<engine::ObjectPlacement> placements_;
+  std::vector<engine::ResetPlacement> placements_;
   std::vector<int> bad_warnings_;  // per env: MuJoCo's automatic resets seen
   engine::PoolState state_;
   engine::RowArrayXXf clamped_targets_;  // (N x J)

@@ -142,6 +142,7 @@ void LocoManipulationEnv::begin_episodes(const rl::Mask& envs) {
     auto& p = placements_[static_cast<size_t>(e)];
     p.position << s_.object_start * dir.x(), s_.object_start * dir.y(), s_.object_spawn_height;
     p.yaw = h;
+    p.base_velocity.setZero();
     if (s_.single_mode > Rmd::kReach) place_for_single_mode(e, r, h);
     driver_.episode_step[e] = 0;
     contacts_in_manipulate_[e] = 0;
@@ -155,8 +156,10 @@ void LocoManipulationEnv::begin_episodes(const rl::Mask& envs) {
 // The robot always starts at the origin facing +x (engine/world_pool.hpp), so its floating base
 // is randomised relative to the task instead: the heading turns by U(-yaw, yaw) and object and
 // target shift by U(-a, a) per axis. Manipulate: the object within the reach threshold ahead,
-// the target as far beyond it as in the whole task. Detach: the robot on the target (soccer) or
-// the box on it, the object within reach.
+// the target as far beyond it as in the whole task, and the base already moving toward the
+// target (the reference moves at its speed from the first step; a start at rest falls behind the
+// rho bound within 0.5 s). Detach: the robot on the target (soccer) or the box on it, the object
+// within reach, the base at rest.
 void LocoManipulationEnv::place_for_single_mode(int e, Rng& r, float heading) {
   const float yaw =
       static_cast<float>(r.uniform(-s_.single_mode_yaw_offset, s_.single_mode_yaw_offset));
@@ -173,6 +176,11 @@ void LocoManipulationEnv::place_for_single_mode(int e, Rng& r, float heading) {
   p.yaw = h;
   if (s_.single_mode == Rmd::kManipulate) {
     target_.col(e) = object + (s_.target_distance - s_.object_start) * dir;
+    const Eigen::Vector2f lo_hi = s_.single_mode_base_speed;
+    const float fraction =
+        lo_hi[1] > lo_hi[0] ? static_cast<float>(r.uniform(lo_hi[0], lo_hi[1])) : lo_hi[0];
+    const Eigen::Vector2f to_target = target_.col(e).normalized();
+    p.base_velocity << fraction * s_.oracle.speed * to_target, 0.0f;
   } else if (s_.oracle.variant == oracle::DetachVariant::kBox) {
     target_.col(e) = object;
   } else {

@@ -101,7 +101,7 @@ class LocoManipulationEnv final : public rl::VecEnv {
   uint64_t steps_ = 0;  // control steps taken since construction (the resume seed derives from it)
   int num_joints_ = 0;
   std::vector<Rng> rng_;
-  std::vector<engine::ObjectPlacement> placements_;
+  std::vector<engine::ResetPlacement> placements_;
   Eigen::MatrixXf targets_;      // joint targets sent to the pool (J x N)
   Eigen::MatrixXf target_;       // task target positions, world (2 x N)
   Eigen::ArrayXf heading_;       // (N)

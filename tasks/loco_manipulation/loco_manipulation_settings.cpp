@@ -107,6 +107,14 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   }
   s.single_mode_position_offset = static_cast<float>(base_offset[0]);
   s.single_mode_yaw_offset = static_cast<float>(base_offset[1]);
+  const auto base_speed = c.reals("env.single_mode_base_speed");
+  if (base_speed.size() != 2 || !(base_speed[0] >= 0) || !(base_speed[1] >= base_speed[0]) ||
+      base_speed[1] > 2) {
+    throw Error("config key 'env.single_mode_base_speed' (from " +
+                c.origin("env.single_mode_base_speed") +
+                ") must be [lo, hi], 0 <= lo <= hi <= 2 (fractions of the reference speed)");
+  }
+  s.single_mode_base_speed = Eigen::Vector2f(float(base_speed[0]), float(base_speed[1]));
 
   s.object = c.string(r + "object");
   s.object_start = f(c, r + "object_start", 0.0);

@@ -59,6 +59,9 @@ struct LocoManipulationSettings {
   float single_mode_position_offset =
       0;  // base position relative to object and target, U(-a, a) per axis (m)
   float single_mode_yaw_offset = 0;  // base yaw relative to the task heading, U(-a, a) (rad)
+  // Manipulate's episodes start with the base moving toward the target at U(lo, hi) times the
+  // oracle's reference speed, as a handoff from reach leaves it (0, 0: at rest).
+  Eigen::Vector2f single_mode_base_speed = Eigen::Vector2f::Zero();
 
   // Reads and checks the config; `robot` must have a [robots.<robot>] section.
   static LocoManipulationSettings from_config(const Config& c);

@@ -36,7 +36,7 @@ TEST_CASE("a ball in free fall follows z = z0 - g t^2 / 2", "[physics]") {
   scene.object = load_object("soccer_ball");
   scene.decimation = 1;
   WorldPool pool(scene, 1, 1);
-  std::vector<ObjectPlacement> at(1);
+  std::vector<ResetPlacement> at(1);
   at[0].position = Eigen::Vector3f(3, 0, 5);
   pool.reset(EnvMask::Ones(1), at);
   const RowArrayXXf targets = hold(pool);
@@ -101,7 +101,7 @@ TEST_CASE("ball drag slows horizontal flight as F = -0.5 v|v|", "[physics]") {
   scene.object = load_object("soccer_ball");
   scene.gravity = Eigen::Vector3d::Zero();  // isolate the drag
   WorldPool pool(scene, 1, 1);
-  std::vector<ObjectPlacement> at(1);
+  std::vector<ResetPlacement> at(1);
   at[0].position = Eigen::Vector3f(0, 0, 3);
   pool.reset(EnvMask::Ones(1), at);
   const double v0 = 4.0, c = scene.object->drag_coefficient,
@@ -126,7 +126,7 @@ TEST_CASE("the slope terrain lifts what rests on its ramp", "[physics]") {
   // 1 m up the incline from its start: the ramp surface is at (x - start) tan(angle).
   const double x = scene.terrain.slope_start + 1.0 * std::cos(scene.terrain.slope_angle);
   const double ground = (x - scene.terrain.slope_start) * std::tan(scene.terrain.slope_angle);
-  std::vector<ObjectPlacement> at(1);
+  std::vector<ResetPlacement> at(1);
   at[0].position = Eigen::Vector3f(float(x), 0, float(ground + 0.5));
   pool.reset(EnvMask::Ones(1), at);
   const RowArrayXXf targets = hold(pool);

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "common/error.hpp"
@@ -55,6 +56,59 @@ TEST_CASE("a pool loaded from a saved state continues bit for bit", "[pool][resu
     CHECK(straight.counters().steps == resumed.counters().steps);
     CHECK(straight.save_state() == resumed.save_state());
   }
+}
+
+TEST_CASE("a pool whose resets start the base moving resumes bit for bit", "[pool][resume]") {
+  const int n = 4;
+  std::vector<ResetPlacement> at(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    at[size_t(i)] = ResetPlacement::along(0.5, 0.0, 0.07);
+    at[size_t(i)].base_velocity = Eigen::Vector3f(0.2f * float(i), 0.05f, 0.0f);  // env 0 at rest
+  }
+  auto build = [&](uint64_t seed) {
+    auto pool = std::make_unique<WorldPool>(randomised_scene("berkeley_humanoid", "soccer_ball"),
+                                            n, seed);
+    pool->record_history();
+    pool->reset(EnvMask::Ones(n), at);
+    return pool;
+  };
+  auto straight = build(7);
+  drive(*straight, 0, 40, 20, 0);  // a reset of every third env reuses its moving placement
+  const std::string saved = straight->save_state();
+  CHECK(saved.compare(0, 8, "GMPPOOL2") == 0);
+  drive(*straight, 40, 70, 50, 1);
+
+  auto resumed = build(99);
+  resumed->load_state(saved);
+  drive(*resumed, 40, 70, 50, 1);
+  CHECK(same_state(straight->state(), resumed->state()));
+  CHECK(straight->save_state() == resumed->save_state());
+
+  // The moving start is what was replayed: at rest instead, env 3 ends elsewhere.
+  std::vector<ResetPlacement> rest = at;
+  rest[3].base_velocity.setZero();
+  WorldPool still(randomised_scene("berkeley_humanoid", "soccer_ball"), n, 7);
+  still.reset(EnvMask::Ones(n), rest);
+  WorldPool moving(randomised_scene("berkeley_humanoid", "soccer_ball"), n, 7);
+  moving.reset(EnvMask::Ones(n), at);
+  for (int k = 0; k < 10; ++k) {
+    still.step(wiggle(still, k, kWiggle));
+    moving.step(wiggle(moving, k, kWiggle));
+  }
+  CHECK(moving.state().base_pos(3, 0) > still.state().base_pos(3, 0) + 0.05f);
+}
+
+TEST_CASE("a pool whose every reset left the base at rest writes the earlier format",
+          "[pool][resume]") {
+  WorldPool pool(randomised_scene("berkeley_humanoid", "soccer_ball"), 3, 7);
+  pool.record_history();
+  drive(pool, 0, 10, 5, 0);
+  const std::string saved = pool.save_state();
+  CHECK(saved.compare(0, 8, "GMPPOOL1") == 0);  // byte for byte what builds before wrote
+  WorldPool resumed(randomised_scene("berkeley_humanoid", "soccer_ball"), 3, 8);
+  resumed.record_history();
+  resumed.load_state(saved);
+  CHECK(same_state(pool.state(), resumed.state()));
 }
 
 TEST_CASE("a teleported world keeps Bullet's pairs, and a fresh world given them continues alike",

@@ -66,10 +66,11 @@ TEST_CASE("reset restores the masked envs only, with their placements", "[pool]"
 
   EnvMask mask = EnvMask::Zero(4);
   mask(1) = mask(3) = true;
-  std::vector<ObjectPlacement> at(4);
+  std::vector<ResetPlacement> at(4);
   at[1].position = Eigen::Vector3f(2.0f, 1.0f, 0.07f);
   at[3].position = Eigen::Vector3f(-1.0f, 0.5f, 0.07f);
   at[3].yaw = 1.0f;
+  at[3].base_velocity = Eigen::Vector3f(0.8f, -0.25f, 0.0f);
   pool.reset(mask, at);
   const PoolState& s = pool.state();
 
@@ -80,8 +81,15 @@ TEST_CASE("reset restores the masked envs only, with their placements", "[pool]"
   for (int i : {1, 3}) {
     CHECK(s.base_pos(i, 0) == Approx(0).margin(1e-6));
     CHECK(s.base_pos(i, 2) == Approx(robot.spawn_height).margin(1e-6));
-    CHECK(s.base_lin_vel.row(i).abs().maxCoeff() == Approx(0).margin(1e-6));
+    // Env 3's base starts moving at its placement's velocity, in the world and the base frame
+    // (the base faces +x at a reset), without turning.
+    for (int k = 0; k < 3; ++k) {
+      CHECK(s.base_lin_vel(i, k) == Approx(at[i].base_velocity[k]).margin(1e-6));
+      CHECK(s.base_lin_vel_local(i, k) == Approx(at[i].base_velocity[k]).margin(1e-6));
+    }
+    CHECK(s.base_ang_vel.row(i).abs().maxCoeff() == Approx(0).margin(1e-6));
     CHECK(s.joint_vel.row(i).abs().maxCoeff() == Approx(0).margin(1e-6));
+    CHECK(s.object_lin_vel.row(i).abs().maxCoeff() == Approx(0).margin(1e-6));
     const Eigen::ArrayXf offsets =
         s.joint_pos.row(i).transpose() - robot.default_joint_pos.cast<float>().array();
     CHECK(offsets.abs().maxCoeff() <= 0.05f + 1e-6f);
@@ -97,8 +105,8 @@ TEST_CASE("reset restores the masked envs only, with their placements", "[pool]"
   CHECK_FALSE(s.joint_pos.row(1).isApprox(s.joint_pos.row(3)));
 }
 
-TEST_CASE("ObjectPlacement::along puts the object at a distance and heading", "[pool]") {
-  const ObjectPlacement p = ObjectPlacement::along(2.0, M_PI / 2, 0.07);
+TEST_CASE("ResetPlacement::along puts the object at a distance and heading", "[pool]") {
+  const ResetPlacement p = ResetPlacement::along(2.0, M_PI / 2, 0.07);
   CHECK(p.position.x() == Approx(0).margin(1e-6));
   CHECK(p.position.y() == Approx(2.0));
   CHECK(p.position.z() == Approx(0.07));
@@ -140,7 +148,7 @@ TEST_CASE("touching the ball counts one contact onset, and feet report ground co
   SceneSpec scene = task_scene("unitree_h1", "soccer_ball");
   WorldPool pool(scene, 2, 1);
   // Env 0: the ball drops onto the left foot's toe; env 1: the ball lies 2 m away.
-  std::vector<ObjectPlacement> at(2);
+  std::vector<ResetPlacement> at(2);
   at[0].position = Eigen::Vector3f(0.1f, 0.2f, 0.2f);
   at[1].position = Eigen::Vector3f(2.0f, 0.0f, 0.07f);
   pool.reset(EnvMask::Ones(2), at);

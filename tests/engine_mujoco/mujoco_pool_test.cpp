@@ -21,7 +21,7 @@
 using namespace ogmp;
 using Catch::Matchers::Contains;
 using engine::EnvMask;
-using engine::ObjectPlacement;
+using engine::ResetPlacement;
 using engine::RowArrayXXf;
 using engine_mujoco::MujocoPool;
 
@@ -44,8 +44,8 @@ TEST_CASE("after a reset the MuJoCo pool's state is the Bullet pool's", "[mujoco
   const int n = 3;
   engine::WorldPool bullet(scene, n, 7, 5);
   MujocoPool mujoco(scene, n, 7, 5);
-  std::vector<ObjectPlacement> at;
-  for (int i = 0; i < n; ++i) at.push_back(ObjectPlacement::along(1.0 + i, 0.4 * i, 0.07));
+  std::vector<ResetPlacement> at;
+  for (int i = 0; i < n; ++i) at.push_back(ResetPlacement::along(1.0 + i, 0.4 * i, 0.07));
   bullet.reset(EnvMask::Ones(n), at);
   mujoco.reset(EnvMask::Ones(n), at);
   const engine::PoolState &b = bullet.state(), &m = mujoco.state();
@@ -100,7 +100,7 @@ TEST_CASE("a ball in free fall in MuJoCo follows z = z0 - g t^2 / 2", "[mujoco][
   engine::SceneSpec scene = test::task_scene("berkeley_humanoid", "soccer_ball");
   scene.decimation = 1;
   MujocoPool mujoco(scene, 1, 1);
-  std::vector<ObjectPlacement> at(1);
+  std::vector<ResetPlacement> at(1);
   at[0].position = Eigen::Vector3f(3, 0, 5);
   mujoco.reset(EnvMask::Ones(1), at);
   const RowArrayXXf targets = default_targets(mujoco);
@@ -120,7 +120,7 @@ TEST_CASE("a ball in free fall in MuJoCo follows z = z0 - g t^2 / 2", "[mujoco][
 TEST_CASE("touching the ball counts contact onsets in MuJoCo as in Bullet", "[mujoco]") {
   const engine::SceneSpec scene = test::task_scene("berkeley_humanoid", "soccer_ball");
   // Env 0: the ball drops onto the left leg; env 1: the ball lies 2 m away.
-  std::vector<ObjectPlacement> at(2);
+  std::vector<ResetPlacement> at(2);
   at[0].position = Eigen::Vector3f(0.05f, 0.16f, 0.45f);
   at[1].position = Eigen::Vector3f(2.0f, 0.0f, 0.07f);
   engine::WorldPool bullet(scene, 2, 1);
@@ -212,7 +212,7 @@ TEST_CASE("a ball at rest stays at rest in MuJoCo, and a dropped one bounces",
           "[mujoco][physics]") {
   engine::SceneSpec scene = test::task_scene("berkeley_humanoid", "soccer_ball");
   scene.decimation = 1;
-  std::vector<ObjectPlacement> at(2);
+  std::vector<ResetPlacement> at(2);
   at[0].position = Eigen::Vector3f(2.0f, 0.0f, 0.07f);  // resting on the ground
   at[1].position = Eigen::Vector3f(2.0f, 1.0f, 0.57f);  // 0.5 m above it
   MujocoPool mujoco(scene, 2, 1);

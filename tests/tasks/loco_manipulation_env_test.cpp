@@ -250,17 +250,29 @@ TEST_CASE("multi-policy baseline: each mode's training starts its episodes in th
     s.single_mode_joint_offset = 0.1;
     s.single_mode_position_offset = 0.05f;
     s.single_mode_yaw_offset = 0.26f;
+    s.single_mode_base_speed = Eigen::Vector2f(0.5f, 1.0f);
     LocoManipulationEnv env(s);
     env.reset(4);
     const auto& st = env.pool().state();
     const Eigen::ArrayXf q0 = env.pool().robot().default_joint_pos.cast<float>().array();
-    float max_offset = 0;
+    float max_offset = 0, min_speed = 1e9f, max_speed = 0;
     for (int e = 0; e < 8; ++e) {
       CHECK(env.oracle().automaton().mode()[e] == mode);
       CHECK(env.batch().mode[e] == mode);
       const Eigen::Vector2f robot = st.base_pos.row(e).head<2>().transpose();
       const Eigen::Vector2f ball = st.object_pos.row(e).head<2>().transpose();
       const float to_ball = (ball - robot).norm();
+      // Manipulate starts moving toward the target, as reach hands over; the others at rest.
+      const Eigen::Vector3f v = st.base_lin_vel.row(e).transpose();
+      CHECK(v.z() == 0.0f);
+      CHECK(st.joint_vel.row(e).isZero());
+      CHECK(st.object_lin_vel.row(e).isZero());
+      min_speed = std::min(min_speed, v.norm());
+      max_speed = std::max(max_speed, v.norm());
+      if (mode == Rmd::kManipulate) {
+        const Eigen::Vector2f to_target = env.target().col(e) - robot;
+        CHECK(v.head<2>().normalized().dot(to_target.normalized()) == Approx(1.0f).margin(1e-5));
+      }
       if (mode == Rmd::kReach) {
         CHECK(to_ball == Approx(1.0f).margin(0.01));  // the whole task's start
       } else {
@@ -275,7 +287,37 @@ TEST_CASE("multi-policy baseline: each mode's training starts its episodes in th
       CHECK(max_offset < 1e-3f);
     else
       CHECK((max_offset > 0.02f && max_offset <= 0.1001f));
+    if (mode == Rmd::kManipulate) {  // U(0.5, 1) x the reference speed, and not all the same
+      CHECK(min_speed >= 0.5f * s.oracle.speed * 0.9999f);
+      CHECK(max_speed <= 1.0f * s.oracle.speed * 1.0001f);
+      CHECK(max_speed - min_speed > 0.05f * s.oracle.speed);
+    } else {
+      CHECK(max_speed == 0.0f);
+    }
   }
+}
+
+TEST_CASE("multi-policy baseline: a moving manipulate start keeps up with its reference",
+          "[loco][multi_policy]") {
+  // The robot holding its pose from a start at the reference speed stays within the x bound for
+  // longer than from rest (the first manipulate training ended at step 15 behind the reference).
+  auto steps_within_bounds = [](float speed) {
+    LocoManipulationSettings s = settings("soccer-kick", "berkeley_humanoid", 4);
+    s.single_mode = Rmd::kManipulate;
+    s.single_mode_base_speed = Eigen::Vector2f(speed, speed);
+    LocoManipulationEnv env(s);
+    env.reset(9);
+    const Eigen::MatrixXf hold = default_pose(env);
+    for (int k = 1; k <= 60; ++k) {
+      env.step(hold);
+      if (env.batch().terminated.any()) return k;
+    }
+    return 61;
+  };
+  const int from_rest = steps_within_bounds(0.0f);
+  const int moving = steps_within_bounds(1.0f);
+  INFO("from rest " << from_rest << " steps, moving " << moving);
+  CHECK(moving > from_rest);
 }
 
 TEST_CASE("each ended episode names its cause, and eval.rho_terminations keeps the bounds on",
@@ -373,6 +415,13 @@ TEST_CASE("multi-policy baseline: a bad single mode is named", "[loco][multi_pol
   d.set("env.single_mode_base_offset=[0.05]");
   CHECK_THROWS_WITH(LocoManipulationSettings::from_config(d),
                     Contains("env.single_mode_base_offset"));
+  for (const char* bad : {"[0.5]", "[1.0, 0.5]", "[-0.1, 1.0]", "[0.5, 3.0]", "[nan, 1.0]"}) {
+    Config v = tasks::load_task_config("soccer-kick");
+    v.set(std::string("env.single_mode_base_speed=") + bad);
+    INFO(bad);
+    CHECK_THROWS_WITH(LocoManipulationSettings::from_config(v),
+                      Contains("env.single_mode_base_speed"));
+  }
 }
 
 TEST_CASE("loco-manipulation tables: names, sizes, kinds and the spec that follows",
