@@ -8,9 +8,10 @@
 // six generalised velocities and the dofs of l and its ancestors; both ArticulatedResponse::row
 // and Bullet's fillContactJacobianMultiDof write an exact +0 everywhere else. Bullet sums
 // s += jac[i] * dv[i] in ascending i from s = +0, in float, without FMA (Debian's library is
-// built for baseline x86-64; this file is compiled with -ffp-contract=off). A skipped term is
-// +0 * dv[i] = +0 or -0 (dv[i] finite), and adding a zero to s changes s only when s is -0 and
-// the zero is +0. s is never -0: it starts at +0, +0 + (+-0) = +0, a nonzero s plus a zero is
+// built for baseline x86-64; this file is compiled with -ffp-contract=off, and Bullet's inline
+// helpers it calls must not come from a file contracted with FMA: tools/sanitizer_build.sh).
+// A skipped term is +0 * dv[i] = +0 or -0 (dv[i] finite), and adding a zero to s changes s only
+// when s is -0 and the zero is +0. s is never -0: it starts at +0, +0 + (+-0) = +0, a nonzero s plus a zero is
 // s, and two nonzero floats sum to an exact zero only as +0 under round-to-nearest (an
 // addition whose result is subnormal is exact, so it never rounds to zero either). So the sum
 // over the nonzero pattern, in the same ascending order, is Bullet's sum bit for bit; only a

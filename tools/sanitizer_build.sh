@@ -22,8 +22,13 @@ ogmp_configure_sanitizer() {  # ogmp_configure_sanitizer DIR SANITIZE_FLAGS LINK
   command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   command -v clang++ > /dev/null ||
     { echo "sanitizers: clang++ is missing (tools/bootstrap.sh installs clang)" >&2; return 1; }
+  # -DOGMP_ARCH=: the baseline instruction set, as CI's Release build and Debian's Bullet. With
+  # FMA available, clang contracts a*b+c in Bullet's inline helpers (btPlaneSpace1, btVector3's
+  # operators) wherever it emits them out of line, and the linker keeps one such copy for the
+  # whole program, so the tests that compare with Debian's Bullet bit for bit would differ
+  # (tests/engine/contact_solver_sweep_test.cpp).
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-    "${launcher[@]}" -DCMAKE_UNITY_BUILD=ON -DOGMP_TEST_PCH=ON \
+    "${launcher[@]}" -DCMAKE_UNITY_BUILD=ON -DOGMP_TEST_PCH=ON -DOGMP_ARCH= \
     -DCMAKE_CXX_FLAGS="$flags -fno-omit-frame-pointer" \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_EXE_LINKER_FLAGS="$link" -DCMAKE_SHARED_LINKER_FLAGS="$link" "$@" > /dev/null

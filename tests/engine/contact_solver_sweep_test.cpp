@@ -199,13 +199,9 @@ TEST_CASE("on the test tree the sweep gives Bullet's sweep's bits, step by step"
     CHECK(a.impulses().size() > 6);  // feet on the plane, the ball on a foot
   }
   SECTION("Bullet's rows: our sweep against btMultiBodyConstraintSolver itself") {
-#if defined(__clang__)
-    // Built with clang (the sanitizer builds), this comparison with Debian's GCC-built Bullet
-    // differed in 218 of 240 steps while the one above (both sweeps built by the same compiler)
-    // held; why is not run down yet. The product builds use GCC, where it holds bit for bit.
-    WARN("skipped under clang: the sweep against GCC-built Bullet is checked in GCC builds");
-    return;
-#endif
+    // Holds where no FMA rounds Bullet's inline helpers differently from Debian's library: GCC
+    // inlines them; clang's sanitizer builds emit some out of line and are therefore built for
+    // the baseline instruction set (tools/sanitizer_build.sh).
     auto* ours = new SharedResponseSolver(/*per_row=*/true);
     Scene a{std::make_unique<btMultiBodyConstraintSolver>()};
     Scene b{std::unique_ptr<btMultiBodyConstraintSolver>(ours)};
