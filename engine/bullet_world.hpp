@@ -45,8 +45,8 @@ class EnvWorld {
   // Teleports: base link frame pose (URDF base link, not the COM) moving at `base_velocity`
   // (world frame, no rotation), joint positions `q` (J) at rest; the object to `object_pose` at
   // rest. Drops cached contacts.
-  void set_state(const btTransform& base_link_pose, const btVector3& base_velocity,
-                 const double* q, const btTransform& object_pose);
+  void set_state(const btTransform& base_link_pose, const btVector3& base_velocity, const double* q,
+                 const btTransform& object_pose);
 
   // What a teleport leaves of a world's past: Bullet's overlapping pairs, whose order decides
   // the order in which contacts are created and solved (it depends on when each pair first

@@ -11,9 +11,9 @@
 // built for baseline x86-64; this file is compiled with -ffp-contract=off, and Bullet's inline
 // helpers it calls must not come from a file contracted with FMA: tools/sanitizer_build.sh).
 // A skipped term is +0 * dv[i] = +0 or -0 (dv[i] finite), and adding a zero to s changes s only
-// when s is -0 and the zero is +0. s is never -0: it starts at +0, +0 + (+-0) = +0, a nonzero s plus a zero is
-// s, and two nonzero floats sum to an exact zero only as +0 under round-to-nearest (an
-// addition whose result is subnormal is exact, so it never rounds to zero either). So the sum
+// when s is -0 and the zero is +0. s is never -0: it starts at +0, +0 + (+-0) = +0, a nonzero s
+// plus a zero is s, and two nonzero floats sum to an exact zero only as +0 under round-to-nearest
+// (an addition whose result is subnormal is exact, so it never rounds to zero either). So the sum
 // over the nonzero pattern, in the same ascending order, is Bullet's sum bit for bit; only a
 // velocity change that is already inf or NaN outside the pattern (0 * inf) would differ.
 // The other side of a ground row is Bullet's fixed solver body (static objects share it; it has

@@ -118,7 +118,7 @@ class WorldPool final : public PhysicsPool {
   int num_joints_;
   std::unique_ptr<SceneShapes> shapes_;
   std::vector<std::unique_ptr<EnvWorld>> worlds_;
-  std::vector<Rng> rngs_;                    // one reset stream per env
+  std::vector<Rng> rngs_;                   // one reset stream per env
   std::vector<ResetPlacement> placements_;  // the last placement per env
   PoolState state_;
   RowArrayXXf clamped_targets_;  // (N x J), scratch for step

@@ -79,7 +79,9 @@ std::string WorldPool::save_state() const {
   bool moving = false;
   for (const Stretch& s : stretches_) moving = moving || !s.placement.base_velocity.isZero(0);
   ByteWriter w;
-  w.value(moving ? kMagicMoving : kMagicAtRest).value(int32_t(num_envs_)).value(int32_t(num_joints_));
+  w.value(moving ? kMagicMoving : kMagicAtRest)
+      .value(int32_t(num_envs_))
+      .value(int32_t(num_joints_));
   w.array(pack_rngs(rngs_)).array(unstable_count_);
   w.value(counters_.steps)
       .value(counters_.env_steps)

@@ -66,8 +66,8 @@ TEST_CASE("a pool whose resets start the base moving resumes bit for bit", "[poo
     at[size_t(i)].base_velocity = Eigen::Vector3f(0.2f * float(i), 0.05f, 0.0f);  // env 0 at rest
   }
   auto build = [&](uint64_t seed) {
-    auto pool = std::make_unique<WorldPool>(randomised_scene("berkeley_humanoid", "soccer_ball"),
-                                            n, seed);
+    auto pool =
+        std::make_unique<WorldPool>(randomised_scene("berkeley_humanoid", "soccer_ball"), n, seed);
     pool->record_history();
     pool->reset(EnvMask::Ones(n), at);
     return pool;
