@@ -104,8 +104,8 @@ TEST_CASE("a float sum from +0 skips exact-zero products without changing a bit"
 TEST_CASE("a row's sweep pattern is where Bullet's dense Jacobian is nonzero", "[contact]") {
   // The tree: link 0 hip (dof 0) -> 1 knee (dof 1) -> 2 foot (dof 2); link 3 hip (dof 3) ->
   // 4 foot (fixed). Generalised velocities: 6 base, then dof k at 6 + k.
-  auto mb = make_tree(false);
-  pose(*mb);
+  PosedTree tree(/*fixed_base=*/false);
+  auto& [mb, r, v, m, shared] = tree;
   const std::vector<std::vector<DofRun>> expected = {
       {{0, 6}},           // base
       {{0, 7}},           // link 0
@@ -114,14 +114,7 @@ TEST_CASE("a row's sweep pattern is where Bullet's dense Jacobian is nonzero", "
       {{0, 6}, {9, 10}},  // link 3
       {{0, 6}, {9, 10}},  // link 4 (fixed joint: its parent's chain)
   };
-  btAlignedObjectArray<btScalar> r;
-  btAlignedObjectArray<btVector3> v;
-  btAlignedObjectArray<btMatrix3x3> m;
-  mb->computeAccelerationsArticulatedBodyAlgorithmMultiDof(btScalar(1.0 / 120), r, v, m, false,
-                                                           false, false);
-  ArticulatedResponse shared;
-  shared.update(*mb);
-  const int n = mb->getNumDofs() + 6;
+  const int n = tree.dofs();
   const auto size = static_cast<size_t>(n);
   std::vector<btScalar> jac(size), jac_s(size), delta_s(size);
   const btVector3 points[2] = {btVector3(0.31f, -0.12f, 0.05f), btVector3(0.1f, 0.05f, 0.3f)};

@@ -28,18 +28,10 @@ double max_abs(const std::vector<btScalar>& v) {
 }
 
 void check_rows_match(bool fixed_base) {
-  auto mb = make_tree(fixed_base);
-  pose(*mb);
-  btAlignedObjectArray<btScalar> r;
-  btAlignedObjectArray<btVector3> v;
-  btAlignedObjectArray<btMatrix3x3> m;
-  // Bullet's response uses the articulated inertias of this pass, as in a step.
-  mb->computeAccelerationsArticulatedBodyAlgorithmMultiDof(btScalar(1.0 / 120), r, v, m, false,
-                                                           false, false);
-  ArticulatedResponse shared;
+  PosedTree tree(fixed_base);
+  auto& [mb, r, v, m, shared] = tree;
   REQUIRE(ArticulatedResponse::supports(*mb));
-  shared.update(*mb);
-  const int n = mb->getNumDofs() + 6;
+  const int n = tree.dofs();
   REQUIRE(n == 10);
   const auto size = static_cast<size_t>(n);
   std::vector<btScalar> jac_b(size), delta_b(size), jac_s(size), delta_s(size);

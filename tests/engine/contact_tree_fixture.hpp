@@ -10,6 +10,8 @@
 #include <memory>
 #include <vector>
 
+#include "engine/articulated_response.hpp"
+
 namespace ogmp::engine::test {
 
 // A floating (or pinned) base with two legs: hip (revolute, y) -> knee (revolute about a
@@ -50,6 +52,25 @@ inline void pose(btMultiBody& mb) {
     mb.setJointVel(links[k], 0.1f * float(k + 1));
   }
 }
+
+// The posed tree after the articulated-body pass of a step (whose inertias Bullet's per-row
+// response uses) and our shared response updated from it, with the pass's scratch arrays that
+// Bullet's row functions take.
+struct PosedTree {
+  std::unique_ptr<btMultiBody> mb;
+  btAlignedObjectArray<btScalar> r;
+  btAlignedObjectArray<btVector3> v;
+  btAlignedObjectArray<btMatrix3x3> m;
+  ArticulatedResponse shared;
+
+  explicit PosedTree(bool fixed_base) : mb(make_tree(fixed_base)) {
+    pose(*mb);
+    mb->computeAccelerationsArticulatedBodyAlgorithmMultiDof(btScalar(1.0 / 120), r, v, m, false,
+                                                             false, false);
+    shared.update(*mb);
+  }
+  int dofs() const { return mb->getNumDofs() + 6; }
+};
 
 // The tree standing on a plane under PD on its joints, a ball dropped onto one foot: contacts
 // multibody-plane, multibody-ball (both manifold orders occur) and ball-plane.
