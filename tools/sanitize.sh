@@ -29,11 +29,7 @@ run_asan() {
     if ((${#targets[@]})); then  # ctest names do not say their executable: run each directly
       for t in "${targets[@]}"; do "tests/$t" "~[slow]~[integration]"; done
     else
-      # Two cases assert bitwise equality with arithmetic of the gcc Release build (Debian's
-      # Bullet; a one-bit-off replay target that must land elsewhere); clang's code for them
-      # differs and they fail here without any sanitizer report. They run in tools/test.
-      ctest -L unit -j "$jobs" --output-on-failure \
-        -E "^(fed Bullet's per-row rows, the solver reproduces Bullet's bit for bit|saved pool states that do not fit or do not replay are refused)\$"
+      ctest -L unit -j "$jobs" --output-on-failure
     fi)
 }
 
