@@ -73,7 +73,8 @@ const Eigen::MatrixXf& Lstm::forward(const float* params, const MatRef& x, int b
           h, batch, g.data(), cp.data(), final_step ? ws.cell.col(col).data() : nullptr,
           ws.tanh_c.col(col).data(), ws.out.col(col).data(),
           final_step ? nullptr : ws.h_prev.col(next).data(),
-          final_step ? nullptr : ws.c_prev.col(next).data(), r != nullptr ? r + next : nullptr,
+          final_step ? nullptr : ws.c_prev.col(next).data(),
+          final_step || r == nullptr ? nullptr : r + next,  // past the last step: no resets
           final_step ? nullptr : ws.h_prev16.data(h, next));
       continue;
     }

@@ -34,7 +34,7 @@ void lstm_cell_forward(int h, int batch, float* g, const float* cp, float* c, fl
   for (int b = 0; b < batch; ++b) {
     float* gb = g + 4 * hh * b;
     const Eigen::Index s = hh * b;  // column b of the H x B matrices
-    const bool zero_next = next_reset != nullptr && next_reset[b] != 0;
+    const bool zero_next = next_h != nullptr && next_reset != nullptr && next_reset[b] != 0;
     for (Eigen::Index r = 0; r < hh; r += kLanes) {
       Out i(gb + r), f(gb + hh + r), gg(gb + 2 * hh + r), o(gb + 3 * hh + r);
       i = i.logistic();
