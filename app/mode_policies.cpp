@@ -80,6 +80,13 @@ ModePolicies resolve_mode_policies(const std::vector<std::pair<std::string, fs::
                   "' (every mode needs one: " + join(mp.modes) + ")");
     }
   }
+  // The evaluation's settings (physics included) are those of the task's first mode's run, not
+  // of whichever run was named first: the same whatever order the flags or the file list them.
+  if (mp.runs.front() != first) {
+    mp.config = load_run_config(mp.runs.front().string());
+    mp.config.set("env.single_mode=\"none\"", "multi-policy evaluation (every mode)");
+    mp.config.set("env.num_envs=1", "multi-policy evaluation");
+  }
   return mp;
 }
 

@@ -20,7 +20,7 @@
 namespace ogmp::app {
 
 struct ModePolicies {
-  Config config;                            // the evaluation's: the runs' task with every mode
+  Config config;  // the evaluation's: the first mode's run's config (physics included), every mode
   std::vector<std::filesystem::path> runs;  // per oracle mode, in the task's mode order
   std::vector<std::string> modes;           // the task's mode names
 };

@@ -70,6 +70,50 @@ void note_physics(nlohmann::json& j, const app::EvalRequest& req) {
 }
 
 // The multi-policy baseline: one run per oracle mode, switched by the oracle.
+// What the ogmp contact solver did over an evaluation (nothing where Bullet's solver ran).
+void print_contact_counters(const engine::SharedSolverCounters& contacts) {
+  if (contacts.solves <= 0) return;
+  const double per = 1.0 / double(contacts.solves);
+  std::printf(
+      "  ogmp contact solver: %lld solves, %.3f manifold points solved and %.3f left out by "
+      "the contact reduction per solve (%.2f %% of the points within reach), last-iteration PGS "
+      "residual mean %.6f m/s, max %.4f\n",
+      contacts.solves, double(contacts.points_solved) * per, double(contacts.points_reduced) * per,
+      100.0 * double(contacts.points_reduced) /
+          double(std::max(1LL, contacts.points_solved + contacts.points_reduced)),
+      contacts.residual_sum * per, contacts.residual_max);
+}
+
+void note_contact_counters(nlohmann::json& j, const engine::SharedSolverCounters& contacts) {
+  if (contacts.solves <= 0) return;
+  j["ogmp_contact_solver"] = {
+      {"solves", contacts.solves},
+      {"points_solved", contacts.points_solved},
+      {"points_reduced", contacts.points_reduced},
+      {"pgs_residual_mean_m_per_s", contacts.residual_sum / double(contacts.solves)},
+      {"pgs_residual_max_m_per_s", contacts.residual_max}};
+}
+
+// --contact-solver, --solver-iterations and --contact-reduction onto the config of `what` (a run,
+// or the multi-policy baseline's shared config).
+void apply_solver_flags(const EvalFlags& f, Config& config, const std::string& what) {
+  if (!f.contact_solver.empty()) {
+    if (!config.has("env.contact_solver"))
+      throw Error("--contact-solver: run " + what + " (task " + config.string("task") +
+                  ") has no Bullet contacts to solve (no env.contact_solver key)");
+    config.set("env.contact_solver=" + f.contact_solver, "--contact-solver " + f.contact_solver);
+  }
+  const bool solver_settings = f.solver_iterations > 0 || f.contact_reduction;
+  if (solver_settings && !config.has("env.solver_iterations"))
+    throw Error("--solver-iterations, --contact-reduction: run " + what + " (task " +
+                config.string("task") + ") has no Bullet contacts to solve");
+  if (f.solver_iterations > 0) {
+    const std::string n = std::to_string(f.solver_iterations);
+    config.set("env.solver_iterations=" + n, "--solver-iterations " + n);
+  }
+  if (f.contact_reduction) config.set("env.contact_reduction=true", "--contact-reduction");
+}
+
 void eval_mode_policies(const EvalFlags& f) {
   if (!f.checkpoint.empty())
     throw Error("--checkpoint names one policy; a multi-policy evaluation uses each run's latest");
@@ -77,7 +121,9 @@ void eval_mode_policies(const EvalFlags& f) {
       f.mode_policies.empty()
           ? app::read_mode_policies_dir(f.run)
           : app::resolve_mode_policies(app::parse_mode_policy_flags(f.mode_policies));
+  // The physics settings are the first policy's run's (every mode's run is of one task and robot).
   Config config = mp.config;
+  apply_solver_flags(f, config, mp.runs.front().string());
   apply_rho_terminations(f, config);
   app::EvalRequest req;
   req.episodes = f.episodes > 0 ? f.episodes
@@ -95,11 +141,14 @@ void eval_mode_policies(const EvalFlags& f) {
     std::printf(" %s=%s", mp.modes[k].c_str(), mp.runs[k].string().c_str());
   std::printf("\n");
   announce_physics(req);
-  const rl::EvalResult r = app::run_evaluation(config, *controller, req, f.plots);
+  engine::SharedSolverCounters contacts;
+  const rl::EvalResult r = app::run_evaluation(config, *controller, req, f.plots, &contacts);
   app::print_eval_table(r, task, req.seed);
+  print_contact_counters(contacts);
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, task, req.seed);
     note_physics(j, req);
+    note_contact_counters(j, contacts);
     nlohmann::json runs = nlohmann::json::object();
     for (size_t k = 0; k < mp.modes.size(); ++k) runs[mp.modes[k]] = mp.runs[k].string();
     j["mode_policies"] = runs;
@@ -157,21 +206,7 @@ void eval(const EvalFlags& f) {
   }
   if (!f.mode_policies.empty() || app::is_mode_policies_dir(f.run)) return eval_mode_policies(f);
   Config config = app::load_run_config(f.run);
-  if (!f.contact_solver.empty()) {
-    if (!config.has("env.contact_solver"))
-      throw Error("--contact-solver: run " + f.run + " (task " + config.string("task") +
-                  ") has no Bullet contacts to solve (no env.contact_solver key)");
-    config.set("env.contact_solver=" + f.contact_solver, "--contact-solver " + f.contact_solver);
-  }
-  const bool solver_settings = f.solver_iterations > 0 || f.contact_reduction;
-  if (solver_settings && !config.has("env.solver_iterations"))
-    throw Error("--solver-iterations, --contact-reduction: run " + f.run + " (task " +
-                config.string("task") + ") has no Bullet contacts to solve");
-  if (f.solver_iterations > 0) {
-    const std::string n = std::to_string(f.solver_iterations);
-    config.set("env.solver_iterations=" + n, "--solver-iterations " + n);
-  }
-  if (f.contact_reduction) config.set("env.contact_reduction=true", "--contact-reduction");
+  apply_solver_flags(f, config, f.run);
   apply_rho_terminations(f, config);
   const app::EvalRequest req = eval_request(f, config);
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
@@ -185,29 +220,11 @@ void eval(const EvalFlags& f) {
   engine::SharedSolverCounters contacts;
   const rl::EvalResult r = app::run_evaluation(config, policy, req, f.plots, &contacts);
   app::print_eval_table(r, task, req.seed);
-  if (contacts.solves > 0) {
-    const double per = 1.0 / double(contacts.solves);
-    std::printf(
-        "  ogmp contact solver: %lld solves, %.3f manifold points solved and %.3f left out by "
-        "the contact reduction per solve (%.2f %% of the points within reach), last-iteration PGS "
-        "residual mean %.6f m/s, max %.4f\n",
-        contacts.solves, double(contacts.points_solved) * per,
-        double(contacts.points_reduced) * per,
-        100.0 * double(contacts.points_reduced) /
-            double(std::max(1LL, contacts.points_solved + contacts.points_reduced)),
-        contacts.residual_sum * per, contacts.residual_max);
-  }
+  print_contact_counters(contacts);
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, task, req.seed);
     note_physics(j, req);
-    if (contacts.solves > 0) {
-      j["ogmp_contact_solver"] = {
-          {"solves", contacts.solves},
-          {"points_solved", contacts.points_solved},
-          {"points_reduced", contacts.points_reduced},
-          {"pgs_residual_mean_m_per_s", contacts.residual_sum / double(contacts.solves)},
-          {"pgs_residual_max_m_per_s", contacts.residual_max}};
-    }
+    note_contact_counters(j, contacts);
     j["checkpoint"] = ckpt.string();
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("\nWrote %s\n", f.json.c_str());

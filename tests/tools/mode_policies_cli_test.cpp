@@ -21,11 +21,12 @@ fs::path unique_dir() {
   return tmpl;
 }
 
-void train_tiny(const fs::path& out, const std::string& robot, const std::string& mode) {
+void train_tiny(const fs::path& out, const std::string& robot, const std::string& mode,
+                const std::string& extra = "") {
   const auto r =
       run_ogmp("train --task soccer-kick --robot " + robot +
                " --envs 4 --iterations 1 --threads 1 --no-eval --set env.single_mode=" + mode +
-               " --set train.steps_per_env=8 --out " + out.string());
+               " --set train.steps_per_env=8 " + extra + " --out " + out.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
 }
@@ -52,6 +53,28 @@ TEST_CASE("ogmp eval --mode-policies switches three single-mode runs and refuses
   const nlohmann::json j = ogmp::test::read_json(json);
   CHECK(j["episodes"] == 2);
   CHECK(j["mode_policies"]["manipulate"] == (dir / "manipulate").string());
+  // Trained on the default "ogmp" contact solver, evaluated on it; --contact-solver reaches the
+  // shared config as for one run (it was silently ignored here once).
+  CHECK(j.contains("ogmp_contact_solver"));
+  const fs::path on_bullet = dir / "bullet.json";
+  const auto bullet =
+      run_ogmp("eval --mode-policies " + reach + "," + manipulate + "," + detach +
+               " --episodes 2 --threads 1 --contact-solver bullet --json " + on_bullet.string());
+  INFO(bullet.output);
+  REQUIRE(bullet.status == 0);
+  CHECK_FALSE(ogmp::test::read_json(on_bullet).contains("ogmp_contact_solver"));
+  CHECK_THAT(ok.output, Catch::Matchers::Contains("ogmp contact solver:"));
+  CHECK_THAT(bullet.output, !Catch::Matchers::Contains("ogmp contact solver:"));
+  // The settings are the first mode's run's (reach), in whatever order the runs are named.
+  train_tiny(dir / "reach-bullet", "berkeley_humanoid", "reach", "--set env.contact_solver=bullet");
+  for (const std::string& order :
+       {"reach=" + (dir / "reach-bullet").string() + "," + manipulate + "," + detach,
+        detach + "," + manipulate + ",reach=" + (dir / "reach-bullet").string()}) {
+    const auto r = run_ogmp("eval --mode-policies " + order + " --episodes 2 --threads 1");
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.output, !Catch::Matchers::Contains("ogmp contact solver:"));
+  }
 
   // The same three as a directory: ogmp eval --run prints the same table.
   const fs::path mp = dir / "baseline";
