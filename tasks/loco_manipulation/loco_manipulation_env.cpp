@@ -159,7 +159,7 @@ void LocoManipulationEnv::begin_episodes(const rl::Mask& envs) {
 // the target as far beyond it as in the whole task, and the base already moving toward the
 // target (the reference moves at its speed from the first step; a start at rest falls behind the
 // rho bound within 0.5 s). Detach: the robot on the target (soccer) or the box on it, the object
-// within reach, the base at rest.
+// within reach, the base at rest or arriving along the heading (single_mode_detach_base_speed).
 void LocoManipulationEnv::place_for_single_mode(int e, Rng& r, float heading) {
   const float yaw =
       static_cast<float>(r.uniform(-s_.single_mode_yaw_offset, s_.single_mode_yaw_offset));
@@ -176,16 +176,24 @@ void LocoManipulationEnv::place_for_single_mode(int e, Rng& r, float heading) {
   p.yaw = h;
   if (s_.single_mode == Rmd::kManipulate) {
     target_.col(e) = object + (s_.target_distance - s_.object_start) * dir;
-    const Eigen::Vector2f lo_hi = s_.single_mode_base_speed;
-    const float fraction =
-        lo_hi[1] > lo_hi[0] ? static_cast<float>(r.uniform(lo_hi[0], lo_hi[1])) : lo_hi[0];
     const Eigen::Vector2f to_target = target_.col(e).normalized();
-    p.base_velocity << fraction * s_.oracle.speed * to_target, 0.0f;
-  } else if (s_.oracle.variant == oracle::DetachVariant::kBox) {
+    p.base_velocity << start_speed(s_.single_mode_base_speed, r) * to_target, 0.0f;
+    return;
+  }
+  if (s_.oracle.variant == oracle::DetachVariant::kBox) {
     target_.col(e) = object;
   } else {
     target_.col(e) = shift;
   }
+  p.base_velocity << start_speed(s_.single_mode_detach_base_speed, r) * dir, 0.0f;
+}
+
+// U(lo, hi) times the reference speed; no draw where the range is one value (so a start at rest
+// leaves the episode stream as it was before moving starts existed).
+float LocoManipulationEnv::start_speed(const Eigen::Vector2f& lo_hi, Rng& r) const {
+  const float fraction =
+      lo_hi[1] > lo_hi[0] ? static_cast<float>(r.uniform(lo_hi[0], lo_hi[1])) : lo_hi[0];
+  return fraction * s_.oracle.speed;
 }
 
 // A single mode's episode ends when the oracle leaves the mode. A handoff is cut off like a

@@ -78,6 +78,7 @@ class LocoManipulationEnv final : public rl::VecEnv {
   void write_observations();
   // Multi-policy baseline: where an episode of a single mode's policy starts, and how it ends.
   void place_for_single_mode(int e, Rng& r, float heading);
+  float start_speed(const Eigen::Vector2f& lo_hi, Rng& r) const;
   void end_on_transition(rl::StepBatch& batch, rl::Mask& done);
 
   void build_pool();

@@ -107,14 +107,16 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   }
   s.single_mode_position_offset = static_cast<float>(base_offset[0]);
   s.single_mode_yaw_offset = static_cast<float>(base_offset[1]);
-  const auto base_speed = c.reals("env.single_mode_base_speed");
-  if (base_speed.size() != 2 || !(base_speed[0] >= 0) || !(base_speed[1] >= base_speed[0]) ||
-      base_speed[1] > 2) {
-    throw Error("config key 'env.single_mode_base_speed' (from " +
-                c.origin("env.single_mode_base_speed") +
-                ") must be [lo, hi], 0 <= lo <= hi <= 2 (fractions of the reference speed)");
-  }
-  s.single_mode_base_speed = Eigen::Vector2f(float(base_speed[0]), float(base_speed[1]));
+  auto speed_range = [&c](const std::string& key) {
+    const auto v = c.reals(key);
+    if (v.size() != 2 || !(v[0] >= 0) || !(v[1] >= v[0]) || v[1] > 2) {
+      throw Error("config key '" + key + "' (from " + c.origin(key) +
+                  ") must be [lo, hi], 0 <= lo <= hi <= 2 (fractions of the reference speed)");
+    }
+    return Eigen::Vector2f(float(v[0]), float(v[1]));
+  };
+  s.single_mode_base_speed = speed_range("env.single_mode_base_speed");
+  s.single_mode_detach_base_speed = speed_range("env.single_mode_detach_base_speed");
 
   s.object = c.string(r + "object");
   s.object_start = f(c, r + "object_start", 0.0);

@@ -3,6 +3,7 @@
 #include "tasks/loco_manipulation/loco_manipulation_env.hpp"
 
 #include <catch2/catch.hpp>
+#include <memory>
 
 #include "common/error.hpp"
 #include "tasks/loco_manipulation/reward_terms.hpp"
@@ -297,6 +298,41 @@ TEST_CASE("multi-policy baseline: each mode's training starts its episodes in th
   }
 }
 
+TEST_CASE("multi-policy baseline: detach can start arriving on the target, without new draws",
+          "[loco][multi_policy]") {
+  auto start = [](Eigen::Vector2f speed) {
+    LocoManipulationSettings s = settings("soccer-kick", "berkeley_humanoid", 6);
+    s.single_mode = Rmd::kDetach;
+    s.single_mode_position_offset = 0.05f;
+    s.single_mode_yaw_offset = 0.26f;
+    s.single_mode_detach_base_speed = speed;
+    auto env = std::make_unique<LocoManipulationEnv>(s);
+    env->reset(3);
+    return env;
+  };
+  const auto rest = start(Eigen::Vector2f(0, 0));
+  const auto fixed = start(Eigen::Vector2f(0.8f, 0.8f));
+  const auto spread = start(Eigen::Vector2f(0.5f, 1.0f));
+  const float speed = settings("soccer-kick", "berkeley_humanoid", 1).oracle.speed;
+  for (int e = 0; e < 6; ++e) {
+    INFO("env " << e);
+    CHECK(rest->pool().state().base_lin_vel.row(e).isZero());
+    // One speed draws nothing: the same ball and target as at rest, the base moving along the
+    // task heading (the ball lies ahead along it).
+    CHECK(
+        (fixed->pool().state().object_pos.row(e) == rest->pool().state().object_pos.row(e)).all());
+    CHECK(fixed->target().col(e) == rest->target().col(e));
+    const Eigen::Vector3f v = fixed->pool().state().base_lin_vel.row(e).transpose();
+    CHECK(v.norm() == Approx(0.8f * speed).epsilon(1e-5));
+    const Eigen::Vector2f ball = fixed->pool().state().object_pos.row(e).head<2>().transpose() -
+                                 fixed->pool().state().base_pos.row(e).head<2>().transpose();
+    CHECK(v.head<2>().normalized().dot(ball.normalized()) > 0.9f);
+    const float drawn = spread->pool().state().base_lin_vel.row(e).matrix().norm();
+    CHECK((drawn >= 0.5f * speed * 0.9999f && drawn <= speed * 1.0001f));
+    CHECK(spread->oracle().automaton().mode()[e] == Rmd::kDetach);
+  }
+}
+
 TEST_CASE("multi-policy baseline: a moving manipulate start keeps up with its reference",
           "[loco][multi_policy]") {
   // The robot holding its pose from a start at the reference speed stays within the x bound for
@@ -415,12 +451,13 @@ TEST_CASE("multi-policy baseline: a bad single mode is named", "[loco][multi_pol
   d.set("env.single_mode_base_offset=[0.05]");
   CHECK_THROWS_WITH(LocoManipulationSettings::from_config(d),
                     Contains("env.single_mode_base_offset"));
-  for (const char* bad : {"[0.5]", "[1.0, 0.5]", "[-0.1, 1.0]", "[0.5, 3.0]", "[nan, 1.0]"}) {
-    Config v = tasks::load_task_config("soccer-kick");
-    v.set(std::string("env.single_mode_base_speed=") + bad);
-    INFO(bad);
-    CHECK_THROWS_WITH(LocoManipulationSettings::from_config(v),
-                      Contains("env.single_mode_base_speed"));
+  for (const char* key : {"env.single_mode_base_speed", "env.single_mode_detach_base_speed"}) {
+    for (const char* bad : {"[0.5]", "[1.0, 0.5]", "[-0.1, 1.0]", "[0.5, 3.0]", "[nan, 1.0]"}) {
+      Config v = tasks::load_task_config("soccer-kick");
+      v.set(std::string(key) + "=" + bad);
+      INFO(key << " = " << bad);
+      CHECK_THROWS_WITH(LocoManipulationSettings::from_config(v), Contains(key));
+    }
   }
 }
 
