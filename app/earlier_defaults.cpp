@@ -8,14 +8,16 @@ namespace ogmp::app {
 namespace {
 
 struct EarlierDefault {
-  std::string_view key, value, why;
+  std::string_view key, value, why;  // value: a TOML value, as written after `key =`
 };
 
 // Keys whose task default changed, with the value runs recorded before the change ran with.
-constexpr std::array<EarlierDefault, 1> kEarlierDefaults{{
-    {"env.contact_solver", "bullet",
+constexpr std::array<EarlierDefault, 2> kEarlierDefaults{{
+    {"env.contact_solver", "\"bullet\"",
      "the default became \"ogmp\" after the runs trained on Bullet's solver were recorded "
      "(docs/performance.md)"},
+    {"env.single_mode_detach_base_speed", "[0.0, 0.0]",
+     "detach's episodes started at rest before the key existed (docs/multi-policy.md)"},
 }};
 
 }  // namespace
@@ -23,7 +25,7 @@ constexpr std::array<EarlierDefault, 1> kEarlierDefaults{{
 void apply_earlier_defaults(const Config& stored, Config& resolved) {
   for (const EarlierDefault& d : kEarlierDefaults) {
     if (stored.has(d.key) || !resolved.has(d.key)) continue;
-    resolved.set(std::string(d.key) + "=\"" + std::string(d.value) + "\"",
+    resolved.set(std::string(d.key) + "=" + std::string(d.value),
                  "the default before this key's change (" + std::string(d.why) + ")");
   }
 }

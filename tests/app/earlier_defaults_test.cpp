@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "app/run_config.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -34,4 +35,16 @@ TEST_CASE("a run config recorded before env.contact_solver's default changed kee
   // A task without the key is left alone.
   const Config reach_avoid = app::load_stored_config("task = 'reach-avoid'\n", "stored");
   CHECK_FALSE(reach_avoid.has("env.contact_solver"));
+}
+
+TEST_CASE("a run config recorded before detach could start moving keeps its start at rest",
+          "[app][config]") {
+  const Config now = app::task_config("soccer-kick", "", {});
+  CHECK(now.reals("env.single_mode_detach_base_speed") == std::vector<double>{0.5, 1.0});
+  const std::string before = "task = 'soccer-kick'\n[env]\nsingle_mode = 'detach'\n";
+  const Config old_run = app::load_stored_config(before, "a checkpoint's config");
+  CHECK(old_run.reals("env.single_mode_detach_base_speed") == std::vector<double>{0.0, 0.0});
+  const Config stored = app::load_stored_config(
+      before + "single_mode_detach_base_speed = [0.5, 1.0]\n", "a checkpoint's config");
+  CHECK(stored.reals("env.single_mode_detach_base_speed") == std::vector<double>{0.5, 1.0});
 }

@@ -252,6 +252,7 @@ TEST_CASE("multi-policy baseline: each mode's training starts its episodes in th
     s.single_mode_position_offset = 0.05f;
     s.single_mode_yaw_offset = 0.26f;
     s.single_mode_base_speed = Eigen::Vector2f(0.5f, 1.0f);
+    s.single_mode_detach_base_speed = Eigen::Vector2f::Zero();  // its moving start: below
     LocoManipulationEnv env(s);
     env.reset(4);
     const auto& st = env.pool().state();
