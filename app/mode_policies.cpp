@@ -46,9 +46,13 @@ ModePolicies resolve_mode_policies(const std::vector<std::pair<std::string, fs::
     throw Error("multi-policy evaluation: task '" + task + "' (run " + first.string() +
                 ") has no modes to switch policies by");
   }
-  mp.config = first_config;
-  mp.config.set("env.single_mode=\"none\"", "multi-policy evaluation (every mode)");
-  mp.config.set("env.num_envs=1", "multi-policy evaluation");
+  // A run's config as the evaluation's: the whole task, every mode.
+  auto evaluation_config = [](Config c) {
+    c.set("env.single_mode=\"none\"", "multi-policy evaluation (every mode)");
+    c.set("env.num_envs=1", "multi-policy evaluation");
+    return c;
+  };
+  mp.config = evaluation_config(first_config);
   mp.modes = tasks::make_env(mp.config)->spec().mode_names;
   mp.runs.assign(mp.modes.size(), fs::path());
   for (const auto& [mode, run] : pairs) {
@@ -82,11 +86,8 @@ ModePolicies resolve_mode_policies(const std::vector<std::pair<std::string, fs::
   }
   // The evaluation's settings (physics included) are those of the task's first mode's run, not
   // of whichever run was named first: the same whatever order the flags or the file list them.
-  if (mp.runs.front() != first) {
-    mp.config = load_run_config(mp.runs.front().string());
-    mp.config.set("env.single_mode=\"none\"", "multi-policy evaluation (every mode)");
-    mp.config.set("env.num_envs=1", "multi-policy evaluation");
-  }
+  if (mp.runs.front() != first)
+    mp.config = evaluation_config(load_run_config(mp.runs.front().string()));
   return mp;
 }
 

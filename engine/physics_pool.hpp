@@ -26,8 +26,8 @@ using EnvMask = Eigen::Array<bool, Eigen::Dynamic, 1>;  // (N)
 // frame and its yaw about z, and the floating base's initial linear velocity (world frame; zero:
 // at rest). The robot always starts at the origin, facing +x, at its default pose (as the
 // reference implementation: docs/reference-settings.md); a moving start translates the whole
-// robot rigidly (joint velocities stay zero), as the multi-policy baseline's manipulate
-// episodes begin (docs/multi-policy.md).
+// robot rigidly (joint velocities stay zero), as the multi-policy baseline's manipulate and
+// detach episodes begin (docs/multi-policy.md).
 struct ResetPlacement {
   Eigen::Vector3f position = Eigen::Vector3f::Zero();
   float yaw = 0;

@@ -53,9 +53,10 @@ class WorldPool final : public PhysicsPool {
   void step(const float* joint_targets) override;
 
   // Resets the envs where mask is true: base at (0, 0, spawn_height) facing +x, joints at the
-  // default pose plus U(-r, r) (r = SceneSpec::joint_offset_range, clamped to the limits), all
-  // velocities zero, the object at its placement (default: ObjectSpec::default_position, yaw
-  // 0). placements has N entries; those of unmasked envs are ignored.
+  // default pose plus U(-r, r) (r = SceneSpec::joint_offset_range, clamped to the limits) at
+  // rest, the base moving at the placement's base_velocity (default zero), the object at rest at
+  // its placement (default: ObjectSpec::default_position, yaw 0). placements has N entries;
+  // those of unmasked envs are ignored.
   void reset(const EnvMask& mask);
   void reset(const EnvMask& mask, std::span<const ResetPlacement> placements) override;
   void reset_all();

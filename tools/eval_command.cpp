@@ -69,7 +69,6 @@ void note_physics(nlohmann::json& j, const app::EvalRequest& req) {
   if (req.physics != app::kDefaultPhysics) j["physics"] = app::physics_description(req.physics);
 }
 
-// The multi-policy baseline: one run per oracle mode, switched by the oracle.
 // What the ogmp contact solver did over an evaluation (nothing where Bullet's solver ran).
 void print_contact_counters(const engine::SharedSolverCounters& contacts) {
   if (contacts.solves <= 0) return;
@@ -114,6 +113,7 @@ void apply_solver_flags(const EvalFlags& f, Config& config, const std::string& w
   if (f.contact_reduction) config.set("env.contact_reduction=true", "--contact-reduction");
 }
 
+// The multi-policy baseline: one run per oracle mode, switched by the oracle.
 void eval_mode_policies(const EvalFlags& f) {
   if (!f.checkpoint.empty())
     throw Error("--checkpoint names one policy; a multi-policy evaluation uses each run's latest");
@@ -121,7 +121,7 @@ void eval_mode_policies(const EvalFlags& f) {
       f.mode_policies.empty()
           ? app::read_mode_policies_dir(f.run)
           : app::resolve_mode_policies(app::parse_mode_policy_flags(f.mode_policies));
-  // The physics settings are the first policy's run's (every mode's run is of one task and robot).
+  // The physics settings are the first mode's run's (app::resolve_mode_policies).
   Config config = mp.config;
   apply_solver_flags(f, config, mp.runs.front().string());
   apply_rho_terminations(f, config);

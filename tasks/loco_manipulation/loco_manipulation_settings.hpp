@@ -63,7 +63,7 @@ struct LocoManipulationSettings {
   // oracle's reference speed, as a handoff from reach leaves it (0, 0: at rest).
   Eigen::Vector2f single_mode_base_speed = Eigen::Vector2f::Zero();
   // Detach's the same, along the task heading, as a robot arriving on the target dribbling
-  // (0, 0: at rest, as the committed baseline's kick policy trained).
+  // (0, 0: at rest, as runs recorded before the key trained).
   Eigen::Vector2f single_mode_detach_base_speed = Eigen::Vector2f::Zero();
 
   // Reads and checks the config; `robot` must have a [robots.<robot>] section.
