@@ -1,6 +1,9 @@
 #include "app/metrics_log.hpp"
 
+#include <sys/stat.h>
+
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -26,23 +29,29 @@ std::string header_line(const rl::EnvSpec& spec) {
 MetricsLog::MetricsLog(const std::filesystem::path& file, const rl::EnvSpec& spec, int resumed_at) {
   const std::string header = header_line(spec);
   const bool appending = resumed_at >= 0 && std::filesystem::exists(file);
-  if (appending) keep_rows_up_to(file, header, resumed_at);
+  file_ = file;
+  if (appending) {
+    keep_rows_up_to(file, header, resumed_at);
+  } else {
+    text_ = header + "\n";
+  }
   out_.open(file, appending ? std::ios::app : std::ios::trunc);
   if (!out_) throw Error("cannot write '" + file.string() + "'");
   out_.precision(9);
-  file_ = file;
   if (!appending) {
-    out_ << header << '\n';
+    out_ << text_;
     out_.flush();
     check_written();
   }
+  remember_file();
 }
 
 // A run stopped between checkpoints logged rows past the checkpoint it resumes from; it trains
 // those iterations again, so their rows go (counted in dropped_).
 void MetricsLog::keep_rows_up_to(const std::filesystem::path& file, const std::string& header,
                                  int iteration_limit) {
-  std::istringstream in(read_file(file));
+  const std::string whole = read_file(file);
+  std::istringstream in(whole);
   std::string line, kept;
   std::getline(in, line);
   if (line != header) {
@@ -64,21 +73,60 @@ void MetricsLog::keep_rows_up_to(const std::filesystem::path& file, const std::s
     else
       ++dropped_;
   }
-  if (dropped_ > 0) write_file_atomic(file, kept);
+  // Also rewritten when only blank lines or a last newline differ: the file must hold text_.
+  if (kept != whole) write_file_atomic(file, kept);
+  text_ = std::move(kept);
 }
 
 void MetricsLog::append(const rl::IterationLog& l) {
-  out_ << l.iteration << ',' << l.env_steps << ',' << l.steps_per_s << ',' << l.mean_return << ','
-       << l.mean_length << ',' << l.episodes_finished;
-  for (double v : l.episode_metrics) out_ << ',' << v;
-  for (double v : l.reward_terms) out_ << ',' << v;
+  std::ostringstream row;
+  row.precision(9);
+  row << l.iteration << ',' << l.env_steps << ',' << l.steps_per_s << ',' << l.mean_return << ','
+      << l.mean_length << ',' << l.episodes_finished;
+  for (double v : l.episode_metrics) row << ',' << v;
+  for (double v : l.reward_terms) row << ',' << v;
   const auto& u = l.update;
-  out_ << ',' << u.learning_rate << ',' << u.mean.kl << ',' << u.mean.surrogate << ','
-       << u.mean.value << ',' << u.mean.entropy << ',' << u.mean.clip_fraction << ',' << u.grad_norm
-       << ',' << l.seconds_env << ',' << l.seconds_physics << ',' << l.seconds_task << ','
-       << l.seconds_inference << ',' << l.seconds_learner << ',' << l.seconds_total << '\n';
+  row << ',' << u.learning_rate << ',' << u.mean.kl << ',' << u.mean.surrogate << ','
+      << u.mean.value << ',' << u.mean.entropy << ',' << u.mean.clip_fraction << ',' << u.grad_norm
+      << ',' << l.seconds_env << ',' << l.seconds_physics << ',' << l.seconds_task << ','
+      << l.seconds_inference << ',' << l.seconds_learner << ',' << l.seconds_total << '\n';
+  if (!file_is_ours()) restore();
+  out_ << row.str();
   out_.flush();
   check_written();
+  text_ += row.str();
+}
+
+// The same file (device and inode) at the size this log left it.
+bool MetricsLog::file_is_ours() const {
+  struct stat st {};
+  if (::stat(file_.c_str(), &st) != 0) return false;
+  return static_cast<unsigned long long>(st.st_ino) == inode_ &&
+         static_cast<unsigned long long>(st.st_dev) == device_ &&
+         static_cast<unsigned long long>(st.st_size) == text_.size();
+}
+
+void MetricsLog::restore() {
+  std::fprintf(stderr,
+               "warning: '%s' was replaced, removed or changed by another program while this run "
+               "was writing it; writing the run's %zu bytes back\n",
+               file_.c_str(), text_.size());
+  out_.close();
+  write_file_atomic(file_, text_);
+  out_.clear();
+  out_.open(file_, std::ios::app);
+  if (!out_) throw Error("cannot write '" + file_.string() + "'");
+  remember_file();
+  ++restored_;
+}
+
+void MetricsLog::remember_file() {
+  struct stat st {};
+  if (::stat(file_.c_str(), &st) != 0) {
+    throw Error("cannot read back '" + file_.string() + "': " + std::strerror(errno));
+  }
+  inode_ = static_cast<unsigned long long>(st.st_ino);
+  device_ = static_cast<unsigned long long>(st.st_dev);
 }
 
 // A stream that failed (a full disk, a removed directory) must stop the run with the reason,

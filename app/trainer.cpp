@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "app/run_config.hpp"
 #include "common/error.hpp"
 #include "common/stop_request.hpp"
 #include "rl/checkpoint.hpp"
@@ -26,10 +27,9 @@ void check_checkpoint_belongs(const fs::path& ckpt, const Config& run_config,
                               const fs::path& run_dir) {
   const rl::Checkpoint ck = rl::Checkpoint::read(ckpt);
   if (ck.has("config")) {
-    // On the current defaults, as the run's own config.toml is read (keys added since it was
-    // written take their defaults in both).
-    Config stored = tasks::load_task_config(run_config.string("task"));
-    stored.overlay_string(ck.get("config"), "checkpoint " + ckpt.string());
+    // Read as the run's own config.toml is read: keys added since it was written take their
+    // defaults in both, or the value runs ran with before a default changed (earlier_defaults).
+    Config stored = load_stored_config(ck.get("config"), "checkpoint " + ckpt.string());
     Config expected = run_config;
     for (const char* key : {"train.iterations=0", "train.threads=0", "train.rank_timeout_s=1"}) {
       stored.set(key, "ignored");

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "app/run_config.hpp"
+#include "app/trainer.hpp"
+#include "rl/checkpoint.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace ogmp;
@@ -47,4 +49,23 @@ TEST_CASE("a run config recorded before detach could start moving keeps its star
   const Config stored = app::load_stored_config(
       before + "single_mode_detach_base_speed = [0.5, 1.0]\n", "a checkpoint's config");
   CHECK(stored.reals("env.single_mode_detach_base_speed") == std::vector<double>{0.5, 1.0});
+}
+
+TEST_CASE("a run recorded before a default changed resumes its own checkpoint", "[app][config]") {
+  // config.toml and the checkpoint both lack the key: read the same way, they agree (the
+  // checkpoint was once read on the current defaults and refused its own run).
+  const std::string before = "task = 'soccer-kick'\nrobot = 'unitree_g1'\n[env]\nnum_envs = 8\n";
+  const test::TempDir dir("earlier_defaults_resume");
+  std::ofstream(dir / "config.toml") << before;
+  const Config run_config = app::load_run_config(dir.path().string());
+  rl::Checkpoint ck;
+  ck.put("config", before);
+  ck.put_array("counters", Eigen::Matrix<long long, 3, 1>(16, 1, 1));
+  ck.write(dir / "latest.ckpt");
+  CHECK_NOTHROW(app::check_checkpoint_belongs(dir / "latest.ckpt", run_config, dir.path()));
+  // A checkpoint that does record a different value is still another run's.
+  ck.put("config", before + "single_mode_detach_base_speed = [0.5, 1.0]\n");
+  ck.write(dir / "other.ckpt");
+  CHECK_THROWS_WITH(app::check_checkpoint_belongs(dir / "other.ckpt", run_config, dir.path()),
+                    Catch::Matchers::Contains("another configuration"));
 }

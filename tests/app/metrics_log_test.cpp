@@ -53,6 +53,10 @@ std::vector<std::string> lines_of(const fs::path& file) {
   return lines;
 }
 
+std::string read_file_or_empty(const fs::path& file) {
+  return fs::exists(file) ? read_file(file) : std::string();
+}
+
 }  // namespace
 
 TEST_CASE("a new metrics log writes the header, then one row per iteration", "[app][metrics_log]") {
@@ -106,4 +110,30 @@ TEST_CASE("a resumed metrics log refuses another header or a row without an iter
   write_file_atomic(file, kHeader + "\n1,100\nx,200\n");
   CHECK_THROWS_WITH(app::MetricsLog(file, spec(), 1),
                     Contains(file.string() + "':3: no iteration number"));
+}
+
+TEST_CASE("a metrics log whose file another program replaced, removed or cut writes its rows back",
+          "[app][metrics_log]") {
+  const fs::path file = test::scratch("replaced_metrics.csv");
+  app::MetricsLog log(file, spec(), -1);
+  log.append(log_of(1));
+  log.append(log_of(2));
+  const std::string two_rows = read_file(file);
+  SECTION("replaced by an older version (a git stash or checkout renames a new file in)") {
+    write_file_atomic(file, kHeader + "\n");
+  }
+  SECTION("removed") {
+    fs::remove(file);
+  }
+  SECTION("cut short in place") {
+    fs::resize_file(file, kHeader.size() + 1);
+  }
+  SECTION("left alone") {}
+  const bool touched = read_file_or_empty(file) != two_rows;
+  log.append(log_of(3));
+  log.append(log_of(4));  // the writes after the restore go to the restored file
+  const auto lines = lines_of(file);
+  REQUIRE(lines.size() == 5);
+  for (int i = 1; i <= 4; ++i) CHECK(lines[i].rfind(std::to_string(i) + ",", 0) == 0);
+  CHECK(log.restored_count() == (touched ? 1 : 0));
 }
