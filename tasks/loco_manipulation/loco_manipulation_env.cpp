@@ -269,10 +269,11 @@ bool LocoManipulationEnv::kernel(int e, Eigen::MatrixXf::ConstColXpr ref, int mo
   torque_prev_.col(e) = in.torque.matrix();
 
   // Terminations: the rho bounds (paper eq. 2) in training only (unless an evaluation keeps them,
-  // eval.rho_terminations), the object's in detach only.
+  // eval.rho_terminations), the object's in detach only, the base's in detach its own if set.
   int rho_cause = -1;
   if (!evaluation_ || s_.eval_rho_terminations) {
-    const int axis = oracle::first_rho_violation(p, ref.segment<3>(Rmd::kBasePos), s_.base_rho);
+    const Eigen::Vector3f& base_bound = detaching ? s_.base_rho_detach : s_.base_rho;
+    const int axis = oracle::first_rho_violation(p, ref.segment<3>(Rmd::kBasePos), base_bound);
     if (axis >= 0) {
       rho_cause = lm::rho_end_cause(axis, p[axis] > ref[Rmd::kBasePos + axis]);
     } else if (detaching) {

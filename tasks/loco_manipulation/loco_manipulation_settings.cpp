@@ -152,6 +152,10 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
   s.weights = read_weights(c, loco_manipulation::kRewardTerms, s.regularize);
 
   s.base_rho = bounds<3>(c, "termination.base_rho");
+  // Empty (the default): detach keeps base_rho's bounds, as the reference implementation does.
+  s.base_rho_detach = c.reals("termination.base_rho_detach").empty()
+                          ? s.base_rho
+                          : bounds<3>(c, "termination.base_rho_detach");
   s.object_rho = bounds<2>(c, "termination.object_rho");
   s.success.detach_threshold = o.detach_threshold;
   s.success.kick_distance = f(c, "success.kick_distance", 0.0);

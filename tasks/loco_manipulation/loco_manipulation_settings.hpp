@@ -47,8 +47,9 @@ struct LocoManipulationSettings {
   // [reward] in loco_manipulation::kRewardTerms order; the regularisation terms' weights are
   // already multiplied by 0 where the robot's section says regularize = false.
   std::array<float, loco_manipulation::kRewardTerms.size()> weights{};
-  Eigen::Vector3f base_rho = Eigen::Vector3f::Zero();    // 0 = axis unchecked
-  Eigen::Vector2f object_rho = Eigen::Vector2f::Zero();  // checked in detach only
+  Eigen::Vector3f base_rho = Eigen::Vector3f::Zero();         // 0 = axis unchecked
+  Eigen::Vector3f base_rho_detach = Eigen::Vector3f::Zero();  // in detach (default: base_rho)
+  Eigen::Vector2f object_rho = Eigen::Vector2f::Zero();       // checked in detach only
   SuccessCriteria success;  // [success], with the oracle's detach threshold as the target region
   // The multi-policy baseline (docs/multi-policy.md): -1 trains the single multi-mode policy;
   // a mode (0 reach, 1 manipulate, 2 detach) trains that mode's policy alone: episodes start in

@@ -299,6 +299,43 @@ TEST_CASE("multi-policy baseline: each mode's training starts its episodes in th
   }
 }
 
+TEST_CASE("termination.base_rho_detach bounds the base in detach only, base_rho elsewhere",
+          "[loco][terminations]") {
+  // Bounds so tight that the first step leaves them, in x and y; z unchecked.
+  const Eigen::Vector3f tight(1e-4f, 1e-4f, 0.0f), off = Eigen::Vector3f::Zero();
+  auto first_step_ends = [&](int start_mode, const Eigen::Vector3f& base,
+                             const Eigen::Vector3f& detach) {
+    LocoManipulationSettings s = settings("soccer-kick", "berkeley_humanoid", 1);
+    s.base_rho = base;
+    s.base_rho_detach = detach;
+    if (start_mode == Rmd::kDetach) {
+      s.single_mode = Rmd::kDetach;  // the episode starts in detach, on the target
+      s.single_mode_position_offset = 0.05f;
+    }
+    LocoManipulationEnv env(s);
+    env.reset(1);
+    REQUIRE(env.oracle().automaton().mode()[0] == start_mode);
+    env.step(default_pose(env));
+    REQUIRE(env.oracle().automaton().mode()[0] == start_mode);
+    return env.batch().terminated[0] == 1;
+  };
+  CHECK(first_step_ends(Rmd::kReach, tight, off));        // reach: base_rho
+  CHECK_FALSE(first_step_ends(Rmd::kReach, off, tight));  // ... not the detach bounds
+  CHECK(first_step_ends(Rmd::kDetach, off, tight));       // detach: its own
+  CHECK_FALSE(first_step_ends(Rmd::kDetach, tight, off));
+
+  // Unset (the task default, []) it is base_rho's, as in the reference implementation.
+  Config c = tasks::load_task_config("soccer-kick");
+  CHECK(c.reals("termination.base_rho_detach").empty());
+  const LocoManipulationSettings same = LocoManipulationSettings::from_config(c);
+  CHECK(same.base_rho_detach == same.base_rho);
+  c.set("termination.base_rho_detach=[0.0, 0.0, 0.2]");
+  CHECK(LocoManipulationSettings::from_config(c).base_rho_detach == Eigen::Vector3f(0, 0, 0.2f));
+  c.set("termination.base_rho_detach=[0.4, 0.4]");
+  CHECK_THROWS_WITH(LocoManipulationSettings::from_config(c),
+                    Contains("termination.base_rho_detach") && Contains("3 bounds"));
+}
+
 TEST_CASE("multi-policy baseline: detach can start arriving on the target, without new draws",
           "[loco][multi_policy]") {
   auto start = [](Eigen::Vector2f speed) {
