@@ -121,6 +121,7 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
     j["episodes_ended_by"] = ended;
   }
   if (r.rho_terminations) j["rho_terminations"] = true;
+  if (r.sampled_actions) j["sampled_actions"] = true;
   nlohmann::json per_episode = nlohmann::json::array();
   for (const rl::EpisodeRecord& rec : r.episodes) {
     nlohmann::json e = {{"env", rec.env}, {"length", rec.length}, {"return", rec.ret}};
@@ -144,9 +145,10 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
 }
 
 void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t seed) {
-  std::printf("\nEvaluation: %s, %zu episodes, seed %llu (reference terminations %s)\n",
+  std::printf("\nEvaluation: %s, %zu episodes, seed %llu (reference terminations %s%s)\n",
               task.c_str(), r.episodes.size(), static_cast<unsigned long long>(seed),
-              r.rho_terminations ? "on, as in training" : "off");
+              r.rho_terminations ? "on, as in training" : "off",
+              r.sampled_actions ? "; actions sampled as in training" : "");
   std::printf("  %-20s %10s\n", "metric", "value");
   for (size_t k = 0; k < r.metric_names.size(); ++k) {
     if (is_count(r, k)) {

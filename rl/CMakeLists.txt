@@ -20,6 +20,7 @@ add_library(ogmp_rl
   episode_statistics.cpp
   runner.cpp
   evaluation.cpp
+  sampled_action_controller.cpp
   learner_products.cpp
   bf16_rounding.cpp
 )

@@ -34,6 +34,7 @@ struct EvalResult {
   Eigen::MatrixXd transition_counts;    // M x M, row = from, col = to
   std::vector<std::string> end_causes;  // the env's names for why an episode ends (may be empty)
   bool rho_terminations = false;        // the rho bounds ended episodes too (as in training)
+  bool sampled_actions = false;         // actions drawn around the means, as in training
   Eigen::MatrixXd transition_probabilities() const;
   double metric(const std::string& name) const;  // mean of a named metric; throws if unknown
   int success_metric() const;                    // index of the kSuccess metric, -1 if none

@@ -161,6 +161,10 @@ void Policy::check_env(const EnvSpec& env, const std::string& task) const {
               " actions (a checkpoint of another task or robot?)");
 }
 
+Eigen::VectorXf Policy::action_std() const {
+  return model_.log_std(model_.params().data()).array().exp();
+}
+
 void Policy::act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) {
   const int n = static_cast<int>(obs.cols());
   if (obs.rows() != model_.spec().obs_dim) {

@@ -35,6 +35,9 @@ class Policy : public InferencePolicy {
   const Eigen::MatrixXf& memory_state() const { return state_; }  // (S x N), empty if feedforward
 
   const ActorCriticSpec& spec() const { return model_.spec(); }
+  // The Gaussian's standard deviations, exp(log_std): what training's actions spread around the
+  // means act() returns (rl/sampled_action_controller.hpp draws them for an evaluation).
+  Eigen::VectorXf action_std() const;
   // Throws ogmp::Error, naming the checkpoint's task and robot and `task` (e.g. "task
   // 'reach-avoid'"), unless the policy's observation and action sizes are the env's.
   void check_env(const EnvSpec& env, const std::string& task) const override;

@@ -16,6 +16,7 @@
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "rl/policy.hpp"
+#include "rl/sampled_action_controller.hpp"
 #include "tools/commands.hpp"
 #ifdef OGMP_HAVE_ONNX
 #include "interop/run_deployment.hpp"
@@ -42,6 +43,8 @@ struct EvalFlags {
   bool contact_reduction = false;
   // The rho bounds end episodes as in training (eval.rho_terminations): which one ends them.
   bool rho_terminations = false;
+  // Actions drawn from the policy's Gaussian, as training draws them (a run's policy only).
+  bool sample_actions = false;
 };
 
 void apply_rho_terminations(const EvalFlags& f, Config& config) {
@@ -194,6 +197,8 @@ void eval_onnx(const EvalFlags& f) {
 void eval(const EvalFlags& f) {
   if (f.episodes < 0) throw Error("--episodes must be positive, got " + std::to_string(f.episodes));
   app::check_physics(f.physics);
+  if (!f.policy.empty() && f.sample_actions)
+    throw Error("--sample-actions needs a run's policy (an ONNX policy has no action deviations)");
   if (!f.policy.empty()) return eval_onnx(f);
   if (!f.task.empty() || !f.robot.empty() || !f.sets.empty())
     throw Error("--task, --robot and --set go with --policy; a run keeps its own");
@@ -203,6 +208,11 @@ void eval(const EvalFlags& f) {
     throw Error(
         "--run is required (or --mode-policies for the multi-policy baseline, or --policy "
         "FILE.onnx --task T)");
+  }
+  if (f.sample_actions && (!f.mode_policies.empty() || app::is_mode_policies_dir(f.run))) {
+    throw Error(
+        "--sample-actions draws around one policy's means with its deviations: use it with "
+        "--run of a single policy, not the multi-policy baseline");
   }
   if (!f.mode_policies.empty() || app::is_mode_policies_dir(f.run)) return eval_mode_policies(f);
   Config config = app::load_run_config(f.run);
@@ -218,7 +228,11 @@ void eval(const EvalFlags& f) {
   const std::string task = config.string("task");
   announce_physics(req);
   engine::SharedSolverCounters contacts;
-  const rl::EvalResult r = app::run_evaluation(config, policy, req, f.plots, &contacts);
+  rl::PolicyController means(policy);
+  rl::SampledActionController sampled(means, policy.action_std(), req.seed);
+  rl::Controller& controller = f.sample_actions ? static_cast<rl::Controller&>(sampled) : means;
+  rl::EvalResult r = app::run_evaluation(config, controller, req, f.plots, &contacts);
+  r.sampled_actions = f.sample_actions;
   app::print_eval_table(r, task, req.seed);
   print_contact_counters(contacts);
   if (!f.json.empty()) {
@@ -261,6 +275,9 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--contact-reduction", flags->contact_reduction,
                 "Evaluate with env.contact_reduction on (needs the ogmp solver)");
+  cmd->add_flag("--sample-actions", flags->sample_actions,
+                "Draw each action from the policy's Gaussian as training does (with "
+                "--rho-terminations: episodes as training runs them; a run's policy only)");
   cmd->add_flag("--rho-terminations", flags->rho_terminations,
                 "Keep training's reference (rho) terminations on and report which bound ends the "
                 "episodes (why training episodes end early)");

@@ -13,6 +13,7 @@ ogmp_test(rl_tests SOURCES
   gae_test.cpp
   evaluation_test.cpp
   mode_switched_policy_test.cpp
+  sampled_action_controller_test.cpp
   prepacked_gemm_test.cpp
   normalizer_test.cpp
   checkpoint_test.cpp

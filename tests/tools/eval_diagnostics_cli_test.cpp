@@ -1,6 +1,7 @@
 // `ogmp eval`'s diagnostics on a committed run: what ended the episodes (always), training's rho
-// bounds kept on (--rho-terminations), and the ogmp contact solver's counters (--contact-solver
-// ogmp, with and without the contact reduction).
+// bounds kept on (--rho-terminations), actions drawn as training draws them (--sample-actions),
+// and the ogmp contact solver's counters (--contact-solver ogmp, with and without the contact
+// reduction).
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -53,6 +54,41 @@ TEST_CASE("eval says what ended the episodes, with the rho bounds off and kept o
   const nlohmann::json b = read_json(tmp / "on.json");
   CHECK(b["rho_terminations"] == true);
   CHECK(ended_total(b) == 2);
+}
+
+TEST_CASE("eval --sample-actions runs episodes as training does, for a run's policy only",
+          "[cli][integration]") {
+  const ogmp::test::TempDir tmp("eval_sampled");
+  const auto mean = run_ogmp("eval --run " + kBhKick + " --episodes 2 --threads 1 --json " +
+                             (tmp / "mean.json").string());
+  REQUIRE(mean.status == 0);
+  const auto sampled =
+      run_ogmp("eval --run " + kBhKick +
+               " --episodes 2 --threads 1 --rho-terminations --sample-actions --json " +
+               (tmp / "sampled.json").string());
+  INFO(sampled.output);
+  REQUIRE(sampled.status == 0);
+  CHECK_THAT(sampled.output,
+             Contains("reference terminations on, as in training; actions sampled as in training"));
+  const nlohmann::json a = read_json(tmp / "mean.json"), b = read_json(tmp / "sampled.json");
+  CHECK_FALSE(a.contains("sampled_actions"));
+  CHECK(b["sampled_actions"] == true);
+  CHECK(ended_total(b) == 2);
+  // The noise changes the episodes: their returns differ from the deterministic ones.
+  CHECK(a["per_episode"][0]["return"] != b["per_episode"][0]["return"]);
+  // Again with the same seed: the same episodes.
+  REQUIRE(run_ogmp("eval --run " + kBhKick +
+                   " --episodes 2 --threads 2 --rho-terminations --sample-actions --json " +
+                   (tmp / "again.json").string())
+              .status == 0);
+  CHECK(read_json(tmp / "again.json")["per_episode"] == b["per_episode"]);
+
+  ogmp::test::check_fails_with(
+      "eval --run " + ogmp::test::committed_run("multi-policy-soccer-kick-berkeley_humanoid") +
+          " --episodes 1 --sample-actions",
+      {"--sample-actions", "single policy"});
+  ogmp::test::check_fails_with("eval --policy x.onnx --task soccer-kick --sample-actions",
+                               {"--sample-actions", "ONNX"});
 }
 
 TEST_CASE("eval on the ogmp contact solver reports its counters", "[cli][integration]") {
