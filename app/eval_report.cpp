@@ -16,15 +16,24 @@ bool is_count(const rl::EvalResult& r, size_t k) {
   return k < r.metric_kinds.size() && r.metric_kinds[k] == rl::MetricKind::kCount;
 }
 
-// The causes that ended at least one episode, with their share of the episodes.
+// The causes that ended at least one episode, with their share of the episodes, the median
+// length of the episodes each ended, and (with modes) the share that ended in each mode.
 void print_end_causes(const rl::EvalResult& r) {
   if (r.end_causes.empty() || r.episodes.empty()) return;
   const std::vector<int> counts = r.end_cause_counts();
-  std::printf("\n  episodes ended by     share\n");
+  const std::vector<double> medians = r.end_cause_median_lengths();
+  const Eigen::MatrixXi by_mode = r.end_causes_by_mode();
+  const double n = static_cast<double>(r.episodes.size());
+  std::printf("\n  %-20s %10s %12s", "episodes ended by", "share", "median step");
+  for (const std::string& m : r.modes) std::printf(" %14s", ("in " + m).c_str());
+  std::printf("\n");
   for (size_t k = 0; k < counts.size(); ++k) {
     if (counts[k] == 0) continue;
-    std::printf("  %-20s %9.1f%%\n", r.end_causes[k].c_str(),
-                100.0 * counts[k] / static_cast<double>(r.episodes.size()));
+    std::printf("  %-20s %9.1f%% %12.1f", r.end_causes[k].c_str(), 100.0 * counts[k] / n,
+                medians[k]);
+    for (Eigen::Index m = 0; m < by_mode.cols(); ++m)
+      std::printf(" %13.1f%%", 100.0 * by_mode(static_cast<Eigen::Index>(k), m) / n);
+    std::printf("\n");
   }
 }
 
@@ -119,6 +128,20 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
     const std::vector<int> counts = r.end_cause_counts();
     for (size_t k = 0; k < r.end_causes.size(); ++k) ended[r.end_causes[k]] = counts[k];
     j["episodes_ended_by"] = ended;
+    // The same counts split by the mode each episode ended in, and each cause's median length.
+    const Eigen::MatrixXi by_mode = r.end_causes_by_mode();
+    const std::vector<double> medians = r.end_cause_median_lengths();
+    nlohmann::json split = nlohmann::json::object(), median = nlohmann::json::object();
+    for (size_t k = 0; k < r.end_causes.size(); ++k) {
+      median[r.end_causes[k]] = counts[k] == 0 ? nlohmann::json(nullptr) : nlohmann::json(medians[k]);
+      if (by_mode.size() == 0) continue;
+      nlohmann::json row = nlohmann::json::object();
+      for (size_t m = 0; m < r.modes.size(); ++m)
+        row[r.modes[m]] = by_mode(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(m));
+      split[r.end_causes[k]] = row;
+    }
+    if (by_mode.size() != 0) j["episodes_ended_by_mode"] = split;
+    j["end_cause_median_length"] = median;
   }
   if (r.rho_terminations) j["rho_terminations"] = true;
   if (r.sampled_actions) j["sampled_actions"] = true;

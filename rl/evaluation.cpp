@@ -1,5 +1,7 @@
 #include "rl/evaluation.hpp"
 
+#include <algorithm>
+
 #include "common/error.hpp"
 
 namespace ogmp::rl {
@@ -49,6 +51,35 @@ std::vector<int> EvalResult::end_cause_counts() const {
   for (const EpisodeRecord& rec : episodes) {
     if (rec.end_cause >= 0 && static_cast<size_t>(rec.end_cause) < out.size())
       out[static_cast<size_t>(rec.end_cause)] += 1;
+  }
+  return out;
+}
+
+Eigen::MatrixXi EvalResult::end_causes_by_mode() const {
+  if (end_causes.empty() || modes.empty()) return {};
+  Eigen::MatrixXi out = Eigen::MatrixXi::Zero(static_cast<Eigen::Index>(end_causes.size()),
+                                              static_cast<Eigen::Index>(modes.size()));
+  for (const EpisodeRecord& rec : episodes) {
+    if (rec.end_cause < 0 || rec.end_cause >= out.rows()) continue;
+    if (rec.final_mode < 0 || rec.final_mode >= out.cols()) continue;
+    out(rec.end_cause, rec.final_mode) += 1;
+  }
+  return out;
+}
+
+std::vector<double> EvalResult::end_cause_median_lengths() const {
+  std::vector<std::vector<int>> lengths(end_causes.size());
+  for (const EpisodeRecord& rec : episodes) {
+    if (rec.end_cause >= 0 && static_cast<size_t>(rec.end_cause) < lengths.size())
+      lengths[static_cast<size_t>(rec.end_cause)].push_back(rec.length);
+  }
+  std::vector<double> out(end_causes.size(), 0.0);
+  for (size_t k = 0; k < lengths.size(); ++k) {
+    std::vector<int>& v = lengths[k];
+    if (v.empty()) continue;
+    std::sort(v.begin(), v.end());
+    const size_t h = v.size() / 2;
+    out[k] = v.size() % 2 == 1 ? v[h] : 0.5 * (v[h - 1] + v[h]);
   }
   return out;
 }

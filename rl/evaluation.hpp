@@ -49,6 +49,13 @@ struct EvalResult {
   std::vector<ModeEntry> mode_entries() const;
   // Per end_causes entry, the episodes that ended for that reason.
   std::vector<int> end_cause_counts() const;
+  // Per end_causes entry (row) and final mode (column), the episodes that ended for that reason
+  // in that mode: where in the task each cause strikes (e.g. falls in reach vs. in detach).
+  // 0 x 0 without end causes or without modes.
+  Eigen::MatrixXi end_causes_by_mode() const;
+  // Per end_causes entry, the median length of the episodes it ended (0 where none): whether a
+  // cause strikes early (a first-second fall) or late.
+  std::vector<double> end_cause_median_lengths() const;
 };
 
 // Called after every step with the batch and which envs are still in their first episode.

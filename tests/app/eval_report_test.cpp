@@ -113,6 +113,48 @@ TEST_CASE("the evaluation JSON says why each episode ended, every cause counted"
   CHECK(app::eval_json(r, "soccer-kick", 42)["rho_terminations"] == true);
 }
 
+TEST_CASE("end causes split by the mode each episode ended in, with their median lengths",
+          "[app][eval_report]") {
+  rl::EvalResult r = two_episodes();
+  r.end_causes = {"time limit", "fall", "rho base z-"};
+  // Five episodes: two falls in reach (lengths 2 and 4), one fall in kick (length 9), one
+  // rho cut in kick (length 7), one time limit in kick (length 4).
+  rl::EpisodeRecord e = r.episodes[1];
+  auto add = [&](int length, int mode, int cause) {
+    e.length = length;
+    e.final_mode = mode;
+    e.end_cause = cause;
+    return e;
+  };
+  r.episodes = {add(2, 0, 1), add(4, 0, 1), add(9, 1, 1), add(7, 1, 2), add(4, 1, 0)};
+  const Eigen::MatrixXi by_mode = r.end_causes_by_mode();
+  REQUIRE(by_mode.rows() == 3);
+  REQUIRE(by_mode.cols() == 2);
+  CHECK(by_mode(0, 0) == 0);  // time limit: only in kick
+  CHECK(by_mode(0, 1) == 1);
+  CHECK(by_mode(1, 0) == 2);  // falls: two in reach, one in kick
+  CHECK(by_mode(1, 1) == 1);
+  CHECK(by_mode(2, 0) == 0);
+  CHECK(by_mode(2, 1) == 1);
+  CHECK(by_mode.sum() == 5);
+  // Medians: falls {2, 4, 9} -> 4; an even count averages the middle two.
+  CHECK(r.end_cause_median_lengths() == std::vector<double>{4.0, 4.0, 7.0});
+  r.episodes.push_back(add(5, 0, 2));  // rho: {7, 5} -> 6
+  CHECK(r.end_cause_median_lengths()[2] == 6.0);
+
+  const nlohmann::json j = app::eval_json(r, "soccer-kick", 42);
+  CHECK(j["episodes_ended_by_mode"]["fall"] == nlohmann::json({{"reach", 2}, {"kick", 1}}));
+  CHECK(j["episodes_ended_by_mode"]["rho base z-"] == nlohmann::json({{"reach", 1}, {"kick", 1}}));
+  CHECK(j["end_cause_median_length"]["fall"].get<double>() == 4.0);
+
+  // A cause that ended nothing has no median; a task without modes has no split.
+  r.end_causes.push_back("unstable");
+  CHECK(app::eval_json(r, "soccer-kick", 42)["end_cause_median_length"]["unstable"].is_null());
+  r.modes.clear();
+  CHECK(r.end_causes_by_mode().size() == 0);
+  CHECK_FALSE(app::eval_json(r, "soccer-kick", 42).contains("episodes_ended_by_mode"));
+}
+
 TEST_CASE("the evaluation request comes from [eval]", "[app][eval_report]") {
   Config c = Config::from_string("[eval]\nepisodes = 12\nseed = 3\n", "test");
   const app::EvalRequest req = app::eval_request_from(c);

@@ -43,6 +43,14 @@ TEST_CASE("eval says what ended the episodes, with the rho bounds off and kept o
        {"rho base x+", "rho base x-", "rho base y+", "rho base y-", "rho base z+", "rho base z-"})
     CHECK(a["episodes_ended_by"][cause] == 0);
   CHECK(a["per_episode"][0].contains("end_cause"));
+  // The split by final mode adds up to the same counts, and the table prints a column per mode.
+  for (const auto& [cause, row] : a["episodes_ended_by_mode"].items()) {
+    int sum = 0;
+    for (const auto& [mode, count] : row.items()) sum += count.get<int>();
+    CHECK(sum == a["episodes_ended_by"][cause].get<int>());
+  }
+  CHECK_THAT(off.output, Contains("in manipulate"));
+  CHECK_THAT(off.output, Contains("median step"));
   CHECK_FALSE(a.contains("ogmp_contact_solver"));  // Bullet's solver: no counters
 
   const auto on =
