@@ -93,6 +93,15 @@ Trainer::Trainer(RunSetup setup, Communicator* comm)
       if (rl::find_intact_checkpoint(setup_.dir)) {
         ckpt = rl::latest_checkpoint(setup_.dir).string();
         check_checkpoint_belongs(ckpt, config, setup_.dir);
+      } else if (const auto damaged = rl::damaged_checkpoints(setup_.dir); !damaged.empty()) {
+        // Checkpoints exist but none reads: starting again would drop metrics.csv's rows and
+        // overwrite the files someone may still recover, so stop and say what is wrong.
+        std::string list;
+        for (const std::string& d : damaged) list += "\n  " + d;
+        throw Error("--resume " + setup_.dir.string() + ": none of its " +
+                    std::to_string(damaged.size()) + " checkpoint file(s) is intact:" + list +
+                    "\nRestore an intact copy into " + (setup_.dir / "checkpoints").string() +
+                    ", or remove that directory to train the run again from iteration 0");
       }
     }
     comm_->broadcast(ckpt);

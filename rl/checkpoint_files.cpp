@@ -87,4 +87,26 @@ std::optional<fs::path> find_intact_checkpoint(const fs::path& run_dir, std::str
   return std::nullopt;
 }
 
+std::vector<std::string> damaged_checkpoints(const fs::path& run_dir) {
+  const fs::path dir = run_dir / "checkpoints";
+  std::vector<std::pair<long long, fs::path>> files;
+  std::error_code ec;
+  if (fs::is_directory(dir)) {
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (!entry.is_regular_file()) continue;
+      const long long n = entry.path().filename() == "latest.ckpt" ? (1LL << 62)
+                                                                    : iteration_of(entry.path());
+      if (n >= 0) files.emplace_back(n, entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::string> out;
+  for (const auto& [n, p] : files) {
+    std::string why;
+    if (!reads(p, &why)) out.push_back(p.filename().string() + ": " + why);
+  }
+  return out;
+}
+
 }  // namespace ogmp::rl

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ogmp::rl {
 
@@ -21,5 +22,11 @@ void publish_latest(const std::filesystem::path& run_dir, const std::filesystem:
 // std::nullopt when the run has no intact checkpoint at all.
 std::optional<std::filesystem::path> find_intact_checkpoint(const std::filesystem::path& run_dir,
                                                             std::string* warning = nullptr);
+
+// Every checkpoint file of the run (latest.ckpt and the iter_N.ckpt) that does not read and
+// check, each as "name: why", newest first. With no intact checkpoint, an empty list means the
+// run was stopped before its first one; a non-empty list means its training exists but is
+// damaged, which a resume must not paper over by starting again.
+std::vector<std::string> damaged_checkpoints(const std::filesystem::path& run_dir);
 
 }  // namespace ogmp::rl

@@ -79,3 +79,23 @@ TEST_CASE("a damaged or missing latest.ckpt falls back to the newest intact iter
   CHECK_THAT(warning, Contains("missing"));
   CHECK(rl::latest_checkpoint(run.path()).filename() == "iter_000100.ckpt");
 }
+
+TEST_CASE("damaged checkpoints are listed newest first with why, intact ones left out",
+          "[rl][checkpoint]") {
+  test::TempDir run("ckpt_damaged");
+  fs::create_directories(run / "checkpoints");
+  CHECK(rl::damaged_checkpoints(run.path()).empty());  // stopped before the first checkpoint
+  write_checkpoint(run.path(), 50);
+  const fs::path newest = write_checkpoint(run.path(), 100);
+  rl::publish_latest(run.path(), newest);
+  CHECK(rl::damaged_checkpoints(run.path()).empty());  // every file intact
+  const std::string bytes = read_file(newest);
+  fs::remove(run / "checkpoints/latest.ckpt");
+  { std::ofstream(run / "checkpoints/latest.ckpt", std::ios::binary) << bytes.substr(0, 20); }
+  { std::ofstream(run / "checkpoints/iter_000050.ckpt", std::ios::binary) << "not one"; }
+  { std::ofstream(run / "checkpoints/notes.txt") << "not a checkpoint name"; }
+  const std::vector<std::string> damaged = rl::damaged_checkpoints(run.path());
+  REQUIRE(damaged.size() == 2);  // iter 100 still reads
+  CHECK_THAT(damaged[0], Contains("latest.ckpt: "));
+  CHECK_THAT(damaged[1], Contains("iter_000050.ckpt: "));
+}

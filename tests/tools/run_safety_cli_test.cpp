@@ -1,5 +1,6 @@
 // A training run under the things that go wrong: SIGTERM mid-run, a second process on the same
-// run directory, a kill before the first checkpoint, a full disk, and a checkpoint of another run.
+// run directory, a kill before the first checkpoint, every checkpoint damaged, a full disk, and a
+// checkpoint of another run.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <thread>
 
 #include "tests/support/temp_dir.hpp"
@@ -107,6 +109,33 @@ TEST_CASE("a run killed before its first checkpoint starts again on --resume",
   CHECK_THAT(r.output, Contains("no checkpoint yet"));
   CHECK(metrics_rows(run) == 2);
   CHECK(fs::exists(run / "checkpoints" / "latest.ckpt"));
+}
+
+TEST_CASE("a run whose checkpoints are all damaged is not started again on --resume",
+          "[tools][integration]") {
+  TempDir dir("damaged_ckpt");
+  const fs::path run = dir / "run";
+  REQUIRE(run_ogmp("train --task reach-avoid --iterations 2 --threads 1 --no-eval --out " +
+                   run.string())
+              .status == 0);
+  // Every checkpoint cut short, as a copy onto a full disk would leave them.
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(run / "checkpoints")) files.push_back(e.path());
+  for (const fs::path& p : files) {
+    fs::remove(p);
+    std::ofstream(p, std::ios::binary) << "OGMP";
+  }
+  const std::string before = [&] {
+    std::ifstream in(run / "metrics.csv");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  check_fails_with("train --resume " + run.string() + " --iterations 3 --threads 1 --no-eval",
+                   {"none of its", "is intact", "latest.ckpt", "remove that directory"});
+  // Nothing was overwritten: the rows and the damaged files are as they were.
+  std::ifstream in(run / "metrics.csv");
+  CHECK(std::string(std::istreambuf_iterator<char>(in), {}) == before);
+  CHECK(metrics_rows(run) == 2);
+  for (const fs::path& p : files) CHECK(fs::file_size(p) == 4);
 }
 
 TEST_CASE("a checkpoint of another run is not resumed", "[tools][integration]") {
