@@ -45,7 +45,8 @@ void add_bench_all_command(CLI::App& bench_app) {
   cmd->add_option("--robots", flags->options.robots, "Robots for the engine section")
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--threads", flags->options.threads, "Threads, 0 = all cores");
+  cmd->add_option("--threads", flags->options.threads, "Threads, 0 = all cores")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--engine-envs", flags->options.engine_envs, "Envs per engine benchmark")
       ->capture_default_str();
   cmd->add_option("--engine-steps", flags->options.engine_steps, "Steps per engine phase")

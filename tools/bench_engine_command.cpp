@@ -45,7 +45,8 @@ void add_bench_engine_command(CLI::App& bench_app) {
                   "Object in every env (assets/objects/<name>.toml, or none)");
   cmd->add_option("--envs", flags->options.envs, "Number of envs (default 256)");
   cmd->add_option("--threads", flags->options.threads,
-                  "Worker threads for the K-thread phase, 0 = all cores");
+                  "Worker threads for the K-thread phase, 0 = all cores")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--steps", flags->options.steps, "Env steps per timed phase (default 20)");
   cmd->add_option("--rounds", flags->options.rounds,
                   "Timed rounds; the fastest counts (default 5)");

@@ -35,7 +35,8 @@ void add_bench_task_command(CLI::App& bench) {
   cmd->add_option("--robot", flags->options.robot, "Robot (default: the task's, from its TOML)");
   cmd->add_option("--envs", flags->options.envs, "Environments")->capture_default_str();
   cmd->add_option("--steps", flags->options.steps, "Measured env steps")->capture_default_str();
-  cmd->add_option("--threads", flags->options.threads, "Threads, 0 = all cores");
+  cmd->add_option("--threads", flags->options.threads, "Threads, 0 = all cores")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--json", flags->json, "Write the figures as JSON");
   cmd->callback([flags] { bench_task(*flags); });
 }

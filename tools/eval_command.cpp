@@ -195,7 +195,6 @@ void eval_onnx(const EvalFlags& f) {
 }
 
 void eval(const EvalFlags& f) {
-  if (f.episodes < 0) throw Error("--episodes must be positive, got " + std::to_string(f.episodes));
   app::check_physics(f.physics);
   if (!f.policy.empty() && f.sample_actions)
     throw Error("--sample-actions needs a run's policy (an ONNX policy has no action deviations)");
@@ -259,9 +258,11 @@ void add_eval_command(CLI::App& app) {
          "Multi-policy baseline: one run per oracle mode, e.g. reach=DIR,manipulate=DIR,detach=DIR")
       ->delimiter(',');
   cmd->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (default: the run's latest)");
-  cmd->add_option("--episodes", flags->episodes, "Episodes to evaluate (default: eval.episodes)");
+  cmd->add_option("--episodes", flags->episodes, "Episodes to evaluate (default: eval.episodes)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", flags->seed, "Evaluation seed (default: eval.seed)");
-  cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores");
+  cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->add_option("--plots", flags->plots,
                   "Write SVG plots (transition heatmap, trajectories) into this directory");

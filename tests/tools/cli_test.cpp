@@ -9,6 +9,7 @@
 
 #include "common/files.hpp"
 #include "run_ogmp.hpp"
+#include "tests/support/committed_runs.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -83,6 +84,19 @@ TEST_CASE("bad input is named and exits non-zero", "[cli][bad_input]") {
                    {"cannot open config file '/nonexistent/ogmp.toml'"});
 
   check_fails_with("eval --run /nonexistent/run", {"not a run directory"});
+
+  // Counts given on the command line are checked before anything runs: 0 episodes is not
+  // "the default", and a negative thread count is not "all cores".
+  const std::string run = ogmp::test::committed_run("reach-avoid");
+  check_fails_with("eval --run " + run + " --episodes 0", {"--episodes", "0"});
+  check_fails_with("eval --run " + run + " --episodes -5", {"--episodes", "-5"});
+  check_fails_with("eval --run " + run + " --threads -1", {"--threads", "-1"});
+  check_fails_with("play --checkpoint " + run + "/checkpoints/latest.ckpt --threads 0",
+                   {"--threads", "0"});
+  check_fails_with("bench task --threads -2", {"--threads", "-2"});
+  check_fails_with("bench engine --robot hector_v1 --threads -2", {"--threads", "-2"});
+  check_fails_with("bench ppo --threads -2", {"--threads", "-2"});
+  check_fails_with("bench all --threads -2", {"--threads", "-2"});
   fs::remove(bad);
   fs::remove(unknown);
 }
