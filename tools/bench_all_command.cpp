@@ -46,7 +46,7 @@ void add_bench_all_command(CLI::App& bench_app) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--threads", flags->options.threads, "Threads, 0 = all cores")
-      ->check(CLI::NonNegativeNumber);
+      ->check(thread_count());
   cmd->add_option("--engine-envs", flags->options.engine_envs, "Envs per engine benchmark")
       ->capture_default_str();
   cmd->add_option("--engine-steps", flags->options.engine_steps, "Steps per engine phase")

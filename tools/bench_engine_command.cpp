@@ -46,7 +46,7 @@ void add_bench_engine_command(CLI::App& bench_app) {
   cmd->add_option("--envs", flags->options.envs, "Number of envs (default 256)");
   cmd->add_option("--threads", flags->options.threads,
                   "Worker threads for the K-thread phase, 0 = all cores")
-      ->check(CLI::NonNegativeNumber);
+      ->check(thread_count());
   cmd->add_option("--steps", flags->options.steps, "Env steps per timed phase (default 20)");
   cmd->add_option("--rounds", flags->options.rounds,
                   "Timed rounds; the fastest counts (default 5)");

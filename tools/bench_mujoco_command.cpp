@@ -61,7 +61,7 @@ void add_bench_mujoco_command(CLI::App& bench_app) {
       ->capture_default_str();
   cmd->add_option("--solver-iterations", flags->options.solver_iterations,
                   "Bullet PGS iterations (default: the engine's 10); changes the physics")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_count());
   cmd->add_option_function<double>(
          "--contact-threshold", [flags](const double& m) { flags->options.contact_threshold = m; },
          "Bullet contact processing threshold of the robot's colliders, m (default: "

@@ -50,7 +50,7 @@ void add_bench_ppo_command(CLI::App& bench_app) {
   cmd->add_option("--obs", flags->options.obs, "Observation size")->capture_default_str();
   cmd->add_option("--actions", flags->options.actions, "Action size")->capture_default_str();
   cmd->add_option("--threads", flags->options.threads, "Worker threads, 0 = all cores")
-      ->check(CLI::NonNegativeNumber)
+      ->check(thread_count())
       ->capture_default_str();
   // Unset: the loco-manipulation tasks' values (assets/tasks/loco_manipulation.toml).
   cmd->add_option("--memory", flags->options.memory,

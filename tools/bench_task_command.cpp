@@ -36,7 +36,7 @@ void add_bench_task_command(CLI::App& bench) {
   cmd->add_option("--envs", flags->options.envs, "Environments")->capture_default_str();
   cmd->add_option("--steps", flags->options.steps, "Measured env steps")->capture_default_str();
   cmd->add_option("--threads", flags->options.threads, "Threads, 0 = all cores")
-      ->check(CLI::NonNegativeNumber);
+      ->check(thread_count());
   cmd->add_option("--json", flags->json, "Write the figures as JSON");
   cmd->callback([flags] { bench_task(*flags); });
 }

@@ -259,10 +259,10 @@ void add_eval_command(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (default: the run's latest)");
   cmd->add_option("--episodes", flags->episodes, "Episodes to evaluate (default: eval.episodes)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_count());
   cmd->add_option("--seed", flags->seed, "Evaluation seed (default: eval.seed)");
   cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores")
-      ->check(CLI::NonNegativeNumber);
+      ->check(thread_count());
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->add_option("--plots", flags->plots,
                   "Write SVG plots (transition heatmap, trajectories) into this directory");
@@ -273,7 +273,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option(
          "--solver-iterations", flags->solver_iterations,
          "Evaluate with this many PGS iterations instead of the run's env.solver_iterations")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_count());
   cmd->add_flag("--contact-reduction", flags->contact_reduction,
                 "Evaluate with env.contact_reduction on (needs the ogmp solver)");
   cmd->add_flag("--sample-actions", flags->sample_actions,

@@ -122,7 +122,7 @@ void add_play_command(CLI::App& app) {
   cmd->add_option("--record", flags->record, "Write the episode's states as JSON to this file");
   cmd->add_option("--seed", flags->seed, "Scene seed")->capture_default_str();
   cmd->add_option("--threads", flags->threads, "Worker threads")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_count())
       ->capture_default_str();
 #ifdef OGMP_HAVE_VIEWER
   add_replay_output_flags(*cmd, flags->outputs, /*html_flag=*/true);
