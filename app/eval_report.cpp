@@ -133,7 +133,8 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
     const std::vector<double> medians = r.end_cause_median_lengths();
     nlohmann::json split = nlohmann::json::object(), median = nlohmann::json::object();
     for (size_t k = 0; k < r.end_causes.size(); ++k) {
-      median[r.end_causes[k]] = counts[k] == 0 ? nlohmann::json(nullptr) : nlohmann::json(medians[k]);
+      median[r.end_causes[k]] =
+          counts[k] == 0 ? nlohmann::json(nullptr) : nlohmann::json(medians[k]);
       if (by_mode.size() == 0) continue;
       nlohmann::json row = nlohmann::json::object();
       for (size_t m = 0; m < r.modes.size(); ++m)

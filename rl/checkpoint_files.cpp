@@ -94,8 +94,8 @@ std::vector<std::string> damaged_checkpoints(const fs::path& run_dir) {
   if (fs::is_directory(dir)) {
     for (const auto& entry : fs::directory_iterator(dir, ec)) {
       if (!entry.is_regular_file()) continue;
-      const long long n = entry.path().filename() == "latest.ckpt" ? (1LL << 62)
-                                                                    : iteration_of(entry.path());
+      const long long n =
+          entry.path().filename() == "latest.ckpt" ? (1LL << 62) : iteration_of(entry.path());
       if (n >= 0) files.emplace_back(n, entry.path());
     }
   }

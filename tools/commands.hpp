@@ -23,8 +23,12 @@ inline CLI::Validator at_least(long long lowest, const char* what) {
       },
       what);
 }
-inline CLI::Validator thread_count() { return at_least(0, "0 (all cores) or more threads"); }
-inline CLI::Validator positive_count() { return at_least(1, "at least 1"); }
+inline CLI::Validator thread_count() {
+  return at_least(0, "0 (all cores) or more threads");
+}
+inline CLI::Validator positive_count() {
+  return at_least(1, "at least 1");
+}
 
 void add_train_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
