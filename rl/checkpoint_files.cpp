@@ -33,6 +33,24 @@ bool reads(const fs::path& p, std::string* why) {
   }
 }
 
+// The run's iter_N.ckpt files, highest N first.
+std::vector<fs::path> iteration_files(const fs::path& run_dir) {
+  std::vector<std::pair<long long, fs::path>> found;
+  std::error_code ec;
+  const fs::path dir = run_dir / "checkpoints";
+  if (fs::is_directory(dir)) {
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      const long long n = iteration_of(entry.path());
+      if (n >= 0 && entry.is_regular_file()) found.emplace_back(n, entry.path());
+    }
+  }
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<fs::path> out;
+  for (auto& [n, p] : found) out.push_back(std::move(p));
+  return out;
+}
+
 }  // namespace
 
 fs::path iteration_checkpoint(const fs::path& run_dir, int iteration) {
@@ -59,8 +77,7 @@ void publish_latest(const fs::path& run_dir, const fs::path& checkpoint) {
 }
 
 std::optional<fs::path> find_intact_checkpoint(const fs::path& run_dir, std::string* warning) {
-  const fs::path dir = run_dir / "checkpoints";
-  const fs::path latest = dir / "latest.ckpt";
+  const fs::path latest = run_dir / "checkpoints" / "latest.ckpt";
   std::string why;
   if (fs::is_regular_file(latest)) {
     if (reads(latest, &why)) return latest;
@@ -69,17 +86,7 @@ std::optional<fs::path> find_intact_checkpoint(const fs::path& run_dir, std::str
     why.insert(0, 1, '\'');
     why += "' is missing";
   }
-  std::vector<std::pair<long long, fs::path>> found;
-  std::error_code ec;
-  if (fs::is_directory(dir)) {
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      const long long n = iteration_of(entry.path());
-      if (n >= 0 && entry.is_regular_file()) found.emplace_back(n, entry.path());
-    }
-  }
-  std::sort(found.begin(), found.end(),
-            [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (const auto& [n, p] : found) {
+  for (const fs::path& p : iteration_files(run_dir)) {
     if (!reads(p, nullptr)) continue;
     if (warning) *warning = why + "; using " + p.filename().string() + " instead";
     return p;
@@ -88,21 +95,11 @@ std::optional<fs::path> find_intact_checkpoint(const fs::path& run_dir, std::str
 }
 
 std::vector<std::string> damaged_checkpoints(const fs::path& run_dir) {
-  const fs::path dir = run_dir / "checkpoints";
-  std::vector<std::pair<long long, fs::path>> files;
-  std::error_code ec;
-  if (fs::is_directory(dir)) {
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      if (!entry.is_regular_file()) continue;
-      const long long n =
-          entry.path().filename() == "latest.ckpt" ? (1LL << 62) : iteration_of(entry.path());
-      if (n >= 0) files.emplace_back(n, entry.path());
-    }
-  }
-  std::sort(files.begin(), files.end(),
-            [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<fs::path> files = iteration_files(run_dir);
+  const fs::path latest = run_dir / "checkpoints" / "latest.ckpt";
+  if (fs::is_regular_file(latest)) files.insert(files.begin(), latest);
   std::vector<std::string> out;
-  for (const auto& [n, p] : files) {
+  for (const fs::path& p : files) {
     std::string why;
     if (!reads(p, &why)) out.push_back(p.filename().string() + ": " + why);
   }

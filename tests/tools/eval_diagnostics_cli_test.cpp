@@ -44,6 +44,7 @@ TEST_CASE("eval says what ended the episodes, with the rho bounds off and kept o
     CHECK(a["episodes_ended_by"][cause] == 0);
   CHECK(a["per_episode"][0].contains("end_cause"));
   // The split by final mode adds up to the same counts, and the table prints a column per mode.
+  REQUIRE(a.contains("episodes_ended_by_mode"));
   for (const auto& [cause, row] : a["episodes_ended_by_mode"].items()) {
     int sum = 0;
     for (const auto& [mode, count] : row.items()) sum += count.get<int>();
