@@ -1,6 +1,7 @@
 # The application layer behind the `ogmp` verbs: run directories and their start rules, the
 # training loop and its checkpoint cadence, metrics.csv, the evaluation report, the run config
-# and the learner's settings, the multi-policy baseline's per-mode runs, one played episode.
+# and the learner's settings, the checkpoint sweep, the multi-policy baseline's per-mode runs,
+# one played episode.
 # May use tasks, rl, engine, oracle, viewer, report and common.
 add_library(ogmp_app STATIC
   run_config.cpp
@@ -12,6 +13,7 @@ add_library(ogmp_app STATIC
   training_progress.cpp
   play_episode.cpp
   eval_report.cpp
+  checkpoint_sweep.cpp
   eval_plots.cpp
   mode_policies.cpp
   physics_choice.cpp

@@ -35,6 +35,15 @@ bool reads(const fs::path& p, std::string* why) {
 
 // The run's iter_N.ckpt files, highest N first.
 std::vector<fs::path> iteration_files(const fs::path& run_dir) {
+  std::vector<fs::path> out;
+  for (auto& [n, p] : iteration_checkpoints(run_dir)) out.push_back(std::move(p));
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<long long, fs::path>> iteration_checkpoints(const fs::path& run_dir) {
   std::vector<std::pair<long long, fs::path>> found;
   std::error_code ec;
   const fs::path dir = run_dir / "checkpoints";
@@ -45,13 +54,16 @@ std::vector<fs::path> iteration_files(const fs::path& run_dir) {
     }
   }
   std::sort(found.begin(), found.end(),
-            [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::vector<fs::path> out;
-  for (auto& [n, p] : found) out.push_back(std::move(p));
-  return out;
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  return found;
 }
 
-}  // namespace
+long long checkpoint_iteration(const fs::path& checkpoint) {
+  const Checkpoint ck = Checkpoint::read(checkpoint);
+  Eigen::Matrix<long long, 3, 1> counters;
+  ck.get_array("counters", counters);
+  return counters[2];
+}
 
 fs::path iteration_checkpoint(const fs::path& run_dir, int iteration) {
   char name[32];

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ogmp::rl {
@@ -22,6 +23,14 @@ void publish_latest(const std::filesystem::path& run_dir, const std::filesystem:
 // std::nullopt when the run has no intact checkpoint at all.
 std::optional<std::filesystem::path> find_intact_checkpoint(const std::filesystem::path& run_dir,
                                                             std::string* warning = nullptr);
+
+// The run's iter_N.ckpt files as (N, path), lowest N first (read or not).
+std::vector<std::pair<long long, std::filesystem::path>> iteration_checkpoints(
+    const std::filesystem::path& run_dir);
+
+// The training iteration a checkpoint was written after (its counters section). Throws
+// ogmp::Error naming the file if it does not read.
+long long checkpoint_iteration(const std::filesystem::path& checkpoint);
 
 // Every checkpoint file of the run (latest.ckpt and the iter_N.ckpt) that does not read and
 // check, each as "name: why", newest first. With no intact checkpoint, an empty list means the

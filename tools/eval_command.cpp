@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/checkpoint_sweep.hpp"
 #include "app/eval_report.hpp"
 #include "app/mode_policies.hpp"
 #include "app/physics_choice.hpp"
@@ -45,6 +46,10 @@ struct EvalFlags {
   bool rho_terminations = false;
   // Actions drawn from the policy's Gaussian, as training draws them (a run's policy only).
   bool sample_actions = false;
+  // Every kept checkpoint of the run (iter_N with N a multiple of `every`, and latest.ckpt).
+  bool sweep = false;
+  int every = 0;
+  std::string csv;
 };
 
 void apply_rho_terminations(const EvalFlags& f, Config& config) {
@@ -194,8 +199,60 @@ void eval_onnx(const EvalFlags& f) {
 #endif
 }
 
+// `--sweep`: the same evaluation of each kept checkpoint, a table with the best one marked, and
+// JSON, CSV and an SVG plot where asked for.
+void eval_sweep(const EvalFlags& f, const Config& config, const app::EvalRequest& req) {
+  app::SweepRequest sweep;
+  sweep.run_dir = f.run;
+  sweep.every = f.every > 0 ? f.every : 1;
+  sweep.eval = req;
+  sweep.sample_actions = f.sample_actions;
+  announce_physics(req);
+  std::vector<std::string> skipped;
+  const size_t planned = app::sweep_checkpoints(sweep.run_dir, sweep.every, skipped).size();
+  std::printf("Sweeping %zu checkpoints of %s, %d episodes each, seed %llu\n", planned,
+              f.run.c_str(), req.episodes, static_cast<unsigned long long>(req.seed));
+  std::fflush(stdout);
+  const app::SweepResult s = app::run_checkpoint_sweep(
+      config, sweep, [](const app::SweepRow& row, size_t done, size_t total) {
+        std::printf("[%zu/%zu] iteration %lld", done, total, row.iteration);
+        if (row.figures.contains("success_rate"))
+          std::printf(": success %.1f %%", 100.0 * row.figures["success_rate"].get<double>());
+        if (row.figures.contains("fall_rate"))
+          std::printf(", falls %.1f %%", 100.0 * row.figures["fall_rate"].get<double>());
+        std::printf("\n");
+        std::fflush(stdout);
+      });
+  app::print_sweep_table(s);
+  if (!f.json.empty()) {
+    nlohmann::json j = app::sweep_json(s);
+    note_physics(j, req);
+    write_file_atomic(f.json, j.dump(2) + "\n");
+    std::printf("Wrote %s\n", f.json.c_str());
+  }
+  if (!f.csv.empty()) {
+    write_file_atomic(f.csv, app::sweep_csv(s));
+    std::printf("Wrote %s\n", f.csv.c_str());
+  }
+  if (!f.plots.empty()) {
+    std::filesystem::create_directories(f.plots);
+    const std::filesystem::path svg = std::filesystem::path(f.plots) / "checkpoint_sweep.svg";
+    write_file_atomic(svg, app::sweep_svg(s, "Checkpoint sweep of " + f.run + " (seed " +
+                                                 std::to_string(req.seed) + ")"));
+    std::printf("Wrote %s\n", svg.string().c_str());
+  }
+}
+
 void eval(const EvalFlags& f) {
   app::check_physics(f.physics);
+  if (!f.sweep && (f.every > 0 || !f.csv.empty()))
+    throw Error("--every and --csv go with --sweep (every kept checkpoint of a run)");
+  if (f.sweep &&
+      (f.run.empty() || !f.checkpoint.empty() || !f.policy.empty() || !f.mode_policies.empty())) {
+    throw Error(
+        "--sweep evaluates every kept checkpoint of one run: give --run DIR, without "
+        "--checkpoint, --policy or --mode-policies");
+  }
   if (!f.policy.empty() && f.sample_actions)
     throw Error("--sample-actions needs a run's policy (an ONNX policy has no action deviations)");
   if (!f.policy.empty()) return eval_onnx(f);
@@ -213,6 +270,8 @@ void eval(const EvalFlags& f) {
         "--sample-actions draws around one policy's means with its deviations: use it with "
         "--run of a single policy, not the multi-policy baseline");
   }
+  if (f.sweep && app::is_mode_policies_dir(f.run))
+    throw Error("--sweep: " + f.run + " is a multi-policy baseline; sweep each mode's run instead");
   if (!f.mode_policies.empty() || app::is_mode_policies_dir(f.run)) return eval_mode_policies(f);
   Config config = app::load_run_config(f.run);
   apply_solver_flags(f, config, f.run);
@@ -221,6 +280,7 @@ void eval(const EvalFlags& f) {
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<size_t>(threads));
+  if (f.sweep) return eval_sweep(f, config, req);
   const std::filesystem::path ckpt =
       f.checkpoint.empty() ? rl::latest_checkpoint(f.run) : std::filesystem::path(f.checkpoint);
   rl::Policy policy(ckpt);
@@ -264,8 +324,10 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--threads", flags->threads, "Worker threads, 0 = all cores")
       ->check(thread_count());
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
-  cmd->add_option("--plots", flags->plots,
-                  "Write SVG plots (transition heatmap, trajectories) into this directory");
+  cmd->add_option(
+      "--plots", flags->plots,
+      "Write SVG plots (transition heatmap, trajectories; with --sweep: checkpoint_sweep.svg) "
+      "into this directory");
   cmd->add_option("--contact-solver", flags->contact_solver,
                   "Evaluate the run under this contact solver (bullet or ogmp) instead of its "
                   "env.contact_solver: the same policy on the other solver's physics")
@@ -282,6 +344,15 @@ void add_eval_command(CLI::App& app) {
   cmd->add_flag("--rho-terminations", flags->rho_terminations,
                 "Keep training's reference (rho) terminations on and report which bound ends the "
                 "episodes (why training episodes end early)");
+  cmd->add_flag(
+      "--sweep", flags->sweep,
+      "Evaluate every kept checkpoint of the run (checkpoints/iter_N.ckpt and latest.ckpt) "
+      "with the same episodes and seed, and mark the best: choose on one seed, report on "
+      "another");
+  cmd->add_option("--every", flags->every,
+                  "With --sweep: only iter_N.ckpt with N a multiple of this (latest.ckpt always)")
+      ->check(positive_count());
+  cmd->add_option("--csv", flags->csv, "With --sweep: write one row per checkpoint as CSV");
   cmd->add_option("--policy", flags->policy,
                   "Evaluate an ONNX policy (Isaac Lab's export convention) instead of a run");
   cmd->add_option("--task", flags->task, "With --policy: the task to evaluate it on");

@@ -1,5 +1,6 @@
 # The application layer in process: run directories and their rules, metrics.csv, the trainer,
-# the evaluation report, one played episode, what stored configs mean by keys they lack.
+# the evaluation report and the checkpoint sweep, one played episode, what stored configs mean
+# by keys they lack.
 ogmp_test(app_tests SOURCES
   run_directory_test.cpp
   metrics_log_test.cpp
@@ -9,4 +10,5 @@ ogmp_test(app_tests SOURCES
   exact_resume_test.cpp
   learner_settings_test.cpp
   earlier_defaults_test.cpp
+  checkpoint_sweep_test.cpp
   LIBS ogmp::app)
