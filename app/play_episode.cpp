@@ -3,13 +3,22 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "engine/physics_pool.hpp"
+#include "tasks/loco_manipulation/loco_manipulation_env.hpp"
 #include "tasks/task_factory.hpp"
 #ifdef OGMP_HAVE_VIEWER
-#include "tasks/loco_manipulation/loco_manipulation_env.hpp"
 #include "viewer/replay_recording.hpp"
 #endif
 
 namespace ogmp::app {
+namespace {
+
+template <typename Column>
+std::vector<float> values(const Column& c) {
+  return std::vector<float>(c.data(), c.data() + c.size());
+}
+
+}  // namespace
 
 bool replay_scenes_available() {
 #ifdef OGMP_HAVE_VIEWER
@@ -32,8 +41,8 @@ PlayedEpisode play_episode(const Config& config, rl::InferencePolicy& policy, lo
 
   // The 3-D replay: the scene once, then every step's body poses as the engine left them.
   nlohmann::json replay;
-#ifdef OGMP_HAVE_VIEWER
   const auto* loco = dynamic_cast<const tasks::LocoManipulationEnv*>(env.get());
+#ifdef OGMP_HAVE_VIEWER
   if (loco) {
     replay["format"] = viewer::kReplayFormat;
     replay["format_version"] = viewer::kReplayFormatVersion;
@@ -68,8 +77,15 @@ PlayedEpisode play_episode(const Config& config, rl::InferencePolicy& policy, lo
                       {"mode_from", b.mode_from[0]},
                       {"mode_to", b.mode_to[0]},
                       {"mode", b.mode_to[0]},
-                      {"state", row}});
+                      {"state", row},
+                      {"action", values(actions.col(0))}});
     const bool done = b.terminated[0] || b.truncated[0];
+    // What the actuators were asked for and gave (why a joint gives way: a target far from the
+    // joint's angle, or a torque at its limit). Not in the last frame, after the env's reset.
+    if (loco && !done) {
+      frames.back()["joint_target"] = values(loco->joint_targets().col(0));
+      frames.back()["joint_torque"] = values(loco->pool().state().joint_torque.row(0));
+    }
 #ifdef OGMP_HAVE_VIEWER
     // A finished env has already begun its next episode (same-step reset): its poses are no
     // longer this episode's, so the last frame carries the trace only.
@@ -95,6 +111,7 @@ PlayedEpisode play_episode(const Config& config, rl::InferencePolicy& policy, lo
   j["dt"] = spec.control_dt;
   j["modes"] = spec.mode_names;
   j["state_names"] = spec.trace_names;
+  if (loco) j["joint_names"] = loco->pool().robot().joint_names;
   j["frames"] = frames;
   j["episode_metrics"] = metrics;
   j["return"] = ret;

@@ -60,6 +60,8 @@ class LocoManipulationEnv final : public rl::VecEnv {
   const engine::WorldPool& bullet_pool() const;
   const oracle::ReachManipulateDetachOracle& oracle() const { return oracle_; }
   const Eigen::MatrixXf& target() const { return target_; }
+  // The joint position targets of the last step, before the pool's action clamp (J x N).
+  const Eigen::MatrixXf& joint_targets() const { return targets_; }
   const LocoManipulationSettings& settings() const { return s_; }
   // Seconds spent so far in physics and in the oracle, observation and reward code.
   double physics_seconds() const { return driver_.timing.physics; }
