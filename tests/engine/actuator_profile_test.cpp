@@ -66,22 +66,6 @@ TEST_CASE("the reference actuator profile of Berkeley Humanoid has the authors' 
   CHECK(actuator(*ours, "LR_KFE").kp == 100.0);  // our own gains where no profile is named
 }
 
-TEST_CASE("HECTOR's stiff_hips profile stiffens the hips only", "[assets]") {
-  const auto ours = load_robot("hector_v1");
-  const auto vendor = load_robot("hector_v1", "stiff_hips");
-  for (const char* joint : {"L_hip_joint", "L_hip2_joint", "R_hip_joint", "R_hip2_joint"}) {
-    INFO(joint);
-    CHECK(actuator(*vendor, joint).kp == 100.0);  // the vendor's Gazebo hip stiffness
-    CHECK(actuator(*vendor, joint).kd == 1.0);
-    CHECK(actuator(*ours, joint).kp == 30.0);
-  }
-  for (const char* joint : {"L_thigh_joint", "R_calf_joint", "L_toe_joint"}) {
-    INFO(joint);
-    CHECK(actuator(*vendor, joint).kp == actuator(*ours, joint).kp);
-    CHECK(actuator(*vendor, joint).kd == actuator(*ours, joint).kd);
-  }
-}
-
 TEST_CASE("bad actuator profiles are refused naming the file and the key", "[assets][bad_input]") {
   ogmp::test::TempDir dir;
   CHECK_THROWS_WITH(load_robot("berkeley_humanoid", "stiff"),

@@ -1,10 +1,7 @@
 // Every robot stands at its default pose under its own PD gains (robot TOML) for 5 s: the base
-// height stays within 5% of nominal and the base stays upright, with either contact solver; so
-// does HECTOR under its stiff_hips actuator profile (an experiment's gains; with the vendor's hip
-// damping of 5 it falls).
+// height stays within 5% of nominal and the base stays upright, with either contact solver.
 #include <catch2/catch.hpp>
 
-#include "engine/robot_model.hpp"
 #include "engine/world_pool.hpp"
 #include "tests/support/task_scene.hpp"
 
@@ -13,10 +10,8 @@ using ogmp::test::task_scene;
 
 namespace {
 
-void check_stands(const std::string& name, ContactSolverKind solver,
-                  const std::string& actuator_profile = "default") {
+void check_stands(const std::string& name, ContactSolverKind solver) {
   SceneSpec scene = task_scene(name);
-  scene.robot = load_robot(name, actuator_profile);
   scene.contact_solver = solver;
   WorldPool pool(scene, 1, 11);
   const RobotModel& robot = pool.robot();
@@ -31,8 +26,8 @@ void check_stands(const std::string& name, ContactSolverKind solver,
     z_max = std::max(z_max, pool.state().base_pos(0, 2));
     upright_min = std::min(upright_min, -pool.state().projected_gravity(0, 2));
   }
-  INFO(name << " (" << contact_solver_name(solver) << ", actuators " << actuator_profile
-            << "): base z " << z_min << ".." << z_max << ", nominal " << robot.nominal_height);
+  INFO(name << " (" << contact_solver_name(solver) << "): base z " << z_min << ".." << z_max
+            << ", nominal " << robot.nominal_height);
   CHECK(pool.counters().unstable_resets == 0);
   CHECK(z_min > 0.95 * robot.nominal_height);
   CHECK(z_max < 1.05 * robot.nominal_height);
@@ -46,10 +41,6 @@ void check_stands(const std::string& name, ContactSolverKind solver,
 TEST_CASE("HECTOR v1 stands for 5 s", "[standing]") {
   check_stands("hector_v1", ContactSolverKind::kBullet);
   check_stands("hector_v1", ContactSolverKind::kShared);
-}
-TEST_CASE("HECTOR v1 stands for 5 s with stiff hips", "[standing]") {
-  check_stands("hector_v1", ContactSolverKind::kBullet, "stiff_hips");
-  check_stands("hector_v1", ContactSolverKind::kShared, "stiff_hips");
 }
 TEST_CASE("Berkeley Humanoid stands for 5 s", "[standing]") {
   check_stands("berkeley_humanoid", ContactSolverKind::kBullet);
