@@ -66,6 +66,20 @@ TEST_CASE("the reference actuator profile of Berkeley Humanoid has the authors' 
   CHECK(actuator(*ours, "LR_KFE").kp == 100.0);  // our own gains where no profile is named
 }
 
+TEST_CASE("the reference actuator profile of HECTOR v1 has the reference's 30 / 0.5 everywhere",
+          "[assets]") {
+  const auto ours = load_robot("hector_v1");
+  const auto ref = load_robot("hector_v1", "reference");
+  for (int j = 0; j < ref->num_joints(); ++j) {
+    INFO(ref->joint_names[j]);
+    CHECK(ref->actuators[j].kp == 30.0);
+    CHECK(ref->actuators[j].kd == 0.5);
+    CHECK(ref->actuators[j].effort == 33.5);
+    CHECK(ref->actuators[j].armature == ours->actuators[j].armature);
+  }
+  CHECK(actuator(*ours, "L_calf_joint").kp == 150.0);  // ours where no profile is named
+}
+
 TEST_CASE("bad actuator profiles are refused naming the file and the key", "[assets][bad_input]") {
   ogmp::test::TempDir dir;
   CHECK_THROWS_WITH(load_robot("berkeley_humanoid", "stiff"),
