@@ -52,8 +52,8 @@ TEST_CASE("eval --sweep evaluates each kept checkpoint as eval --checkpoint does
   }
 
   // --every: iter_N with N a multiple, latest.ckpt where its iteration is not among them.
-  r = run_ogmp("eval --run " + run.string() + " --sweep --every 4 --episodes 4 --threads 1 --json " +
-               json.string());
+  r = run_ogmp("eval --run " + run.string() +
+               " --sweep --every 4 --episodes 4 --threads 1 --json " + json.string());
   REQUIRE(r.status == 0);
   CHECK(read_json(json)["checkpoints"].size() == 1);
 
@@ -62,8 +62,12 @@ TEST_CASE("eval --sweep evaluates each kept checkpoint as eval --checkpoint does
                        (run / "checkpoints" / "latest.ckpt").string(),
                    {"--sweep evaluates every kept checkpoint of one run"});
   check_fails_with("eval --sweep", {"--sweep evaluates every kept checkpoint of one run"});
-  check_fails_with("eval --run " + run.string() + " --every 2", {"--every and --csv go with --sweep"});
+  check_fails_with("eval --run " + run.string() + " --every 2",
+                   {"--every and --csv go with --sweep"});
   check_fails_with("eval --run " + run.string() + " --csv x.csv", {"go with --sweep"});
   check_fails_with("eval --run " + run.string() + " --sweep --every 0", {"--every"});
+  check_fails_with("eval --sweep --run " +
+                       ogmp::test::committed_run("multi-policy-soccer-kick-berkeley_humanoid"),
+                   {"is a multi-policy baseline; sweep each mode's run instead"});
   fs::remove_all(run);
 }
