@@ -1,5 +1,6 @@
 #include "app/eval_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/eval_plots.hpp"
@@ -57,25 +58,69 @@ void read_counters(const rl::VecEnv& env, engine::SharedSolverCounters& out) {
     out = engine::shared_solver_counters(*bullet);
 }
 
+// Adds this step's clipped actuators of the envs still in their first episode; the envs whose
+// episode ended in this step have been reset and are left out.
+void count_actuator_limits(const rl::VecEnv& env, const rl::StepBatch& b, const rl::Mask& counted,
+                           ActuatorLimits& out) {
+  const auto* loco = dynamic_cast<const tasks::LocoManipulationEnv*>(&env);
+  if (loco == nullptr) return;
+  const engine::PoolState& st = loco->pool().state();
+  if (out.joints.empty()) {
+    out.joints = loco->pool().robot().joint_names;
+    out.at_limit.assign(out.joints.size(), 0);
+  }
+  for (Eigen::Index e = 0; e < counted.size(); ++e) {
+    if (!counted(e) || b.terminated(e) || b.truncated(e)) continue;
+    ++out.steps;
+    for (size_t j = 0; j < out.joints.size(); ++j)
+      out.at_limit[j] += st.joint_at_limit(e, static_cast<Eigen::Index>(j));
+  }
+}
+
 }  // namespace
+
+double ActuatorLimits::share(size_t joint) const {
+  return steps > 0 ? double(at_limit[joint]) / double(steps) : 0.0;
+}
+
+void print_actuator_limits(const ActuatorLimits& limits) {
+  std::vector<size_t> order;
+  for (size_t j = 0; j < limits.joints.size(); ++j)
+    if (limits.share(j) >= 0.01) order.push_back(j);
+  if (order.empty()) return;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return limits.share(a) > limits.share(b); });
+  std::printf("\n  %-28s %s\n", "actuator at its torque limit", "share of steps");
+  for (size_t j : order)
+    std::printf("  %-28s %13.1f%%\n", limits.joints[j].c_str(), 100.0 * limits.share(j));
+}
+
+nlohmann::json actuator_limits_json(const ActuatorLimits& limits) {
+  nlohmann::json j = nlohmann::json::object();
+  for (size_t k = 0; k < limits.joints.size(); ++k) j[limits.joints[k]] = limits.share(k);
+  return j;
+}
 
 rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy,
                               const EvalRequest& request, const std::filesystem::path& plots_dir,
-                              engine::SharedSolverCounters* contacts) {
+                              engine::SharedSolverCounters* contacts, ActuatorLimits* limits) {
   rl::PolicyController controller(policy);
-  return run_evaluation(config, controller, request, plots_dir, contacts);
+  return run_evaluation(config, controller, request, plots_dir, contacts, limits);
 }
 
 rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy,
                               const EvalRequest& request, const std::filesystem::path& plots_dir,
-                              engine::SharedSolverCounters* contacts) {
+                              engine::SharedSolverCounters* contacts, ActuatorLimits* limits) {
   auto env = make_env_on(config, request.physics, request.episodes);
   if (contacts != nullptr) *contacts = {};
+  if (limits != nullptr) *limits = {};
   EvalTraces traces;
   rl::EvalResult r = rl::evaluate(*env, policy, request.seed,
                                   [&](const rl::StepBatch& b, const rl::Mask& counted) {
                                     if (!plots_dir.empty()) traces.observe(b, counted);
                                     if (contacts != nullptr) read_counters(*env, *contacts);
+                                    if (limits != nullptr)
+                                      count_actuator_limits(*env, b, counted, *limits);
                                   });
   r.rho_terminations =
       config.has("eval.rho_terminations") && config.boolean("eval.rho_terminations");

@@ -14,8 +14,8 @@ namespace ogmp::app {
 namespace {
 
 template <typename Column>
-std::vector<float> values(const Column& c) {
-  return std::vector<float>(c.data(), c.data() + c.size());
+std::vector<typename Column::Scalar> values(const Column& c) {
+  return std::vector<typename Column::Scalar>(c.data(), c.data() + c.size());
 }
 
 }  // namespace
@@ -85,6 +85,7 @@ PlayedEpisode play_episode(const Config& config, rl::InferencePolicy& policy, lo
     if (loco && !done) {
       frames.back()["joint_target"] = values(loco->joint_targets().col(0));
       frames.back()["joint_torque"] = values(loco->pool().state().joint_torque.row(0));
+      frames.back()["joint_at_limit"] = values(loco->pool().state().joint_at_limit.row(0));
     }
 #ifdef OGMP_HAVE_VIEWER
     // A finished env has already begun its next episode (same-step reset): its poses are no

@@ -192,13 +192,15 @@ void EnvWorld::build_terrain(const SceneShapes& shapes) {
   }
 }
 
-void EnvWorld::substep(const float* targets, float* torque_out) {
+void EnvWorld::substep(const float* targets, float* torque_out, uint8_t* at_limit_out) {
   const int J = model_.num_joints();
   for (int j = 0; j < J; ++j) {
-    const double tau =
-        pd_torque(model_.actuators[j], targets[j], robot_->getJointPos(j), robot_->getJointVel(j));
+    bool at_limit = false;
+    const double tau = pd_torque(model_.actuators[j], targets[j], robot_->getJointPos(j),
+                                 robot_->getJointVel(j), at_limit);
     robot_->addJointTorque(j, btScalar(tau));
     torque_out[j] = float(tau);
+    if (at_limit_out != nullptr) at_limit_out[j] = at_limit ? 1 : 0;
   }
   if (object_drag_ > 0) {  // the reference's drag: F = -c v|v| per horizontal axis
     const btVector3& v = object_->getLinearVelocity();

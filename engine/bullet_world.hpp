@@ -37,8 +37,9 @@ class EnvWorld {
   EnvWorld& operator=(const EnvWorld&) = delete;
 
   // One physics substep: explicit PD towards `targets` (J, already clamped), object drag, then
-  // Bullet's step. Writes the applied torques to `torque_out` (J). Allocates nothing.
-  void substep(const float* targets, float* torque_out);
+  // Bullet's step. Writes the applied torques to `torque_out` (J) and, if given, whether each
+  // joint's PD torque was clipped to its limit to `at_limit_out` (J, 0/1). Allocates nothing.
+  void substep(const float* targets, float* torque_out, uint8_t* at_limit_out = nullptr);
   // Scans the contact manifolds left by the last substep.
   SubstepContacts contacts() const;
 

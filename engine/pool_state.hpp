@@ -31,6 +31,9 @@ struct PoolState {
   RowArrayXXf  joint_pos;           // rad or m                                        (N x J)
   RowArrayXXf  joint_vel;           // rad/s or m/s                                    (N x J)
   RowArrayXXf  joint_torque;        // applied in the last substep (PD + friction)     (N x J)
+  RowArrayXXu8 joint_at_limit;      // the last substep's PD torque was clipped to the
+                                    // motor's limit, 0/1 (a diagnostic: not saved with
+                                    // the pool's state, rebuilt by the next step)     (N x J)
   // Object (zeros when the scene has none) ---------------------------------------------------
   RowArray<3>  object_pos;          // object link origin, world                       (N x 3)
   RowArray<4>  object_quat;         // world, w x y z                                  (N x 4)

@@ -54,6 +54,7 @@ void PoolState::resize(int N, int J, int F) {
   joint_pos.setZero(N, J);
   joint_vel.setZero(N, J);
   joint_torque.setZero(N, J);
+  joint_at_limit.setZero(N, J);
   foot_contact.setZero(N, F);
   object_contact.setZero(N);
   contact_onsets.setZero(N);
@@ -163,12 +164,13 @@ void WorldPool::step_env(int i, const float* targets) {
 void WorldPool::advance_env(int i, const float* clamped) {
   EnvWorld& world = *worlds_[i];
   float* torque = state_.joint_torque.row(i).data();
+  uint8_t* at_limit = state_.joint_at_limit.row(i).data();
 
   bool touching = state_.object_contact(i) != 0;
   int onsets = 0;
   SubstepContacts contacts;
   for (int s = 0; s < scene_.decimation; ++s) {
-    world.substep(clamped, torque);
+    world.substep(clamped, torque, at_limit);
     contacts = world.contacts();
     onsets += contacts.robot_object && !touching;
     touching = contacts.robot_object;
@@ -235,6 +237,7 @@ void WorldPool::teleport(int i, const double* q, const ResetPlacement& placement
                         yaw_pose(placement.position, placement.yaw));
   write_state(i);
   state_.joint_torque.row(i).setZero();
+  state_.joint_at_limit.row(i).setZero();
   state_.foot_contact.row(i).setZero();
   state_.object_contact(i) = 0;
   state_.contact_onsets(i) = 0;

@@ -190,6 +190,7 @@ void MujocoPool::reset_env(int i, engine::ResetPlacement placement) {
   bad_warnings_[size_t(i)] = 0;
   write_state(i);
   state_.joint_torque.row(i).setZero();
+  state_.joint_at_limit.row(i).setZero();
   state_.foot_contact.row(i).setZero();
   state_.object_contact(i) = 0;
   state_.contact_onsets(i) = 0;
@@ -225,6 +226,7 @@ void MujocoPool::step_env(int i, const float* targets) {
   float* clamped = clamped_targets_.row(i).data();
   for (int j = 0; j < num_joints_; ++j) clamped[j] = std::clamp(targets[j], -clamp, clamp);
   float* torque = state_.joint_torque.row(i).data();
+  uint8_t* at_limit = state_.joint_at_limit.row(i).data();
   const double drag = scene_.object ? scene_.object->drag_coefficient : 0.0;
 
   bool touching = state_.object_contact(i) != 0;
@@ -232,10 +234,12 @@ void MujocoPool::step_env(int i, const float* targets) {
   uint32_t feet = 0;
   for (int s = 0; s < scene_.decimation; ++s) {
     for (int j = 0; j < num_joints_; ++j) {
+      bool clipped = false;
       const double tau = engine::pd_torque(robot.actuators[j], clamped[j], d->qpos[qpos_adr_[j]],
-                                           d->qvel[dof_adr_[j]]);
+                                           d->qvel[dof_adr_[j]], clipped);
       d->qfrc_applied[dof_adr_[j]] = tau;
       torque[j] = float(tau);
+      at_limit[j] = clipped ? 1 : 0;
     }
     if (object_body_ >= 0 && drag > 0) {  // F = -c v|v| per horizontal axis of the COM velocity
       const Eigen::Matrix3d r = rotation(d->qpos + object_qpos_ + 3);

@@ -1,8 +1,11 @@
 // The evaluation's JSON document, from a result worked out by hand: two episodes, a 0/1 metric
-// and a count, two modes.
+// and a count, two modes. How often each actuator was at its torque limit, for a policy that
+// drives one knee past its range.
 #include "app/eval_report.hpp"
 
 #include <catch2/catch.hpp>
+
+#include "app/run_config.hpp"
 
 using namespace ogmp;
 
@@ -36,7 +39,51 @@ rl::EvalResult two_episodes() {
   return r;
 }
 
+// Action 0 on every joint but one, driven to `value`.
+class OneJointPolicy final : public rl::InferencePolicy {
+ public:
+  OneJointPolicy(int action_dim, int joint, float value)
+      : action_dim_(action_dim), joint_(joint), value_(value) {}
+  void act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
+    actions.setZero(action_dim_, obs.cols());
+    actions.row(joint_).setConstant(value_);
+  }
+  void reset(const rl::Mask&) override {}
+  void reset_all() override {}
+
+ private:
+  int action_dim_, joint_;
+  float value_;
+};
+
 }  // namespace
+
+TEST_CASE("an evaluation counts the steps each actuator spends at its torque limit",
+          "[app][eval_report][integration]") {
+  const Config config = app::task_config("soccer-kick", "berkeley_humanoid", {});
+  app::EvalRequest req;
+  req.episodes = 3;
+  req.seed = 5;
+  // LL_KFE (index 3) asked for default - 10 x 0.5 rad, clamped to -2.05: far below its range, so
+  // 100 N·m/rad asks for more than its 30 N·m on every step.
+  OneJointPolicy policy(12, 3, -10.0f);
+  app::ActuatorLimits limits;
+  app::run_evaluation(config, policy, req, {}, nullptr, &limits);
+  REQUIRE(limits.joints.size() == 12);
+  CHECK(limits.joints[3] == "LL_KFE");
+  CHECK(limits.steps > 0);
+  CHECK(limits.share(3) == 1.0);
+  CHECK(limits.share(9) < 1.0);  // LR_KFE: asked for its default pose
+  const nlohmann::json j = app::actuator_limits_json(limits);
+  CHECK(j["LL_KFE"].get<double>() == 1.0);
+
+  // A task without actuators reports none.
+  app::ActuatorLimits none;
+  OneJointPolicy still(2, 0, 0.0f);
+  app::run_evaluation(app::task_config("reach-avoid", "", {}), still, req, {}, nullptr, &none);
+  CHECK(none.joints.empty());
+  CHECK(none.steps == 0);
+}
 
 TEST_CASE("the evaluation JSON holds rates, counts, transitions, mode entries and every episode",
           "[app][eval_report]") {

@@ -74,12 +74,14 @@ TEST_CASE(
     REQUIRE(frame.at("action").size() == static_cast<size_t>(spec.action_dim));
     REQUIRE(frame.at("joint_target").size() == static_cast<size_t>(J));
     REQUIRE(frame.at("joint_torque").size() == static_cast<size_t>(J));
+    REQUIRE(frame.at("joint_at_limit").size() == static_cast<size_t>(J));
     for (int k = 0; k < J; ++k) {
       INFO("frame " << f << ", joint " << robot->joint_names[k]);
       // A zero action around the default pose asks for the default pose.
       CHECK(frame["joint_target"][k].get<double>() == Approx(robot->default_joint_pos(k)));
       // PD clipped to the effort limit, plus at most the static friction's tanh.
       const engine::JointActuator& a = robot->actuators[k];
+      CHECK(frame["joint_at_limit"][k].get<int>() <= 1);
       CHECK(std::abs(frame["joint_torque"][k].get<double>()) <=
             a.effort + a.static_friction + 1e-3);
     }

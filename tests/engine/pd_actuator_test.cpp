@@ -34,6 +34,32 @@ TEST_CASE("the DC-motor torque-speed line narrows the clip", "[pd]") {
   CHECK(pd_torque(a, 10, 0, 25) == Approx(0.0));
 }
 
+TEST_CASE("pd_torque says when the PD torque was clipped to the motor's limit", "[pd]") {
+  JointActuator a;
+  a.kp = 10;
+  a.kd = 2;
+  a.effort = 5;
+  bool at_limit = true;
+  CHECK(pd_torque(a, 0.3, 0.1, 0.5, at_limit) == Approx(1.0));
+  CHECK_FALSE(at_limit);
+  CHECK(pd_torque(a, 0.5, 0.0, 0.0, at_limit) == Approx(5.0));  // exactly the limit: not clipped
+  CHECK_FALSE(at_limit);
+  CHECK(pd_torque(a, 2.0, 0.0, 0.0, at_limit) == Approx(5.0));
+  CHECK(at_limit);
+  CHECK(pd_torque(a, -2.0, 0.0, 0.0, at_limit) == Approx(-5.0));
+  CHECK(at_limit);
+  // On the torque-speed line: 60 (1 - 15 / 20) = 15 is the most it gives at 15 rad/s.
+  a.kp = 1000;
+  a.kd = 0;
+  a.effort = 30;
+  a.saturation = 60;
+  a.velocity_limit = 20;
+  CHECK(pd_torque(a, 0.01, 0, 15, at_limit) == Approx(10.0));
+  CHECK_FALSE(at_limit);
+  CHECK(pd_torque(a, 0.02, 0, 15, at_limit) == Approx(15.0));
+  CHECK(at_limit);
+}
+
 TEST_CASE("motor friction and passive damping oppose the motion", "[pd]") {
   JointActuator a;
   a.effort = 10;

@@ -1,6 +1,6 @@
 // WorldPool: bitwise determinism across thread counts, masked resets with placements and
 // randomisation, refused non-finite actions, unstable worlds reset without touching the others,
-// contact onsets and foot contacts, and the state layout.
+// contact onsets and foot contacts, actuators at their torque limit, and the state layout.
 #include "engine/world_pool.hpp"
 
 #include <tbb/global_control.h>
@@ -166,6 +166,33 @@ TEST_CASE("touching the ball counts one contact onset, and feet report ground co
   CHECK(pool.state().object_contact(1) == 0);
   CHECK(pool.state().foot_contact(1, 0) == 1);
   CHECK(pool.state().foot_contact(1, 1) == 1);
+}
+
+TEST_CASE("joint_at_limit flags the actuators whose PD torque was clipped, and a reset clears it",
+          "[pool]") {
+  WorldPool pool(task_scene("berkeley_humanoid"), 2, 1);
+  const RobotModel& robot = pool.robot();
+  const int J = pool.num_joints(), knee = 3;  // LL_KFE: kp 100, effort 30 N·m, range 0..2.09
+  REQUIRE(robot.joint_names[knee] == "LL_KFE");
+  RowArrayXXf t(2, J);
+  for (int j = 0; j < J; ++j) t.col(j).setConstant(float(robot.default_joint_pos(j)));
+  // Env 1 asks its left knee for -2 rad, two radians past its limit: 100 x 2 N·m > 30.
+  t(1, knee) = -2.0f;
+  const PoolState& s = pool.state();
+  for (int k = 0; k < 10; ++k) {
+    pool.step(t);
+    INFO("step " << k);
+    CHECK(s.joint_at_limit(1, knee) == 1);
+    // Standing at the default pose asks for a few N·m at most.
+    if (k >= 5) CHECK(s.joint_at_limit.row(0).sum() == 0);
+    // Once the knee rests on its range's end, what it applies is the effort limit, give or take
+    // its friction (0.8 N·m static). (While it swings faster than the motor's no-load speed,
+    // the torque-speed line is the limit, down to 0.)
+    if (k >= 5)
+      CHECK(std::abs(std::abs(s.joint_torque(1, knee)) - robot.actuators[knee].effort) < 1.0);
+  }
+  pool.reset(EnvMask::Ones(2));
+  CHECK(s.joint_at_limit.row(1).sum() == 0);
 }
 
 TEST_CASE("state arrays are (N x k), one row per env", "[pool]") {

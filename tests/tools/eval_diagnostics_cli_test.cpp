@@ -53,6 +53,14 @@ TEST_CASE("eval says what ended the episodes, with the rho bounds off and kept o
   CHECK_THAT(off.output, Contains("in manipulate"));
   CHECK_THAT(off.output, Contains("median step"));
   CHECK_FALSE(a.contains("ogmp_contact_solver"));  // Bullet's solver: no counters
+  // How often each actuator was at its torque limit: every joint, a share of the steps.
+  REQUIRE(a.contains("joint_at_limit_share"));
+  CHECK(a["joint_at_limit_share"].size() == 12);
+  for (const auto& [joint, share] : a["joint_at_limit_share"].items()) {
+    INFO(joint);
+    CHECK(share.get<double>() >= 0.0);
+    CHECK(share.get<double>() <= 1.0);
+  }
 
   const auto on =
       run_ogmp("eval --run " + kBhKick + " --episodes 2 --threads 1 --rho-terminations --json " +
