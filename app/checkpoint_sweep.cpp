@@ -53,8 +53,9 @@ std::vector<SweepCheckpoint> sweep_checkpoints(const fs::path& run_dir, int ever
       skipped.push_back("latest.ckpt: " + std::string(e.what()));
     }
   }
-  std::sort(out.begin(), out.end(),
-            [](const SweepCheckpoint& a, const SweepCheckpoint& b) { return a.iteration < b.iteration; });
+  std::sort(out.begin(), out.end(), [](const SweepCheckpoint& a, const SweepCheckpoint& b) {
+    return a.iteration < b.iteration;
+  });
   return out;
 }
 
@@ -106,7 +107,9 @@ SweepResult run_checkpoint_sweep(
   }
   if (s.rows.empty()) {
     std::string why = "run '" + request.run_dir.string() + "' has no checkpoint to sweep";
-    if (request.every > 1) why += " (iter_N.ckpt with N a multiple of " + std::to_string(request.every) + ", or latest.ckpt)";
+    if (request.every > 1)
+      why += " (iter_N.ckpt with N a multiple of " + std::to_string(request.every) +
+             ", or latest.ckpt)";
     for (const std::string& k : s.skipped) why += "; " + k;
     throw Error(why);
   }
@@ -170,9 +173,9 @@ std::string sweep_svg(const SweepResult& s, const std::string& title) {
   };
   std::vector<report::LinePanel> panels;
   report::LinePanel rates{"% of episodes", {}};
-  for (const auto& [key, name] :
-       {std::pair{"success_rate", "success"}, {"fall_rate", "falls"},
-        {"reached_detach_rate", "reached detach"}}) {
+  for (const auto& [key, name] : {std::pair{"success_rate", "success"},
+                                  {"fall_rate", "falls"},
+                                  {"reached_detach_rate", "reached detach"}}) {
     report::Series ser = series(key, name, 100.0);
     if (!ser.x.empty()) rates.series.push_back(std::move(ser));
   }

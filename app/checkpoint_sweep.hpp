@@ -38,8 +38,8 @@ struct SweepResult {
   uint64_t seed = 0;
   int episodes = 0;
   bool sampled_actions = false;
-  std::vector<SweepRow> rows;         // lowest iteration first
-  std::vector<std::string> skipped;   // checkpoints that did not read, "name: why"
+  std::vector<SweepRow> rows;        // lowest iteration first
+  std::vector<std::string> skipped;  // checkpoints that did not read, "name: why"
   // The row to choose: highest success rate, then fewest falls, then the later iteration
   // (highest mean return where the task has no success metric). -1 without rows.
   int best() const;

@@ -84,6 +84,7 @@ PlayedEpisode play_episode(const Config& config, rl::InferencePolicy& policy, lo
     // joint's angle, or a torque at its limit). Not in the last frame, after the env's reset.
     if (loco && !done) {
       frames.back()["joint_target"] = values(loco->joint_targets().col(0));
+      frames.back()["joint_velocity"] = values(loco->pool().state().joint_vel.row(0));
       frames.back()["joint_torque"] = values(loco->pool().state().joint_torque.row(0));
       frames.back()["joint_at_limit"] = values(loco->pool().state().joint_at_limit.row(0));
     }

@@ -16,8 +16,8 @@ struct PlayedEpisode {
   double ret = 0;
   bool terminated = false;  // false: the time limit
   // task, robot, seed, dt, modes, state_names, frames (t, mode_from, mode_to, mode, state,
-  // action; loco-manipulation: joint_target, joint_torque and joint_at_limit, named by
-  // joint_names),
+  // action; loco-manipulation: joint_target, joint_velocity, joint_torque and joint_at_limit,
+  // named by joint_names),
   // episode_metrics, return, outcome; where the replay viewer is built and the task has a 3-D
   // scene, also the replay format, the scene's geometry, the target and every step's poses
   // (docs/replay-format.md). The caller adds where the policy came from.

@@ -1,11 +1,12 @@
 // The checkpoint sweep: which files it evaluates (iter_N by --every, latest.ckpt only where its
 // iteration is new), which row it calls best (hand-made rows), and that a file that does not
 // read is named and left out rather than ending the sweep.
-#include <catch2/catch.hpp>
+#include "app/checkpoint_sweep.hpp"
+
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "app/checkpoint_sweep.hpp"
 #include "app/run_config.hpp"
 #include "app/run_directory.hpp"
 #include "app/trainer.hpp"
@@ -83,8 +84,8 @@ TEST_CASE("the sweep evaluates the kept checkpoints, names a damaged one and goe
   sweep.eval.episodes = 8;
   sweep.eval.seed = 3;
   int calls = 0;
-  const app::SweepResult s =
-      app::run_checkpoint_sweep(config, sweep, [&](const app::SweepRow&, size_t, size_t) { ++calls; });
+  const app::SweepResult s = app::run_checkpoint_sweep(
+      config, sweep, [&](const app::SweepRow&, size_t, size_t) { ++calls; });
   CHECK(calls == 2);
   REQUIRE(s.rows.size() == 2);
   CHECK(s.rows[0].iteration == 2);
@@ -102,7 +103,8 @@ TEST_CASE("the sweep evaluates the kept checkpoints, names a damaged one and goe
   CHECK_THAT(app::sweep_svg(s, "t"), Contains("<svg"));
 
   // Nothing left that reads: refused, naming the run and each file.
-  for (const auto& f : fs::directory_iterator(run / "checkpoints")) write_file_atomic(f.path(), "x");
+  for (const auto& f : fs::directory_iterator(run / "checkpoints"))
+    write_file_atomic(f.path(), "x");
   CHECK_THROWS_WITH(app::run_checkpoint_sweep(config, sweep),
                     Contains("has no checkpoint to sweep") && Contains("latest.ckpt") &&
                         Contains("iter_000002.ckpt"));

@@ -75,6 +75,7 @@ TEST_CASE(
     REQUIRE(frame.at("joint_target").size() == static_cast<size_t>(J));
     REQUIRE(frame.at("joint_torque").size() == static_cast<size_t>(J));
     REQUIRE(frame.at("joint_at_limit").size() == static_cast<size_t>(J));
+    REQUIRE(frame.at("joint_velocity").size() == static_cast<size_t>(J));
     for (int k = 0; k < J; ++k) {
       INFO("frame " << f << ", joint " << robot->joint_names[k]);
       // A zero action around the default pose asks for the default pose.
