@@ -12,12 +12,15 @@ struct EarlierDefault {
 };
 
 // Keys whose task default changed, with the value runs recorded before the change ran with.
-constexpr std::array<EarlierDefault, 2> kEarlierDefaults{{
+constexpr std::array<EarlierDefault, 3> kEarlierDefaults{{
     {"env.contact_solver", "\"bullet\"",
      "the default became \"ogmp\" after the runs trained on Bullet's solver were recorded "
      "(docs/performance.md)"},
     {"env.single_mode_detach_base_speed", "[0.0, 0.0]",
      "detach's episodes started at rest before the key existed (docs/multi-policy.md)"},
+    {"env.damping_below_bound", "false",
+     "G1's and H1's damping was cut below the explicit-PD bound after those runs were "
+     "recorded (docs/robots.md)"},
 }};
 
 }  // namespace

@@ -27,6 +27,7 @@ add_library(ogmp_engine
   bullet_globals.cpp
   collision_shapes.cpp
   articulated_response.cpp
+  pd_stability.cpp
   contact_reduction.cpp
   contact_solver.cpp
   contact_solver_sweep.cpp

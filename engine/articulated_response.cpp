@@ -80,6 +80,17 @@ bool ArticulatedResponse::supports(const btMultiBody& mb) {
 }
 
 void ArticulatedResponse::update(const btMultiBody& mb) {
+  build(mb);
+  factor();
+}
+
+void ArticulatedResponse::joint_space_inertia(const btMultiBody& mb, std::vector<double>& out) {
+  build(mb);
+  out = mass_matrix_;
+  factor();
+}
+
+void ArticulatedResponse::build(const btMultiBody& mb) {
   body_ = &mb;
   num_links_ = mb.getNumLinks();
   ndof_ = mb.getNumDofs();
@@ -181,7 +192,6 @@ void ArticulatedResponse::update(const btMultiBody& mb) {
       }
     }
   }
-  factor();
 }
 
 void ArticulatedResponse::factor() {

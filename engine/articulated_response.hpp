@@ -30,6 +30,9 @@ class ArticulatedResponse {
   // Rebuilds kinematics, M and its factor from `mb`'s current state, and forgets the link
   // responses of the previous state. Allocates only when the body's size changes.
   void update(const btMultiBody& mb);
+  // update(), and the joint-space inertia M it factors into `out`: (6 + dofs)^2, row-major, in
+  // Bullet's generalised velocities (a fixed base's six rows and columns are the identity).
+  void joint_space_inertia(const btMultiBody& mb, std::vector<double>& out);
   // Row of a unit force along `dir` (world) at `point` (world) on `link` (-1: the base):
   // `jac` (6 + dofs) as fillContactJacobianMultiDof, `delta` (6 + dofs) = M^-1 jac^T as
   // calcAccelerationDeltasMultiDof. The link's response is computed on first use after update.
@@ -43,6 +46,7 @@ class ArticulatedResponse {
   using Vec3 = std::array<double, 3>;
   using Motion = std::array<double, 6>;  // [angular; linear at the base COM], world
   using Mat3 = std::array<double, 9>;    // row-major
+  void build(const btMultiBody& mb);     // kinematics, composite inertias and M (unfactored)
   void factor();
   void solve_link(int link);
 

@@ -148,6 +148,15 @@ std::filesystem::path robot_toml_path(const std::string& name_or_toml) {
   return asset_dir() / "robots" / (name_or_toml + ".toml");
 }
 
+std::vector<std::string> actuator_profiles(const std::string& name_or_toml) {
+  const std::filesystem::path toml_path = robot_toml_path(name_or_toml);
+  if (!std::filesystem::is_regular_file(toml_path))
+    throw Error("robot '" + name_or_toml + "': no robot file '" + toml_path.string() + "'");
+  const Config config = Config::from_file(toml_path);
+  return config.has("actuator_profiles") ? config.table_keys("actuator_profiles")
+                                         : std::vector<std::string>{};
+}
+
 std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml,
                                              const std::string& actuator_profile) {
   const std::filesystem::path toml_path = robot_toml_path(name_or_toml);

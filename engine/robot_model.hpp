@@ -60,6 +60,9 @@ struct RobotModel {
 std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml,
                                              const std::string& actuator_profile = "default");
 
+// The actuator profiles a robot file names ([actuator_profiles.<name>]), besides "default".
+std::vector<std::string> actuator_profiles(const std::string& name_or_toml);
+
 // The TOML path a robot name resolves to (a path is returned unchanged).
 std::filesystem::path robot_toml_path(const std::string& name_or_toml);
 

@@ -6,6 +6,7 @@
 #ifdef OGMP_HAVE_ENGINE
 #include "engine/robot_model.hpp"
 #endif
+#include "tasks/loco_manipulation/loco_manipulation_settings.hpp"
 #include "tasks/task_factory.hpp"
 
 namespace ogmp::interop {
@@ -42,7 +43,7 @@ DeploymentInfo run_deployment_info(const Config& config, const rl::ActorCriticSp
 #ifdef OGMP_HAVE_ENGINE
   // The gains the policy was trained with: the run's actuator profile.
   const auto robot = engine::load_robot(
-      d.robot, config.has("env.actuators") ? config.string("env.actuators") : "default");
+      d.robot, config.has("env.actuators") ? tasks::actuator_profile(config, d.robot) : "default");
   d.joint_names = robot->joint_names;
   const bool offset =
       config.has("env.action_offset_default") && config.boolean("env.action_offset_default");

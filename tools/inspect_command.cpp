@@ -1,12 +1,19 @@
 // `ogmp inspect FILE.urdf [--json]`: what the engine makes of a URDF — links, joints, actuated
 // DOF, total mass, and the collision shapes of each body after fixed joints are merged.
+// `ogmp inspect --robot NAME [--json]`: a robot file's actuators and whether their explicit PD
+// is stable at the tasks' physics step (engine/pd_stability.hpp).
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "common/error.hpp"
+#include "engine/pd_stability.hpp"
+#include "engine/robot_model.hpp"
 #include "engine/urdf_import.hpp"
+#include "tasks/loco_manipulation/loco_manipulation_settings.hpp"
+#include "tasks/task_factory.hpp"
 #include "tools/commands.hpp"
 
 namespace ogmp::tools {
@@ -126,15 +133,100 @@ void print_table(const UrdfModel& m) {
   }
 }
 
+// The robot's actuators and the explicit-PD bound with the base free and pinned, at the physics
+// step the loco-manipulation tasks train at.
+nlohmann::json robot_json(const std::string& robot, const std::string& profile) {
+  engine::SceneSpec scene;
+  scene.robot = engine::load_robot(robot, profile);
+  scene = tasks::at_physics_clock(scene, tasks::load_task_config("soccer-kick"));
+  const engine::RobotModel& r = *scene.robot;
+  nlohmann::json j;
+  j["robot"] = r.name;
+  j["actuator_profile"] = r.actuator_profile;
+  j["physics_dt"] = scene.physics_dt;
+  j["actuators"] = nlohmann::json::array();
+  for (int k = 0; k < r.num_joints(); ++k) {
+    const engine::JointActuator& a = r.actuators[size_t(k)];
+    j["actuators"].push_back({{"joint", r.joint_names[size_t(k)]},
+                              {"kp", a.kp},
+                              {"kd", a.kd},
+                              {"effort", a.effort},
+                              {"armature", a.armature}});
+  }
+  for (const bool fixed : {false, true}) {
+    const engine::PdStability s = engine::explicit_pd_stability(scene, fixed);
+    nlohmann::json mode = nlohmann::json::object(), own = nlohmann::json::object();
+    for (size_t k = 0; k < s.joints.size(); ++k) {
+      if (s.mode_share[k] >= 0.05) mode[s.joints[k]] = s.mode_share[k];
+      own[s.joints[k]] = s.joint_lambda[k];
+    }
+    j[fixed ? "pd_stability_base_pinned" : "pd_stability_base_free"] = {
+        {"lambda", s.lambda}, {"stable", s.lambda < 4.0}, {"mode", mode}, {"joint_lambda", own}};
+  }
+  return j;
+}
+
+void print_robot(const nlohmann::json& j) {
+  std::printf("robot '%s', actuator profile '%s', physics step %.6f s\n\n",
+              j["robot"].get<std::string>().c_str(),
+              j["actuator_profile"].get<std::string>().c_str(), j["physics_dt"].get<double>());
+  std::printf("  %-26s %8s %8s %8s %9s %9s %9s\n", "joint", "kp", "kd", "effort", "armature",
+              "own free", "pinned");
+  for (const auto& a : j["actuators"]) {
+    const std::string joint = a["joint"];
+    std::printf("  %-26s %8.2f %8.3f %8.1f %9.4f %9.2f %9.2f\n", joint.c_str(),
+                a["kp"].get<double>(), a["kd"].get<double>(), a["effort"].get<double>(),
+                a["armature"].get<double>(),
+                j["pd_stability_base_free"]["joint_lambda"][joint].get<double>(),
+                j["pd_stability_base_pinned"]["joint_lambda"][joint].get<double>());
+  }
+  std::printf(
+      "\n  Explicit PD: largest eigenvalue of M^-1 (Kp dt^2 + 2 Kd dt) at the default pose; below "
+      "4 stable,\n  from 4 on its mode chatters, the velocity flipping sign every substep.\n");
+  for (const char* key : {"pd_stability_base_free", "pd_stability_base_pinned"}) {
+    const nlohmann::json& s = j[key];
+    std::string mode;
+    for (const auto& [joint, share] : s["mode"].items()) mode += (mode.empty() ? "" : ", ") + joint;
+    std::printf("  %-12s lambda %.2f  %s  (mode: %s)\n",
+                std::string(key).find("free") != std::string::npos ? "base free" : "base pinned",
+                s["lambda"].get<double>(), s["stable"].get<bool>() ? "stable" : "CHATTERS",
+                mode.c_str());
+  }
+}
+
 }  // namespace
 
 void add_inspect_command(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  CLI::App* cmd = app.add_subcommand("inspect", "Show what the engine reads from a URDF");
-  cmd->add_option("file", *file, "URDF file")->required();
-  cmd->add_flag("--json", *json, "Print JSON (keys: dof, total_mass, links, joints, bodies)");
-  cmd->callback([file, json] {
+  auto robot = std::make_shared<std::string>();
+  auto profile = std::make_shared<std::string>("default");
+  CLI::App* cmd = app.add_subcommand(
+      "inspect",
+      "Show what the engine reads from a URDF, or a robot file's actuators and their "
+      "stability");
+  cmd->add_option("file", *file, "URDF file");
+  cmd->add_option("--robot", *robot,
+                  "A robot (name or robot TOML) instead of a URDF: its actuators and whether their "
+                  "explicit PD is stable at the tasks' physics step");
+  cmd->add_option("--actuators", *profile, "With --robot: the actuator profile")
+      ->capture_default_str();
+  cmd->add_flag("--json", *json,
+                "Print JSON (URDF: dof, total_mass, links, joints, bodies; --robot: actuators, "
+                "pd_stability_base_free, pd_stability_base_pinned)");
+  cmd->callback([file, json, robot, profile] {
+    if (file->empty() == robot->empty())
+      throw Error("give a URDF file or --robot NAME (one of them)");
+    if (!robot->empty()) {
+      const nlohmann::json j = robot_json(*robot, *profile);
+      if (*json) {
+        std::printf("%s\n", j.dump(2).c_str());
+      } else {
+        print_robot(j);
+      }
+      return;
+    }
+    if (*profile != "default") throw Error("--actuators goes with --robot");
     const UrdfModel model = engine::import_urdf(*file);
     if (*json) {
       std::printf("%s\n", model_json(model).dump(2).c_str());

@@ -1,8 +1,10 @@
 #include "tasks/loco_manipulation/loco_manipulation_settings.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.hpp"
+#include "engine/robot_model.hpp"
 
 namespace ogmp::tasks {
 namespace {
@@ -49,6 +51,15 @@ engine::SceneSpec at_physics_clock(engine::SceneSpec scene, const Config& config
   return scene;
 }
 
+std::string actuator_profile(const Config& config, const std::string& robot) {
+  const std::string profile = config.string("env.actuators");
+  if (profile != "default" || config.boolean("env.damping_below_bound")) return profile;
+  const std::vector<std::string> known = engine::actuator_profiles(robot);
+  const bool has_earlier =
+      std::find(known.begin(), known.end(), "unbounded_damping") != known.end();
+  return has_earlier ? "unbounded_damping" : profile;
+}
+
 bool is_loco_manipulation_task(const std::string& task) {
   return task == "soccer-kick" || task == "soccer-stop" || task == "move-box" ||
          task == "move-box-slope";
@@ -81,7 +92,7 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
                 "): Bullet's own solver stays as Bullet ships it");
   }
   s.terrain = c.string("env.terrain");
-  s.actuators = c.string("env.actuators");
+  s.actuators = actuator_profile(c, s.robot);
   const auto heading = c.reals("env.heading_range_deg");
   if (heading.size() != 2 || heading[1] < heading[0] || heading[0] < -720 || heading[1] > 720) {
     throw Error("config key 'env.heading_range_deg' (from " + c.origin("env.heading_range_deg") +

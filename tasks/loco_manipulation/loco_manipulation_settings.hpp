@@ -76,6 +76,13 @@ struct LocoManipulationSettings {
 // at. `config` is e.g. load_task_config("soccer-kick").
 engine::SceneSpec at_physics_clock(engine::SceneSpec scene, const Config& config);
 
+// The actuator profile a config's robot runs with: env.actuators, except that with
+// env.damping_below_bound = false (what runs recorded before that key meant) the "default" gains
+// of a robot whose file keeps its earlier damping as [actuator_profiles.unbounded_damping] (G1
+// and H1, whose damping was cut below the explicit-PD bound on 22 December 2026,
+// engine/pd_stability.hpp) are those earlier ones.
+std::string actuator_profile(const Config& config, const std::string& robot);
+
 // The tasks built on the loco-manipulation oracle.
 bool is_loco_manipulation_task(const std::string& task);
 

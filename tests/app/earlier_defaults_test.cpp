@@ -5,11 +5,14 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 #include <vector>
 
 #include "app/run_config.hpp"
 #include "app/trainer.hpp"
+#include "engine/robot_model.hpp"
 #include "rl/checkpoint.hpp"
+#include "tasks/loco_manipulation/loco_manipulation_settings.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace ogmp;
@@ -49,6 +52,39 @@ TEST_CASE("a run config recorded before detach could start moving keeps its star
   const Config stored = app::load_stored_config(
       before + "single_mode_detach_base_speed = [0.5, 1.0]\n", "a checkpoint's config");
   CHECK(stored.reals("env.single_mode_detach_base_speed") == std::vector<double>{0.5, 1.0});
+}
+
+TEST_CASE("a G1 or H1 run recorded before the damping cut keeps its earlier damping",
+          "[app][config]") {
+  const std::string before = "task = 'soccer-kick'\nrobot = 'unitree_g1'\n[env]\nnum_envs = 8\n";
+  const Config old_run = app::load_stored_config(before, "a checkpoint's config");
+  CHECK_FALSE(old_run.boolean("env.damping_below_bound"));
+  CHECK(tasks::actuator_profile(old_run, "unitree_g1") == "unbounded_damping");
+  const Config now = app::task_config("soccer-kick", "unitree_g1", {});
+  CHECK(now.boolean("env.damping_below_bound"));
+  CHECK(tasks::actuator_profile(now, "unitree_g1") == "default");
+  // The two G1s: kd 3 / 2 (legs / ankles) before, 1 / 0.5 now; kp as it was.
+  const auto earlier = engine::load_robot("unitree_g1", "unbounded_damping");
+  const auto current = engine::load_robot("unitree_g1");
+  for (const auto& [joint, kd_before, kd_now] : {std::tuple{"left_hip_yaw_joint", 3.0, 1.0},
+                                                 {"waist_yaw_joint", 3.0, 1.0},
+                                                 {"right_ankle_roll_joint", 2.0, 0.5}}) {
+    int j = 0;
+    while (current->joint_names[size_t(j)] != joint) ++j;
+    INFO(joint);
+    CHECK(earlier->actuators[size_t(j)].kd == kd_before);
+    CHECK(current->actuators[size_t(j)].kd == kd_now);
+    CHECK(earlier->actuators[size_t(j)].kp == current->actuators[size_t(j)].kp);
+  }
+  // H1 likewise; a robot whose damping did not change keeps "default" either way, and another
+  // profile is never replaced.
+  CHECK(tasks::actuator_profile(
+            app::load_stored_config("task = 'soccer-kick'\nrobot = 'unitree_h1'\n", "stored"),
+            "unitree_h1") == "unbounded_damping");
+  CHECK(tasks::actuator_profile(old_run, "berkeley_humanoid") == "default");
+  Config reference = old_run;
+  reference.set("env.actuators=\"reference\"", "test");
+  CHECK(tasks::actuator_profile(reference, "berkeley_humanoid") == "reference");
 }
 
 TEST_CASE("a run recorded before a default changed resumes its own checkpoint", "[app][config]") {

@@ -11,6 +11,7 @@ ogmp_test(engine_tests
     kinematics_test.cpp
     physics_test.cpp
     pd_actuator_test.cpp
+    pd_stability_test.cpp
     standing_test.cpp
     world_pool_test.cpp
     world_pool_resume_test.cpp

@@ -1,5 +1,6 @@
 // `ogmp inspect --json` on each robot asset reports its DOF and total mass; a bad URDF gives an
-// `ogmp: error:` line naming the file and exits 1.
+// `ogmp: error:` line naming the file and exits 1. `ogmp inspect --robot` reports the actuators
+// and their explicit-PD bound.
 #include <array>
 #include <catch2/catch.hpp>
 #include <cstdio>
@@ -52,4 +53,37 @@ TEST_CASE("ogmp inspect on a bad URDF prints the error and exits 1", "[integrati
   CHECK(r.status == 1);
   CHECK(r.output.find("ogmp: error:") != std::string::npos);
   CHECK(r.output.find("bad_cycle.urdf") != std::string::npos);
+}
+
+TEST_CASE("ogmp inspect --robot reports the actuators and their explicit-PD bound",
+          "[integration]") {
+  Result r = run("inspect --robot unitree_g1 --json");
+  REQUIRE(r.status == 0);
+  nlohmann::json j = nlohmann::json::parse(r.output);
+  CHECK(j["actuators"].size() == 23);
+  CHECK(j["actuators"][2]["joint"] == "left_hip_yaw_joint");
+  CHECK(j["actuators"][2]["kd"].get<double>() == 1.0);
+  CHECK(j["pd_stability_base_free"]["stable"] == true);
+  CHECK(j["pd_stability_base_pinned"]["lambda"].get<double>() < 4.0);
+  // G1's damping of before the cut: the hip yaws, the waist and the pelvis chatter.
+  r = run("inspect --robot unitree_g1 --actuators unbounded_damping --json");
+  REQUIRE(r.status == 0);
+  j = nlohmann::json::parse(r.output);
+  CHECK(j["pd_stability_base_free"]["stable"] == false);
+  CHECK(j["pd_stability_base_free"]["mode"].contains("left_hip_yaw_joint"));
+  r = run("inspect --robot berkeley_humanoid");
+  CHECK(r.status == 0);
+  CHECK(r.output.find("CHATTERS  (mode: LL_FAA, LR_FAA)") != std::string::npos);
+  // Bad input: both or neither of a URDF and --robot, an unknown robot or profile.
+  r = run("inspect");
+  CHECK(r.status == 1);
+  CHECK(r.output.find("give a URDF file or --robot NAME") != std::string::npos);
+  r = run("inspect --robot unitree_g1 " + ogmp::engine::test::robot_urdf("unitree_g1"));
+  CHECK(r.status == 1);
+  r = run("inspect --robot nobot");
+  CHECK(r.status == 1);
+  CHECK(r.output.find("no robot file") != std::string::npos);
+  r = run("inspect --robot unitree_g1 --actuators soft");
+  CHECK(r.status == 1);
+  CHECK(r.output.find("no actuator profile 'soft'") != std::string::npos);
 }
