@@ -23,9 +23,8 @@ PdStability explicit_pd_stability(const SceneSpec& scene_in, bool fixed_base) {
   const Eigen::MatrixXd M = Eigen::Map<const Eigen::MatrixXd>(m.data(), n, n);  // symmetric
   // The joints' block of M^-1: with a free base, the inverse of the whole M (the base's
   // inertia moves with the joints); pinned, the inverse of the joints' own block.
-  const Eigen::MatrixXd minv =
-      fixed_base ? Eigen::MatrixXd(M.bottomRightCorner(J, J).inverse())
-                 : Eigen::MatrixXd(M.inverse().bottomRightCorner(J, J));
+  const Eigen::MatrixXd minv = fixed_base ? Eigen::MatrixXd(M.bottomRightCorner(J, J).inverse())
+                                          : Eigen::MatrixXd(M.inverse().bottomRightCorner(J, J));
 
   const double dt = scene.physics_dt;
   Eigen::VectorXd g(J);
