@@ -60,57 +60,68 @@ void read_counters(const rl::VecEnv& env, engine::SharedSolverCounters& out) {
 
 // Adds this step's clipped actuators of the envs still in their first episode; the envs whose
 // episode ended in this step have been reset and are left out.
-void count_actuator_limits(const rl::VecEnv& env, const rl::StepBatch& b, const rl::Mask& counted,
-                           ActuatorLimits& out) {
+void count_actuator_stats(const rl::VecEnv& env, const rl::StepBatch& b, const rl::Mask& counted,
+                          ActuatorStats& out) {
   const auto* loco = dynamic_cast<const tasks::LocoManipulationEnv*>(&env);
   if (loco == nullptr) return;
   const engine::PoolState& st = loco->pool().state();
   if (out.joints.empty()) {
     out.joints = loco->pool().robot().joint_names;
     out.at_limit.assign(out.joints.size(), 0);
+    out.chatter_sum.assign(out.joints.size(), 0.0);
   }
   for (Eigen::Index e = 0; e < counted.size(); ++e) {
     if (!counted(e) || b.terminated(e) || b.truncated(e)) continue;
     ++out.steps;
-    for (size_t j = 0; j < out.joints.size(); ++j)
+    for (size_t j = 0; j < out.joints.size(); ++j) {
       out.at_limit[j] += st.joint_at_limit(e, static_cast<Eigen::Index>(j));
+      out.chatter_sum[j] += st.joint_chatter(e, static_cast<Eigen::Index>(j));
+    }
   }
 }
 
 }  // namespace
 
-double ActuatorLimits::share(size_t joint) const {
+double ActuatorStats::share(size_t joint) const {
   return steps > 0 ? double(at_limit[joint]) / double(steps) : 0.0;
 }
 
-void print_actuator_limits(const ActuatorLimits& limits) {
-  std::vector<size_t> order;
-  for (size_t j = 0; j < limits.joints.size(); ++j)
-    if (limits.share(j) >= 0.01) order.push_back(j);
-  if (order.empty()) return;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return limits.share(a) > limits.share(b); });
-  std::printf("\n  %-28s %s\n", "actuator at its torque limit", "share of steps");
-  for (size_t j : order)
-    std::printf("  %-28s %13.1f%%\n", limits.joints[j].c_str(), 100.0 * limits.share(j));
+double ActuatorStats::chatter(size_t joint) const {
+  return steps > 0 ? chatter_sum[joint] / double(steps) : 0.0;
 }
 
-nlohmann::json actuator_limits_json(const ActuatorLimits& limits) {
-  nlohmann::json j = nlohmann::json::object();
-  for (size_t k = 0; k < limits.joints.size(); ++k) j[limits.joints[k]] = limits.share(k);
-  return j;
+void print_actuator_stats(const ActuatorStats& stats) {
+  std::vector<size_t> order;
+  for (size_t j = 0; j < stats.joints.size(); ++j)
+    if (stats.share(j) >= 0.01 || stats.chatter(j) >= 1.0) order.push_back(j);
+  if (order.empty()) return;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return stats.share(a) > stats.share(b); });
+  std::printf("\n  %-28s %15s %17s\n", "actuator", "at torque limit", "chatter (rad/s)");
+  for (size_t j : order)
+    std::printf("  %-28s %14.1f%% %17.2f\n", stats.joints[j].c_str(), 100.0 * stats.share(j),
+                stats.chatter(j));
+}
+
+nlohmann::json actuator_stats_json(const ActuatorStats& stats) {
+  nlohmann::json share = nlohmann::json::object(), chatter = nlohmann::json::object();
+  for (size_t k = 0; k < stats.joints.size(); ++k) {
+    share[stats.joints[k]] = stats.share(k);
+    chatter[stats.joints[k]] = stats.chatter(k);
+  }
+  return {{"joint_at_limit_share", share}, {"joint_chatter", chatter}};
 }
 
 rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy,
                               const EvalRequest& request, const std::filesystem::path& plots_dir,
-                              engine::SharedSolverCounters* contacts, ActuatorLimits* limits) {
+                              engine::SharedSolverCounters* contacts, ActuatorStats* limits) {
   rl::PolicyController controller(policy);
   return run_evaluation(config, controller, request, plots_dir, contacts, limits);
 }
 
 rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy,
                               const EvalRequest& request, const std::filesystem::path& plots_dir,
-                              engine::SharedSolverCounters* contacts, ActuatorLimits* limits) {
+                              engine::SharedSolverCounters* contacts, ActuatorStats* limits) {
   auto env = make_env_on(config, request.physics, request.episodes);
   if (contacts != nullptr) *contacts = {};
   if (limits != nullptr) *limits = {};
@@ -120,7 +131,7 @@ rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy,
                                     if (!plots_dir.empty()) traces.observe(b, counted);
                                     if (contacts != nullptr) read_counters(*env, *contacts);
                                     if (limits != nullptr)
-                                      count_actuator_limits(*env, b, counted, *limits);
+                                      count_actuator_stats(*env, b, counted, *limits);
                                   });
   r.rho_terminations =
       config.has("eval.rho_terminations") && config.boolean("eval.rho_terminations");

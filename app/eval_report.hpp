@@ -19,20 +19,25 @@ struct EvalRequest {
 // The run's [eval] section: eval.episodes and eval.seed.
 EvalRequest eval_request_from(const Config& config);
 
-// How often each actuator's PD torque was clipped to its motor's limit (loco-manipulation tasks,
-// Bullet or MuJoCo): over the control steps of the evaluated episodes, the share whose last
-// substep clipped it. A joint at its limit most of the time cannot follow its target however
-// stiff its gains. The step that ends an episode is left out (the env has reset by then).
-struct ActuatorLimits {
+// Per actuator over the control steps of the evaluated episodes (loco-manipulation tasks, Bullet
+// or MuJoCo): the share whose last substep clipped its PD torque to the motor's limit (a joint at
+// its limit most of the time cannot follow its target however stiff its gains), and its mean
+// period-two chatter (engine/joint_chatter.hpp: rad/s of velocity flipping sign every substep,
+// the mark of explicit PD past its bound). The step that ends an episode is left out (the env
+// has reset by then).
+struct ActuatorStats {
   std::vector<std::string> joints;  // the robot's actuated joints; empty for other tasks
   std::vector<long long> at_limit;  // per joint: steps counted with the torque clipped
+  std::vector<double> chatter_sum;  // per joint: the steps' chatter, summed (rad/s)
   long long steps = 0;              // control steps counted (env steps)
   double share(size_t joint) const;
+  double chatter(size_t joint) const;  // mean over the steps (rad/s)
 };
-// The joints at their limit in at least 1 % of the steps, most often first ("" if none).
-void print_actuator_limits(const ActuatorLimits& limits);
-// {joint: share} for every joint.
-nlohmann::json actuator_limits_json(const ActuatorLimits& limits);
+// The joints at their limit in at least 1 % of the steps or chattering at 1 rad/s or more, most
+// often at the limit first (nothing if none).
+void print_actuator_stats(const ActuatorStats& stats);
+// {joint_at_limit_share: {joint: share}, joint_chatter: {joint: rad/s}} over every joint.
+nlohmann::json actuator_stats_json(const ActuatorStats& stats);
 
 // Runs the evaluation (envs = episodes, reference terminations off).
 // `plots_dir` non-empty: also writes the evaluation's plots there. `contacts` non-null: set to
@@ -43,12 +48,12 @@ rl::EvalResult run_evaluation(const Config& config, rl::Controller& controller,
                               const EvalRequest& request,
                               const std::filesystem::path& plots_dir = {},
                               engine::SharedSolverCounters* contacts = nullptr,
-                              ActuatorLimits* limits = nullptr);
+                              ActuatorStats* limits = nullptr);
 rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy,
                               const EvalRequest& request,
                               const std::filesystem::path& plots_dir = {},
                               engine::SharedSolverCounters* contacts = nullptr,
-                              ActuatorLimits* limits = nullptr);
+                              ActuatorStats* limits = nullptr);
 // JSON keys: episodes, success_rate (and <metric>_rate for every 0/1 metric), mean_return,
 // mean_length, metrics, modes, transition_matrix (probabilities), transition_counts,
 // mode_entries (per mode: episodes that entered it, mean first step, mean steps after, episodes

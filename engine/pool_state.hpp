@@ -34,6 +34,9 @@ struct PoolState {
   RowArrayXXu8 joint_at_limit;      // the last substep's PD torque was clipped to the
                                     // motor's limit, 0/1 (a diagnostic: not saved with
                                     // the pool's state, rebuilt by the next step)     (N x J)
+  RowArrayXXf  joint_chatter;       // mean period-two zigzag of the joint velocity over
+                                    // the step's substeps, rad/s (engine/joint_chatter.hpp;
+                                    // a diagnostic, not saved)                        (N x J)
   // Object (zeros when the scene has none) ---------------------------------------------------
   RowArray<3>  object_pos;          // object link origin, world                       (N x 3)
   RowArray<4>  object_quat;         // world, w x y z                                  (N x 4)

@@ -55,6 +55,7 @@ void PoolState::resize(int N, int J, int F) {
   joint_vel.setZero(N, J);
   joint_torque.setZero(N, J);
   joint_at_limit.setZero(N, J);
+  joint_chatter.setZero(N, J);
   foot_contact.setZero(N, F);
   object_contact.setZero(N);
   contact_onsets.setZero(N);
@@ -103,6 +104,7 @@ WorldPool::WorldPool(SceneSpec scene, int num_envs, uint64_t seed, int first_env
   clamped_targets_.setZero(num_envs, num_joints_);
   reset_q_.setZero(num_envs, std::max(num_joints_, 1));
   unstable_count_.setZero(num_envs);
+  chatter_.assign(size_t(num_envs) * size_t(num_joints_), ChatterTrace{});
   reset_all();
   counters_.resets = 0;  // the initial reset is construction, not a reset
 }
@@ -165,16 +167,23 @@ void WorldPool::advance_env(int i, const float* clamped) {
   EnvWorld& world = *worlds_[i];
   float* torque = state_.joint_torque.row(i).data();
   uint8_t* at_limit = state_.joint_at_limit.row(i).data();
+  float* chatter = state_.joint_chatter.row(i).data();
+  ChatterTrace* trace = &chatter_[size_t(i) * size_t(num_joints_)];
+  const btMultiBody& robot = world.robot();
+  std::fill(chatter, chatter + num_joints_, 0.0f);
 
   bool touching = state_.object_contact(i) != 0;
   int onsets = 0;
   SubstepContacts contacts;
   for (int s = 0; s < scene_.decimation; ++s) {
     world.substep(clamped, torque, at_limit);
+    for (int j = 0; j < num_joints_; ++j)
+      chatter[j] += chatter_step(float(robot.getJointVel(j)), trace[j]);
     contacts = world.contacts();
     onsets += contacts.robot_object && !touching;
     touching = contacts.robot_object;
   }
+  for (int j = 0; j < num_joints_; ++j) chatter[j] /= float(scene_.decimation);
   write_state(i);
   for (int f = 0; f < num_feet(); ++f) state_.foot_contact(i, f) = (contacts.feet >> f) & 1u;
   state_.object_contact(i) = touching;
@@ -238,6 +247,8 @@ void WorldPool::teleport(int i, const double* q, const ResetPlacement& placement
   write_state(i);
   state_.joint_torque.row(i).setZero();
   state_.joint_at_limit.row(i).setZero();
+  state_.joint_chatter.row(i).setZero();
+  for (int j = 0; j < num_joints_; ++j) chatter_[size_t(i) * size_t(num_joints_) + size_t(j)] = {};
   state_.foot_contact.row(i).setZero();
   state_.object_contact(i) = 0;
   state_.contact_onsets(i) = 0;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "common/rng.hpp"
+#include "engine/joint_chatter.hpp"
 #include "engine/physics_pool.hpp"
 #include "engine/pool_state.hpp"
 #include "engine/scene.hpp"
@@ -125,6 +126,7 @@ class WorldPool final : public PhysicsPool {
   RowArrayXXf clamped_targets_;  // (N x J), scratch for step
   Eigen::Array<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> reset_q_;  // (N x J)
   Eigen::Array<uint64_t, Eigen::Dynamic, 1> unstable_count_;                       // per env (N)
+  std::vector<ChatterTrace> chatter_;  // per env and joint (N x J): the chatter measure's past
   PoolCounters counters_;
   // Per env, while recording: the stretch since its last reset (see record_history).
   struct Stretch {

@@ -136,6 +136,7 @@ MujocoPool::MujocoPool(engine::SceneSpec scene, int num_envs, uint64_t seed, int
   state_.resize(num_envs, num_joints_, num_feet());
   clamped_targets_.setZero(num_envs, num_joints_);
   unstable_count_.setZero(num_envs);
+  chatter_.assign(size_t(num_envs) * size_t(num_joints_), engine::ChatterTrace{});
   reset_all();
   counters_.resets = 0;  // the initial reset is construction, as WorldPool's
 }
@@ -191,6 +192,8 @@ void MujocoPool::reset_env(int i, engine::ResetPlacement placement) {
   write_state(i);
   state_.joint_torque.row(i).setZero();
   state_.joint_at_limit.row(i).setZero();
+  state_.joint_chatter.row(i).setZero();
+  for (int j = 0; j < num_joints_; ++j) chatter_[size_t(i) * size_t(num_joints_) + size_t(j)] = {};
   state_.foot_contact.row(i).setZero();
   state_.object_contact(i) = 0;
   state_.contact_onsets(i) = 0;
@@ -227,6 +230,9 @@ void MujocoPool::step_env(int i, const float* targets) {
   for (int j = 0; j < num_joints_; ++j) clamped[j] = std::clamp(targets[j], -clamp, clamp);
   float* torque = state_.joint_torque.row(i).data();
   uint8_t* at_limit = state_.joint_at_limit.row(i).data();
+  float* chatter = state_.joint_chatter.row(i).data();
+  engine::ChatterTrace* trace = &chatter_[size_t(i) * size_t(num_joints_)];
+  std::fill(chatter, chatter + num_joints_, 0.0f);
   const double drag = scene_.object ? scene_.object->drag_coefficient : 0.0;
 
   bool touching = state_.object_contact(i) != 0;
@@ -249,6 +255,8 @@ void MujocoPool::step_env(int i, const float* targets) {
       d->xfrc_applied[6 * object_body_ + 1] = -drag * v.y() * std::abs(v.y());
     }
     mj_step(m, d);
+    for (int j = 0; j < num_joints_; ++j)
+      chatter[j] += engine::chatter_step(float(d->qvel[dof_adr_[j]]), trace[j]);
     // The contacts this substep's collision found (before integrating), as Bullet's manifolds.
     bool robot_object = false;
     feet = 0;
@@ -267,6 +275,7 @@ void MujocoPool::step_env(int i, const float* targets) {
     onsets += robot_object && !touching;
     touching = robot_object;
   }
+  for (int j = 0; j < num_joints_; ++j) chatter[j] /= float(scene_.decimation);
   write_state(i);
   for (int f = 0; f < num_feet(); ++f) state_.foot_contact(i, f) = (feet >> f) & 1u;
   state_.object_contact(i) = touching;

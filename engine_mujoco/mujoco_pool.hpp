@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "common/rng.hpp"
+#include "engine/joint_chatter.hpp"
 #include "engine/physics_pool.hpp"
 
 namespace ogmp::engine_mujoco {
@@ -75,6 +76,7 @@ class MujocoPool final : public engine::PhysicsPool {
   engine::PoolState state_;
   engine::RowArrayXXf clamped_targets_;  // (N x J)
   Eigen::Array<uint64_t, Eigen::Dynamic, 1> unstable_count_;
+  std::vector<engine::ChatterTrace> chatter_;  // per env and joint: the chatter measure's past
   engine::PoolCounters counters_;
 };
 

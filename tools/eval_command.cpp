@@ -101,9 +101,9 @@ void note_contact_counters(nlohmann::json& j, const engine::SharedSolverCounters
       {"pgs_residual_max_m_per_s", contacts.residual_max}};
 }
 
-// Per joint, the share of steps at its torque limit (loco-manipulation tasks only).
-void note_actuator_limits(nlohmann::json& j, const app::ActuatorLimits& limits) {
-  if (!limits.joints.empty()) j["joint_at_limit_share"] = app::actuator_limits_json(limits);
+// Per joint, the share of steps at its torque limit and its chatter (loco-manipulation only).
+void note_actuator_stats(nlohmann::json& j, const app::ActuatorStats& limits) {
+  if (!limits.joints.empty()) j.update(app::actuator_stats_json(limits));
 }
 
 // --contact-solver, --solver-iterations and --contact-reduction onto the config of `what` (a run,
@@ -155,17 +155,17 @@ void eval_mode_policies(const EvalFlags& f) {
   std::printf("\n");
   announce_physics(req);
   engine::SharedSolverCounters contacts;
-  app::ActuatorLimits limits;
+  app::ActuatorStats limits;
   const rl::EvalResult r =
       app::run_evaluation(config, *controller, req, f.plots, &contacts, &limits);
   app::print_eval_table(r, task, req.seed);
-  app::print_actuator_limits(limits);
+  app::print_actuator_stats(limits);
   print_contact_counters(contacts);
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, task, req.seed);
     note_physics(j, req);
     note_contact_counters(j, contacts);
-    note_actuator_limits(j, limits);
+    note_actuator_stats(j, limits);
     nlohmann::json runs = nlohmann::json::object();
     for (size_t k = 0; k < mp.modes.size(); ++k) runs[mp.modes[k]] = mp.runs[k].string();
     j["mode_policies"] = runs;
@@ -195,14 +195,14 @@ void eval_onnx(const EvalFlags& f) {
                                   static_cast<size_t>(threads));
   const auto policy = interop::load_external_policy(f.policy, config, f.joint_order);
   announce_physics(req);
-  app::ActuatorLimits limits;
+  app::ActuatorStats limits;
   const rl::EvalResult r = app::run_evaluation(config, *policy, req, f.plots, nullptr, &limits);
   app::print_eval_table(r, f.task, req.seed);
-  app::print_actuator_limits(limits);
+  app::print_actuator_stats(limits);
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, f.task, req.seed);
     note_physics(j, req);
-    note_actuator_limits(j, limits);
+    note_actuator_stats(j, limits);
     j["policy"] = f.policy;
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("\nWrote %s\n", f.json.c_str());
@@ -302,17 +302,17 @@ void eval(const EvalFlags& f) {
   rl::PolicyController means(policy);
   rl::SampledActionController sampled(means, policy.action_std(), req.seed);
   rl::Controller& controller = f.sample_actions ? static_cast<rl::Controller&>(sampled) : means;
-  app::ActuatorLimits limits;
+  app::ActuatorStats limits;
   rl::EvalResult r = app::run_evaluation(config, controller, req, f.plots, &contacts, &limits);
   r.sampled_actions = f.sample_actions;
   app::print_eval_table(r, task, req.seed);
-  app::print_actuator_limits(limits);
+  app::print_actuator_stats(limits);
   print_contact_counters(contacts);
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, task, req.seed);
     note_physics(j, req);
     note_contact_counters(j, contacts);
-    note_actuator_limits(j, limits);
+    note_actuator_stats(j, limits);
     j["checkpoint"] = ckpt.string();
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("\nWrote %s\n", f.json.c_str());

@@ -67,18 +67,20 @@ TEST_CASE("an evaluation counts the steps each actuator spends at its torque lim
   // LL_KFE (index 3) asked for default - 10 x 0.5 rad, clamped to -2.05: far below its range, so
   // 100 N·m/rad asks for more than its 30 N·m on every step.
   OneJointPolicy policy(12, 3, -10.0f);
-  app::ActuatorLimits limits;
+  app::ActuatorStats limits;
   app::run_evaluation(config, policy, req, {}, nullptr, &limits);
   REQUIRE(limits.joints.size() == 12);
   CHECK(limits.joints[3] == "LL_KFE");
   CHECK(limits.steps > 0);
   CHECK(limits.share(3) == 1.0);
   CHECK(limits.share(9) < 1.0);  // LR_KFE: asked for its default pose
-  const nlohmann::json j = app::actuator_limits_json(limits);
-  CHECK(j["LL_KFE"].get<double>() == 1.0);
+  const nlohmann::json j = app::actuator_stats_json(limits);
+  CHECK(j["joint_at_limit_share"]["LL_KFE"].get<double>() == 1.0);
+  CHECK(j["joint_chatter"].size() == 12);
+  CHECK(limits.chatter(3) >= 0.0);
 
   // A task without actuators reports none.
-  app::ActuatorLimits none;
+  app::ActuatorStats none;
   OneJointPolicy still(2, 0, 0.0f);
   app::run_evaluation(app::task_config("reach-avoid", "", {}), still, req, {}, nullptr, &none);
   CHECK(none.joints.empty());

@@ -55,6 +55,8 @@ TEST_CASE("eval says what ended the episodes, with the rho bounds off and kept o
   CHECK_FALSE(a.contains("ogmp_contact_solver"));  // Bullet's solver: no counters
   // How often each actuator was at its torque limit: every joint, a share of the steps.
   REQUIRE(a.contains("joint_at_limit_share"));
+  REQUIRE(a.contains("joint_chatter"));
+  CHECK(a["joint_chatter"].size() == 12);
   CHECK(a["joint_at_limit_share"].size() == 12);
   for (const auto& [joint, share] : a["joint_at_limit_share"].items()) {
     INFO(joint);
