@@ -13,6 +13,7 @@ add_library(ogmp_app STATIC
   training_progress.cpp
   play_episode.cpp
   eval_report.cpp
+  object_bearing.cpp
   checkpoint_sweep.cpp
   eval_plots.cpp
   mode_policies.cpp

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/eval_plots.hpp"
+#include "app/object_bearing.hpp"
 #include "app/physics_choice.hpp"
 #include "engine/world_pool.hpp"
 #include "tasks/loco_manipulation/loco_manipulation_env.hpp"
@@ -202,9 +203,13 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
   }
   if (r.rho_terminations) j["rho_terminations"] = true;
   if (r.sampled_actions) j["sampled_actions"] = true;
+  const std::vector<double> bearings = object_start_bearings(r);
+  if (!bearings.empty()) j["by_object_start_bearing"] = bearing_bins_json(bearing_bins(r));
   nlohmann::json per_episode = nlohmann::json::array();
-  for (const rl::EpisodeRecord& rec : r.episodes) {
+  for (size_t i = 0; i < r.episodes.size(); ++i) {
+    const rl::EpisodeRecord& rec = r.episodes[i];
     nlohmann::json e = {{"env", rec.env}, {"length", rec.length}, {"return", rec.ret}};
+    if (!bearings.empty()) e["object_start_bearing_deg"] = bearings[i];
     for (size_t k = 0; k < r.metric_names.size() && k < rec.metrics.size(); ++k)
       e[r.metric_names[k]] = rec.metrics[k];
     if (!r.modes.empty()) {
@@ -240,6 +245,7 @@ void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t
   std::printf("  %-20s %10.2f\n", "mean return", r.mean_return);
   std::printf("  %-20s %10.1f\n", "mean length (steps)", r.mean_length);
   print_end_causes(r);
+  print_bearing_table(bearing_bins(r));
   if (r.modes.empty()) return;
   const Eigen::MatrixXd p = r.transition_probabilities();
   std::printf("\n  mode transitions (row: from, column: to; fraction of all %.0f steps)\n  %-12s",

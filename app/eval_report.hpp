@@ -57,8 +57,9 @@ rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy,
 // JSON keys: episodes, success_rate (and <metric>_rate for every 0/1 metric), mean_return,
 // mean_length, metrics, modes, transition_matrix (probabilities), transition_counts,
 // mode_entries (per mode: episodes that entered it, mean first step, mean steps after, episodes
-// that ended in it) and per_episode (env, length, return, every metric, first_step_in_mode,
-// final_mode).
+// that ended in it), by_object_start_bearing (tasks with an object: app/object_bearing.hpp) and
+// per_episode (env, length, return, every metric, first_step_in_mode, final_mode,
+// object_start_bearing_deg).
 nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint64_t seed);
 // The human-readable table and transition matrix.
 void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t seed);

@@ -100,6 +100,7 @@ EvalResult evaluate(VecEnv& env, Controller& policy, uint64_t seed, const StepOb
   for (size_t k = 0; k < s.episode_metrics.size(); ++k) r.metric_kinds.push_back(s.metric_kind(k));
   r.modes = s.mode_names;
   r.end_causes = s.end_causes;
+  r.trace_names = s.trace_names;
   const auto m = static_cast<Eigen::Index>(std::max<size_t>(1, s.mode_names.size()));
   r.transition_counts = Eigen::MatrixXd::Zero(m, m);
   std::vector<EpisodeRecord> records(static_cast<size_t>(n));
@@ -121,6 +122,10 @@ EvalResult evaluate(VecEnv& env, Controller& policy, uint64_t seed, const StepOb
       if (!counted[e]) continue;
       EpisodeRecord& rec = records[static_cast<size_t>(e)];
       rec.env = e;
+      if (rec.length == 0 && b.trace.rows() > 0) {
+        rec.start_trace.resize(static_cast<size_t>(b.trace.rows()));
+        Eigen::Map<Eigen::VectorXf>(rec.start_trace.data(), b.trace.rows()) = b.trace.col(e);
+      }
       if (!s.mode_names.empty()) {
         r.transition_counts(b.mode_from[e], b.mode_to[e]) += 1;
         rec.first_step_in_mode.resize(s.mode_names.size(), -1);

@@ -22,6 +22,9 @@ struct EpisodeRecord {
   std::vector<int> first_step_in_mode;
   int final_mode = -1;  // the mode the episode ended in (-1 without modes)
   int end_cause = -1;   // why it ended: an index into EvalResult::end_causes (-1 if not said)
+  // The env's trace (EvalResult::trace_names) at the end of the episode's first step: where the
+  // scene started (e.g. where the box stood), for sorting outcomes by starting condition.
+  std::vector<float> start_trace;
 };
 
 struct EvalResult {
@@ -31,10 +34,11 @@ struct EvalResult {
   std::vector<double> metric_means;
   double mean_return = 0, mean_length = 0;
   std::vector<std::string> modes;
-  Eigen::MatrixXd transition_counts;    // M x M, row = from, col = to
-  std::vector<std::string> end_causes;  // the env's names for why an episode ends (may be empty)
-  bool rho_terminations = false;        // the rho bounds ended episodes too (as in training)
-  bool sampled_actions = false;         // actions drawn around the means, as in training
+  Eigen::MatrixXd transition_counts;     // M x M, row = from, col = to
+  std::vector<std::string> end_causes;   // the env's names for why an episode ends (may be empty)
+  std::vector<std::string> trace_names;  // rows of each EpisodeRecord::start_trace (may be empty)
+  bool rho_terminations = false;         // the rho bounds ended episodes too (as in training)
+  bool sampled_actions = false;          // actions drawn around the means, as in training
   Eigen::MatrixXd transition_probabilities() const;
   double metric(const std::string& name) const;  // mean of a named metric; throws if unknown
   int success_metric() const;                    // index of the kSuccess metric, -1 if none

@@ -5,6 +5,7 @@ ogmp_test(app_tests SOURCES
   run_directory_test.cpp
   metrics_log_test.cpp
   eval_report_test.cpp
+  object_bearing_test.cpp
   trainer_test.cpp
   play_episode_test.cpp
   exact_resume_test.cpp

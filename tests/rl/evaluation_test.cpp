@@ -78,3 +78,39 @@ TEST_CASE("evaluation records when each episode first entered each mode", "[rl][
   CHECK(entries[1].ended_in == 0);
   CHECK(entries[2].ended_in == 1);
 }
+
+namespace {
+
+// One trace row holding 10 * env + the step count: the start trace is the first step's value.
+class TracedEnv final : public ogmp::test::ScriptedEnv {
+ public:
+  TracedEnv() : ScriptedEnv(2, 3, {"success"}) {
+    spec_.trace_names = {"step_mark"};
+    batch_.trace = Eigen::MatrixXf::Zero(1, 2);
+  }
+  void step(const Eigen::MatrixXf&) override {
+    for (int e = 0; e < 2; ++e) batch_.trace(0, e) = static_cast<float>(10 * e + t_);
+    batch_.truncated.setConstant(t_ % 3 == 2);
+    ++t_;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("evaluation keeps each episode's trace after its first step", "[rl][metrics]") {
+  TracedEnv env;
+  ActorCriticSpec spec;
+  spec.obs_dim = 1;
+  spec.action_dim = 1;
+  spec.actor_hidden = {2};
+  spec.critic_hidden = {2};
+  spec.init_noise_std = 1.0f;
+  ActorCritic model(spec, 1);
+  Policy policy(spec, model.params().values(), Normalizer(1));
+  const EvalResult r = evaluate(env, policy, 3);
+  CHECK(r.trace_names == std::vector<std::string>{"step_mark"});
+  REQUIRE(r.episodes.size() == 2);
+  CHECK(r.episodes[0].start_trace == std::vector<float>{0.0f});
+  CHECK(r.episodes[1].start_trace == std::vector<float>{10.0f});
+  CHECK(r.episodes[1].length == 3);
+}
