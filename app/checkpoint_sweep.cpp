@@ -78,9 +78,9 @@ int SweepResult::best() const {
   return best;
 }
 
-SweepResult run_checkpoint_sweep(
-    const Config& config, const SweepRequest& request,
-    const std::function<void(const SweepRow&, size_t, size_t)>& on_row) {
+SweepResult run_checkpoint_sweep(const Config& config, const SweepRequest& request,
+                                 const std::function<void(const SweepRow&, size_t, size_t)>& on_row,
+                                 const std::function<void(size_t)>& on_start) {
   SweepResult s;
   s.task = config.string("task");
   s.seed = request.eval.seed;
@@ -88,6 +88,7 @@ SweepResult run_checkpoint_sweep(
   s.sampled_actions = request.sample_actions;
   const std::vector<SweepCheckpoint> files =
       sweep_checkpoints(request.run_dir, request.every, s.skipped);
+  if (on_start) on_start(files.size());
   for (const SweepCheckpoint& c : files) {
     std::unique_ptr<rl::Policy> policy;
     try {

@@ -53,11 +53,14 @@ struct SweepRequest {
 };
 
 // Evaluates every checkpoint sweep_checkpoints() names under `config` (the run's, with any
-// solver flags applied). `on_row` is called after each one (row, rows done, rows in all).
-// Throws ogmp::Error when the run has no checkpoint that reads.
+// solver flags applied), listed once at the start (a run still training adds files meanwhile).
+// `on_start` is called with how many were listed, before the first evaluation; `on_row` after
+// each one (row, rows done, rows in all). Throws ogmp::Error when the run has no checkpoint that
+// reads.
 SweepResult run_checkpoint_sweep(
     const Config& config, const SweepRequest& request,
-    const std::function<void(const SweepRow&, size_t, size_t)>& on_row = {});
+    const std::function<void(const SweepRow&, size_t, size_t)>& on_row = {},
+    const std::function<void(size_t)>& on_start = {});
 
 // {task, seed, episodes, sampled_actions, checkpoints: [{iteration, checkpoint, figures...}],
 // best: {iteration, checkpoint}, skipped: [...]}

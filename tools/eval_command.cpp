@@ -220,19 +220,20 @@ void eval_sweep(const EvalFlags& f, const Config& config, const app::EvalRequest
   sweep.eval = req;
   sweep.sample_actions = f.sample_actions;
   announce_physics(req);
-  std::vector<std::string> skipped;
-  const size_t planned = app::sweep_checkpoints(sweep.run_dir, sweep.every, skipped).size();
-  std::printf("Sweeping %zu checkpoints of %s, %d episodes each, seed %llu\n", planned,
-              f.run.c_str(), req.episodes, static_cast<unsigned long long>(req.seed));
-  std::fflush(stdout);
   const app::SweepResult s = app::run_checkpoint_sweep(
-      config, sweep, [](const app::SweepRow& row, size_t done, size_t total) {
+      config, sweep,
+      [](const app::SweepRow& row, size_t done, size_t total) {
         std::printf("[%zu/%zu] iteration %lld", done, total, row.iteration);
         if (row.figures.contains("success_rate"))
           std::printf(": success %.1f %%", 100.0 * row.figures["success_rate"].get<double>());
         if (row.figures.contains("fall_rate"))
           std::printf(", falls %.1f %%", 100.0 * row.figures["fall_rate"].get<double>());
         std::printf("\n");
+        std::fflush(stdout);
+      },
+      [&](size_t planned) {
+        std::printf("Sweeping %zu checkpoints of %s, %d episodes each, seed %llu\n", planned,
+                    f.run.c_str(), req.episodes, static_cast<unsigned long long>(req.seed));
         std::fflush(stdout);
       });
   app::print_sweep_table(s);

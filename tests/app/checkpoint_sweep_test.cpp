@@ -84,9 +84,19 @@ TEST_CASE("the sweep evaluates the kept checkpoints, names a damaged one and goe
   sweep.eval.episodes = 8;
   sweep.eval.seed = 3;
   int calls = 0;
+  std::vector<size_t> started, totals;
   const app::SweepResult s = app::run_checkpoint_sweep(
-      config, sweep, [&](const app::SweepRow&, size_t, size_t) { ++calls; });
+      config, sweep,
+      [&](const app::SweepRow&, size_t, size_t total) {
+        ++calls;
+        totals.push_back(total);
+        CHECK(started.size() == 1);  // announced before the first row
+      },
+      [&](size_t planned) { started.push_back(planned); });
   CHECK(calls == 2);
+  // Listed once: iterations 2, 4 (which then fails to read) and 5.
+  CHECK(started == std::vector<size_t>{3});
+  CHECK(totals == std::vector<size_t>{3, 3});
   REQUIRE(s.rows.size() == 2);
   CHECK(s.rows[0].iteration == 2);
   CHECK(s.rows[1].iteration == 5);

@@ -77,7 +77,10 @@ TEST_CASE("an evaluation counts the steps each actuator spends at its torque lim
   const nlohmann::json j = app::actuator_stats_json(limits);
   CHECK(j["joint_at_limit_share"]["LL_KFE"].get<double>() == 1.0);
   CHECK(j["joint_chatter"].size() == 12);
-  CHECK(limits.chatter(3) >= 0.0);
+  // The JSON's chatter is the stats' mean per step (the chatter measure itself is checked
+  // against a pendulum in tests/engine/pd_stability_test.cpp).
+  CHECK(j["joint_chatter"]["LL_KFE"].get<double>() == limits.chatter(3));
+  CHECK(limits.chatter(3) == limits.chatter_sum[3] / static_cast<double>(limits.steps));
 
   // A task without actuators reports none.
   app::ActuatorStats none;
