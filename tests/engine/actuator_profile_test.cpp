@@ -80,6 +80,32 @@ TEST_CASE("the reference actuator profile of HECTOR v1 has the reference's 30 / 
   CHECK(actuator(*ours, "L_calf_joint").kp == 150.0);  // ours where no profile is named
 }
 
+TEST_CASE("the reference actuator profile of Unitree H1 has the reference's H1_DC gains",
+          "[assets]") {
+  const auto ours = load_robot("unitree_h1");
+  const auto ref = load_robot("unitree_h1", "reference");
+  // H1_DC (docs/reference-settings.md): legs and torso 80 / 1, ankles 5 / 0.1, arms 5 / 0.1;
+  // effort limits and armature stay ours (the URDF's and Unitree's MJCF).
+  for (const char* j :
+       {"left_hip_yaw_joint", "right_hip_pitch_joint", "left_knee_joint", "torso_joint"}) {
+    INFO(j);
+    CHECK(actuator(*ref, j).kp == 80.0);
+    CHECK(actuator(*ref, j).kd == 1.0);
+  }
+  for (const char* j : {"left_ankle_joint", "right_ankle_joint", "left_elbow_joint"}) {
+    INFO(j);
+    CHECK(actuator(*ref, j).kp == 5.0);
+    CHECK(actuator(*ref, j).kd == 0.1);
+  }
+  for (int j = 0; j < ref->num_joints(); ++j) {
+    INFO(ref->joint_names[j]);
+    CHECK(ref->actuators[j].effort == ours->actuators[j].effort);
+    CHECK(ref->actuators[j].armature == ours->actuators[j].armature);
+  }
+  CHECK(actuator(*ref, "left_ankle_joint").effort == 40.0);
+  CHECK(actuator(*ours, "left_ankle_joint").kp == 600.0);  // ours where no profile is named
+}
+
 TEST_CASE("bad actuator profiles are refused naming the file and the key", "[assets][bad_input]") {
   ogmp::test::TempDir dir;
   CHECK_THROWS_WITH(load_robot("berkeley_humanoid", "stiff"),
