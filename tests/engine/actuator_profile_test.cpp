@@ -106,6 +106,31 @@ TEST_CASE("the reference actuator profile of Unitree H1 has the reference's H1_D
   CHECK(actuator(*ours, "left_ankle_joint").kp == 600.0);  // ours where no profile is named
 }
 
+TEST_CASE("the reference actuator profile of Unitree G1 has the reference's G1_DC gains",
+          "[assets]") {
+  const auto ours = load_robot("unitree_g1");
+  const auto ref = load_robot("unitree_g1", "reference");
+  // G1_DC (docs/reference-settings.md): legs and waist 50 / 1, ankles 1 / 0.1, arms 0.1 / 0.01.
+  for (const char* j :
+       {"left_hip_yaw_joint", "right_hip_pitch_joint", "left_knee_joint", "waist_yaw_joint"}) {
+    INFO(j);
+    CHECK(actuator(*ref, j).kp == 50.0);
+    CHECK(actuator(*ref, j).kd == 1.0);
+  }
+  for (const char* j : {"left_ankle_pitch_joint", "right_ankle_roll_joint"}) {
+    INFO(j);
+    CHECK(actuator(*ref, j).kp == 1.0);
+    CHECK(actuator(*ref, j).kd == 0.1);
+  }
+  CHECK(actuator(*ref, "left_elbow_joint").kp == 0.1);
+  for (int j = 0; j < ref->num_joints(); ++j) {
+    INFO(ref->joint_names[j]);
+    CHECK(ref->actuators[j].effort == ours->actuators[j].effort);
+    CHECK(ref->actuators[j].armature == ours->actuators[j].armature);
+  }
+  CHECK(actuator(*ours, "left_ankle_pitch_joint").kp == 200.0);  // ours where none is named
+}
+
 TEST_CASE("bad actuator profiles are refused naming the file and the key", "[assets][bad_input]") {
   ogmp::test::TempDir dir;
   CHECK_THROWS_WITH(load_robot("berkeley_humanoid", "stiff"),
