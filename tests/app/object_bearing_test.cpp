@@ -8,6 +8,7 @@
 
 #include "app/eval_report.hpp"
 #include "app/run_config.hpp"
+#include "tests/support/zero_policy.hpp"
 
 using namespace ogmp;
 
@@ -94,29 +95,12 @@ TEST_CASE("no bearings without an object in the trace or without start traces", 
   CHECK(app::object_start_bearings(no_trace).empty());
 }
 
-namespace {
-
-class StillPolicy final : public rl::InferencePolicy {
- public:
-  explicit StillPolicy(int action_dim) : action_dim_(action_dim) {}
-  void act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
-    actions.setZero(action_dim_, obs.cols());
-  }
-  void reset(const rl::Mask&) override {}
-  void reset_all() override {}
-
- private:
-  int action_dim_;
-};
-
-}  // namespace
-
 TEST_CASE("the loco-manipulation tasks' traces give the box's and the ball's bearings",
           "[app][eval][integration]") {
   app::EvalRequest req;
   req.episodes = 12;
   req.seed = 3;
-  StillPolicy policy(12);
+  test::ZeroPolicy policy(12);
   // move-box: the box starts 1 m away at a uniform heading (docs/reference-settings.md), so its
   // bearings spread over the half-turn.
   const rl::EvalResult box =

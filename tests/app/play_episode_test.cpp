@@ -10,26 +10,12 @@
 #include "app/run_config.hpp"
 #include "engine/robot_model.hpp"
 #include "tasks/task_factory.hpp"
+#include "tests/support/zero_policy.hpp"
 
 using namespace ogmp;
 using Catch::Matchers::Contains;
 
-namespace {
-
-class ZeroPolicy final : public rl::InferencePolicy {
- public:
-  explicit ZeroPolicy(int action_dim) : action_dim_(action_dim) {}
-  void act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
-    actions.setZero(action_dim_, obs.cols());
-  }
-  void reset(const rl::Mask&) override {}
-  void reset_all() override {}
-
- private:
-  int action_dim_;
-};
-
-}  // namespace
+using test::ZeroPolicy;
 
 TEST_CASE("a played episode records every step up to the time limit", "[app][play]") {
   const Config config = tasks::load_task_config("reach-avoid");

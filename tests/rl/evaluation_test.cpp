@@ -14,6 +14,18 @@ using namespace ogmp::rl;
 
 namespace {
 
+// A one-input, one-action policy: the scripted envs ignore its actions.
+Policy tiny_policy() {
+  ActorCriticSpec spec;
+  spec.obs_dim = 1;
+  spec.action_dim = 1;
+  spec.actor_hidden = {2};
+  spec.critic_hidden = {2};
+  spec.init_noise_std = 1.0f;
+  ActorCritic model(spec, 1);
+  return Policy(spec, model.params().values(), Normalizer(1));
+}
+
 // Two envs with three modes. Env 0: reach for steps 0-1, jumps to manipulate during step 1,
 // to detach during step 3, and ends (terminated) after step 5. Env 1: reach throughout,
 // truncated after step 3; its second episode is not counted.
@@ -37,14 +49,7 @@ class ScriptedModesEnv final : public ogmp::test::ScriptedEnv {
 
 TEST_CASE("evaluation records when each episode first entered each mode", "[rl][metrics]") {
   ScriptedModesEnv env;
-  ActorCriticSpec spec;
-  spec.obs_dim = 1;
-  spec.action_dim = 1;
-  spec.actor_hidden = {2};
-  spec.critic_hidden = {2};
-  spec.init_noise_std = 1.0f;
-  ActorCritic model(spec, 1);
-  Policy policy(spec, model.params().values(), Normalizer(1));
+  Policy policy = tiny_policy();
   const EvalResult r = evaluate(env, policy, 7);
 
   REQUIRE(r.episodes.size() == 2);
@@ -99,14 +104,7 @@ class TracedEnv final : public ogmp::test::ScriptedEnv {
 
 TEST_CASE("evaluation keeps each episode's trace after its first step", "[rl][metrics]") {
   TracedEnv env;
-  ActorCriticSpec spec;
-  spec.obs_dim = 1;
-  spec.action_dim = 1;
-  spec.actor_hidden = {2};
-  spec.critic_hidden = {2};
-  spec.init_noise_std = 1.0f;
-  ActorCritic model(spec, 1);
-  Policy policy(spec, model.params().values(), Normalizer(1));
+  Policy policy = tiny_policy();
   const EvalResult r = evaluate(env, policy, 3);
   CHECK(r.trace_names == std::vector<std::string>{"step_mark"});
   REQUIRE(r.episodes.size() == 2);
