@@ -204,7 +204,8 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
   if (r.rho_terminations) j["rho_terminations"] = true;
   if (r.sampled_actions) j["sampled_actions"] = true;
   const std::vector<double> bearings = object_start_bearings(r);
-  if (!bearings.empty()) j["by_object_start_bearing"] = bearing_bins_json(bearing_bins(r));
+  if (!bearings.empty())
+    j["by_object_start_bearing"] = bearing_bins_json(bearing_bins(r, bearings));
   nlohmann::json per_episode = nlohmann::json::array();
   for (size_t i = 0; i < r.episodes.size(); ++i) {
     const rl::EpisodeRecord& rec = r.episodes[i];
@@ -245,7 +246,7 @@ void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t
   std::printf("  %-20s %10.2f\n", "mean return", r.mean_return);
   std::printf("  %-20s %10.1f\n", "mean length (steps)", r.mean_length);
   print_end_causes(r);
-  print_bearing_table(bearing_bins(r));
+  print_bearing_table(bearing_bins(r, object_start_bearings(r)));
   if (r.modes.empty()) return;
   const Eigen::MatrixXd p = r.transition_probabilities();
   std::printf("\n  mode transitions (row: from, column: to; fraction of all %.0f steps)\n  %-12s",

@@ -49,9 +49,9 @@ std::vector<double> object_start_bearings(const rl::EvalResult& r) {
   return out;
 }
 
-std::vector<BearingBin> bearing_bins(const rl::EvalResult& r, double width) {
-  const std::vector<double> bearings = object_start_bearings(r);
-  if (bearings.empty() || !(width > 0)) return {};
+std::vector<BearingBin> bearing_bins(const rl::EvalResult& r, const std::vector<double>& bearings,
+                                     double width) {
+  if (bearings.empty() || bearings.size() != r.episodes.size() || !(width > 0)) return {};
   const int count = static_cast<int>(std::ceil(180.0 / width - 1e-9));
   std::vector<BearingBin> bins(static_cast<size_t>(count));
   for (int k = 0; k < count; ++k) {

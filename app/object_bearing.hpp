@@ -22,8 +22,10 @@ struct BearingBin {
   double success = 0;  // share of the bin's episodes (0 where the task has no success metric)
   double fall = 0;     // share of the bin's episodes that ended in a fall (metric "fall")
 };
-// Bins of `width` degrees over [0, 180]; empty when object_start_bearings() is.
-std::vector<BearingBin> bearing_bins(const rl::EvalResult& r, double width = 30.0);
+// Bins of `width` degrees over [0, 180] of `bearings` (object_start_bearings(r), one per
+// episode of r); empty when `bearings` is.
+std::vector<BearingBin> bearing_bins(const rl::EvalResult& r, const std::vector<double>& bearings,
+                                     double width = 30.0);
 
 // The table, when the episodes' bearings fill at least two bins (soccer's ball always starts
 // ahead, so it prints nothing there).

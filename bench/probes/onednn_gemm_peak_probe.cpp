@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
       dnnl::matmul mm(pd);
       dnnl::memory ma(a, eng), mb(b, eng), mc(c, eng);
       const double flops = 2.0 * sh.m * sh.k * sh.n;
-      // About 50 ms of work per round whatever the shape.
+      // About 5 GFLOP of work per round whatever the shape (10-25 ms on the CPU measured).
       const int calls = std::max(1, static_cast<int>(5e9 / flops));
       const double t = best_seconds(mm, stream, ma, mb, mc, calls, rounds);
       char dims[32];

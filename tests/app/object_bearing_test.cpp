@@ -65,7 +65,7 @@ TEST_CASE("the object's starting bearing is measured from the robot's heading", 
   // Heading -162 deg, object's direction atan2(0.2, -1) = 168.69 deg: 29.31 deg apart.
   CHECK(b[7] == Approx(360 - 162 - 168.690067525979787).margin(1e-3));
 
-  const std::vector<app::BearingBin> bins = app::bearing_bins(r, 60.0);
+  const std::vector<app::BearingBin> bins = app::bearing_bins(r, b, 60.0);
   REQUIRE(bins.size() == 3);
   // [0, 60): 0, 0, 29.3 (three, all succeed); [60, 120): 90, 90; [120, 180]: 180, 180, 135.
   CHECK(bins[0].episodes == 3);
@@ -89,7 +89,7 @@ TEST_CASE("no bearings without an object in the trace or without start traces", 
   rl::EvalResult r = result({episode(0, 0, 0, 1, 0, true, false)});
   r.trace_names = {"robot_x", "robot_y", "obstacle_x", "obstacle_y"};  // reach-avoid's kind
   CHECK(app::object_start_bearings(r).empty());
-  CHECK(app::bearing_bins(r).empty());
+  CHECK(app::bearing_bins(r, app::object_start_bearings(r)).empty());
 
   rl::EvalResult no_trace = result({rl::EpisodeRecord{}});
   CHECK(app::object_start_bearings(no_trace).empty());
@@ -111,7 +111,7 @@ TEST_CASE("the loco-manipulation tasks' traces give the box's and the ball's bea
     CHECK(v >= 0.0);
     CHECK(v <= 180.0);
   }
-  const std::vector<app::BearingBin> bins = app::bearing_bins(box);
+  const std::vector<app::BearingBin> bins = app::bearing_bins(box, b);
   CHECK(std::count_if(bins.begin(), bins.end(),
                       [](const app::BearingBin& x) { return x.episodes > 0; }) >= 3);
   // soccer-kick: the ball starts straight ahead.
