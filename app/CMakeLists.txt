@@ -14,6 +14,7 @@ add_library(ogmp_app STATIC
   play_episode.cpp
   eval_report.cpp
   object_bearing.cpp
+  episode_end_state.cpp
   checkpoint_sweep.cpp
   eval_plots.cpp
   mode_policies.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "app/episode_end_state.hpp"
 #include "app/eval_plots.hpp"
 #include "app/object_bearing.hpp"
 #include "app/physics_choice.hpp"
@@ -206,11 +207,18 @@ nlohmann::json eval_json(const rl::EvalResult& r, const std::string& task, uint6
   const std::vector<double> bearings = object_start_bearings(r);
   if (!bearings.empty())
     j["by_object_start_bearing"] = bearing_bins_json(bearing_bins(r, bearings));
+  const std::vector<EpisodeEndState> ends = episode_end_states(r);
+  if (!ends.empty()) j["end_state_by_cause"] = end_state_groups_json(end_state_groups(r, ends));
   nlohmann::json per_episode = nlohmann::json::array();
   for (size_t i = 0; i < r.episodes.size(); ++i) {
     const rl::EpisodeRecord& rec = r.episodes[i];
     nlohmann::json e = {{"env", rec.env}, {"length", rec.length}, {"return", rec.ret}};
     if (!bearings.empty()) e["object_start_bearing_deg"] = bearings[i];
+    if (!ends.empty()) {
+      e["end_robot_to_target_m"] = ends[i].robot_to_target;
+      e["end_object_to_target_m"] = ends[i].object_to_target;
+      e["end_base_z_m"] = ends[i].base_z;
+    }
     for (size_t k = 0; k < r.metric_names.size() && k < rec.metrics.size(); ++k)
       e[r.metric_names[k]] = rec.metrics[k];
     if (!r.modes.empty()) {
@@ -246,6 +254,7 @@ void print_eval_table(const rl::EvalResult& r, const std::string& task, uint64_t
   std::printf("  %-20s %10.2f\n", "mean return", r.mean_return);
   std::printf("  %-20s %10.1f\n", "mean length (steps)", r.mean_length);
   print_end_causes(r);
+  print_end_state_table(end_state_groups(r, episode_end_states(r)));
   print_bearing_table(bearing_bins(r, object_start_bearings(r)));
   if (r.modes.empty()) return;
   const Eigen::MatrixXd p = r.transition_probabilities();

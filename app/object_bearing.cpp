@@ -8,11 +8,6 @@
 namespace ogmp::app {
 namespace {
 
-int trace_row(const rl::EvalResult& r, const std::string& name) {
-  const auto it = std::find(r.trace_names.begin(), r.trace_names.end(), name);
-  return it == r.trace_names.end() ? -1 : static_cast<int>(it - r.trace_names.begin());
-}
-
 int metric_index(const rl::EvalResult& r, const std::string& name) {
   const auto it = std::find(r.metric_names.begin(), r.metric_names.end(), name);
   return it == r.metric_names.end() ? -1 : static_cast<int>(it - r.metric_names.begin());
@@ -29,7 +24,7 @@ std::vector<double> object_start_bearings(const rl::EvalResult& r) {
                          "base_qw", "base_qx", "base_qy",  "base_qz"};
   int rows[8];
   for (int k = 0; k < 8; ++k) {
-    rows[k] = trace_row(r, names[k]);
+    rows[k] = r.trace_row(names[k]);
     if (rows[k] < 0) return {};
   }
   std::vector<double> out;

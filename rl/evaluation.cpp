@@ -25,6 +25,11 @@ int EvalResult::success_metric() const {
   return -1;
 }
 
+int EvalResult::trace_row(const std::string& name) const {
+  const auto it = std::find(trace_names.begin(), trace_names.end(), name);
+  return it == trace_names.end() ? -1 : static_cast<int>(it - trace_names.begin());
+}
+
 std::vector<EvalResult::ModeEntry> EvalResult::mode_entries() const {
   std::vector<ModeEntry> out(modes.size());
   for (const EpisodeRecord& rec : episodes) {
@@ -142,6 +147,10 @@ EvalResult evaluate(VecEnv& env, Controller& policy, uint64_t seed, const StepOb
         for (size_t k = 0; k < rec.metrics.size(); ++k)
           rec.metrics[k] = b.episode_metrics(static_cast<Eigen::Index>(k), e);
         if (!s.end_causes.empty()) rec.end_cause = b.end_cause[e];
+        if (b.trace.rows() > 0) {
+          rec.end_trace.resize(static_cast<size_t>(b.trace.rows()));
+          Eigen::Map<Eigen::VectorXf>(rec.end_trace.data(), b.trace.rows()) = b.trace.col(e);
+        }
         counted[e] = 0;
         --remaining;
       }

@@ -25,6 +25,9 @@ struct EpisodeRecord {
   // The env's trace (EvalResult::trace_names) at the end of the episode's first step: where the
   // scene started (e.g. where the box stood), for sorting outcomes by starting condition.
   std::vector<float> start_trace;
+  // The trace at the episode's last step, before the env reset it: where the scene ended (e.g.
+  // how far the ball rolled past the target), for telling why an episode did not succeed.
+  std::vector<float> end_trace;
 };
 
 struct EvalResult {
@@ -36,12 +39,13 @@ struct EvalResult {
   std::vector<std::string> modes;
   Eigen::MatrixXd transition_counts;     // M x M, row = from, col = to
   std::vector<std::string> end_causes;   // the env's names for why an episode ends (may be empty)
-  std::vector<std::string> trace_names;  // rows of each EpisodeRecord::start_trace (may be empty)
+  std::vector<std::string> trace_names;  // rows of start_trace and end_trace (may be empty)
   bool rho_terminations = false;         // the rho bounds ended episodes too (as in training)
   bool sampled_actions = false;          // actions drawn around the means, as in training
   Eigen::MatrixXd transition_probabilities() const;
   double metric(const std::string& name) const;  // mean of a named metric; throws if unknown
   int success_metric() const;                    // index of the kSuccess metric, -1 if none
+  int trace_row(const std::string& name) const;  // its row in the traces, -1 if none
 
   // Per mode, over the episodes that entered it: how many did, the mean first step in it and the
   // mean number of steps from then to the episode's end (e.g. how long a robot stood after a kick).

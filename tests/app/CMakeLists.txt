@@ -6,6 +6,7 @@ ogmp_test(app_tests SOURCES
   metrics_log_test.cpp
   eval_report_test.cpp
   object_bearing_test.cpp
+  episode_end_state_test.cpp
   trainer_test.cpp
   play_episode_test.cpp
   exact_resume_test.cpp

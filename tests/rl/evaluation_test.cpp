@@ -102,7 +102,8 @@ class TracedEnv final : public ogmp::test::ScriptedEnv {
 
 }  // namespace
 
-TEST_CASE("evaluation keeps each episode's trace after its first step", "[rl][metrics]") {
+TEST_CASE("evaluation keeps each episode's trace after its first and its last step",
+          "[rl][metrics]") {
   TracedEnv env;
   Policy policy = tiny_policy();
   const EvalResult r = evaluate(env, policy, 3);
@@ -111,4 +112,7 @@ TEST_CASE("evaluation keeps each episode's trace after its first step", "[rl][me
   CHECK(r.episodes[0].start_trace == std::vector<float>{0.0f});
   CHECK(r.episodes[1].start_trace == std::vector<float>{10.0f});
   CHECK(r.episodes[1].length == 3);
+  // The episodes end on the third step (t = 2), before the next episode's first writes over it.
+  CHECK(r.episodes[0].end_trace == std::vector<float>{2.0f});
+  CHECK(r.episodes[1].end_trace == std::vector<float>{12.0f});
 }
