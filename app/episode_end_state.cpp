@@ -17,19 +17,12 @@ double median(std::vector<double> v) {
 }  // namespace
 
 std::vector<EpisodeEndState> episode_end_states(const rl::EvalResult& r) {
-  const char* names[] = {"robot_x",  "robot_y",  "base_z",  "object_x",
-                         "object_y", "target_x", "target_y"};
-  int rows[7];
-  for (int k = 0; k < 7; ++k) {
-    rows[k] = r.trace_row(names[k]);
-    if (rows[k] < 0) return {};
-  }
+  const auto traces = r.trace_values(
+      {"robot_x", "robot_y", "base_z", "object_x", "object_y", "target_x", "target_y"},
+      &rl::EpisodeRecord::end_trace);
   std::vector<EpisodeEndState> out;
-  out.reserve(r.episodes.size());
-  for (const rl::EpisodeRecord& rec : r.episodes) {
-    if (rec.end_trace.size() != r.trace_names.size()) return {};
-    double v[7];
-    for (int k = 0; k < 7; ++k) v[k] = rec.end_trace[static_cast<size_t>(rows[k])];
+  out.reserve(traces.size());
+  for (const std::vector<double>& v : traces) {
     EpisodeEndState s;
     s.robot_to_target = std::hypot(v[0] - v[5], v[1] - v[6]);
     s.object_to_target = std::hypot(v[3] - v[5], v[4] - v[6]);

@@ -20,19 +20,12 @@ double metric_of(const rl::EpisodeRecord& rec, int k) {
 }  // namespace
 
 std::vector<double> object_start_bearings(const rl::EvalResult& r) {
-  const char* names[] = {"robot_x", "robot_y", "object_x", "object_y",
-                         "base_qw", "base_qx", "base_qy",  "base_qz"};
-  int rows[8];
-  for (int k = 0; k < 8; ++k) {
-    rows[k] = r.trace_row(names[k]);
-    if (rows[k] < 0) return {};
-  }
+  const auto traces = r.trace_values(
+      {"robot_x", "robot_y", "object_x", "object_y", "base_qw", "base_qx", "base_qy", "base_qz"},
+      &rl::EpisodeRecord::start_trace);
   std::vector<double> out;
-  out.reserve(r.episodes.size());
-  for (const rl::EpisodeRecord& rec : r.episodes) {
-    if (rec.start_trace.size() != r.trace_names.size()) return {};
-    double v[8];
-    for (int k = 0; k < 8; ++k) v[k] = rec.start_trace[static_cast<size_t>(rows[k])];
+  out.reserve(traces.size());
+  for (const std::vector<double>& v : traces) {
     const double w = v[4], x = v[5], y = v[6], z = v[7];
     // The heading is the yaw of the base (z-y-x Euler angles of the quaternion).
     const double yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));

@@ -30,6 +30,24 @@ int EvalResult::trace_row(const std::string& name) const {
   return it == trace_names.end() ? -1 : static_cast<int>(it - trace_names.begin());
 }
 
+std::vector<std::vector<double>> EvalResult::trace_values(
+    const std::vector<std::string>& names, std::vector<float> EpisodeRecord::*trace) const {
+  std::vector<int> rows;
+  for (const std::string& name : names) {
+    rows.push_back(trace_row(name));
+    if (rows.back() < 0) return {};
+  }
+  std::vector<std::vector<double>> out;
+  out.reserve(episodes.size());
+  for (const EpisodeRecord& rec : episodes) {
+    const std::vector<float>& values = rec.*trace;
+    if (values.size() != trace_names.size()) return {};
+    std::vector<double>& v = out.emplace_back();
+    for (int row : rows) v.push_back(values[static_cast<size_t>(row)]);
+  }
+  return out;
+}
+
 std::vector<EvalResult::ModeEntry> EvalResult::mode_entries() const {
   std::vector<ModeEntry> out(modes.size());
   for (const EpisodeRecord& rec : episodes) {

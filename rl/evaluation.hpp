@@ -46,6 +46,10 @@ struct EvalResult {
   double metric(const std::string& name) const;  // mean of a named metric; throws if unknown
   int success_metric() const;                    // index of the kSuccess metric, -1 if none
   int trace_row(const std::string& name) const;  // its row in the traces, -1 if none
+  // Per episode, the named rows of one of its traces (&EpisodeRecord::start_trace or end_trace),
+  // in the order of `names`; empty when a name is not in the trace or an episode lacks it.
+  std::vector<std::vector<double>> trace_values(const std::vector<std::string>& names,
+                                                std::vector<float> EpisodeRecord::*trace) const;
 
   // Per mode, over the episodes that entered it: how many did, the mean first step in it and the
   // mean number of steps from then to the episode's end (e.g. how long a robot stood after a kick).

@@ -115,4 +115,9 @@ TEST_CASE("evaluation keeps each episode's trace after its first and its last st
   // The episodes end on the third step (t = 2), before the next episode's first writes over it.
   CHECK(r.episodes[0].end_trace == std::vector<float>{2.0f});
   CHECK(r.episodes[1].end_trace == std::vector<float>{12.0f});
+  // The same values by name, as the report reads them; a name the trace lacks gives none.
+  using Values = std::vector<std::vector<double>>;
+  CHECK(r.trace_values({"step_mark"}, &EpisodeRecord::end_trace) == Values{{2.0}, {12.0}});
+  CHECK(r.trace_values({"step_mark"}, &EpisodeRecord::start_trace) == Values{{0.0}, {10.0}});
+  CHECK(r.trace_values({"step_mark", "base_z"}, &EpisodeRecord::end_trace).empty());
 }
