@@ -35,8 +35,9 @@ std::vector<std::string> string_list(const Config& config, const std::string& ke
 }
 
 // An actuator profile ([actuator_profiles.<name>.<group>]) replaces the gains of named groups,
-// e.g. the reference implementation's gains for running its released policy. Only kp and kd:
-// limits, friction and armature describe the motor, not the controller.
+// e.g. the reference implementation's gains for running its released policy, and may replace
+// their effort limit where the motor's figure is in question (G1's ankles: the URDF's 35 N·m
+// against the reference's 20). Friction and armature describe the motor and stay the file's.
 void check_profile(const Config& config, const std::string& file, const std::string& profile) {
   if (profile.empty() || profile == "default") return;
   const std::string table = "actuator_profiles." + profile;
@@ -52,9 +53,9 @@ void check_profile(const Config& config, const std::string& file, const std::str
       throw Error(file + ": '" + table + "." + group + "' names no [actuators." + group +
                   "] group");
     for (const std::string& field : config.table_keys(table + "." + group))
-      if (field != "kp" && field != "kd")
+      if (field != "kp" && field != "kd" && field != "effort")
         throw Error(file + ": '" + table + "." + group + "." + field +
-                    "': a profile sets only kp and kd");
+                    "': a profile sets only kp, kd and effort");
   }
 }
 
@@ -84,8 +85,11 @@ void read_actuators(const Config& config, const std::string& file, const std::st
     JointActuator a;
     a.kp = gain("kp");
     a.kd = gain("kd");
-    const bool has_effort = config.has(key + ".effort");
-    if (has_effort) a.effort = config.real(key + ".effort", 0, kMaxActuatorValue);
+    const bool profile_effort =
+        !profile.empty() && profile != "default" && config.has(override_key + ".effort");
+    const std::string effort_key = profile_effort ? override_key + ".effort" : key + ".effort";
+    const bool has_effort = config.has(effort_key);
+    if (has_effort) a.effort = config.real(effort_key, 0, kMaxActuatorValue);
     if (config.has(key + ".saturation"))
       a.saturation = config.real(key + ".saturation", 0, kMaxActuatorValue);
     if (config.has(key + ".static_friction"))

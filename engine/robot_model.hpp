@@ -55,8 +55,8 @@ struct RobotModel {
 // Loads assets/robots/<name>.toml (or a TOML path) and the URDF it names (relative to it).
 // Throws ogmp::Error naming the file and key on any problem (unknown joint, a joint in no
 // actuator group or in two, a foot link that does not exist, ...). `actuator_profile` other
-// than "default" takes kp and kd from the file's [actuator_profiles.<profile>] where it names
-// a group (an unknown profile is an error naming the known ones).
+// than "default" takes kp, kd and effort from the file's [actuator_profiles.<profile>] where it
+// names a group and sets them (an unknown profile is an error naming the known ones).
 std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_toml,
                                              const std::string& actuator_profile = "default");
 

@@ -140,8 +140,11 @@ TEST_CASE("bad actuator profiles are refused naming the file and the key", "[ass
       load_robot(robot_file(dir, "[actuator_profiles.soft.elbow]\nkp = 1.0\n"), "soft"),
       Contains("bh.toml") && Contains("'actuator_profiles.soft.elbow' names no [actuators.elbow]"));
   CHECK_THROWS_WITH(
-      load_robot(robot_file(dir, "[actuator_profiles.soft.knee]\neffort = 1.0\n"), "soft"),
-      Contains("'actuator_profiles.soft.knee.effort': a profile sets only kp and kd"));
+      load_robot(robot_file(dir, "[actuator_profiles.soft.knee]\narmature = 1.0\n"), "soft"),
+      Contains("'actuator_profiles.soft.knee.armature': a profile sets only kp, kd and effort"));
+  CHECK_THROWS_WITH(
+      load_robot(robot_file(dir, "[actuator_profiles.soft.knee]\neffort = -2.0\n"), "soft"),
+      Contains("actuator_profiles.soft.knee.effort"));
   CHECK_THROWS_WITH(
       load_robot(robot_file(dir, "[actuator_profiles.soft.knee]\nkp = -1.0\n"), "soft"),
       Contains("actuator_profiles.soft.knee.kp"));
@@ -150,4 +153,28 @@ TEST_CASE("bad actuator profiles are refused naming the file and the key", "[ass
       load_robot(robot_file(dir, "[actuator_profiles.soft.knee]\nkp = 7.0\n"), "soft");
   CHECK(actuator(*soft, "LL_KFE").kp == 7.0);
   CHECK(actuator(*soft, "LL_KFE").kd == 1.5);
+}
+
+TEST_CASE("the urdf_ankles profile of Unitree G1 gives its ankles the URDF's effort limit",
+          "[assets]") {
+  const auto ours = load_robot("unitree_g1");
+  const auto urdf = load_robot("unitree_g1", "urdf_ankles");
+  // docs/robots.md: the 23-DOF G1 URDF limits its ankles to 35 N·m; ours (the reference's) 20.
+  for (const char* j : {"left_ankle_pitch_joint", "right_ankle_pitch_joint",
+                        "left_ankle_roll_joint", "right_ankle_roll_joint"}) {
+    INFO(j);
+    CHECK(actuator(*ours, j).effort == 20.0);
+    CHECK(actuator(*urdf, j).effort == 35.0);
+    CHECK(actuator(*urdf, j).kp == actuator(*ours, j).kp);
+    CHECK(actuator(*urdf, j).kd == actuator(*ours, j).kd);
+  }
+  // Every other joint, and the ankles' gains and armature, as ours.
+  for (int j = 0; j < ours->num_joints(); ++j) {
+    INFO(ours->joint_names[j]);
+    CHECK(urdf->actuators[j].kp == ours->actuators[j].kp);
+    CHECK(urdf->actuators[j].kd == ours->actuators[j].kd);
+    CHECK(urdf->actuators[j].armature == ours->actuators[j].armature);
+    if (ours->joint_names[j].find("ankle") == std::string::npos)
+      CHECK(urdf->actuators[j].effort == ours->actuators[j].effort);
+  }
 }
