@@ -68,11 +68,10 @@ void read_actuators(const Config& config, const std::string& file, const std::st
   for (const std::string& group : config.table_keys("actuators")) {
     const std::string key = "actuators." + group;
     const std::string override_key = "actuator_profiles." + profile + "." + group;
-    auto gain = [&](const char* name) {
+    // The key a field is read from: the profile's where it sets the field, else the group's.
+    auto source = [&](const char* name) {
       const std::string k = override_key + "." + name;
-      return (profile.empty() || profile == "default" || !config.has(k))
-                 ? config.real(key + "." + name, 0, kMaxActuatorValue)
-                 : config.real(k, 0, kMaxActuatorValue);
+      return (profile.empty() || profile == "default" || !config.has(k)) ? key + "." + name : k;
     };
     std::regex pattern;
     try {
@@ -83,11 +82,9 @@ void read_actuators(const Config& config, const std::string& file, const std::st
     check_keys(config, file, key, {"joints", "kp", "kd"},
                {"effort", "saturation", "static_friction", "dynamic_friction", "armature"});
     JointActuator a;
-    a.kp = gain("kp");
-    a.kd = gain("kd");
-    const bool profile_effort =
-        !profile.empty() && profile != "default" && config.has(override_key + ".effort");
-    const std::string effort_key = profile_effort ? override_key + ".effort" : key + ".effort";
+    a.kp = config.real(source("kp"), 0, kMaxActuatorValue);
+    a.kd = config.real(source("kd"), 0, kMaxActuatorValue);
+    const std::string effort_key = source("effort");
     const bool has_effort = config.has(effort_key);
     if (has_effort) a.effort = config.real(effort_key, 0, kMaxActuatorValue);
     if (config.has(key + ".saturation"))
