@@ -12,7 +12,7 @@ struct EarlierDefault {
 };
 
 // Keys whose task default changed, with the value runs recorded before the change ran with.
-constexpr std::array<EarlierDefault, 3> kEarlierDefaults{{
+constexpr std::array<EarlierDefault, 4> kEarlierDefaults{{
     {"env.contact_solver", "\"bullet\"",
      "the default became \"ogmp\" after the runs trained on Bullet's solver were recorded "
      "(docs/performance.md)"},
@@ -20,6 +20,9 @@ constexpr std::array<EarlierDefault, 3> kEarlierDefaults{{
      "detach's episodes started at rest before the key existed (docs/multi-policy.md)"},
     {"env.damping_below_bound", "false",
      "G1's and H1's damping was cut below the explicit-PD bound after those runs were "
+     "recorded (docs/robots.md)"},
+    {"env.link_damping", "false",
+     "the robot files' body damping (G1's, the reference's) was modelled after those runs were "
      "recorded (docs/robots.md)"},
 }};
 

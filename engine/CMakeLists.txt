@@ -28,6 +28,7 @@ add_library(ogmp_engine
   collision_shapes.cpp
   articulated_response.cpp
   pd_stability.cpp
+  link_damping.cpp
   contact_reduction.cpp
   contact_solver.cpp
   contact_solver_sweep.cpp

@@ -70,6 +70,10 @@ EnvWorld::EnvWorld(const SceneSpec& scene, const SceneShapes& shapes)
     foot_of_body_[model_.foot_bodies[f]] = int(f);
 
   build_robot(shapes);
+  if (scene.link_damping) {
+    link_damping_ = LinkDamping(btScalar(model_.link_linear_damping),
+                                btScalar(model_.link_angular_damping), robot_->getNumLinks());
+  }
   build_object(shapes);
   build_terrain(shapes);
 }
@@ -202,6 +206,7 @@ void EnvWorld::substep(const float* targets, float* torque_out, uint8_t* at_limi
     torque_out[j] = float(tau);
     if (at_limit_out != nullptr) at_limit_out[j] = at_limit ? 1 : 0;
   }
+  if (link_damping_.active()) link_damping_.apply(*robot_);
   if (object_drag_ > 0) {  // the reference's drag: F = -c v|v| per horizontal axis
     const btVector3& v = object_->getLinearVelocity();
     object_->applyCentralForce(

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/collision_shapes.hpp"
+#include "engine/link_damping.hpp"
 #include "engine/scene.hpp"
 
 namespace ogmp::engine {
@@ -36,9 +37,10 @@ class EnvWorld {
   EnvWorld(const EnvWorld&) = delete;
   EnvWorld& operator=(const EnvWorld&) = delete;
 
-  // One physics substep: explicit PD towards `targets` (J, already clamped), object drag, then
-  // Bullet's step. Writes the applied torques to `torque_out` (J) and, if given, whether each
-  // joint's PD torque was clipped to its limit to `at_limit_out` (J, 0/1). Allocates nothing.
+  // One physics substep: explicit PD towards `targets` (J, already clamped), the robot's body
+  // damping (SceneSpec::link_damping), object drag, then Bullet's step. Writes the applied torques
+  // to `torque_out` (J) and, if given, whether each joint's PD torque was clipped to its limit to
+  // `at_limit_out` (J, 0/1). Allocates nothing.
   void substep(const float* targets, float* torque_out, uint8_t* at_limit_out = nullptr);
   // Scans the contact manifolds left by the last substep.
   SubstepContacts contacts() const;
@@ -93,6 +95,7 @@ class EnvWorld {
   btTransform base_com_from_link_;  // inverse of the base's inertial frame
   btScalar dt_;
   btScalar object_drag_;
+  LinkDamping link_damping_;       // the robot's body damping, where the scene applies it
   std::vector<int> foot_of_body_;  // body index -> foot index, -1 if not a foot
 
   // Bullet machinery, then bodies, then the world (destroyed first).

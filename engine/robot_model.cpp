@@ -18,7 +18,10 @@ namespace {
 // Bounds of the robot file's numbers, far beyond any real robot's and below float's range
 // (the world pool keeps gains, limits and targets as floats): a value past them is a typo.
 constexpr double kMaxActuatorValue = 1e6;  // kp, kd, effort, saturation, frictions (SI units)
-constexpr double kMaxArmature = 100.0;     // kg m^2 (the shipped robots: 0.01)
+// Body damping (1/s): beyond 1 / dt (120 at the task clock) the explicit force would reverse a
+// link's velocity within one substep.
+constexpr double kMaxLinkDamping = 100.0;
+constexpr double kMaxArmature = 100.0;  // kg m^2 (the shipped robots: 0.01)
 
 std::vector<std::string> string_list(const Config& config, const std::string& key,
                                      const std::string& file) {
@@ -175,7 +178,7 @@ std::shared_ptr<const RobotModel> robot_from_config(const Config& config,
   check_keys(config, file, "",
              {"urdf", "nominal_height", "spawn_height", "action_clamp", "tau_max", "qdot_max",
               "friction", "actuators"},
-             {"feet", "hands", "default_joint_pos", "actuator_profiles"});
+             {"feet", "hands", "default_joint_pos", "actuator_profiles", "link_damping"});
   auto robot = std::make_shared<RobotModel>();
   robot->name = toml_path.stem().string();
   robot->toml_file = file;
@@ -189,6 +192,11 @@ std::shared_ptr<const RobotModel> robot_from_config(const Config& config,
   robot->tau_max = config.real("tau_max", 1e-9, kMaxActuatorValue);
   robot->qdot_max = config.real("qdot_max", 1e-9, kMaxActuatorValue);
   robot->friction = config.real("friction", 0.0, 100.0);
+  if (config.has("link_damping")) {
+    check_keys(config, file, "link_damping", {"linear", "angular"});
+    robot->link_linear_damping = config.real("link_damping.linear", 0.0, kMaxLinkDamping);
+    robot->link_angular_damping = config.real("link_damping.angular", 0.0, kMaxLinkDamping);
+  }
 
   robot->default_joint_pos = Eigen::VectorXd::Zero(J);
   if (config.has("default_joint_pos")) {

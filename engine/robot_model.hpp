@@ -44,6 +44,12 @@ struct RobotModel {
   double tau_max = 0;                        // reward normalisers (docs/reference-settings.md)
   double qdot_max = 0;
   double friction = 0;  // contact friction of every robot collider
+  // Body damping of every link and the base (1/s), Isaac Lab's `linear_damping` and
+  // `angular_damping` of a rigid body: dv/dt = -linear v at the link's centre of mass, and
+  // d(omega)/dt = -angular omega (engine/link_damping.hpp). 0 = none (the file's [link_damping]
+  // table); a scene applies it only where SceneSpec::link_damping asks.
+  double link_linear_damping = 0;
+  double link_angular_damping = 0;
   std::vector<std::string> foot_links;
   std::vector<int> foot_bodies;  // body index of each foot link
   std::vector<std::string> hand_links;

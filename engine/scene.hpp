@@ -58,6 +58,9 @@ struct SceneSpec {
   // Contact reduction: SharedResponseSolver's only (WorldPool refuses it with Bullet's solver);
   // off by default.
   SharedSolverOptions shared_solver;
+  // Apply the robot file's body damping (RobotModel::link_linear_damping, _angular). Off unless
+  // asked: the tasks set it from `env.link_damping`; tests and benchmarks keep the bare dynamics.
+  bool link_damping = false;
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
   bool fixed_base = false;        // pin the robot's base (test rigs, pendulums)
   double joint_offset_range = 0;  // reset: q0 = default + U(-r, r) per joint (rad)

@@ -105,6 +105,7 @@ void LocoManipulationEnv::build_pool() {
   scene.contact_solver = s_.contact_solver;
   scene.solver_iterations = s_.solver_iterations;
   scene.shared_solver = s_.shared_solver;
+  scene.link_damping = s_.link_damping;
   const bool randomised_start =
       s_.single_mode == Rmd::kManipulate || s_.single_mode == Rmd::kDetach;
   scene.joint_offset_range = evaluation_        ? s_.eval_joint_offset

@@ -86,6 +86,7 @@ LocoManipulationSettings LocoManipulationSettings::from_config(const Config& c) 
       c.choice("env.contact_solver", {"bullet", "ogmp"}), "config key 'env.contact_solver'");
   s.solver_iterations = static_cast<int>(c.integer("env.solver_iterations", 1, 1000));
   s.shared_solver.reduction = c.boolean("env.contact_reduction");
+  s.link_damping = c.boolean("env.link_damping");
   if (s.contact_solver != engine::ContactSolverKind::kShared && s.shared_solver.reduction) {
     throw Error("config key 'env.contact_reduction' (from " + c.origin("env.contact_reduction") +
                 ") needs env.contact_solver = \"ogmp\" (from " + c.origin("env.contact_solver") +

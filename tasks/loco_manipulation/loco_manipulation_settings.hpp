@@ -29,6 +29,7 @@ struct LocoManipulationSettings {
       engine::ContactSolverKind::kShared;     // env.contact_solver
   int solver_iterations = 10;                 // env.solver_iterations: PGS iterations
   engine::SharedSolverOptions shared_solver;  // env.contact_reduction
+  bool link_damping = true;                   // env.link_damping: the robot file's body damping
   int max_episode_steps{};
   float heading_min{}, heading_max{};  // rad, drawn per episode
   float object_start{};                // object distance along the heading (m)

@@ -105,3 +105,16 @@ TEST_CASE("a run recorded before a default changed resumes its own checkpoint", 
   CHECK_THROWS_WITH(app::check_checkpoint_belongs(dir / "other.ckpt", run_config, dir.path()),
                     Catch::Matchers::Contains("another configuration"));
 }
+
+TEST_CASE("a run recorded before body damping was modelled keeps running without it",
+          "[app][config]") {
+  const std::string before = "task = 'soccer-kick'\nrobot = 'unitree_g1'\n[env]\nnum_envs = 8\n";
+  const Config old_run = app::load_stored_config(before, "a checkpoint's config");
+  CHECK_FALSE(old_run.boolean("env.link_damping"));
+  CHECK_FALSE(tasks::LocoManipulationSettings::from_config(old_run).link_damping);
+  const Config now = app::task_config("soccer-kick", "unitree_g1", {});
+  CHECK(now.boolean("env.link_damping"));
+  CHECK(tasks::LocoManipulationSettings::from_config(now).link_damping);
+  const Config stored = app::load_stored_config(before + "link_damping = true\n", "stored");
+  CHECK(stored.boolean("env.link_damping"));
+}

@@ -8,6 +8,7 @@ ogmp_test(engine_tests
     asset_files_strict_test.cpp
     robot_assets_test.cpp
     actuator_profile_test.cpp
+    link_damping_test.cpp
     kinematics_test.cpp
     physics_test.cpp
     pd_actuator_test.cpp
