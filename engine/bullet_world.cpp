@@ -71,8 +71,10 @@ EnvWorld::EnvWorld(const SceneSpec& scene, const SceneShapes& shapes)
 
   build_robot(shapes);
   if (scene.link_damping) {
+    std::vector<double> armature;  // link j carries actuated joint j
+    for (const JointActuator& a : model_.actuators) armature.push_back(a.armature);
     link_damping_ = LinkDamping(btScalar(model_.link_linear_damping),
-                                btScalar(model_.link_angular_damping), robot_->getNumLinks());
+                                btScalar(model_.link_angular_damping), armature);
   }
   build_object(shapes);
   build_terrain(shapes);

@@ -1,11 +1,10 @@
 #include "engine/link_damping.hpp"
 
-#include <utility>
-
 namespace ogmp::engine {
 
-LinkDamping::LinkDamping(btScalar linear, btScalar angular, int links)
-    : linear_(linear), angular_(angular) {
+LinkDamping::LinkDamping(btScalar linear, btScalar angular, const std::vector<double>& armature)
+    : linear_(linear), angular_(angular), armature_(armature.begin(), armature.end()) {
+  const int links = int(armature.size());
   omega_.resize(links + 1);
   vel_.resize(links + 1);
   world_to_body_.resize(links + 1);
@@ -22,19 +21,20 @@ void LinkDamping::apply(btMultiBody& body) {
     world_to_body_[i + 1] = body.getParentToLocalRot(i) * world_to_body_[body.getParent(i) + 1];
   }
 
-  const auto force = [&](int b, btScalar mass, const btVector3& inertia) {
-    const btQuaternion to_world = world_to_body_[b].inverse();
-    return std::make_pair(quatRotate(to_world, -linear_ * mass * vel_[b]),
-                          quatRotate(to_world, -angular_ * (inertia * omega_[b])));
-  };
-  const auto [base_force, base_torque] = force(0, body.getBaseMass(), body.getBaseInertia());
-  body.addBaseForce(base_force);
-  body.addBaseTorque(base_torque);
+  const btQuaternion base_to_world = world_to_body_[0].inverse();
+  body.addBaseForce(quatRotate(base_to_world, -linear_ * body.getBaseMass() * vel_[0]));
+  body.addBaseTorque(quatRotate(base_to_world, -angular_ * (body.getBaseInertia() * omega_[0])));
   for (int i = 0; i < links; ++i) {
     const btMultibodyLink& link = body.getLink(i);
-    const auto [f, t] = force(i + 1, link.m_mass, link.m_inertiaLocal);
-    body.addLinkForce(i, f);
-    body.addLinkTorque(i, t);
+    const btVector3& w = omega_[i + 1];
+    btVector3 momentum = link.m_inertiaLocal * w;  // principal axes: diagonal
+    if (armature_[i] > 0 && link.m_jointType == btMultibodyLink::eRevolute) {
+      const btVector3& axis = link.getAxisTop(0);  // the joint axis in the link frame
+      momentum -= armature_[i] * axis.dot(w) * axis;
+    }
+    const btQuaternion to_world = world_to_body_[i + 1].inverse();
+    body.addLinkForce(i, quatRotate(to_world, -linear_ * link.m_mass * vel_[i + 1]));
+    body.addLinkTorque(i, quatRotate(to_world, -angular_ * momentum));
   }
 }
 

@@ -45,6 +45,27 @@ void put(Row&& row, const Eigen::Vector3d& v) {
   for (int k = 0; k < 3; ++k) row(k) = float(v[k]);
 }
 
+// engine/link_damping.hpp's body damping: f = -d m v at each robot body's centre of mass and
+// tau = -d' I omega, world frame, into xfrc_applied (MuJoCo applies it at the centre of mass).
+// body_inertia holds no armature (a joint's, in MuJoCo), as the Bullet side takes it out.
+void damp_links(const mjModel* m, mjData* d, const std::vector<int>& bodies, double linear,
+                double angular) {
+  mjtNum velocity[6];  // angular, then linear, at the body's centre of mass, world axes
+  for (const int b : bodies) {
+    mj_objectVelocity(m, d, mjOBJ_BODY, b, velocity, 0);
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->ximat + 9 * b);
+    const Eigen::Vector3d omega(velocity[0], velocity[1], velocity[2]);
+    const Eigen::Vector3d v(velocity[3], velocity[4], velocity[5]);
+    const Eigen::Vector3d inertia(m->body_inertia + 3 * b);
+    const Eigen::Vector3d torque = -angular * (R * inertia.asDiagonal() * R.transpose() * omega);
+    const Eigen::Vector3d force = -linear * m->body_mass[b] * v;
+    for (int k = 0; k < 3; ++k) {
+      d->xfrc_applied[6 * b + k] = force[k];
+      d->xfrc_applied[6 * b + 3 + k] = torque[k];
+    }
+  }
+}
+
 }  // namespace
 
 struct MujocoPool::Handles : MujocoHandles {};
@@ -95,6 +116,10 @@ MujocoPool::MujocoPool(engine::SceneSpec scene, int num_envs, uint64_t seed, int
     object_com_ = scene_.object->urdf.bodies[0].inertial_frame.translation();
   }
   checked_robot_mass(m, robot, object_body_, where);
+  if (scene_.link_damping && (robot.link_linear_damping > 0 || robot.link_angular_damping > 0)) {
+    for (int b = 1; b < m->nbody; ++b)
+      if (m->body_rootid[b] == base_body) damped_bodies_.push_back(b);
+  }
 
   // What each geom is, for the contact flags: robot (a foot's or not), object, ground.
   std::vector<int> foot_of_mj_body(size_t(m->nbody), -1);
@@ -254,7 +279,13 @@ void MujocoPool::step_env(int i, const float* targets) {
       d->xfrc_applied[6 * object_body_ + 0] = -drag * v.x() * std::abs(v.x());
       d->xfrc_applied[6 * object_body_ + 1] = -drag * v.y() * std::abs(v.y());
     }
-    mj_step(m, d);
+    if (damped_bodies_.empty()) {
+      mj_step(m, d);
+    } else {  // the damping needs this substep's body velocities: split the step around it
+      mj_step1(m, d);
+      damp_links(m, d, damped_bodies_, robot.link_linear_damping, robot.link_angular_damping);
+      mj_step2(m, d);
+    }
     for (int j = 0; j < num_joints_; ++j)
       chatter[j] += engine::chatter_step(float(d->qvel[dof_adr_[j]]), trace[j]);
     // The contacts this substep's collision found (before integrating), as Bullet's manifolds.

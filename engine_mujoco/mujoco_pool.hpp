@@ -5,7 +5,8 @@
 // runs unchanged with MuJoCo stepping its robot and object (sim-to-sim, `ogmp eval --physics
 // mujoco`). The same control as WorldPool: at each of `decimation` substeps of the scene's dt,
 // the engine's explicit PD (engine/pd_actuator.hpp) towards the clamped targets into
-// qfrc_applied and the object's drag into xfrc_applied, then mj_step. The same PoolState:
+// qfrc_applied, the object's drag and the robot's body damping (SceneSpec::link_damping) into
+// xfrc_applied, then mj_step. The same PoolState:
 // base-link and object-link frames, COM velocity of the object, contact flags and onsets from
 // the contacts within 5 mm after each substep, as Bullet's manifold points.
 //
@@ -68,8 +69,9 @@ class MujocoPool final : public engine::PhysicsPool {
   std::vector<int> qpos_adr_, dof_adr_;  // per RobotModel joint
   int object_body_ = -1, object_qpos_ = -1, object_dof_ = -1;
   Eigen::Vector3d object_com_ = Eigen::Vector3d::Zero();  // COM in the object's link frame
-  std::vector<int8_t> geom_kind_;                         // per geom: 0 robot, 1 object, 2 ground
-  std::vector<int8_t> geom_foot_;                         // per geom: foot index, -1 if not a foot
+  std::vector<int> damped_bodies_;  // the robot's bodies, where the scene damps them
+  std::vector<int8_t> geom_kind_;   // per geom: 0 robot, 1 object, 2 ground
+  std::vector<int8_t> geom_foot_;   // per geom: foot index, -1 if not a foot
   std::vector<Rng> rngs_;
   std::vector<engine::ResetPlacement> placements_;
   std::vector<int> bad_warnings_;  // per env: MuJoCo's automatic resets seen

@@ -25,12 +25,13 @@ std::shared_ptr<const RobotModel> pendulum_with(const std::string& extra) {
                            "default");
 }
 
-// The pendulum without gravity, its body damping applied.
-SceneSpec damped_pendulum(double linear, double angular, bool pinned) {
+// The pendulum without gravity, its body damping applied; `armature` on its hinge.
+SceneSpec damped_pendulum(double linear, double angular, bool pinned, double armature = 0) {
   SceneSpec scene = ogmp::test::at_task_clock({});
-  auto robot = std::make_shared<RobotModel>(*load_robot(engine::test::data("pendulum.toml")));
-  robot->link_linear_damping = linear;
-  robot->link_angular_damping = angular;
+  // pendulum.toml ends in its hinge's [actuators] table.
+  auto robot = std::make_shared<RobotModel>(
+      *pendulum_with("armature = " + std::to_string(armature) + "\n[link_damping]\nlinear = " +
+                     std::to_string(linear) + "\nangular = " + std::to_string(angular) + "\n"));
   // Start tilted, so that a force put in the wrong frame would not point along the motion.
   robot->default_joint_pos(0) = -0.4;
   scene.robot = robot;
@@ -79,6 +80,14 @@ TEST_CASE("body damping slows a swinging link at the rate its closed form gives"
   // The two closed forms differ: the checks above tell them apart (1.0 / 0.0 is 0.4 % slower
   // than 1.0 / 1.0; 0 / 50 decays at 0.2 / s, not 0).
   CHECK(std::exp(-1.0) * 1.003 < std::exp(-m * l * l / I_pivot));
+
+  // A rotor on the hinge (armature a) adds to what the damping decelerates but is not damped
+  // itself (a joint-space inertia in PhysX and MuJoCo): c = (d m l^2 + d' I_c) / (I_pivot + a).
+  const double a = 0.05;
+  const SceneSpec scene = damped_pendulum(1.0, 1.0, /*pinned=*/true, a);
+  const double c = (m * l * l + I_c) / (I_pivot + a);
+  CHECK(swing_for_a_second(scene, omega0) ==
+        Approx(omega0 * explicit_decay(c, scene, 1.0)).epsilon(1e-3));
 }
 
 TEST_CASE("body damping decays a free robot's drift as exp(-d t)", "[physics]") {

@@ -236,3 +236,64 @@ TEST_CASE("a ball at rest stays at rest in MuJoCo, and a dropped one bounces",
   CHECK(e < 0.6);
   CHECK(mujoco.state().object_pos(1, 2) == Approx(0.07).margin(0.002));  // at rest again
 }
+
+TEST_CASE("body damping acts alike in MuJoCo and Bullet", "[mujoco][physics]") {
+  // G1 (the reference's body damping, 1/s linear and angular) without gravity, off the ground.
+  engine::SceneSpec scene = test::task_scene("unitree_g1");
+  scene.gravity = Eigen::Vector3d::Zero();
+  scene.link_damping = true;
+  const double d = scene.robot->link_linear_damping;
+  REQUIRE(d == 1.0);
+  const auto dt = scene.physics_dt;
+
+  SECTION("a drifting robot slows as one body, at the closed form's rate") {
+    // Every link moves at v and feels -d m v: v(n dt) = v0 (1 - d dt)^n, explicit as both step.
+    const double v0 = 1.5;
+    std::vector<ResetPlacement> at(1);
+    at[0].base_velocity = Eigen::Vector3f(float(v0), 0, 0);
+    engine::WorldPool bullet(scene, 1, 1);
+    MujocoPool mujoco(scene, 1, 1);
+    bullet.reset(EnvMask::Ones(1), at);
+    mujoco.reset(EnvMask::Ones(1), at);
+    const RowArrayXXf hold = default_targets(bullet);
+    const int steps = 15;
+    for (int k = 0; k < steps; ++k) {
+      bullet.step(hold);
+      mujoco.step(hold.data());
+    }
+    const double expected = v0 * std::pow(1 - d * dt, steps * scene.decimation);
+    CHECK(bullet.state().base_lin_vel(0, 0) == Approx(expected).epsilon(2e-3));
+    CHECK(mujoco.state().base_lin_vel(0, 0) == Approx(expected).epsilon(2e-3));
+  }
+
+  SECTION("a swinging leg loses the same speed to it in both engines") {
+    // The joints driven 0.3 rad off the pose: links turn and move. What the damping changes in a
+    // hip's speed after 0.2 s, in each engine, against the same run undamped.
+    auto hip_speed = [&](auto&& make_pool, bool damped) {
+      engine::SceneSpec s = scene;
+      s.link_damping = damped;
+      auto pool = make_pool(s);
+      pool->reset(EnvMask::Ones(1), std::vector<ResetPlacement>(1));
+      RowArrayXXf t = default_targets(*pool);
+      t += 0.3f;
+      for (int k = 0; k < 6; ++k) pool->step(t.data());
+      return double(pool->state().joint_vel(0, 0));
+    };
+    const auto bullet = [](const engine::SceneSpec& s) {
+      return std::make_unique<engine::WorldPool>(s, 1, 1);
+    };
+    const auto mujoco = [](const engine::SceneSpec& s) {
+      return std::make_unique<MujocoPool>(s, 1, 1);
+    };
+    const double bullet_change = hip_speed(bullet, true) - hip_speed(bullet, false);
+    const double mujoco_change = hip_speed(mujoco, true) - hip_speed(mujoco, false);
+    INFO("hip speed change from the damping: Bullet "
+         << bullet_change << ", MuJoCo " << mujoco_change << "; undamped "
+         << hip_speed(bullet, false) << ", " << hip_speed(mujoco, false));
+    // Measured: undamped -3.23 against -3.12 rad/s; the damping adds 0.34 and 0.28 rad/s (its
+    // angular part alone 0.071 and 0.075). The swing is a PD transient, in which the two models'
+    // small differences move the phase; a wrong frame or sign would change the sign or the size.
+    CHECK(bullet_change > 0.1);
+    CHECK(mujoco_change == Approx(bullet_change).epsilon(0.3));
+  }
+}
