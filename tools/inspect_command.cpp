@@ -144,6 +144,7 @@ nlohmann::json robot_json(const std::string& robot, const std::string& profile) 
   j["robot"] = r.name;
   j["actuator_profile"] = r.actuator_profile;
   j["physics_dt"] = scene.physics_dt;
+  j["link_damping"] = {{"linear", r.link_linear_damping}, {"angular", r.link_angular_damping}};
   j["actuators"] = nlohmann::json::array();
   for (int k = 0; k < r.num_joints(); ++k) {
     const engine::JointActuator& a = r.actuators[size_t(k)];
@@ -191,6 +192,12 @@ void print_robot(const nlohmann::json& j) {
                 std::string(key).find("free") != std::string::npos ? "base free" : "base pinned",
                 s["lambda"].get<double>(), s["stable"].get<bool>() ? "stable" : "CHATTERS",
                 mode.c_str());
+  }
+  const double linear = j["link_damping"]["linear"], angular = j["link_damping"]["angular"];
+  if (linear > 0 || angular > 0) {
+    std::printf(
+        "\n  Body damping (where env.link_damping is true): linear %.3g /s, angular %.3g /s\n",
+        linear, angular);
   }
 }
 

@@ -65,6 +65,11 @@ TEST_CASE("ogmp inspect --robot reports the actuators and their explicit-PD boun
   CHECK(j["actuators"][2]["kd"].get<double>() == 1.0);
   CHECK(j["pd_stability_base_free"]["stable"] == true);
   CHECK(j["pd_stability_base_pinned"]["lambda"].get<double>() < 4.0);
+  CHECK(j["link_damping"]["linear"].get<double>() == 1.0);  // the reference's body damping
+  CHECK(j["link_damping"]["angular"].get<double>() == 1.0);
+  r = run("inspect --robot unitree_g1");
+  CHECK(r.output.find("Body damping (where env.link_damping is true): linear 1 /s, angular 1 /s") !=
+        std::string::npos);
   // G1's damping of before the cut: the hip yaws, the waist and the pelvis chatter.
   r = run("inspect --robot unitree_g1 --actuators unbounded_damping --json");
   REQUIRE(r.status == 0);
@@ -74,6 +79,7 @@ TEST_CASE("ogmp inspect --robot reports the actuators and their explicit-PD boun
   r = run("inspect --robot berkeley_humanoid");
   CHECK(r.status == 0);
   CHECK(r.output.find("CHATTERS  (mode: LL_FAA, LR_FAA)") != std::string::npos);
+  CHECK(r.output.find("Body damping") == std::string::npos);  // none
   // Bad input: both or neither of a URDF and --robot, an unknown robot or profile.
   r = run("inspect");
   CHECK(r.status == 1);
