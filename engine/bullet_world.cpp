@@ -70,7 +70,7 @@ EnvWorld::EnvWorld(const SceneSpec& scene, const SceneShapes& shapes)
     foot_of_body_[model_.foot_bodies[f]] = int(f);
 
   build_robot(shapes);
-  if (scene.link_damping) {
+  if (scene.link_damping && model_.damps_links()) {
     std::vector<double> armature;  // link j carries actuated joint j
     for (const JointActuator& a : model_.actuators) armature.push_back(a.armature);
     link_damping_ = LinkDamping(btScalar(model_.link_linear_damping),

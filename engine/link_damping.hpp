@@ -17,15 +17,15 @@ namespace ogmp::engine {
 class LinkDamping {
  public:
   LinkDamping() = default;  // none
-  // For a body of `links` links besides its base; `armature[i]` (links) is the rotor inertia
-  // added to link i about its joint axis.
+  // For a body with one link per entry of `armature` besides its base; `armature[i]` is the
+  // rotor inertia RobotModel added to link i about its joint axis.
   LinkDamping(btScalar linear, btScalar angular, const std::vector<double>& armature);
 
   bool active() const { return linear_ > 0 || angular_ > 0; }
 
   // Adds the damping forces and torques of `body`'s current velocities to its applied forces
-  // (world frame, at each centre of mass), for the next step. `body` has the `links` it was
-  // made for; allocates nothing.
+  // (world frame, at each centre of mass), for the next step. `body` has the links this was made
+  // for; allocates nothing.
   void apply(btMultiBody& body);
 
  private:

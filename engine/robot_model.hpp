@@ -50,6 +50,7 @@ struct RobotModel {
   // table); a scene applies it only where SceneSpec::link_damping asks.
   double link_linear_damping = 0;
   double link_angular_damping = 0;
+  bool damps_links() const { return link_linear_damping > 0 || link_angular_damping > 0; }
   std::vector<std::string> foot_links;
   std::vector<int> foot_bodies;  // body index of each foot link
   std::vector<std::string> hand_links;

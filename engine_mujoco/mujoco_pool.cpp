@@ -116,7 +116,7 @@ MujocoPool::MujocoPool(engine::SceneSpec scene, int num_envs, uint64_t seed, int
     object_com_ = scene_.object->urdf.bodies[0].inertial_frame.translation();
   }
   checked_robot_mass(m, robot, object_body_, where);
-  if (scene_.link_damping && (robot.link_linear_damping > 0 || robot.link_angular_damping > 0)) {
+  if (scene_.link_damping && robot.damps_links()) {
     for (int b = 1; b < m->nbody; ++b)
       if (m->body_rootid[b] == base_body) damped_bodies_.push_back(b);
   }

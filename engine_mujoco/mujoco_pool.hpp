@@ -6,7 +6,7 @@
 // mujoco`). The same control as WorldPool: at each of `decimation` substeps of the scene's dt,
 // the engine's explicit PD (engine/pd_actuator.hpp) towards the clamped targets into
 // qfrc_applied, the object's drag and the robot's body damping (SceneSpec::link_damping) into
-// xfrc_applied, then mj_step. The same PoolState:
+// xfrc_applied, then MuJoCo's step. The same PoolState:
 // base-link and object-link frames, COM velocity of the object, contact flags and onsets from
 // the contacts within 5 mm after each substep, as Bullet's manifold points.
 //

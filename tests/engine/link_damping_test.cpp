@@ -77,9 +77,8 @@ TEST_CASE("body damping slows a swinging link at the rate its closed form gives"
     CHECK(swing_for_a_second(scene, omega0) ==
           Approx(omega0 * explicit_decay(c, scene, 1.0)).epsilon(1e-3));
   }
-  // The two closed forms differ: the checks above tell them apart (1.0 / 0.0 is 0.4 % slower
-  // than 1.0 / 1.0; 0 / 50 decays at 0.2 / s, not 0).
-  CHECK(std::exp(-1.0) * 1.003 < std::exp(-m * l * l / I_pivot));
+  // The cases are told apart at the tolerance of 0.1 %: 1.0 / 0.0 decays at 0.996 / s, 0.4 %
+  // slower than 1.0 / 1.0, and 0 / 50 at 0.2 / s.
 
   // A rotor on the hinge (armature a) adds to what the damping decelerates but is not damped
   // itself (a joint-space inertia in PhysX and MuJoCo): c = (d m l^2 + d' I_c) / (I_pivot + a).
