@@ -116,17 +116,20 @@ nlohmann::json actuator_stats_json(const ActuatorStats& stats) {
 
 rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy,
                               const EvalRequest& request, const std::filesystem::path& plots_dir,
-                              engine::SharedSolverCounters* contacts, ActuatorStats* limits) {
+                              engine::SharedSolverCounters* contacts, ActuatorStats* limits,
+                              ModeMotion* motion) {
   rl::PolicyController controller(policy);
-  return run_evaluation(config, controller, request, plots_dir, contacts, limits);
+  return run_evaluation(config, controller, request, plots_dir, contacts, limits, motion);
 }
 
 rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy,
                               const EvalRequest& request, const std::filesystem::path& plots_dir,
-                              engine::SharedSolverCounters* contacts, ActuatorStats* limits) {
+                              engine::SharedSolverCounters* contacts, ActuatorStats* limits,
+                              ModeMotion* motion) {
   auto env = make_env_on(config, request.physics, request.episodes);
   if (contacts != nullptr) *contacts = {};
   if (limits != nullptr) *limits = {};
+  if (motion != nullptr) *motion = {};
   EvalTraces traces;
   rl::EvalResult r = rl::evaluate(*env, policy, request.seed,
                                   [&](const rl::StepBatch& b, const rl::Mask& counted) {
@@ -134,6 +137,8 @@ rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy,
                                     if (contacts != nullptr) read_counters(*env, *contacts);
                                     if (limits != nullptr)
                                       count_actuator_stats(*env, b, counted, *limits);
+                                    if (motion != nullptr)
+                                      count_mode_motion(*env, b, counted, *motion);
                                   });
   r.rho_terminations =
       config.has("eval.rho_terminations") && config.boolean("eval.rho_terminations");

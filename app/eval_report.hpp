@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/mode_motion.hpp"
 #include "common/config.hpp"
 #include "engine/contact_solver.hpp"
 #include "rl/evaluation.hpp"
@@ -43,17 +44,18 @@ nlohmann::json actuator_stats_json(const ActuatorStats& stats);
 // `plots_dir` non-empty: also writes the evaluation's plots there. `contacts` non-null: set to
 // the ogmp contact solver's counters over the whole evaluation (zero under Bullet's solver or
 // another engine), e.g. how many manifold points the contact reduction left out. `limits`
-// non-null: set to how often each actuator was at its torque limit.
+// non-null: set to how often each actuator was at its torque limit. `motion` non-null: set to
+// the base's and the object's speeds in each mode (app/mode_motion.hpp).
 rl::EvalResult run_evaluation(const Config& config, rl::Controller& controller,
                               const EvalRequest& request,
                               const std::filesystem::path& plots_dir = {},
                               engine::SharedSolverCounters* contacts = nullptr,
-                              ActuatorStats* limits = nullptr);
+                              ActuatorStats* limits = nullptr, ModeMotion* motion = nullptr);
 rl::EvalResult run_evaluation(const Config& config, rl::InferencePolicy& policy,
                               const EvalRequest& request,
                               const std::filesystem::path& plots_dir = {},
                               engine::SharedSolverCounters* contacts = nullptr,
-                              ActuatorStats* limits = nullptr);
+                              ActuatorStats* limits = nullptr, ModeMotion* motion = nullptr);
 // JSON keys: episodes, success_rate (and <metric>_rate for every 0/1 metric), mean_return,
 // mean_length, metrics, modes, transition_matrix (probabilities), transition_counts,
 // mode_entries (per mode: episodes that entered it, mean first step, mean steps after, episodes

@@ -101,10 +101,25 @@ void note_contact_counters(nlohmann::json& j, const engine::SharedSolverCounters
       {"pgs_residual_max_m_per_s", contacts.residual_max}};
 }
 
-// Per joint, the share of steps at its torque limit and its chatter (loco-manipulation only).
-void note_actuator_stats(nlohmann::json& j, const app::ActuatorStats& limits) {
-  if (!limits.joints.empty()) j.update(app::actuator_stats_json(limits));
-}
+// What an evaluation counts beside its episodes, printed under its table and kept in its JSON:
+// the ogmp contact solver's counters, per joint the share of steps at its torque limit and its
+// chatter, and per mode the base's and the object's speeds (the last two loco-manipulation only).
+struct StepReports {
+  engine::SharedSolverCounters contacts;
+  app::ActuatorStats limits;
+  app::ModeMotion motion;
+
+  void print() const {
+    app::print_actuator_stats(limits);
+    app::print_mode_motion(motion);
+    print_contact_counters(contacts);
+  }
+  void note(nlohmann::json& j) const {
+    note_contact_counters(j, contacts);
+    if (!limits.joints.empty()) j.update(app::actuator_stats_json(limits));
+    j.update(app::mode_motion_json(motion));
+  }
+};
 
 // --contact-solver, --solver-iterations and --contact-reduction onto the config of `what` (a run,
 // or the multi-policy baseline's shared config).
@@ -154,18 +169,15 @@ void eval_mode_policies(const EvalFlags& f) {
     std::printf(" %s=%s", mp.modes[k].c_str(), mp.runs[k].string().c_str());
   std::printf("\n");
   announce_physics(req);
-  engine::SharedSolverCounters contacts;
-  app::ActuatorStats limits;
-  const rl::EvalResult r =
-      app::run_evaluation(config, *controller, req, f.plots, &contacts, &limits);
+  StepReports reports;
+  const rl::EvalResult r = app::run_evaluation(config, *controller, req, f.plots, &reports.contacts,
+                                               &reports.limits, &reports.motion);
   app::print_eval_table(r, task, req.seed);
-  app::print_actuator_stats(limits);
-  print_contact_counters(contacts);
+  reports.print();
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, task, req.seed);
     note_physics(j, req);
-    note_contact_counters(j, contacts);
-    note_actuator_stats(j, limits);
+    reports.note(j);
     nlohmann::json runs = nlohmann::json::object();
     for (size_t k = 0; k < mp.modes.size(); ++k) runs[mp.modes[k]] = mp.runs[k].string();
     j["mode_policies"] = runs;
@@ -195,14 +207,15 @@ void eval_onnx(const EvalFlags& f) {
                                   static_cast<size_t>(threads));
   const auto policy = interop::load_external_policy(f.policy, config, f.joint_order);
   announce_physics(req);
-  app::ActuatorStats limits;
-  const rl::EvalResult r = app::run_evaluation(config, *policy, req, f.plots, nullptr, &limits);
+  StepReports reports;  // the contact counters stay zero: what an external policy is judged on
+  const rl::EvalResult r =
+      app::run_evaluation(config, *policy, req, f.plots, nullptr, &reports.limits, &reports.motion);
   app::print_eval_table(r, f.task, req.seed);
-  app::print_actuator_stats(limits);
+  reports.print();
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, f.task, req.seed);
     note_physics(j, req);
-    note_actuator_stats(j, limits);
+    reports.note(j);
     j["policy"] = f.policy;
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("\nWrote %s\n", f.json.c_str());
@@ -299,21 +312,19 @@ void eval(const EvalFlags& f) {
   rl::Policy policy(ckpt);
   const std::string task = config.string("task");
   announce_physics(req);
-  engine::SharedSolverCounters contacts;
   rl::PolicyController means(policy);
   rl::SampledActionController sampled(means, policy.action_std(), req.seed);
   rl::Controller& controller = f.sample_actions ? static_cast<rl::Controller&>(sampled) : means;
-  app::ActuatorStats limits;
-  rl::EvalResult r = app::run_evaluation(config, controller, req, f.plots, &contacts, &limits);
+  StepReports reports;
+  rl::EvalResult r = app::run_evaluation(config, controller, req, f.plots, &reports.contacts,
+                                         &reports.limits, &reports.motion);
   r.sampled_actions = f.sample_actions;
   app::print_eval_table(r, task, req.seed);
-  app::print_actuator_stats(limits);
-  print_contact_counters(contacts);
+  reports.print();
   if (!f.json.empty()) {
     nlohmann::json j = app::eval_json(r, task, req.seed);
     note_physics(j, req);
-    note_contact_counters(j, contacts);
-    note_actuator_stats(j, limits);
+    reports.note(j);
     j["checkpoint"] = ckpt.string();
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("\nWrote %s\n", f.json.c_str());
