@@ -7,6 +7,7 @@
 
 #include "app/eval_report.hpp"
 #include "app/run_config.hpp"
+#include "tests/support/zero_policy.hpp"
 
 using namespace ogmp;
 
@@ -15,20 +16,6 @@ namespace {
 app::ModeMotion three_modes() {
   return app::ModeMotion({"reach", "manipulate", "detach"}, 0.8);
 }
-
-// Zero actions: with the action around the default pose, the robot holds that pose.
-class StillPolicy final : public rl::InferencePolicy {
- public:
-  explicit StillPolicy(int action_dim) : action_dim_(action_dim) {}
-  void act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) override {
-    actions.setZero(action_dim_, obs.cols());
-  }
-  void reset(const rl::Mask&) override {}
-  void reset_all() override {}
-
- private:
-  int action_dim_;
-};
 
 }  // namespace
 
@@ -106,7 +93,7 @@ TEST_CASE("a robot standing at its default pose moves neither itself nor the bal
   app::EvalRequest req;
   req.episodes = 3;
   req.seed = 5;
-  StillPolicy policy(12);
+  test::ZeroPolicy policy(12);  // holds the default pose
   app::ActuatorStats limits;
   app::ModeMotion motion;
   const rl::EvalResult r = app::run_evaluation(config, policy, req, {}, nullptr, &limits, &motion);
@@ -126,7 +113,7 @@ TEST_CASE("a robot standing at its default pose moves neither itself nor the bal
 
   // Reach-avoid has no robot or object: it adds nothing.
   app::ModeMotion none;
-  StillPolicy still(2);
+  test::ZeroPolicy still(2);
   app::run_evaluation(app::task_config("reach-avoid", "", {}), still, req, {}, nullptr, nullptr,
                       &none);
   CHECK(none.modes.empty());
