@@ -24,16 +24,8 @@ void ModeMotion::add(int mode, double base_speed, double object_speed, double ap
   approach_speed_sum[m] += approach_speed;
 }
 
-double ModeMotion::base_speed(size_t mode) const {
-  return steps[mode] > 0 ? base_speed_sum[mode] / double(steps[mode]) : 0.0;
-}
-
-double ModeMotion::object_speed(size_t mode) const {
-  return steps[mode] > 0 ? object_speed_sum[mode] / double(steps[mode]) : 0.0;
-}
-
-double ModeMotion::approach_speed(size_t mode) const {
-  return steps[mode] > 0 ? approach_speed_sum[mode] / double(steps[mode]) : 0.0;
+double ModeMotion::mean(const std::vector<double>& sums, size_t mode) const {
+  return steps[mode] > 0 ? sums[mode] / double(steps[mode]) : 0.0;
 }
 
 void ModeMotion::add_step(const engine::PoolState& st, const Eigen::MatrixXf& target,

@@ -15,7 +15,7 @@
 namespace ogmp::app {
 
 struct ModeMotion {
-  std::vector<std::string> modes;      // the oracle's modes; empty for tasks without an object
+  std::vector<std::string> modes;      // the oracle's modes; empty for other tasks
   std::vector<long long> steps;        // per mode: control steps counted
   std::vector<double> base_speed_sum;  // per mode: the steps' horizontal base speeds, summed (m/s)
   std::vector<double> object_speed_sum;  // the same for the object's centre of mass
@@ -35,9 +35,13 @@ struct ModeMotion {
   // out (the env has reset them).
   void add_step(const engine::PoolState& st, const Eigen::MatrixXf& target, const rl::StepBatch& b,
                 const rl::Mask& counted);
-  double base_speed(size_t mode) const;      // mean over the mode's steps (0 where none)
-  double object_speed(size_t mode) const;    // the same for the object
-  double approach_speed(size_t mode) const;  // the same for the base's speed towards the goal
+  // Means over the mode's steps (0 where none).
+  double base_speed(size_t mode) const { return mean(base_speed_sum, mode); }
+  double object_speed(size_t mode) const { return mean(object_speed_sum, mode); }
+  double approach_speed(size_t mode) const { return mean(approach_speed_sum, mode); }
+
+ private:
+  double mean(const std::vector<double>& sums, size_t mode) const;
 };
 
 // ModeMotion::add_step with the pool of a loco-manipulation env (sized on its first step); other

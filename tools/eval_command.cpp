@@ -207,7 +207,7 @@ void eval_onnx(const EvalFlags& f) {
                                   static_cast<size_t>(threads));
   const auto policy = interop::load_external_policy(f.policy, config, f.joint_order);
   announce_physics(req);
-  StepReports reports;  // the contact counters stay zero: what an external policy is judged on
+  StepReports reports;  // without the contact counters, as this path has always reported
   const rl::EvalResult r =
       app::run_evaluation(config, *policy, req, f.plots, nullptr, &reports.limits, &reports.motion);
   app::print_eval_table(r, f.task, req.seed);
