@@ -41,7 +41,11 @@ EnvWorld::EnvWorld(const SceneSpec& scene, const SceneShapes& shapes)
       model_(*scene.robot),
       base_com_from_link_(to_bt(model_.urdf.bodies[0].inertial_frame).inverse()),
       dt_(btScalar(scene.physics_dt)),
-      object_drag_(scene.object ? btScalar(scene.object->drag_coefficient) : btScalar(0)) {
+      object_drag_(scene.object ? btScalar(scene.object->drag_coefficient) : btScalar(0)),
+      rolling_torque_(scene.object ? btScalar(scene.object->rolling_resistance *
+                                              scene.object->urdf.bodies[0].mass *
+                                              scene.gravity.norm() * scene.object->radius)
+                                   : btScalar(0)) {
   btDefaultCollisionConstructionInfo info;
   info.m_defaultMaxPersistentManifoldPoolSize = kPoolSize;
   info.m_defaultMaxCollisionAlgorithmPoolSize = kPoolSize;
@@ -176,7 +180,6 @@ void EnvWorld::build_object(const SceneShapes& shapes) {
                                                 to_bt(body.principal_inertia));
   info.m_friction = btScalar(spec.friction);
   info.m_restitution = btScalar(spec.restitution);
-  info.m_rollingFriction = btScalar(spec.rolling_friction);
   object_ = std::make_unique<btRigidBody>(info);
   object_->setActivationState(DISABLE_DEACTIVATION);
   object_->setUserIndex(-1);
@@ -214,9 +217,46 @@ void EnvWorld::substep(const float* targets, float* torque_out, uint8_t* at_limi
     object_->applyCentralForce(
         btVector3(-object_drag_ * v.x() * btFabs(v.x()), -object_drag_ * v.y() * btFabs(v.y()), 0));
   }
+  if (rolling_torque_ > 0) apply_rolling_resistance();
   // maxSubSteps = 0: exactly one internal step of dt, no interpolation.
   world_->stepSimulation(dt_, 0, dt_);
   stepped_since_teleport_ = true;
+}
+
+bool EnvWorld::object_terrain_normal(btVector3& normal) const {
+  const int n = dispatcher_->getNumManifolds();
+  for (int m = 0; m < n; ++m) {
+    const btPersistentManifold* manifold = dispatcher_->getInternalManifoldPointer()[m];
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    const bool object_first = a == object_.get();
+    if (!object_first && b != object_.get()) continue;
+    if (ColliderKind((object_first ? b : a)->getUserIndex2()) != ColliderKind::kTerrain) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& cp = manifold->getContactPoint(p);
+      if (cp.getDistance() > kTouchDistance) continue;
+      // Bullet's normal is on body 1, pointing at body 0: turn it to point at the object.
+      normal = object_first ? cp.m_normalWorldOnB : -cp.m_normalWorldOnB;
+      return true;
+    }
+  }
+  return false;
+}
+
+void EnvWorld::apply_rolling_resistance() {
+  btVector3 normal;
+  if (!object_terrain_normal(normal)) return;
+  const btVector3 w = object_->getAngularVelocity();
+  const btVector3 rolling = w - normal * w.dot(normal);  // spin about the normal is not rolling
+  const btScalar rate = rolling.length();
+  if (!(rate > 0)) return;
+  // The normal force is the object's weight on the incline; the torque never does more than
+  // stop the rolling within this substep (so a ball comes to rest instead of rocking).
+  const btScalar weight_share = btFabs(normal.dot(to_bt(scene_.gravity).normalized()));
+  btVector3 torque = -(rolling_torque_ * weight_share / rate) * rolling;
+  const btScalar change = (object_->getInvInertiaTensorWorld() * torque).length() * dt_;
+  if (change > rate) torque *= rate / change;
+  object_->applyTorque(torque);
 }
 
 SubstepContacts EnvWorld::contacts() const {

@@ -38,9 +38,9 @@ class EnvWorld {
   EnvWorld& operator=(const EnvWorld&) = delete;
 
   // One physics substep: explicit PD towards `targets` (J, already clamped), the robot's body
-  // damping (SceneSpec::link_damping), object drag, then Bullet's step. Writes the applied torques
-  // to `torque_out` (J) and, if given, whether each joint's PD torque was clipped to its limit to
-  // `at_limit_out` (J, 0/1). Allocates nothing.
+  // damping (SceneSpec::link_damping), object drag and rolling resistance, then Bullet's step.
+  // Writes the applied torques to `torque_out` (J) and, if given, whether each joint's PD torque
+  // was clipped to its limit to `at_limit_out` (J, 0/1). Allocates nothing.
   void substep(const float* targets, float* torque_out, uint8_t* at_limit_out = nullptr);
   // Scans the contact manifolds left by the last substep.
   SubstepContacts contacts() const;
@@ -89,12 +89,18 @@ class EnvWorld {
   void build_robot(const SceneShapes& shapes);
   void build_object(const SceneShapes& shapes);
   void build_terrain(const SceneShapes& shapes);
+  // The object's rolling resistance (ObjectSpec::rolling_resistance), from the contacts of the
+  // last substep.
+  void apply_rolling_resistance();
+  // Whether the object touches the terrain, and the contact normal (pointing at the object).
+  bool object_terrain_normal(btVector3& normal) const;
 
   const SceneSpec& scene_;
   const RobotModel& model_;
   btTransform base_com_from_link_;  // inverse of the base's inertial frame
   btScalar dt_;
   btScalar object_drag_;
+  btScalar rolling_torque_;        // C_rr m |g| r: the rolling-resistance torque on level ground
   LinkDamping link_damping_;       // the robot's body damping, where the scene applies it
   std::vector<int> foot_of_body_;  // body index -> foot index, -1 if not a foot
 

@@ -40,7 +40,7 @@ std::shared_ptr<const ObjectSpec> load_object(const std::string& name_or_toml) {
 std::shared_ptr<const ObjectSpec> object_from_config(const Config& config,
                                                      const std::filesystem::path& path) {
   check_keys(config, path.string(), "", {"urdf", "friction", "restitution", "default_position"},
-             {"rolling_friction", "drag_coefficient"});
+             {"rolling_resistance", "drag_coefficient"});
   auto object = std::make_shared<ObjectSpec>();
   object->name = path.stem().string();
   object->urdf = import_urdf(path.parent_path() / config.string("urdf"));
@@ -52,8 +52,18 @@ std::shared_ptr<const ObjectSpec> object_from_config(const Config& config,
   }
   object->friction = config.real("friction", 0.0, kMaxFriction);
   object->restitution = config.real("restitution", 0.0, 1.0);
-  if (config.has("rolling_friction"))
-    object->rolling_friction = config.real("rolling_friction", 0.0, kMaxFriction);
+  if (object->urdf.bodies[0].shapes.size() == 1 &&
+      object->urdf.bodies[0].shapes[0].type == ShapeType::kSphere)
+    object->radius = object->urdf.bodies[0].shapes[0].radius;
+  if (config.has("rolling_resistance")) {
+    object->rolling_resistance = config.real("rolling_resistance", 0.0, 1.0);
+    if (object->rolling_resistance > 0 && object->radius <= 0) {
+      throw Error(path.string() +
+                  ": 'rolling_resistance' needs an object whose one collision "
+                  "shape is a sphere (" +
+                  object->urdf.file + ")");
+    }
+  }
   if (config.has("drag_coefficient"))
     object->drag_coefficient = config.real("drag_coefficient", 0.0, 1000.0);
   const std::vector<double> p = config.reals("default_position");

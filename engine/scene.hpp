@@ -18,8 +18,12 @@ struct ObjectSpec {
   UrdfModel urdf;       // bodies[0] holds mass, inertia and shapes
   double friction = 0;  // Bullet combines with the other body's (average)
   double restitution = 0;
-  double rolling_friction = 0;
   double drag_coefficient = 0;  // F = -c v|v| per horizontal axis, every substep
+  // Rolling resistance coefficient C_rr (sphere objects only): while the object touches the
+  // terrain, a torque C_rr m |g| r opposes its rolling, so a rolling ball decelerates at
+  // C_rr |g| / (1 + I / (m r^2)) and comes to rest (drag alone only slows it as 1/t).
+  double rolling_resistance = 0;
+  double radius = 0;  // the sphere's, where the object is one (0 otherwise)
   Eigen::Vector3d default_position = Eigen::Vector3d::Zero();  // world, where reset puts it
 };
 

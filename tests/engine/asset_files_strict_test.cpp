@@ -114,8 +114,14 @@ TEST_CASE("an object file with a bad key or value is refused naming the file and
       Contains("'friction'") && Contains("ball.toml") && Contains("not a finite number"));
   CHECK_THROWS_WITH(load_object(ball("restitution = 1.0", "restitution = 1.5")),
                     Contains("'restitution'") && Contains("at most 1"));
-  CHECK_THROWS_WITH(load_object(ball("rolling_friction = 0.0", "rolling_friction = 1e40")),
-                    Contains("'rolling_friction'") && Contains("at most 100"));
+  CHECK_THROWS_WITH(load_object(ball("rolling_resistance = 0.0", "rolling_resistance = 2")),
+                    Contains("'rolling_resistance'") && Contains("at most 1"));
+  CHECK_THROWS_WITH(load_object(ball("rolling_resistance = 0.0", "rolling_friction = 0.1")),
+                    Contains("ball.toml") && Contains("unknown key 'rolling_friction'"));
+  CHECK_THROWS_WITH(
+      load_object(asset_copy(dir, "objects/box_0p5m.toml", "box.toml", "objects/box_0p5m.urdf",
+                             "restitution = 0.0", "restitution = 0.0\nrolling_resistance = 0.05")),
+      Contains("box.toml") && Contains("'rolling_resistance' needs") && Contains("sphere"));
   CHECK_THROWS_WITH(load_object(ball("[1.0, 0.0, 0.07]", "[1.0, nan, 0.07]")),
                     Contains("'default_position'") && Contains("ball.toml"));
   CHECK_THROWS_WITH(

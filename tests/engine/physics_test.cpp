@@ -1,5 +1,5 @@
 // Physics against analytic results: free fall, a pendulum's small-angle period, ball drag,
-// a joint held at its limit, and the slope terrain.
+// rolling resistance, a joint held at its limit, and the slope terrain.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
@@ -134,4 +134,76 @@ TEST_CASE("the slope terrain lifts what rests on its ramp", "[physics]") {
   // The box (friction 0.5 > tan 10 deg) settles on the incline, well above the flat ground.
   CHECK(pool.state().object_pos(0, 2) > ground + 0.2);
   CHECK(pool.state().object_pos(0, 2) < ground + 0.4);
+}
+
+namespace {
+
+// A ball rolling without slip along +x on the flat ground at v0, drag off (to isolate the
+// rolling resistance), with rolling resistance coefficient c_rr. Returns x and v_x every step.
+struct Roll {
+  std::vector<double> x, v;
+};
+Roll roll_ball(double c_rr, double v0, int steps) {
+  SceneSpec scene = pendulum_scene();
+  auto ball = std::make_shared<ObjectSpec>(*load_object("soccer_ball"));
+  ball->drag_coefficient = 0;
+  ball->rolling_resistance = c_rr;
+  scene.object = ball;
+  WorldPool pool(scene, 1, 1);
+  std::vector<ResetPlacement> at(1);
+  at[0].position = Eigen::Vector3f(0, 2, float(ball->radius));  // resting on the ground
+  pool.reset(EnvMask::Ones(1), at);
+  btRigidBody& body = *pool.env_world(0).object();
+  body.setLinearVelocity(btVector3(btScalar(v0), 0, 0));
+  body.setAngularVelocity(btVector3(0, btScalar(v0 / ball->radius), 0));  // rolling: v = w r
+  const RowArrayXXf targets = hold(pool);
+  Roll out;
+  for (int k = 0; k < steps; ++k) {
+    pool.step(targets);
+    out.x.push_back(pool.state().object_pos(0, 0));
+    out.v.push_back(pool.state().object_lin_vel(0, 0));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("rolling resistance decelerates a rolling ball at C_rr g / (1 + I / (m r^2)) to rest",
+          "[physics]") {
+  const auto ball = load_object("soccer_ball");
+  REQUIRE(ball->radius == Approx(0.07));
+  const double mass = ball->urdf.bodies[0].mass, r = ball->radius;
+  const double inertia = ball->urdf.bodies[0].principal_inertia.x();  // solid sphere, 2/5 m r^2
+  const double c_rr = 0.05, v0 = 0.8, dt = 4 * (1.0 / 120);           // the task clock
+  // The torque C_rr m g r against the rolling; rolling without slip, m a r + I a / r = torque.
+  const double a = c_rr * kG / (1 + inertia / (mass * r * r));
+  REQUIRE(a == Approx(0.3504).epsilon(1e-3));
+  const Roll free_roll = roll_ball(0.0, v0, 150);
+  const Roll resisted = roll_ball(c_rr, v0, 150);  // 5 s, the ball stops after v0 / a = 2.28 s
+  // Without it (and without drag) the ball rolls on at v0.
+  CHECK(free_roll.v.back() == Approx(v0).epsilon(1e-3));
+  // With it: v = v0 - a t until it rests, after v0^2 / (2 a) = 0.913 m.
+  for (int k : {14, 29, 44}) {  // 0.5, 1.0, 1.5 s
+    CAPTURE(k);
+    CHECK(resisted.v[size_t(k)] == Approx(v0 - a * (k + 1) * dt).margin(0.01));
+  }
+  CHECK(resisted.x.back() == Approx(v0 * v0 / (2 * a)).epsilon(0.02));
+  // At rest, and it stays there: the torque is bounded by what stops the spin.
+  for (size_t k = 90; k < 150; ++k) CHECK(std::fabs(resisted.v[k]) < 1e-3);
+  CHECK(resisted.x.back() - resisted.x[90] == Approx(0.0).margin(1e-3));
+}
+
+TEST_CASE("rolling resistance does nothing to a ball in the air", "[physics]") {
+  SceneSpec scene = pendulum_scene();
+  scene.object = load_object("soccer_ball_rolling");
+  REQUIRE(scene.object->rolling_resistance > 0);
+  WorldPool pool(scene, 1, 1);
+  std::vector<ResetPlacement> at(1);
+  at[0].position = Eigen::Vector3f(0, 0, 3);
+  pool.reset(EnvMask::Ones(1), at);
+  pool.env_world(0).object()->setAngularVelocity(btVector3(0, 10, 0));
+  const RowArrayXXf targets = hold(pool);
+  for (int k = 0; k < 15; ++k) pool.step(targets);  // 0.5 s: it falls 1.2 m, far from the ground
+  REQUIRE(pool.state().object_pos(0, 2) > 1.5);
+  CHECK(pool.env_world(0).object()->getAngularVelocity().y() == Approx(10.0).epsilon(1e-5));
 }
