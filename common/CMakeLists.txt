@@ -2,6 +2,7 @@
 add_library(ogmp_common
   config.cpp
   config_keys.cpp
+  name_pattern.cpp
   files.cpp
   stop_request.cpp
   dir_lock.cpp

@@ -3,12 +3,13 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <limits>
-#include <regex>
+#include <optional>
 
 #include "common/config.hpp"
 #include "common/config_keys.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "common/name_pattern.hpp"
 #include "engine/asset_files.hpp"
 #include "engine/urdf_import.hpp"
 
@@ -76,11 +77,11 @@ void read_actuators(const Config& config, const std::string& file, const std::st
       const std::string k = override_key + "." + name;
       return (profile.empty() || profile == "default" || !config.has(k)) ? key + "." + name : k;
     };
-    std::regex pattern;
+    std::optional<NamePattern> pattern;
     try {
-      pattern = std::regex(config.string(key + ".joints"));
-    } catch (const std::regex_error& e) {
-      throw Error(file + ": '" + key + ".joints' is not a valid regular expression: " + e.what());
+      pattern.emplace(config.string(key + ".joints"));
+    } catch (const Error& e) {
+      throw Error(file + ": '" + key + ".joints': " + e.what());
     }
     check_keys(config, file, key, {"joints", "kp", "kd"},
                {"effort", "saturation", "static_friction", "dynamic_friction", "armature"});
@@ -99,7 +100,7 @@ void read_actuators(const Config& config, const std::string& file, const std::st
     if (config.has(key + ".armature")) a.armature = config.real(key + ".armature", 0, kMaxArmature);
     int matched = 0;
     for (int j = 0; j < J; ++j) {
-      if (!std::regex_match(robot.joint_names[j], pattern)) continue;
+      if (!pattern->matches(robot.joint_names[j])) continue;
       if (!group_of[j].empty()) {
         throw Error(file + ": joint '" + robot.joint_names[j] + "' matches both actuator groups '" +
                     group_of[j] + "' and '" + group + "'");

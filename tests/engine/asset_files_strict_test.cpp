@@ -69,6 +69,12 @@ TEST_CASE("a robot file with a misspelt or missing key is refused naming the fil
                     Contains("missing key 'tau_max'") && Contains("bh.toml"));
   CHECK_THROWS_WITH(load_robot(robot(dir, "urdf = ", "urdf_file = ")),
                     Contains("bh.toml") && Contains("unknown key 'urdf_file'"));
+  // A joint pattern outside NamePattern's syntax (the fuzzer's: std::regex took > 10 s on it).
+  CHECK_THROWS_WITH(
+      load_robot(robot(dir, "joints = \"L[LR]_(HR|HAA)\"", "joints = \".**_(HR|HAA)\"")),
+      Contains("bh.toml") && Contains("'actuators.hip.joints'") && Contains("nothing to repeat"));
+  CHECK_THROWS_WITH(load_robot(robot(dir, "joints = \"L[LR]_(HR|HAA)\"", "joints = \"L[LR_HR\"")),
+                    Contains("bh.toml") && Contains("'[' without its ']'"));
 }
 
 TEST_CASE("a robot file with a non-finite or out-of-range number is refused naming the key",
