@@ -18,6 +18,13 @@ TEST_CASE("task files on a shared base resolve to every key of the task", "[task
   CHECK(kick.string("oracle.variant") == "kick");
   CHECK(kick.real("reward.base_position") == 0.3);  // from the base
   CHECK(kick.string("robots.unitree_h1.object") == "soccer_ball");
+  // soccer-stop's ball rolls to rest; the other keys of the robot's section stay the base's.
+  const ogmp::Config stop = ogmp::tasks::load_task_config("soccer-stop");
+  for (const char* robot : {"hector_v1", "berkeley_humanoid", "unitree_g1", "unitree_h1"}) {
+    CAPTURE(robot);
+    CHECK(stop.string(std::string("robots.") + robot + ".object") == "soccer_ball_rolling");
+    CHECK(stop.real(std::string("robots.") + robot + ".object_height") == 0.07);
+  }
   const ogmp::Config slope = ogmp::tasks::load_task_config("move-box-slope");  // on move-box.toml
   CHECK(slope.string("env.terrain") == "slope");
   CHECK(slope.string("oracle.variant") == "box");
