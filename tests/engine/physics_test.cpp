@@ -143,8 +143,10 @@ namespace {
 struct Roll {
   std::vector<double> x, v;
 };
-Roll roll_ball(double c_rr, double v0, int steps) {
+Roll roll_ball(double c_rr, double v0, int steps,
+               ContactSolverKind solver = ContactSolverKind::kBullet) {
   SceneSpec scene = pendulum_scene();
+  scene.contact_solver = solver;
   auto ball = std::make_shared<ObjectSpec>(*load_object("soccer_ball"));
   ball->drag_coefficient = 0;
   ball->rolling_resistance = c_rr;
@@ -191,6 +193,10 @@ TEST_CASE("rolling resistance decelerates a rolling ball at C_rr g / (1 + I / (m
   // At rest, and it stays there: the torque is bounded by what stops the spin.
   for (size_t k = 90; k < 150; ++k) CHECK(std::fabs(resisted.v[k]) < 1e-3);
   CHECK(resisted.x.back() - resisted.x[90] == Approx(0.0).margin(1e-3));
+  // The ball's ground contact is a rigid-body one, which both contact solvers leave to Bullet.
+  const Roll shared = roll_ball(c_rr, v0, 150, ContactSolverKind::kShared);
+  CHECK(shared.x == resisted.x);
+  CHECK(shared.v == resisted.v);
 }
 
 TEST_CASE("rolling resistance does nothing to a ball in the air", "[physics]") {
