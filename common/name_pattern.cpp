@@ -195,8 +195,8 @@ class NamePattern::Parser {
 
 NamePattern::NamePattern(const std::string& pattern) {
   if (pattern.size() > kMaxLength) {
-    throw Error("joint pattern of " + std::to_string(pattern.size()) +
-                " characters: at most " + std::to_string(kMaxLength));
+    throw Error("joint pattern of " + std::to_string(pattern.size()) + " characters: at most " +
+                std::to_string(kMaxLength));
   }
   Parser parser(*this, pattern);
   Fragment whole = parser.parse();

@@ -43,21 +43,54 @@ const std::vector<std::string> kNames = {
 
 TEST_CASE("every shipped robot's actuator patterns match as std::regex_match does",
           "[name_pattern]") {
-  for (const char* p : {".*_(hip_.*|knee)_joint|torso_joint",
-                        ".*_(hip_.*|knee)_joint|waist_yaw_joint", ".*_(shoulder_.*|elbow)_joint",
-                        ".*_(shoulder_.*|elbow|wrist_roll)_joint", ".*_ankle_.*_joint",
-                        ".*_ankle_joint", "L[LR]_(HR|HAA)", "L[LR]_FAA", "L[LR]_FFE", "L[LR]_HFE",
-                        "L[LR]_KFE", "[LR]_(hip|hip2)_joint", "[LR]_(thigh|calf|toe)_joint"}) {
+  for (const char* p :
+       {".*_(hip_.*|knee)_joint|torso_joint", ".*_(hip_.*|knee)_joint|waist_yaw_joint",
+        ".*_(shoulder_.*|elbow)_joint", ".*_(shoulder_.*|elbow|wrist_roll)_joint",
+        ".*_ankle_.*_joint", ".*_ankle_joint", "L[LR]_(HR|HAA)", "L[LR]_FAA", "L[LR]_FFE",
+        "L[LR]_HFE", "L[LR]_KFE", "[LR]_(hip|hip2)_joint", "[LR]_(thigh|calf|toe)_joint"}) {
     check_like_std_regex(p, kNames);
   }
 }
 
 TEST_CASE("the rest of the syntax matches as std::regex_match does", "[name_pattern]") {
-  for (const char* p :
-       {"a", "ab", "a*", "a+", "a?", "a*b", "a+b", "a?b", "(ab)*", "(ab)+", "(a|b)*", "(a|b)+c",
-        "a|", "|a", "()", "(a|)b", "((a))", "(a*)*", "(a*)+b", "(a?)*", ".", ".*", ".+", "a.b",
-        "[ab]", "[a-c]*", "[^a]", "[^a-z]*", "[-x]", "[x-]", "\\.", "a\\*b",
-        "\\[x\\]", "[\\]]", "x\\-y", "a\\|b", "L[LR]_[A-Z]+", "[a-z]+_[a-z0-9]*"}) {
+  for (const char* p : {"a",
+                        "ab",
+                        "a*",
+                        "a+",
+                        "a?",
+                        "a*b",
+                        "a+b",
+                        "a?b",
+                        "(ab)*",
+                        "(ab)+",
+                        "(a|b)*",
+                        "(a|b)+c",
+                        "a|",
+                        "|a",
+                        "()",
+                        "(a|)b",
+                        "((a))",
+                        "(a*)*",
+                        "(a*)+b",
+                        "(a?)*",
+                        ".",
+                        ".*",
+                        ".+",
+                        "a.b",
+                        "[ab]",
+                        "[a-c]*",
+                        "[^a]",
+                        "[^a-z]*",
+                        "[-x]",
+                        "[x-]",
+                        "\\.",
+                        "a\\*b",
+                        "\\[x\\]",
+                        "[\\]]",
+                        "x\\-y",
+                        "a\\|b",
+                        "L[LR]_[A-Z]+",
+                        "[a-z]+_[a-z0-9]*"}) {
     check_like_std_regex(p, kNames);
   }
 }
