@@ -45,7 +45,9 @@ EnvWorld::EnvWorld(const SceneSpec& scene, const SceneShapes& shapes)
       rolling_torque_(scene.object ? btScalar(scene.object->rolling_resistance *
                                               scene.object->urdf.bodies[0].mass *
                                               scene.gravity.norm() * scene.object->radius)
-                                   : btScalar(0)) {
+                                   : btScalar(0)),
+      gravity_dir_(scene.gravity.norm() > 0 ? to_bt(scene.gravity.normalized())
+                                            : btVector3(0, 0, 0)) {
   btDefaultCollisionConstructionInfo info;
   info.m_defaultMaxPersistentManifoldPoolSize = kPoolSize;
   info.m_defaultMaxCollisionAlgorithmPoolSize = kPoolSize;
@@ -252,7 +254,7 @@ void EnvWorld::apply_rolling_resistance() {
   if (!(rate > 0)) return;
   // The normal force is the object's weight on the incline; the torque never does more than
   // stop the rolling within this substep (so a ball comes to rest instead of rocking).
-  const btScalar weight_share = btFabs(normal.dot(to_bt(scene_.gravity).normalized()));
+  const btScalar weight_share = btFabs(normal.dot(gravity_dir_));
   btVector3 torque = -(rolling_torque_ * weight_share / rate) * rolling;
   const btScalar change = (object_->getInvInertiaTensorWorld() * torque).length() * dt_;
   if (change > rate) torque *= rate / change;

@@ -101,6 +101,7 @@ class EnvWorld {
   btScalar dt_;
   btScalar object_drag_;
   btScalar rolling_torque_;        // C_rr m |g| r: the rolling-resistance torque on level ground
+  btVector3 gravity_dir_;          // unit vector along gravity (zero without gravity)
   LinkDamping link_damping_;       // the robot's body damping, where the scene applies it
   std::vector<int> foot_of_body_;  // body index -> foot index, -1 if not a foot
 
