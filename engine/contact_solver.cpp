@@ -170,6 +170,7 @@ void SharedResponseSolver::convert_manifold(btPersistentManifold* manifold,
       row.m_frictionIndex = normal_index;
       setup_row(row, *dir, cp, info, relaxation, /*friction=*/true);
     }
+    if (options_.warm_start > 0) warm_start_point(normal_index, cp);
     if (info.m_solverMode & SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION)
       cp.m_contactPointFlags |= BT_CONTACT_FLAG_LATERAL_FRICTION_INITIALIZED;
   }
@@ -355,9 +356,49 @@ void SharedResponseSolver::setup_row(btMultiBodySolverConstraint& c, const btVec
     c.m_upperLimit = c.m_friction;
   }
   c.m_cfm = cfm * c.m_jacDiagABInv;
-  // No articulated warm starting (convertContacts leaves that mode to Bullet).
   c.m_appliedImpulse = 0.f;
   c.m_appliedPushImpulse = 0.f;
+}
+
+void SharedResponseSolver::warm_start_point(int normal_index, const btManifoldPoint& cp) {
+  btMultiBodySolverConstraint& normal = m_multiBodyNormalContactConstraints[normal_index];
+  // A moving rigid body's side would need its solver body's impulse too: not warm started.
+  for (const int body : {normal.m_solverBodyIdA, normal.m_solverBodyIdB})
+    if (body >= 0 && m_tmpSolverBodyPool[body].m_originalBody != nullptr) return;
+  // cp holds the impulses and right-hand side Bullet wrote back after the previous solve
+  // (btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish); a new point has zeros.
+  // Bullet's articulated rule for the normal row: scale by the ratio of the right-hand sides,
+  // none when they differ by 2x or more.
+  const btScalar prev = cp.m_prevRHS;
+  if (!(std::fabs(prev) > btScalar(1e-5) && prev < 2 * normal.m_rhs && normal.m_rhs < 2 * prev))
+    return;
+  if (!(cp.m_appliedImpulse > 0)) return;
+  const btScalar scale = normal.m_rhs / prev * options_.warm_start;
+  const btScalar n = cp.m_appliedImpulse * scale;
+  if (!(n > 0)) return;
+  // The two friction rows follow the point's directions, which btPlaneSpace1 derives from the
+  // normal alone: scaled as the normal, then kept inside the cone of the new normal impulse.
+  btMultiBodySolverConstraint* friction[2] = {
+      &m_multiBodyFrictionContactConstraints[normal.m_frictionIndex],
+      &m_multiBodyFrictionContactConstraints[normal.m_frictionIndex + 1]};
+  btScalar f[2] = {cp.m_appliedImpulseLateral1 * scale, cp.m_appliedImpulseLateral2 * scale};
+  const btScalar radius = friction[0]->m_friction * n;
+  const btScalar length = std::sqrt(f[0] * f[0] + f[1] * f[1]);
+  if (length > radius) {
+    f[0] *= radius / length;
+    f[1] *= radius / length;
+  }
+  auto start = [this](btMultiBodySolverConstraint& row, btScalar impulse) {
+    row.m_appliedImpulse = impulse;
+    if (row.m_multiBodyA)
+      apply_side(row.m_multiBodyA, row.m_jacAindex, row.m_deltaVelAindex, impulse);
+    if (row.m_multiBodyB)
+      apply_side(row.m_multiBodyB, row.m_jacBindex, row.m_deltaVelBindex, impulse);
+  };
+  start(normal, n);
+  start(*friction[0], f[0]);
+  start(*friction[1], f[1]);
+  ++warm_started_points_;
 }
 
 btScalar SharedResponseSolver::solveGroupCacheFriendlyIterations(
@@ -384,6 +425,7 @@ SharedSolverCounters shared_solver_counters(const WorldPool& pool) {
     c.solves += solver->solves();
     c.points_solved += solver->points_solved();
     c.points_reduced += solver->points_reduced();
+    c.warm_started += solver->warm_started_points();
     c.residual_sum += solver->residual_sum();
     c.residual_max = std::max(c.residual_max, solver->residual_max());
   }

@@ -61,6 +61,9 @@ class SharedResponseSolver : public btMultiBodyConstraintSolver {
   // Row resolutions (a row in one PGS iteration) by this class's sweep over the nonzero
   // Jacobian entries, since construction; the rest went through Bullet's resolve.
   long long swept_rows() const { return swept_rows_; }
+  // Manifold points whose rows started from a warm-start impulse (SharedSolverOptions::
+  // warm_start), since construction.
+  long long warm_started_points() const { return warm_started_points_; }
   // The PGS residual: per solver call, the largest velocity correction (m/s, Bullet's
   // least-squares residual, square-rooted) any row made in the last iteration; its sum and
   // maximum over the calls that had rows, and their count.
@@ -93,6 +96,8 @@ class SharedResponseSolver : public btMultiBodyConstraintSolver {
   void convert_manifold(btPersistentManifold* manifold, const btContactSolverInfo& info);
   void setup_row(btMultiBodySolverConstraint& row, const btVector3& normal, btManifoldPoint& cp,
                  const btContactSolverInfo& info, btScalar& relaxation, bool friction);
+  // SharedSolverOptions::warm_start for a manifold point whose three rows were just set up.
+  void warm_start_point(int normal_index, const btManifoldPoint& cp);
   // Reserves the multibody's rows in m_data and fills Jacobian and response for a unit force
   // along `dir` at `point` on `link`.
   void fill_multibody(btMultiBody* mb, int link, const btVector3& point, const btVector3& dir,
@@ -138,6 +143,7 @@ class SharedResponseSolver : public btMultiBodyConstraintSolver {
   long long points_solved_ = 0;
   long long points_reduced_ = 0;
   long long swept_rows_ = 0;
+  long long warm_started_points_ = 0;
   double residual_sum_ = 0;
   double residual_max_ = 0;
   long long solves_ = 0;
@@ -149,6 +155,7 @@ struct SharedSolverCounters {
   long long solves = 0;          // solver calls that had contact rows
   long long points_solved = 0;   // manifold points given rows
   long long points_reduced = 0;  // manifold points the reduction left out
+  long long warm_started = 0;    // manifold points whose rows were warm started
   double residual_sum = 0;       // last-iteration PGS residual (m/s), summed over the solves
   double residual_max = 0;
 };

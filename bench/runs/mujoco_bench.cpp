@@ -107,6 +107,7 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
   scene.contact_solver =
       engine::parse_contact_solver(o.contact_solver, "bench mujoco: --contact-solver");
   scene.shared_solver.reduction = o.contact_reduction;
+  scene.shared_solver.warm_start = o.warm_start;
   const std::filesystem::path mjcf = mujoco_model_path(o.robot);
   if (!std::filesystem::exists(mjcf)) {
     j["skipped"] =
@@ -186,6 +187,7 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
   j["both_stand"] = h.bullet_min > stand_floor && h.mujoco_min > stand_floor;
   j["unstable_resets"] = pool.counters().unstable_resets;
   j["bullet_contact_reduction"] = o.contact_reduction;
+  j["bullet_warm_start"] = o.warm_start;
   // The ogmp solver's counters over every substep the timed pool ran (warm-up included).
   const engine::SharedSolverCounters c = engine::shared_solver_counters(pool);
   if (c.solves > 0) {
@@ -194,6 +196,7 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
     j["pgs_residual_max_m_per_s"] = c.residual_max;
     j["contact_points_per_solve"] = double(c.points_solved) / solves;
     j["contact_points_reduced_per_solve"] = double(c.points_reduced) / solves;
+    j["warm_started_points_per_solve"] = double(c.warm_started) / solves;
   }
   return j;
 #endif
@@ -240,12 +243,15 @@ void print_mujoco_bench(const nlohmann::json& j) {
       .row("MuJoCo us per substep per env", fixed(j["mujoco_us_per_substep_per_env"], 2))
       .row("ours / MuJoCo", fixed(j["ours_over_mujoco"], 3), "target <= 1.2 (HECTOR 1.0)");
   if (j.contains("pgs_residual_mean_m_per_s")) {
-    table.line(cat(
-        "ogmp solver: reduction ", j["bullet_contact_reduction"].get<bool>() ? "on" : "off",
-        "; per solve ", fixed(j["contact_points_per_solve"], 2), " points (",
-        fixed(j["contact_points_reduced_per_solve"], 2),
-        " reduced), last-iteration PGS residual mean ", fixed(j["pgs_residual_mean_m_per_s"], 6),
-        " m/s, max ", fixed(j["pgs_residual_max_m_per_s"], 4)));
+    table.line(cat("ogmp solver: reduction ",
+                   j["bullet_contact_reduction"].get<bool>() ? "on" : "off", ", warm start ",
+                   fixed(j.value("bullet_warm_start", 0.0), 2), "; per solve ",
+                   fixed(j["contact_points_per_solve"], 2), " points (",
+                   fixed(j["contact_points_reduced_per_solve"], 2), " reduced, ",
+                   fixed(j.value("warm_started_points_per_solve", 0.0), 2),
+                   " warm started), last-iteration PGS residual mean ",
+                   fixed(j["pgs_residual_mean_m_per_s"], 6), " m/s, max ",
+                   fixed(j["pgs_residual_max_m_per_s"], 4)));
   }
   table.line(stand).print();
 }

@@ -73,6 +73,7 @@ struct AgainstBullet {
   std::vector<float> bullet, ours;
   int bullet_manifolds = 0;  // Bullet's scene's manifolds at the end
   long long shared_rows = 0, our_bullet_manifolds = 0, points_solved = 0, points_reduced = 0;
+  long long warm_started = 0;
 };
 
 AgainstBullet run_against_bullet(std::unique_ptr<SharedResponseSolver> solver, int steps) {
@@ -89,7 +90,8 @@ AgainstBullet run_against_bullet(std::unique_ptr<SharedResponseSolver> solver, i
           ours->shared_rows(),
           ours->bullet_manifolds(),
           ours->points_solved(),
-          ours->points_reduced()};
+          ours->points_reduced(),
+          ours->warm_started_points()};
 }
 
 }  // namespace
@@ -137,8 +139,9 @@ TEST_CASE("with reduction off the options leave the shared rows as they were", "
 }
 
 // Mean last-iteration PGS residual (m/s) of the scene over `steps`, after `settle` steps.
-static double mean_residual(int iterations, int settle, int steps) {
-  auto* solver = new SharedResponseSolver();
+static double mean_residual(int iterations, int settle, int steps,
+                            const SharedSolverOptions& options = {}) {
+  auto* solver = new SharedResponseSolver(/*per_row=*/false, options);
   Scene scene{std::unique_ptr<btMultiBodyConstraintSolver>(solver)};
   scene.world->getSolverInfo().m_numIterations = iterations;
   for (int k = 0; k < settle; ++k) scene.step();
@@ -167,6 +170,43 @@ TEST_CASE("with contact reduction the scene stands where Bullet's does", "[conta
   CHECK(run.points_solved > 0);
   INFO("points solved " << run.points_solved << ", reduced " << run.points_reduced);
   for (int i = 0; i < 3; ++i) CHECK(std::fabs(a[size_t(i)] - b[size_t(i)]) < 2e-3f);
+}
+
+static SharedSolverOptions warm_start(float factor) {
+  SharedSolverOptions o;
+  o.warm_start = factor;
+  return o;
+}
+
+TEST_CASE("with warm starting the scene stands where Bullet's does", "[contact]") {
+  const AgainstBullet run =
+      run_against_bullet(std::make_unique<SharedResponseSolver>(false, warm_start(0.85f)), 240);
+  INFO("points solved " << run.points_solved << ", warm started " << run.warm_started);
+  // The tree stands on its feet for 2 s: nearly every point after the first touch carries an
+  // impulse from the substep before.
+  CHECK(run.warm_started > run.points_solved / 2);
+  CHECK(run.warm_started < run.points_solved);  // a point's first substep has nothing to start from
+  for (int i = 0; i < 3; ++i) CHECK(std::fabs(run.bullet[size_t(i)] - run.ours[size_t(i)]) < 2e-3f);
+}
+
+TEST_CASE("warm starting factor 0 leaves the solver's bits as they were", "[contact]") {
+  const AgainstBullet off = run_against_bullet(std::make_unique<SharedResponseSolver>(), 120);
+  const AgainstBullet zero =
+      run_against_bullet(std::make_unique<SharedResponseSolver>(false, warm_start(0.0f)), 120);
+  CHECK(zero.warm_started == 0);
+  REQUIRE(off.ours.size() == zero.ours.size());
+  CHECK(std::memcmp(off.ours.data(), zero.ours.data(), off.ours.size() * sizeof(float)) == 0);
+  const AgainstBullet on =
+      run_against_bullet(std::make_unique<SharedResponseSolver>(false, warm_start(0.85f)), 120);
+  CHECK(std::memcmp(off.ours.data(), on.ours.data(), off.ours.size() * sizeof(float)) != 0);
+}
+
+TEST_CASE("warm starting lowers the tree's PGS residual at equal iterations", "[contact]") {
+  const double cold = mean_residual(10, 120, 120);
+  const double warm = mean_residual(10, 120, 120, warm_start(0.85f));
+  INFO("residual m/s at 10 iterations: cold " << cold << ", warm started " << warm);
+  CHECK(warm < cold);
+  CHECK(warm > 0);
 }
 
 TEST_CASE("the contact solver is named bullet or ogmp", "[contact]") {
