@@ -19,7 +19,7 @@ if(TARGET ogmp_interop)
   target_link_libraries(ogmp PRIVATE ogmp::interop)
 endif()
 if(TARGET ogmp_engine)
-  target_sources(ogmp PRIVATE inspect_command.cpp bench_engine_command.cpp bench_task_command.cpp
+  target_sources(ogmp PRIVATE inspect_command.cpp inspect_policy.cpp bench_engine_command.cpp bench_task_command.cpp
     bench_mujoco_command.cpp bench_all_command.cpp)
   target_link_libraries(ogmp PRIVATE ogmp::engine)
   target_compile_definitions(ogmp PRIVATE OGMP_HAVE_ENGINE=1)

@@ -2,8 +2,11 @@
 // DOF, total mass, and the collision shapes of each body after fixed joints are merged.
 // `ogmp inspect --robot NAME [--json]`: a robot file's actuators and whether their explicit PD
 // is stable at the tasks' physics step (engine/pd_stability.hpp).
+// `ogmp inspect --run DIR | --checkpoint FILE [--json]`: a checkpoint's policy
+// (tools/inspect_policy.hpp).
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -12,9 +15,11 @@
 #include "engine/pd_stability.hpp"
 #include "engine/robot_model.hpp"
 #include "engine/urdf_import.hpp"
+#include "rl/policy.hpp"
 #include "tasks/loco_manipulation/loco_manipulation_settings.hpp"
 #include "tasks/task_factory.hpp"
 #include "tools/commands.hpp"
+#include "tools/inspect_policy.hpp"
 
 namespace ogmp::tools {
 namespace {
@@ -208,22 +213,45 @@ void add_inspect_command(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   auto robot = std::make_shared<std::string>();
   auto profile = std::make_shared<std::string>("default");
+  auto run = std::make_shared<std::string>();
+  auto checkpoint = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
       "inspect",
-      "Show what the engine reads from a URDF, or a robot file's actuators and their "
-      "stability");
+      "Show what the engine reads from a URDF, a robot file's actuators and their stability, or "
+      "what a checkpoint's policy holds");
   cmd->add_option("file", *file, "URDF file");
   cmd->add_option("--robot", *robot,
                   "A robot (name or robot TOML) instead of a URDF: its actuators and whether their "
                   "explicit PD is stable at the tasks' physics step");
   cmd->add_option("--actuators", *profile, "With --robot: the actuator profile")
       ->capture_default_str();
+  cmd->add_option("--run", *run,
+                  "A run directory: its latest checkpoint's task, training state, network and "
+                  "action std per joint");
+  cmd->add_option("--checkpoint", *checkpoint, "A checkpoint file, as --run");
   cmd->add_flag("--json", *json,
                 "Print JSON (URDF: dof, total_mass, links, joints, bodies; --robot: actuators, "
-                "pd_stability_base_free, pd_stability_base_pinned)");
-  cmd->callback([file, json, robot, profile] {
-    if (file->empty() == robot->empty())
-      throw Error("give a URDF file or --robot NAME (one of them)");
+                "pd_stability_base_free, pd_stability_base_pinned; --run/--checkpoint: task, "
+                "robot, iteration, env_steps, network, action_std, entropy)");
+  cmd->callback([file, json, robot, profile, run, checkpoint] {
+    const int given =
+        int(!file->empty()) + int(!robot->empty()) + int(!run->empty()) + int(!checkpoint->empty());
+    if (given != 1)
+      throw Error("give one of a URDF file, --robot NAME, --run DIR or --checkpoint FILE");
+    if (!run->empty() || !checkpoint->empty()) {
+      if (*profile != "default") throw Error("--actuators goes with --robot");
+      if (!run->empty() && !std::filesystem::is_directory(*run))
+        throw Error("run directory '" + *run + "' does not exist");
+      const std::filesystem::path file_path =
+          run->empty() ? std::filesystem::path(*checkpoint) : rl::latest_checkpoint(*run);
+      const nlohmann::json j = policy_summary(file_path);
+      if (*json) {
+        std::printf("%s\n", j.dump(2).c_str());
+      } else {
+        print_policy_summary(j);
+      }
+      return;
+    }
     if (!robot->empty()) {
       const nlohmann::json j = robot_json(*robot, *profile);
       if (*json) {

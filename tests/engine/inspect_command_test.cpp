@@ -83,7 +83,7 @@ TEST_CASE("ogmp inspect --robot reports the actuators and their explicit-PD boun
   // Bad input: both or neither of a URDF and --robot, an unknown robot or profile.
   r = run("inspect");
   CHECK(r.status == 1);
-  CHECK(r.output.find("give a URDF file or --robot NAME") != std::string::npos);
+  CHECK(r.output.find("give one of a URDF file, --robot NAME") != std::string::npos);
   r = run("inspect --robot unitree_g1 " + ogmp::engine::test::robot_urdf("unitree_g1"));
   CHECK(r.status == 1);
   r = run("inspect --robot nobot");
