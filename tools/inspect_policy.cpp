@@ -30,10 +30,16 @@ std::vector<std::string> action_names(const rl::Policy& policy, const std::strin
       robot = config.string("robot");
       const std::string profile =
           config.has("env.actuators") ? config.string("env.actuators") : "default";
-      const auto model = engine::load_robot(robot, profile);
-      if (model->num_joints() == n) {
-        names = model->joint_names;
-        for (const engine::JointActuator& a : model->actuators) kp.push_back(a.kp);
+      // The robot file as it is now: if it no longer loads, or has other joints, the actions
+      // keep their numbers (the checkpoint itself stays readable).
+      try {
+        const auto model = engine::load_robot(robot, profile);
+        if (model->num_joints() == n) {
+          names = model->joint_names;
+          for (const engine::JointActuator& a : model->actuators) kp.push_back(a.kp);
+        }
+      } catch (const Error& e) {
+        std::fprintf(stderr, "warning: %s: the actions are numbered, not named\n", e.what());
       }
     }
   }
@@ -113,9 +119,10 @@ void print_policy_summary(const nlohmann::json& j) {
     shape += (k ? ", " : "") + std::to_string(n["actor_hidden"][k].get<int>());
   shape += "] -> " + std::to_string(n["action_dim"].get<int>()) + " actions";
   std::printf("  actor: %s\n", shape.c_str());
-  std::printf("\n  action std (training samples around the mean; %.3g at iteration 0), entropy "
-              "%.3f nats\n",
-              n["init_noise_std"].get<double>(), j["entropy"].get<double>());
+  std::printf(
+      "\n  action std (training samples around the mean; %.3g at iteration 0), entropy "
+      "%.3f nats\n",
+      n["init_noise_std"].get<double>(), j["entropy"].get<double>());
   const bool gains = !j["action_std"].empty() && j["action_std"][0].contains("kp");
   if (gains) std::printf("    %-28s %7s %9s\n", "joint", "std", "PD kp");
   for (const auto& a : j["action_std"]) {

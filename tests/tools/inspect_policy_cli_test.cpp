@@ -4,6 +4,7 @@
 #include <fstream>
 #include <string>
 
+#include "rl/checkpoint.hpp"
 #include "tests/tools/run_ogmp.hpp"
 
 // `ogmp inspect` is built where the engine is (tools/CMakeLists.txt).
@@ -39,9 +40,9 @@ TEST_CASE("inspect --run reports an untrained policy's std and entropy exactly",
   // 2 (1/2 + ln(2 pi)/2) = 2.837877 nats.
   TempDir dir("inspect_policy");
   const std::string run = (dir / "run").string();
-  const ogmp::test::Result trained = run_ogmp(
-      "train --task reach-avoid --envs 16 --iterations 1 --no-eval --out " + run +
-      " --set ppo.learning_rate=1e-8 --set ppo.schedule=fixed");
+  const ogmp::test::Result trained =
+      run_ogmp("train --task reach-avoid --envs 16 --iterations 1 --no-eval --out " + run +
+               " --set ppo.learning_rate=1e-8 --set ppo.schedule=fixed");
   INFO(trained.output);
   REQUIRE(trained.status == 0);
   const nlohmann::json j = inspect_json("--run " + run);
@@ -86,6 +87,28 @@ TEST_CASE("inspect --run names a robot's joints and gains beside each std", "[in
   CHECK(table.output.find("iteration " + std::to_string(last_iteration(run))) != std::string::npos);
   CHECK(table.output.find(robot["actuators"][0]["joint"].get<std::string>()) != std::string::npos);
   CHECK(table.output.find("lstm 128 -> MLP [200, 100] -> 12 actions") != std::string::npos);
+}
+
+TEST_CASE("inspect numbers the actions when the run's robot no longer loads", "[integration]") {
+  // The committed BH checkpoint with its stored config naming a robot that has no file.
+  TempDir dir("inspect_policy_robot");
+  ogmp::rl::Checkpoint ck = ogmp::rl::Checkpoint::read(
+      std::filesystem::path(ogmp::test::bh_soccer_kick_run()) / "checkpoints" / "latest.ckpt");
+  std::string config = ck.get("config");
+  const std::string key = "robot = 'berkeley_humanoid'";
+  REQUIRE(config.find(key) != std::string::npos);
+  config.replace(config.find(key), key.size(), "robot = 'nobot'");
+  ck.put("config", config);
+  const std::filesystem::path file = dir / "nobot.ckpt";
+  ck.write(file);
+  const ogmp::test::Result r = run_ogmp("inspect --checkpoint " + file.string());
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK(r.output.find("warning: ") != std::string::npos);
+  CHECK(r.output.find("nobot") != std::string::npos);
+  CHECK(r.output.find("the actions are numbered, not named") != std::string::npos);
+  CHECK(r.output.find("action 11 ") != std::string::npos);
+  CHECK(r.output.find("robot 'nobot'") != std::string::npos);
 }
 
 TEST_CASE("inspect --run and --checkpoint refuse bad input with the path", "[integration]") {
