@@ -13,6 +13,7 @@ add_library(ogmp_app STATIC
   training_progress.cpp
   play_episode.cpp
   eval_report.cpp
+  eval_progress.cpp
   mode_motion.cpp
   object_bearing.cpp
   episode_end_state.cpp

@@ -5,6 +5,7 @@
 
 #include "app/episode_end_state.hpp"
 #include "app/eval_plots.hpp"
+#include "app/eval_progress.hpp"
 #include "app/object_bearing.hpp"
 #include "app/physics_choice.hpp"
 #include "engine/world_pool.hpp"
@@ -131,8 +132,10 @@ rl::EvalResult run_evaluation(const Config& config, rl::Controller& policy,
   if (limits != nullptr) *limits = {};
   if (motion != nullptr) *motion = {};
   EvalTraces traces;
+  EvalProgress progress(request.episodes, env->spec().max_episode_steps);
   rl::EvalResult r = rl::evaluate(*env, policy, request.seed,
                                   [&](const rl::StepBatch& b, const rl::Mask& counted) {
+                                    progress.observe(counted);
                                     if (!plots_dir.empty()) traces.observe(b, counted);
                                     if (contacts != nullptr) read_counters(*env, *contacts);
                                     if (limits != nullptr)

@@ -5,6 +5,7 @@ ogmp_test(app_tests SOURCES
   run_directory_test.cpp
   metrics_log_test.cpp
   eval_report_test.cpp
+  eval_progress_test.cpp
   mode_motion_test.cpp
   object_bearing_test.cpp
   episode_end_state_test.cpp
