@@ -47,6 +47,6 @@ TEST_CASE("an evaluation that ends early stops reporting with it", "[eval]") {
 TEST_CASE("a short evaluation prints no progress", "[eval]") {
   // 100 x 450 = 45 000 env steps, below EvalProgress::kMinEnvSteps.
   CHECK(progress_text(100, 450, 450, [](int) { return 100; }).empty());
-  CHECK(progress_text(20000, 3, 3, [](int) { return 1; }).empty());  // too few steps to split
+  CHECK(progress_text(20000, 3, 3, [](int) { return 1; }).empty());       // too few steps to split
   CHECK(progress_text(112, 450, 450, [](int) { return 1; }).size() > 0);  // 50 400 steps
 }
