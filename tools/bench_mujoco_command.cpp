@@ -76,9 +76,9 @@ void add_bench_mujoco_command(CLI::App& bench_app) {
                 "ogmp solver: rows only for the points spanning each sole's support polygon "
                 "(env.contact_reduction); changes the physics");
   cmd->add_option("--warm-start", flags->options.warm_start,
-                  "ogmp solver: start each normal row from this fraction of its point's last "
-                  "impulse, Bullet's articulated rule (env.warm_start; 0 = off); changes the "
-                  "physics")
+                  "ogmp solver: start each contact point's rows from this fraction of their last "
+                  "impulses, scaled by Bullet's articulated rule (0 = off; not a training "
+                  "setting); changes the physics")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--json", flags->json, "Write the results as JSON to this file");
   cmd->callback([flags] { bench_mujoco(*flags); });

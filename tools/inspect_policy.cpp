@@ -8,8 +8,11 @@
 #include "app/run_config.hpp"
 #include "common/error.hpp"
 #include "engine/robot_model.hpp"
+#include "rl/actor_critic.hpp"
 #include "rl/checkpoint.hpp"
+#include "rl/gaussian.hpp"
 #include "rl/memory.hpp"
+#include "rl/normalizer.hpp"
 #include "rl/policy.hpp"
 
 namespace ogmp::tools {
@@ -18,13 +21,12 @@ namespace {
 // The names of the policy's actions: the robot's actuated joints in action order where the
 // checkpoint's run had a robot with as many joints as actions, else "action k"; and those
 // joints' PD stiffness (empty without a robot).
-std::vector<std::string> action_names(const rl::Policy& policy, const std::string& origin,
+std::vector<std::string> action_names(const rl::Checkpoint& ck, int n, const std::string& origin,
                                       std::string& task, std::string& robot,
                                       std::vector<double>& kp) {
-  const int n = policy.spec().action_dim;
   std::vector<std::string> names;
-  if (!policy.config_toml().empty()) {
-    const Config config = app::load_stored_config(policy.config_toml(), origin);
+  if (ck.has("config")) {
+    const Config config = app::load_stored_config(ck.get("config"), origin);
     task = config.has("task") ? config.string("task") : "";
     if (config.has("robot")) {
       robot = config.string("robot");
@@ -51,15 +53,18 @@ std::vector<std::string> action_names(const rl::Policy& policy, const std::strin
 }  // namespace
 
 nlohmann::json policy_summary(const std::filesystem::path& checkpoint) {
+  // Read once; the policy's sections as rl::Policy reads them (rl/policy.hpp).
   const rl::Checkpoint ck = rl::Checkpoint::read(checkpoint);
-  const rl::Policy policy(checkpoint);
-  const rl::ActorCriticSpec& s = policy.spec();
+  const rl::ActorCriticSpec s = rl::read_policy_spec(ck);
+  rl::ActorCritic model(s, /*seed=*/0);
+  rl::Normalizer normalizer(s.obs_dim);
+  rl::read_policy_sections(ck, model, normalizer);
   nlohmann::json j;
   j["checkpoint"] = checkpoint.string();
   std::string task, robot;
   std::vector<double> kp;
   const std::vector<std::string> names =
-      action_names(policy, checkpoint.string() + " (stored config)", task, robot, kp);
+      action_names(ck, s.action_dim, checkpoint.string() + " (stored config)", task, robot, kp);
   j["task"] = task;
   j["robot"] = robot;
   // Training state, where the checkpoint is a training one (rl/runner.cpp writes these).
@@ -85,17 +90,15 @@ nlohmann::json policy_summary(const std::filesystem::path& checkpoint) {
                   {"actor_hidden", s.actor_hidden},
                   {"critic_hidden", s.critic_hidden},
                   {"init_noise_std", s.init_noise_std}};
-  const Eigen::VectorXf std_dev = policy.action_std();
+  const Eigen::VectorXf log_std = model.log_std(model.params().data());
   nlohmann::json actions = nlohmann::json::array();
-  double entropy = 0;
   for (int k = 0; k < s.action_dim; ++k) {
-    nlohmann::json a = {{"name", names[size_t(k)]}, {"std", std_dev[k]}};
+    nlohmann::json a = {{"name", names[size_t(k)]}, {"std", std::exp(log_std[k])}};
     if (!kp.empty()) a["kp"] = kp[size_t(k)];  // a joint target's reach into the torque
     actions.push_back(a);
-    entropy += std::log(double(std_dev[k])) + 0.5 + 0.5 * std::log(2 * M_PI);
   }
   j["action_std"] = actions;
-  j["entropy"] = entropy;  // of the diagonal Gaussian, nats: training's `entropy` column
+  j["entropy"] = rl::gaussian_entropy(log_std);  // nats, as training's `entropy` column
   return j;
 }
 

@@ -36,7 +36,7 @@ struct MujocoBenchOptions {
   std::optional<double> contact_threshold;
   std::string contact_solver = "bullet";  // env.contact_solver: "bullet" | "ogmp"
   bool contact_reduction = false;         // env.contact_reduction (ogmp solver only)
-  float warm_start = 0.0f;                // env.warm_start (ogmp solver only; 0 = off)
+  float warm_start = 0.0f;  // SharedSolverOptions::warm_start (ogmp solver only; 0 = off)
 };
 nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o);
 void print_mujoco_bench(const nlohmann::json& j);
