@@ -137,9 +137,10 @@ void read_policy_sections(const Checkpoint& ck, ActorCritic& model, Normalizer& 
   normalizer.restore(mean, var, count[0]);
 }
 
-Policy::Policy(const std::filesystem::path& checkpoint)
-    : Policy(read_policy_spec(Checkpoint::read(checkpoint)), Eigen::VectorXf(), Normalizer()) {
-  const Checkpoint ck = Checkpoint::read(checkpoint);
+Policy::Policy(const std::filesystem::path& checkpoint) : Policy(Checkpoint::read(checkpoint)) {}
+
+Policy::Policy(const Checkpoint& ck)
+    : Policy(read_policy_spec(ck), Eigen::VectorXf(), Normalizer()) {
   source_ = describe_checkpoint(ck);
   normalizer_ = Normalizer(model_.spec().obs_dim);
   read_policy_sections(ck, model_, normalizer_);

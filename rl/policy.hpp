@@ -23,6 +23,7 @@ std::string describe_checkpoint(const Checkpoint& ck);
 class Policy : public InferencePolicy {
  public:
   explicit Policy(const std::filesystem::path& checkpoint);
+  explicit Policy(const Checkpoint& ck);  // one already read (e.g. to look at its config first)
   Policy(const ActorCriticSpec& spec, const Eigen::VectorXf& params, const Normalizer& normalizer);
 
   // Deterministic actions (the Gaussian means) for raw observations (O x N) -> (A x N).
