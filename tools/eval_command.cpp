@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,51 @@ struct EvalFlags {
   int every = 0;
   std::string csv;
 };
+
+// One --set change to a run's stored config, for this evaluation only.
+struct ConfigChange {
+  std::string key, run_value, eval_value;
+};
+
+std::string value_text(const Config& c, const std::string& key) {
+  std::ostringstream out;
+  out << c.table().at_path(key);
+  return out.str();
+}
+
+// --set on a run: each assignment lays over the run's own config (not the task defaults), so
+// one key can change while everything the run trained with stays. The task and robot stay the
+// run's: its policy was trained for them. Says each change before the table, and returns them
+// for the JSON.
+std::vector<ConfigChange> apply_run_sets(const EvalFlags& f, Config& config,
+                                         const std::string& what) {
+  std::vector<ConfigChange> changes;
+  for (const std::string& s : f.sets) {
+    const std::string key = s.substr(0, s.find('='));
+    if (key == "task" || key == "robot") {
+      throw Error("--set " + s + ": " + what + " was trained for " + key + " '" +
+                  config.string(key) + "'; evaluate another run, or an ONNX file with --policy");
+    }
+    const std::string before = config.has(key) ? value_text(config, key) : "";
+    config.set(s);
+    changes.push_back({key, before, value_text(config, key)});
+  }
+  if (!changes.empty()) {
+    std::printf("Evaluating %s with %zu change%s to its config:\n", what.c_str(), changes.size(),
+                changes.size() == 1 ? "" : "s");
+    for (const ConfigChange& c : changes)
+      std::printf("  %s: %s -> %s\n", c.key.c_str(), c.run_value.c_str(), c.eval_value.c_str());
+  }
+  return changes;
+}
+
+void note_config_changes(nlohmann::json& j, const std::vector<ConfigChange>& changes) {
+  if (changes.empty()) return;
+  nlohmann::json list = nlohmann::json::array();
+  for (const ConfigChange& c : changes)
+    list.push_back({{"key", c.key}, {"run", c.run_value}, {"eval", c.eval_value}});
+  j["config_changes"] = list;
+}
 
 void apply_rho_terminations(const EvalFlags& f, Config& config) {
   if (f.rho_terminations) config.set("eval.rho_terminations=true", "--rho-terminations");
@@ -151,19 +197,20 @@ void eval_mode_policies(const EvalFlags& f) {
           : app::resolve_mode_policies(app::parse_mode_policy_flags(f.mode_policies));
   // The physics settings are the first mode's run's (app::resolve_mode_policies).
   Config config = mp.config;
+  const std::vector<ConfigChange> changes = apply_run_sets(f, config, "the multi-policy baseline");
   apply_solver_flags(f, config, mp.runs.front().string());
   apply_rho_terminations(f, config);
   app::EvalRequest req;
-  req.episodes = f.episodes > 0 ? f.episodes
-                                : static_cast<int>(mp.config.integer("eval.episodes", 1, 1 << 20));
+  req.episodes =
+      f.episodes > 0 ? f.episodes : static_cast<int>(config.integer("eval.episodes", 1, 1 << 20));
   req.seed = f.seed >= 0 ? static_cast<uint64_t>(f.seed)
-                         : static_cast<uint64_t>(mp.config.integer("eval.seed", 0));
+                         : static_cast<uint64_t>(config.integer("eval.seed", 0));
   req.physics = f.physics;
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<size_t>(threads));
   auto controller = app::load_mode_policies(mp);
-  const std::string task = mp.config.string("task");
+  const std::string task = config.string("task");
   std::printf("Multi-policy evaluation of %s:", task.c_str());
   for (size_t k = 0; k < mp.modes.size(); ++k)
     std::printf(" %s=%s", mp.modes[k].c_str(), mp.runs[k].string().c_str());
@@ -181,6 +228,7 @@ void eval_mode_policies(const EvalFlags& f) {
     nlohmann::json runs = nlohmann::json::object();
     for (size_t k = 0; k < mp.modes.size(); ++k) runs[mp.modes[k]] = mp.runs[k].string();
     j["mode_policies"] = runs;
+    note_config_changes(j, changes);
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("\nWrote %s\n", f.json.c_str());
   }
@@ -226,7 +274,8 @@ void eval_onnx(const EvalFlags& f) {
 
 // `--sweep`: the same evaluation of each kept checkpoint, a table with the best one marked, and
 // JSON, CSV and an SVG plot where asked for.
-void eval_sweep(const EvalFlags& f, const Config& config, const app::EvalRequest& req) {
+void eval_sweep(const EvalFlags& f, const Config& config, const app::EvalRequest& req,
+                const std::vector<ConfigChange>& changes) {
   app::SweepRequest sweep;
   sweep.run_dir = f.run;
   sweep.every = f.every > 0 ? f.every : 1;
@@ -253,6 +302,7 @@ void eval_sweep(const EvalFlags& f, const Config& config, const app::EvalRequest
   if (!f.json.empty()) {
     nlohmann::json j = app::sweep_json(s);
     note_physics(j, req);
+    note_config_changes(j, changes);
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("Wrote %s\n", f.json.c_str());
   }
@@ -282,8 +332,11 @@ void eval(const EvalFlags& f) {
   if (!f.policy.empty() && f.sample_actions)
     throw Error("--sample-actions needs a run's policy (an ONNX policy has no action deviations)");
   if (!f.policy.empty()) return eval_onnx(f);
-  if (!f.task.empty() || !f.robot.empty() || !f.sets.empty())
-    throw Error("--task, --robot and --set go with --policy; a run keeps its own");
+  if (!f.task.empty() || !f.robot.empty()) {
+    throw Error(
+        "--task and --robot go with --policy; a run keeps its own (change other keys of its "
+        "config with --set)");
+  }
   if (!f.mode_policies.empty() && !f.run.empty())
     throw Error("pass either --run or --mode-policies, not both");
   if (f.mode_policies.empty() && f.run.empty()) {
@@ -300,13 +353,14 @@ void eval(const EvalFlags& f) {
     throw Error("--sweep: " + f.run + " is a multi-policy baseline; sweep each mode's run instead");
   if (!f.mode_policies.empty() || app::is_mode_policies_dir(f.run)) return eval_mode_policies(f);
   Config config = app::load_run_config(f.run);
+  const std::vector<ConfigChange> changes = apply_run_sets(f, config, "run " + f.run);
   apply_solver_flags(f, config, f.run);
   apply_rho_terminations(f, config);
   const app::EvalRequest req = eval_request(f, config);
   const int threads = f.threads > 0 ? f.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<size_t>(threads));
-  if (f.sweep) return eval_sweep(f, config, req);
+  if (f.sweep) return eval_sweep(f, config, req, changes);
   const std::filesystem::path ckpt =
       f.checkpoint.empty() ? rl::latest_checkpoint(f.run) : std::filesystem::path(f.checkpoint);
   rl::Policy policy(ckpt);
@@ -326,6 +380,7 @@ void eval(const EvalFlags& f) {
     note_physics(j, req);
     reports.note(j);
     j["checkpoint"] = ckpt.string();
+    note_config_changes(j, changes);
     write_file_atomic(f.json, j.dump(2) + "\n");
     std::printf("\nWrote %s\n", f.json.c_str());
   }
@@ -393,7 +448,9 @@ void add_eval_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option(
       "--set", flags->sets,
-      "With --policy: override one task key, e.g. --set env.eval_joint_offset=0 (repeatable)");
+      "Override one config key, e.g. --set env.eval_joint_offset=0 (repeatable): with --policy "
+      "over the task's defaults; with --run over the run's own config, for this evaluation "
+      "only (printed, and kept in the JSON as config_changes)");
   cmd->callback([flags] { eval(*flags); });
 }
 

@@ -1,4 +1,4 @@
-ogmp_test(tools_tests SOURCES cli_test.cpp bench_cli_test.cpp plot_cli_test.cpp compare_cli_test.cpp results_index_test.cpp mode_policies_cli_test.cpp run_safety_cli_test.cpp physics_cli_test.cpp eval_diagnostics_cli_test.cpp eval_sweep_cli_test.cpp inspect_policy_cli_test.cpp LIBS ogmp::rl ogmp::common nlohmann_json::nlohmann_json)
+ogmp_test(tools_tests SOURCES cli_test.cpp bench_cli_test.cpp plot_cli_test.cpp compare_cli_test.cpp results_index_test.cpp mode_policies_cli_test.cpp run_safety_cli_test.cpp physics_cli_test.cpp eval_diagnostics_cli_test.cpp eval_sweep_cli_test.cpp eval_overrides_cli_test.cpp inspect_policy_cli_test.cpp LIBS ogmp::rl ogmp::common nlohmann_json::nlohmann_json)
 ogmp_test_runs_cli(tools_tests)
 if(TARGET ogmp_engine)
   target_compile_definitions(tools_tests PRIVATE OGMP_HAVE_ENGINE=1)
