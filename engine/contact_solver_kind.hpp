@@ -19,9 +19,9 @@ struct SharedSolverOptions {
   // Warm starting: a manifold point's rows start from this fraction of the impulses they
   // carried at the end of the previous solve, scaled by Bullet's articulated rule (the ratio of
   // the normal row's right-hand side to that solve's; nothing when the two differ by 2x or
-  // more, or the point is new), the friction pair kept inside the new normal impulse's cone.
-  // Rows against a moving rigid body start from zero. 0 = off (Bullet's rows). Measured and
-  // not adopted: docs/performance.md, "PGS residual, fewer iterations, warm starting".
+  // more, the point is new or it carried no impulse), the friction pair kept inside the new normal
+  // impulse's cone. Rows against a moving rigid body start from zero. 0 = off (Bullet's rows).
+  // Measured and not adopted: docs/performance.md, "PGS residual, fewer iterations, warm starting".
   float warm_start = 0.0f;
 };
 

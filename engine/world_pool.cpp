@@ -83,6 +83,10 @@ WorldPool::WorldPool(SceneSpec scene, int num_envs, uint64_t seed, int first_env
     throw Error(
         "WorldPool: contact reduction needs the \"ogmp\" contact solver (Bullet's stays as "
         "Bullet ships it)");
+  if (scene_.contact_solver != ContactSolverKind::kShared && scene_.shared_solver.warm_start > 0)
+    throw Error(
+        "WorldPool: warm starting (shared_solver.warm_start) needs the \"ogmp\" contact solver "
+        "(Bullet's stays as Bullet ships it)");
   // A Bullet world with one of the shipped robots takes 129-167 kB (docs/performance.md,
   // "Memory at 4096 envs"); 100 kB is a floor, so only a pool that surely cannot fit is refused.
   constexpr double kMinBytesPerEnv = 100e3;

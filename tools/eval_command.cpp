@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/checkpoint_sweep.hpp"
@@ -70,14 +71,29 @@ std::string value_text(const Config& c, const std::string& key) {
 // for the JSON.
 std::vector<ConfigChange> apply_run_sets(const EvalFlags& f, Config& config,
                                          const std::string& what) {
+  // Keys a flag of their own sets after --set: two values for one key would leave the JSON's
+  // record of the change wrong, so one of the two is refused.
+  const std::pair<const char*, bool> flagged[] = {
+      {"eval.seed", f.seed >= 0},
+      {"eval.episodes", f.episodes > 0},
+      {"eval.rho_terminations", f.rho_terminations},
+      {"env.contact_solver", !f.contact_solver.empty()},
+      {"env.solver_iterations", f.solver_iterations > 0},
+      {"env.contact_reduction", f.contact_reduction}};
+  const Config run = config;
   std::vector<ConfigChange> changes;
   for (const std::string& s : f.sets) {
     const std::string key = s.substr(0, s.find('='));
+    for (const auto& [flag_key, given] : flagged)
+      if (given && key == flag_key)
+        throw Error("--set " + s + ": " + key + " is also set by its own flag; pass one of them");
+    for (const ConfigChange& earlier : changes)
+      if (earlier.key == key) throw Error("--set " + s + ": " + key + " is set twice");
     if (key == "task" || key == "robot") {
       throw Error("--set " + s + ": " + what + " was trained for " + key + " '" +
                   config.string(key) + "'; evaluate another run, or an ONNX file with --policy");
     }
-    const std::string before = config.has(key) ? value_text(config, key) : "";
+    const std::string before = run.has(key) ? value_text(run, key) : "";
     config.set(s);
     changes.push_back({key, before, value_text(config, key)});
   }

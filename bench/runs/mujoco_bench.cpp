@@ -108,6 +108,10 @@ nlohmann::json run_mujoco_bench(const MujocoBenchOptions& o) {
       engine::parse_contact_solver(o.contact_solver, "bench mujoco: --contact-solver");
   scene.shared_solver.reduction = o.contact_reduction;
   scene.shared_solver.warm_start = o.warm_start;
+  if (o.warm_start > 0 && scene.contact_solver != engine::ContactSolverKind::kShared)
+    throw Error(
+        "bench mujoco: --warm-start needs --contact-solver ogmp (Bullet's solver keeps "
+        "its own settings)");
   const std::filesystem::path mjcf = mujoco_model_path(o.robot);
   if (!std::filesystem::exists(mjcf)) {
     j["skipped"] =

@@ -240,6 +240,16 @@ TEST_CASE("the benchmark physics levers reach Bullet, and bad values are refused
   bad.contact_processing_threshold = -0.01;
   REQUIRE_THROWS_WITH(WorldPool(bad, 1, 1),
                       Catch::Contains("contact_processing_threshold must be >= 0"));
+  // The ogmp solver's own options mean nothing to Bullet's: refused there, not ignored.
+  bad = base;
+  bad.contact_solver = ContactSolverKind::kBullet;
+  bad.shared_solver.reduction = true;
+  REQUIRE_THROWS_WITH(WorldPool(bad, 1, 1), Catch::Contains("contact reduction needs"));
+  bad.shared_solver.reduction = false;
+  bad.shared_solver.warm_start = 0.85f;
+  REQUIRE_THROWS_WITH(
+      WorldPool(bad, 1, 1),
+      Catch::Contains("warm starting") && Catch::Contains("needs the \"ogmp\" contact solver"));
 }
 
 TEST_CASE("a scene without a physics clock is refused: SceneSpec has no default of its own",

@@ -261,3 +261,31 @@ TEST_CASE("ogmp bench ppo --peer compares against PyTorch, or says what it needs
   CHECK_THAT(bad.output, Contains("the peer failed (needs python3-torch"));
   std::filesystem::remove(out);
 }
+
+TEST_CASE("ogmp bench mujoco --warm-start runs on the ogmp solver and is refused on Bullet's",
+          "[cli][bench][integration]") {
+  const auto mujoco_json = scratch("bench_mujoco_warm_start.json");
+  const Result r = run_ogmp(
+      "bench mujoco --robot hector_v1 --envs 2 --steps 5 --rounds 1 --contact-solver ogmp "
+      "--warm-start 0.85 --json " +
+      mujoco_json.string());
+  INFO(r.output);
+  if (r.status != 0 && r.output.find("libmujoco-dev") != std::string::npos) {
+    SUCCEED("built without MuJoCo: the verb says so and measures nothing");
+    return;
+  }
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Contains("warm start 0.85"));
+  const json m = read_json(mujoco_json);
+  CHECK(m.at("bullet_warm_start").get<double>() == Approx(0.85));
+  // Standing on its soles, most points persist from one substep to the next.
+  CHECK(m.at("warm_started_points_per_solve").get<double>() > 0.0);
+  std::filesystem::remove(mujoco_json);
+
+  const Result bullet = run_ogmp(
+      "bench mujoco --robot hector_v1 --envs 2 --steps 2 --rounds 1 --contact-solver bullet "
+      "--warm-start 0.85");
+  INFO(bullet.output);
+  CHECK(bullet.status > 0);
+  CHECK_THAT(bullet.output, Contains("--warm-start needs --contact-solver ogmp"));
+}

@@ -56,10 +56,9 @@ TEST_CASE("eval --set on a run lays one key over the run's own config", "[cli][i
   CHECK(b["config_changes"][0]["eval"] == "5");
 
   // A change that matters: base bounds of 1 cm end every episode on a bound within a few steps.
-  const auto tight =
-      run_ogmp("eval --run " + kBhKick + " --episodes 2 --threads 1 --rho-terminations " +
-               "--set 'termination.base_rho=[0.01, 0.01, 0.01]' --json " +
-               (tmp / "tight.json").string());
+  const auto tight = run_ogmp(
+      "eval --run " + kBhKick + " --episodes 2 --threads 1 --rho-terminations " +
+      "--set 'termination.base_rho=[0.01, 0.01, 0.01]' --json " + (tmp / "tight.json").string());
   INFO(tight.output);
   REQUIRE(tight.status == 0);
   const nlohmann::json t = read_json(tmp / "tight.json");
@@ -82,6 +81,19 @@ TEST_CASE("eval --set on a run refuses what the policy depends on, and unknown k
                    {"unknown config key 'nope.key'"});
   check_fails_with("eval --run " + kBhKick + " --episodes 1 --set eval.seed=x",
                    {"eval.seed", "must be"});
+  // A key given twice, or also by its own flag: which value ran would be ambiguous.
+  check_fails_with("eval --run " + kBhKick + " --episodes 1 --set eval.seed=5 --set eval.seed=6",
+                   {"eval.seed is set twice"});
+  check_fails_with("eval --run " + kBhKick + " --episodes 1 --seed 7 --set eval.seed=5",
+                   {"eval.seed is also set by its own flag"});
+  check_fails_with("eval --run " + kBhKick + " --set eval.episodes=3 --episodes 1",
+                   {"eval.episodes is also set by its own flag"});
+  check_fails_with(
+      "eval --run " + kBhKick + " --episodes 1 --rho-terminations --set eval.rho_terminations=true",
+      {"eval.rho_terminations is also set by its own flag"});
+  check_fails_with(
+      "eval --run " + kBhKick + " --episodes 1 --contact-solver ogmp --set env.contact_solver=ogmp",
+      {"env.contact_solver is also set by its own flag"});
   check_fails_with("eval --run " + kBhKick + " --episodes 1 --robot unitree_h1",
                    {"--task and --robot go with --policy", "--set"});
 }

@@ -57,6 +57,17 @@ TEST_CASE("eval --sweep evaluates each kept checkpoint as eval --checkpoint does
   REQUIRE(r.status == 0);
   CHECK(read_json(json)["checkpoints"].size() == 1);
 
+  // --set over the run's config: its episodes change every checkpoint's, and the change is kept.
+  r = run_ogmp("eval --run " + run.string() + " --sweep --every 4 --set eval.episodes=3 " +
+               "--threads 1 --json " + json.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const nlohmann::json changed = read_json(json);
+  CHECK(changed["episodes"] == 3);
+  REQUIRE(changed.contains("config_changes"));
+  CHECK(changed["config_changes"][0]["key"] == "eval.episodes");
+  CHECK(changed["config_changes"][0]["eval"] == "3");
+
   // Flags that do not go with a sweep.
   check_fails_with("eval --run " + run.string() + " --sweep --checkpoint " +
                        (run / "checkpoints" / "latest.ckpt").string(),
