@@ -89,6 +89,38 @@ TEST_CASE("inspect --run names a robot's joints and gains beside each std", "[in
   CHECK(table.output.find("lstm 128 -> MLP [200, 100] -> 12 actions") != std::string::npos);
 }
 
+TEST_CASE("inspect --run gives the gains of the run's actuator profile, not the default's",
+          "[integration]") {
+  // G1 on the reference's G1_DC gains (the robot file's `reference` profile): legs 50, ankles 1,
+  // where the default gains are 200 on both.
+  TempDir dir("inspect_profile");
+  const std::string run = (dir / "run").string();
+  const ogmp::test::Result trained = run_ogmp(
+      "train --task soccer-kick --robot unitree_g1 --envs 4 --iterations 1 --no-eval "
+      "--threads 1 --set 'env.actuators=\"reference\"' --out " +
+      run);
+  INFO(trained.output);
+  REQUIRE(trained.status == 0);
+  const nlohmann::json j = inspect_json("--run " + run);
+  const nlohmann::json robot = inspect_json("--robot unitree_g1");
+  int checked = 0;
+  for (const nlohmann::json& a : j["action_std"]) {
+    const std::string name = a["name"];
+    INFO(name);
+    if (name == "left_knee_joint" || name == "right_hip_pitch_joint") {
+      CHECK(a["kp"] == 50.0);
+      ++checked;
+    }
+    if (name == "left_ankle_pitch_joint" || name == "right_ankle_roll_joint") {
+      CHECK(a["kp"] == 1.0);
+      ++checked;
+    }
+  }
+  CHECK(checked == 4);
+  for (const nlohmann::json& a : robot["actuators"])
+    if (a["joint"] == "left_knee_joint") CHECK(a["kp"] == 200.0);  // the default profile's
+}
+
 TEST_CASE("inspect numbers the actions when the run's robot no longer loads", "[integration]") {
   // The committed BH checkpoint with its stored config naming a robot that has no file.
   TempDir dir("inspect_policy_robot");
