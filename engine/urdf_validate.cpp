@@ -43,6 +43,36 @@ class Validator {
     throw Error(m.str());
   }
 
+  // TinyXML reads a UTF-8 sequence by the length its first byte announces, so a sequence cut
+  // short by the end of the text makes it read past the end (a fuzzer found it); and it stops at
+  // a NUL byte, ignoring what follows. So the text must be whole UTF-8 without NULs first.
+  void check_text(const std::string& xml) const {
+    int line = 1;
+    const size_t n = xml.size();
+    for (size_t i = 0; i < n;) {
+      const auto b = static_cast<unsigned char>(xml[i]);
+      if (b == '\n') ++line;
+      if (b == 0) fail(line, "a NUL byte at offset " + std::to_string(i) + " (not a text file?)");
+      size_t len = 1;
+      if (b >= 0x80) {
+        len = b >= 0xC2 && b <= 0xDF   ? 2
+              : b >= 0xE0 && b <= 0xEF ? 3
+              : b >= 0xF0 && b <= 0xF4 ? 4
+                                       : 0;
+        bool whole = len != 0 && i + len <= n;
+        for (size_t k = 1; whole && k < len; ++k)
+          whole = (static_cast<unsigned char>(xml[i + k]) & 0xC0) == 0x80;
+        if (!whole) {
+          std::ostringstream m;
+          m << "not UTF-8 text: byte 0x" << std::hex << std::uppercase << int(b) << std::dec
+            << " at offset " << i << " starts no whole UTF-8 character";
+          fail(line, m.str());
+        }
+      }
+      i += len;
+    }
+  }
+
   // The nesting depth of the raw text, measured without recursion before TinyXML (which
   // recurses once per nested element) sees it. Comments, CDATA, processing instructions and
   // declarations do not nest; quoted attribute values may hold '>'.
@@ -303,6 +333,7 @@ std::filesystem::path resolve_mesh_path(const std::filesystem::path& urdf_file,
 
 UrdfOutline validate_urdf(const std::string& xml, const std::filesystem::path& file) {
   Validator v(file);
+  v.check_text(xml);
   v.check_depth(xml);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());

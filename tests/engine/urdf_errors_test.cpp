@@ -28,6 +28,25 @@ TEST_CASE("malformed XML is reported with its line", "[urdf]") {
   require_error("bad_malformed.urdf", "malformed XML");
 }
 
+TEST_CASE("text that is not whole UTF-8, or holds a NUL, is refused before any XML parser reads it",
+          "[urdf]") {
+  using ogmp::engine::import_urdf_string;
+  const std::string good = "<robot name=\"r\">\n  <link name=\"base\"/>\n</robot>\n";
+  // A UTF-8 lead byte for three bytes as the text's last: TinyXML read past the end on it.
+  REQUIRE_THROWS_WITH(
+      import_urdf_string(good + "\xE5", "cut.urdf"),
+      Contains("cut.urdf:4") && Contains("byte 0xE5 at offset 48") && Contains("not UTF-8"));
+  REQUIRE_THROWS_WITH(import_urdf_string(good + "\xE5\x80<", "cut.urdf"), Contains("0xE5"));
+  REQUIRE_THROWS_WITH(import_urdf_string(good + "\xFF", "cut.urdf"), Contains("0xFF"));
+  REQUIRE_THROWS_WITH(import_urdf_string(good + "\xC0\x80", "cut.urdf"), Contains("0xC0"));
+  REQUIRE_THROWS_WITH(import_urdf_string(std::string("<robot\0>", 8), "nul.urdf"),
+                      Contains("nul.urdf:1") && Contains("a NUL byte at offset 6"));
+  // Whole multi-byte characters pass this check (the file fails later, for its own reasons).
+  REQUIRE_THROWS_WITH(
+      import_urdf_string("<robot name=\"r\xC3\xA9\xE2\x82\xAC\xF0\x9F\xA4\x96\"/>", "utf8.urdf"),
+      !Contains("UTF-8"));
+}
+
 TEST_CASE("a link without an inertial is refused", "[urdf]") {
   require_error("bad_no_inertial.urdf", "link 'arm': no <inertial>");
 }
