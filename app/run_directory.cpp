@@ -1,7 +1,6 @@
 #include "app/run_directory.hpp"
 
 #include <ctime>
-#include <sstream>
 
 #include "app/run_config.hpp"
 #include "common/error.hpp"
@@ -48,15 +47,10 @@ Config init_from_config(const RunRequest& r) {
   const Config source = config;
   if (!r.config_file.empty()) config.overlay_file(r.config_file);
   for (const std::string& s : r.sets) config.set(s);
-  auto text = [](const Config& c, const char* key) {
-    std::ostringstream out;
-    out << c.table().at_path(key);
-    return out.str();
-  };
   for (const char* key : {"task", "robot", "env.num_envs", "train.seed"}) {
-    if (source.has(key) && text(config, key) != text(source, key)) {
+    if (source.has(key) && config.value_text(key) != source.value_text(key)) {
       throw Error(std::string("--init-from ") + r.init_from + ": '" + key +
-                  "' must stay the source run's (" + text(source, key) +
+                  "' must stay the source run's (" + source.value_text(key) +
                   "); the checkpoint's shapes and random streams depend on it");
     }
   }

@@ -315,6 +315,12 @@ std::vector<std::string> Config::table_keys(std::string_view key) const {
   return out;
 }
 
+std::string Config::value_text(std::string_view key) const {
+  std::ostringstream os;
+  os << table_.at_path(key);
+  return os.str();
+}
+
 std::string Config::to_toml() const {
   std::ostringstream os;
   os << table_ << "\n";

@@ -61,6 +61,8 @@ class Config {
   std::string origin(std::string_view key) const;
   // The resolved configuration as TOML text (written into every run directory).
   std::string to_toml() const;
+  // One key's value as TOML writes it (e.g. "[ 0.4, 0.4, 0.2 ]"), for messages and records.
+  std::string value_text(std::string_view key) const;
   const toml::table& table() const { return table_; }
 
  private:

@@ -163,7 +163,11 @@ void Policy::check_env(const EnvSpec& env, const std::string& task) const {
 }
 
 Eigen::VectorXf Policy::action_std() const {
-  return model_.log_std(model_.params().data()).array().exp();
+  return log_std().array().exp();
+}
+
+Eigen::VectorXf Policy::log_std() const {
+  return model_.log_std(model_.params().data());
 }
 
 void Policy::act(const Eigen::MatrixXf& obs, Eigen::MatrixXf& actions) {

@@ -23,7 +23,7 @@ std::string describe_checkpoint(const Checkpoint& ck);
 class Policy : public InferencePolicy {
  public:
   explicit Policy(const std::filesystem::path& checkpoint);
-  explicit Policy(const Checkpoint& ck);  // one already read (e.g. to look at its config first)
+  explicit Policy(const Checkpoint& ck);  // one already read (ogmp inspect also reads its state)
   Policy(const ActorCriticSpec& spec, const Eigen::VectorXf& params, const Normalizer& normalizer);
 
   // Deterministic actions (the Gaussian means) for raw observations (O x N) -> (A x N).
@@ -39,6 +39,7 @@ class Policy : public InferencePolicy {
   // The Gaussian's standard deviations, exp(log_std): what training's actions spread around the
   // means act() returns (rl/sampled_action_controller.hpp draws them for an evaluation).
   Eigen::VectorXf action_std() const;
+  Eigen::VectorXf log_std() const;  // their logarithms, as the network holds them
   // Throws ogmp::Error, naming the checkpoint's task and robot and `task` (e.g. "task
   // 'reach-avoid'"), unless the policy's observation and action sizes are the env's.
   void check_env(const EnvSpec& env, const std::string& task) const override;

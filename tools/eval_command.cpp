@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -59,12 +58,6 @@ struct ConfigChange {
   std::string key, run_value, eval_value;
 };
 
-std::string value_text(const Config& c, const std::string& key) {
-  std::ostringstream out;
-  out << c.table().at_path(key);
-  return out.str();
-}
-
 // --set on a run: each assignment lays over the run's own config (not the task defaults), so
 // one key can change while everything the run trained with stays. The task and robot stay the
 // run's: its policy was trained for them. Says each change before the table, and returns them
@@ -93,9 +86,9 @@ std::vector<ConfigChange> apply_run_sets(const EvalFlags& f, Config& config,
       throw Error("--set " + s + ": " + what + " was trained for " + key + " '" +
                   config.string(key) + "'; evaluate another run, or an ONNX file with --policy");
     }
-    const std::string before = run.has(key) ? value_text(run, key) : "";
+    const std::string before = run.has(key) ? run.value_text(key) : "";
     config.set(s);
-    changes.push_back({key, before, value_text(config, key)});
+    changes.push_back({key, before, config.value_text(key)});
   }
   if (!changes.empty()) {
     std::printf("Evaluating %s with %zu change%s to its config:\n", what.c_str(), changes.size(),

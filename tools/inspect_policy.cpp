@@ -8,11 +8,9 @@
 #include "app/run_config.hpp"
 #include "common/error.hpp"
 #include "engine/robot_model.hpp"
-#include "rl/actor_critic.hpp"
 #include "rl/checkpoint.hpp"
 #include "rl/gaussian.hpp"
 #include "rl/memory.hpp"
-#include "rl/normalizer.hpp"
 #include "rl/policy.hpp"
 
 namespace ogmp::tools {
@@ -53,12 +51,9 @@ std::vector<std::string> action_names(const rl::Checkpoint& ck, int n, const std
 }  // namespace
 
 nlohmann::json policy_summary(const std::filesystem::path& checkpoint) {
-  // Read once; the policy's sections as rl::Policy reads them (rl/policy.hpp).
-  const rl::Checkpoint ck = rl::Checkpoint::read(checkpoint);
-  const rl::ActorCriticSpec s = rl::read_policy_spec(ck);
-  rl::ActorCritic model(s, /*seed=*/0);
-  rl::Normalizer normalizer(s.obs_dim);
-  rl::read_policy_sections(ck, model, normalizer);
+  const rl::Checkpoint ck = rl::Checkpoint::read(checkpoint);  // read once, for all of it
+  const rl::Policy policy(ck);
+  const rl::ActorCriticSpec& s = policy.spec();
   nlohmann::json j;
   j["checkpoint"] = checkpoint.string();
   std::string task, robot;
@@ -90,7 +85,7 @@ nlohmann::json policy_summary(const std::filesystem::path& checkpoint) {
                   {"actor_hidden", s.actor_hidden},
                   {"critic_hidden", s.critic_hidden},
                   {"init_noise_std", s.init_noise_std}};
-  const Eigen::VectorXf log_std = model.log_std(model.params().data());
+  const Eigen::VectorXf log_std = policy.log_std();
   nlohmann::json actions = nlohmann::json::array();
   for (int k = 0; k < s.action_dim; ++k) {
     nlohmann::json a = {{"name", names[size_t(k)]}, {"std", std::exp(log_std[k])}};
